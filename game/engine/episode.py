@@ -1,0 +1,299 @@
+"""One chase under the course protocol: the robot plans, the target replies, until caught.
+
+The engine owns the clock and the rules (../shared/benchmark/course-protocol.md): it times the
+planner, turns planning time into target moves, checks every robot move, records every round so
+a UI can rewind, and ends with a clear reason. Planners and policies never see the clock.
+"""
+
+from __future__ import annotations
+
+import copy
+import math
+import time
+from collections.abc import Callable
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from planners.events import Event
+from planners.grid import Cell, is_caught
+from planners.protocol import Planner, Search
+from planners.targets import TargetPolicy
+from planners.world import World
+
+MOVE_LIMIT = 20000
+TARGET_PERIOD_SECONDS = 2.0
+CHECKPOINT_EVERY = 50
+
+
+class LogicalClock:
+    """One target move per robot move, however long the planner took: deterministic."""
+
+    name = "logical"
+
+    def movetime(self, seconds: float) -> int:
+        return 1
+
+
+class RealTimeClock:
+    """The course's clock: the target moves once per started ``period`` of planning time."""
+
+    name = "realtime"
+
+    def __init__(self, period: float = TARGET_PERIOD_SECONDS) -> None:
+        self.period = period
+
+    def movetime(self, seconds: float) -> int:
+        return max(1, math.ceil(seconds / self.period))
+
+
+Clock = LogicalClock | RealTimeClock
+
+
+def make_clock(name: str) -> Clock:
+    if name == "logical":
+        return LogicalClock()
+    if name == "realtime":
+        return RealTimeClock()
+    raise ValueError(f"unknown clock {name!r}; choose logical or realtime")
+
+
+@dataclass(frozen=True)
+class Round:
+    """What happened in one move of the episode."""
+
+    number: int
+    robot_before: Cell
+    robot_after: Cell
+    target_before: Cell
+    target_after: Cell
+    seconds: float
+    expansions: int
+    movetime: int
+
+
+@dataclass(frozen=True)
+class Ending:
+    """Why the episode stopped. ``caught`` is the only success."""
+
+    caught: bool
+    reason: str
+
+
+@dataclass
+class _Snapshot:
+    """State before a round, so rewinding restores the target policy and its random stream."""
+
+    policy: TargetPolicy
+    rng: np.random.Generator
+    planner: Planner | None = None  # a checkpoint every CHECKPOINT_EVERY rounds
+
+
+class PendingMove:
+    """A robot move being planned; the engine times each step of its search."""
+
+    def __init__(self, search: Search | None, error: str | None = None) -> None:
+        self.search = search
+        self.seconds = 0.0
+        self.error = error
+
+    @property
+    def done(self) -> bool:
+        return self.error is not None or (self.search is not None and self.search.done)
+
+    @property
+    def expansions(self) -> int:
+        return self.search.expansions if self.search is not None else 0
+
+    def step(self, expansions: int | None = 1) -> list[Event]:
+        """Advance the planner's search; a planner exception ends the move with an error."""
+        if self.done or self.search is None:
+            return []
+        started = time.perf_counter()
+        try:
+            return self.search.step(expansions)
+        except Exception as error:  # the planner is plug-in code: report, never crash
+            self.error = f"planner raised {type(error).__name__}: {error}"
+            return []
+        finally:
+            self.seconds += time.perf_counter() - started
+
+
+@dataclass
+class Episode:
+    """A chase from ``world`` with a planner and a target policy.
+
+    Drive it with :meth:`play_round` (one whole move), or :meth:`begin` / :meth:`commit` to step
+    the planner's search event by event, and :meth:`rewind` to go back.
+    """
+
+    world: World
+    planner: Planner
+    policy: TargetPolicy
+    clock: Clock = field(default_factory=LogicalClock)
+    max_moves: int = MOVE_LIMIT
+    seed: int = 0
+    time_limit: float | None = None
+    rounds: list[Round] = field(default_factory=list, init=False)
+    ending: Ending | None = field(default=None, init=False)
+
+    def __post_init__(self) -> None:
+        self._rng = np.random.default_rng(self.seed)
+        self._snapshots: list[_Snapshot] = []
+        self._pending: PendingMove | None = None
+        self._before_round: _Snapshot | None = None
+        self.robot, self.target = self.world.robot, self.world.target
+        self.policy.reset(self.world.grid, self.target, self.robot)
+        self._reset_planner()
+
+    # -- state ----------------------------------------------------------------------------
+
+    @property
+    def moves(self) -> int:
+        return len(self.rounds)
+
+    @property
+    def finished(self) -> bool:
+        return self.ending is not None
+
+    @property
+    def pending(self) -> PendingMove | None:
+        return self._pending
+
+    def trail(self, who: str) -> list[Cell]:
+        """Cells visited by ``"robot"`` or ``"target"``, start first."""
+        start = self.world.robot if who == "robot" else self.world.target
+        attribute = "robot_after" if who == "robot" else "target_after"
+        return [start] + [getattr(r, attribute) for r in self.rounds]
+
+    # -- playing --------------------------------------------------------------------------
+
+    def begin(self, record: bool = False) -> PendingMove:
+        """Start planning the next robot move (or return the one already started)."""
+        if self.finished:
+            raise RuntimeError("the episode has ended")
+        if self._pending is None:
+            self._before_round = self._snapshot()
+            try:
+                search = self.planner.search(self.robot, self.target, record=record)
+                self._pending = PendingMove(search)
+            except Exception as error:  # plug-in code
+                self._pending = PendingMove(None, f"planner raised {type(error).__name__}: {error}")
+        return self._pending
+
+    def commit(self) -> Round | None:
+        """Finish the pending move's search, apply the rules, and record the round."""
+        pending = self.begin()
+        pending.step(None)
+        self._pending = None
+        if pending.error is not None:
+            self.ending = Ending(False, pending.error)
+            return None
+        assert pending.search is not None and pending.search.move is not None
+        move = _as_cell(pending.search.move)
+        if move is None or not self.world.grid.is_legal_robot_move(self.robot, move):
+            self.ending = Ending(False, f"illegal robot move {self.robot} -> {pending.search.move}")
+            return None
+        if self.time_limit is not None and pending.seconds > self.time_limit:
+            self.ending = Ending(
+                False, f"planner took {pending.seconds:.2f} s (limit {self.time_limit:g} s)"
+            )
+            return None
+        return self._apply(move, pending.seconds, pending.expansions)
+
+    def play_round(self) -> Round | None:
+        """Plan and play one whole move."""
+        self.begin()
+        return self.commit()
+
+    def run(self, on_round: Callable[[Round], None] | None = None) -> Ending:
+        """Play until the episode ends."""
+        while not self.finished:
+            played = self.play_round()
+            if played is not None and on_round is not None:
+                on_round(played)
+        assert self.ending is not None
+        return self.ending
+
+    def _apply(self, move: Cell, seconds: float, expansions: int) -> Round:
+        grid = self.world.grid
+        assert self._before_round is not None
+        self._snapshots.append(self._before_round)
+        movetime = self.clock.movetime(seconds)
+        target = self.target
+        for _ in range(movetime):
+            target = self.policy.next_cell(grid, target, self.robot, self._rng)
+        played = Round(
+            self.moves + 1, self.robot, move, self.target, target, seconds, expansions, movetime
+        )
+        self.rounds.append(played)
+        self.robot, self.target = move, target
+        if is_caught(move, target):
+            self.ending = Ending(True, f"caught after {self.moves} moves")
+        elif self.moves >= self.max_moves:
+            self.ending = Ending(False, f"move limit of {self.max_moves} reached")
+        return played
+
+    def _snapshot(self) -> _Snapshot:
+        snapshot = _Snapshot(copy.deepcopy(self.policy), copy.deepcopy(self._rng))
+        if self.moves % CHECKPOINT_EVERY == 0:
+            snapshot.planner = self._copy_planner(self.planner)
+        return snapshot
+
+    def _copy_planner(self, planner: Planner) -> Planner:
+        # The grid is immutable and may be large: share it instead of copying it.
+        return copy.deepcopy(planner, memo={id(self.world.grid): self.world.grid})
+
+    def _reset_planner(self) -> None:
+        try:
+            self.planner.reset(self.world.grid, self.robot, self.target)
+        except Exception as error:  # plug-in code
+            self.ending = Ending(False, f"planner raised {type(error).__name__}: {error}")
+
+    # -- rewinding ------------------------------------------------------------------------
+
+    def rewind(self, moves: int | None = None) -> None:
+        """Go back to the state after ``moves`` moves (default: one move back).
+
+        The target policy and random stream come from snapshots; the planner's state (a path
+        it follows, learned h values) is rebuilt by replaying its calls from the last
+        checkpoint, so it decides exactly as it did the first time.
+        """
+        keep = self.moves - 1 if moves is None else moves
+        keep = max(0, min(keep, self.moves))
+        if keep == self.moves and self._pending is None:
+            return
+        self._pending = None
+        if keep < self.moves:
+            snapshot = self._snapshots[keep]
+            self.policy = copy.deepcopy(snapshot.policy)
+            self._rng = copy.deepcopy(snapshot.rng)
+            self._restore_planner(keep)
+            del self.rounds[keep:]
+            del self._snapshots[keep:]
+        self.ending = None
+        self.robot = self.rounds[-1].robot_after if self.rounds else self.world.robot
+        self.target = self.rounds[-1].target_after if self.rounds else self.world.target
+
+    def _restore_planner(self, keep: int) -> None:
+        checkpoint = keep - keep % CHECKPOINT_EVERY
+        stored = self._snapshots[checkpoint].planner
+        assert stored is not None
+        self.planner = self._copy_planner(stored)
+        for played in self.rounds[checkpoint:keep]:
+            self.planner.next_move(played.robot_before, played.target_before)
+
+    def restart(self) -> None:
+        """Back to the start of the same world."""
+        self.rewind(0)
+
+
+def _as_cell(value: object) -> Cell | None:
+    """A planner's answer as an (x, y) tuple of ints, or None if it is not one."""
+    try:
+        x, y = value  # type: ignore[misc]
+        if int(x) != x or int(y) != y:
+            return None
+        return (int(x), int(y))
+    except (TypeError, ValueError):
+        return None

@@ -1,0 +1,1 @@
+"""The ``intercept`` command line: subcommands that drive the core, the engine and the front ends."""

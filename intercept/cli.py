@@ -1,0 +1,65 @@
+"""``intercept``: one entry point, one module per subcommand, each imported only when used.
+
+A subcommand module defines ``add_arguments(parser)`` and ``run(args) -> int``. Errors the user
+can fix (a bad map, an unknown planner, a start on an obstacle) print one line and exit 2.
+"""
+
+from __future__ import annotations
+
+import argparse
+import importlib
+import sys
+
+#: name -> (module, one-line help). Loading is lazy so ``intercept run`` never imports pygame.
+COMMANDS: dict[str, tuple[str, str]] = {
+    "play": ("game.desktop.command", "open the desktop game (the default with no command)"),
+    "run": ("intercept.run", "play one episode without a window and report the result"),
+    "tui": ("tui.command", "open the terminal app"),
+    "serve": ("tui.serve", "serve the terminal app in a browser on localhost"),
+    "oracle": ("intercept.oracle_command", "the exact fewest moves to catch the minimax target"),
+    "bench": ("intercept.bench", "run planners on a suite of scenes and tabulate the results"),
+    "sweep": ("intercept.sweep", "moves and time per move against one planner parameter"),
+    "planners": ("intercept.planners_command", "list the planners and their parameters"),
+    "convert": ("intercept.convert", "convert a map between formats"),
+}
+
+USER_ERRORS = (ValueError, OSError)
+
+
+def build_parser(command: str) -> argparse.ArgumentParser:
+    module_name, help_text = COMMANDS[command]
+    module = importlib.import_module(module_name)
+    parser = argparse.ArgumentParser(prog=f"intercept {command}", description=help_text)
+    module.add_arguments(parser)
+    parser.set_defaults(handler=module.run)
+    return parser
+
+
+def overview() -> str:
+    width = max(map(len, COMMANDS))
+    lines = ["usage: intercept [COMMAND] [OPTIONS]", "", "Catch a moving target on a grid.", "",
+             "commands:"]
+    lines += [f"  {name:<{width}}  {help_text}" for name, (_, help_text) in COMMANDS.items()]
+    lines += ["", "Run 'intercept COMMAND --help' for a command's options."]
+    return "\n".join(lines)
+
+
+def main(argv: list[str] | None = None) -> int:
+    argv = list(sys.argv[1:] if argv is None else argv)
+    if argv and argv[0] in ("-h", "--help"):
+        print(overview())
+        return 0
+    command = argv.pop(0) if argv and not argv[0].startswith("-") else "play"
+    if command not in COMMANDS:
+        print(f"intercept: error: unknown command {command!r}\n\n{overview()}", file=sys.stderr)
+        return 2
+    parser = build_parser(command)
+    args = parser.parse_args(argv)
+    try:
+        return int(args.handler(args) or 0)
+    except KeyboardInterrupt:
+        print("intercept: interrupted", file=sys.stderr)
+        return 130
+    except USER_ERRORS as error:
+        print(f"intercept {command}: error: {error}", file=sys.stderr)
+        return 2

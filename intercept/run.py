@@ -1,0 +1,54 @@
+"""``intercept run``: one episode without a window; prints the result, optionally as JSON."""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from pathlib import Path
+
+from game.engine.episode import Episode, make_clock
+from game.engine.stats import EpisodeStats
+from intercept.options import add_world_arguments, build_planner, build_policy, scenario_from_args
+from intercept.progress import episode_progress
+
+
+def add_arguments(parser: argparse.ArgumentParser) -> None:
+    add_world_arguments(parser, require_world=True)
+    parser.add_argument("--clock", choices=("logical", "realtime"),
+                        help="logical: one target move per robot move (default); realtime: the "
+                        "course's clock, one target move per started 2 s of planning")
+    parser.add_argument("--max-moves", type=int, help="give up after this many moves (20000)")
+    parser.add_argument("--plot", type=Path, metavar="OUT.png",
+                        help="write the final map and both trails as a PNG")
+    parser.add_argument("--json", action="store_true", help="print one JSON object on stdout")
+
+
+def run(args: argparse.Namespace) -> int:
+    scenario = scenario_from_args(args)
+    if args.clock is not None:
+        scenario.clock = args.clock
+    if args.max_moves is not None:
+        scenario.max_moves = args.max_moves
+    episode = Episode(
+        scenario.world,
+        build_planner(scenario),
+        build_policy(scenario),
+        clock=make_clock(scenario.clock),
+        max_moves=scenario.max_moves,
+        seed=scenario.seed,
+    )
+    with episode_progress(episode, enabled=not args.json and sys.stderr.isatty()) as on_round:
+        episode.run(on_round)
+    stats = EpisodeStats.of(episode)
+    if args.plot is not None:
+        from intercept.plots import plot_episode
+
+        plot_episode(episode, args.plot)
+    if args.json:
+        print(json.dumps(stats.as_json()))
+    else:
+        print(stats.summary())
+        if args.plot is not None:
+            print(f"plot written to {args.plot}")
+    return 0

@@ -1,0 +1,80 @@
+"""Plain values a planner's search emits while it works, for front ends to animate.
+
+Front ends ``match`` on these; nothing here draws. A search that nobody records builds none of
+them (see :class:`planners.protocol.Search`).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from dataclasses import dataclass
+
+from planners.grid import Cell
+
+
+@dataclass(frozen=True, slots=True)
+class SearchStarted:
+    """A planning call began: the robot at ``start`` plans towards ``goal`` (the target)."""
+
+    start: Cell
+    goal: Cell
+    budget: int | None
+
+
+@dataclass(frozen=True, slots=True)
+class NodeOpened:
+    """``cell`` entered OPEN (or got a cheaper g there) with these g and h."""
+
+    cell: Cell
+    g: float
+    h: float
+    parent: Cell | None
+
+
+@dataclass(frozen=True, slots=True)
+class NodeExpanded:
+    """``cell`` left OPEN and was expanded (the paper's crosses)."""
+
+    cell: Cell
+    g: float
+
+
+@dataclass(frozen=True, slots=True)
+class OuterAdded:
+    """``cell`` was generated after OPEN stopped growing and went to OUTER with this f."""
+
+    cell: Cell
+    g: float
+    f: float
+
+
+@dataclass(frozen=True, slots=True)
+class FrontierChosen:
+    """The node the robot heads for: the goal if reached, else the best frontier node."""
+
+    cell: Cell
+    f: float
+
+
+@dataclass(frozen=True, slots=True)
+class PathPlanned:
+    """The path the robot will follow, from its cell (first) to the chosen node (last)."""
+
+    cells: tuple[Cell, ...]
+
+
+@dataclass(frozen=True, slots=True)
+class HeuristicUpdated:
+    """A learning planner (RTAA*, LRTA*) raised the h value it keeps for ``cell``."""
+
+    cell: Cell
+    h: float
+
+
+Event = (
+    SearchStarted | NodeOpened | NodeExpanded | OuterAdded | FrontierChosen | PathPlanned
+    | HeuristicUpdated
+)
+
+#: Where a search sends its events; ``None`` means nobody listens and no event is built.
+Emit = Callable[[Event], None] | None

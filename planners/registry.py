@@ -1,0 +1,148 @@
+"""Planners by name: the built-ins, plug-ins from the ``intercept.planners`` entry-point group,
+and classes loaded from ``path/to/file.py:ClassName``.
+
+Parameters are the planner's keyword arguments; values given as text (from the command line or a
+UI input) are converted with the type of the argument's default.
+"""
+
+from __future__ import annotations
+
+import importlib.util
+import inspect
+from dataclasses import dataclass
+from importlib.metadata import entry_points
+from pathlib import Path
+from typing import Any
+
+from planners.protocol import Planner
+
+ENTRY_POINT_GROUP = "intercept.planners"
+
+_BUILTIN: dict[str, type[Planner]] = {}
+
+
+class PlannerError(ValueError):
+    """A planner name, file or parameter that cannot be used; the message says why."""
+
+
+def register(cls: type[Planner]) -> type[Planner]:
+    """Class decorator that makes a planner available under its ``name``."""
+    _BUILTIN[cls.name] = cls
+    return cls
+
+
+def _ensure_builtins() -> None:
+    # Importing the modules runs their @register decorators.
+    import planners.astar  # noqa: F401
+    import planners.greedy  # noqa: F401
+    import planners.learning  # noqa: F401
+
+
+def _plugins() -> dict[str, Any]:
+    return {ep.name: ep for ep in entry_points(group=ENTRY_POINT_GROUP)}
+
+
+def planner_names() -> list[str]:
+    """Every name :func:`planner_class` accepts (file paths aside), built-ins first."""
+    _ensure_builtins()
+    return list(_BUILTIN) + sorted(set(_plugins()) - set(_BUILTIN))
+
+
+def planner_class(spec: str) -> type[Planner]:
+    """Resolve a registry name, an entry-point name or ``path/to/file.py:ClassName``."""
+    _ensure_builtins()
+    if spec in _BUILTIN:
+        return _BUILTIN[spec]
+    plugins = _plugins()
+    if spec in plugins:
+        return _checked(plugins[spec].load(), spec)
+    if ".py:" in spec:
+        return _load_from_file(spec)
+    raise PlannerError(
+        f"unknown planner {spec!r}; choose one of {', '.join(planner_names())} "
+        "or give path/to/file.py:ClassName"
+    )
+
+
+def _load_from_file(spec: str) -> type[Planner]:
+    path_text, _, class_name = spec.rpartition(":")
+    path = Path(path_text)
+    if not path.is_file():
+        raise PlannerError(f"planner file {path} does not exist")
+    module_spec = importlib.util.spec_from_file_location(f"intercept_plugin_{path.stem}", path)
+    if module_spec is None or module_spec.loader is None:
+        raise PlannerError(f"cannot import planner file {path}")
+    module = importlib.util.module_from_spec(module_spec)
+    try:
+        module_spec.loader.exec_module(module)
+    except Exception as error:  # the user's file: report, never crash
+        raise PlannerError(f"{path}: {type(error).__name__}: {error}") from error
+    if not hasattr(module, class_name):
+        raise PlannerError(f"{path} has no {class_name!r}")
+    return _checked(getattr(module, class_name), spec)
+
+
+def _checked(obj: Any, spec: str) -> type[Planner]:
+    if inspect.isclass(obj) and issubclass(obj, Planner):
+        return obj
+    if callable(obj):
+        # A course-style function robotplanner(envmap, robotpos, targetpos).
+        from planners.compat import course_function_planner
+
+        return course_function_planner(obj, spec)
+    raise PlannerError(f"{spec!r} is neither a Planner subclass nor a course planner function")
+
+
+@dataclass(frozen=True)
+class Parameter:
+    """One tunable setting of a planner, as the UIs and the CLI show it."""
+
+    name: str
+    default: Any
+    kind: type
+
+
+def planner_parameters(cls: type[Planner]) -> list[Parameter]:
+    """The planner's keyword arguments with their defaults."""
+    params = []
+    for p in inspect.signature(cls.__init__).parameters.values():
+        if p.name == "self" or p.default is inspect.Parameter.empty:
+            continue
+        params.append(Parameter(p.name, p.default, type(p.default)))
+    return params
+
+
+def convert_parameter(cls: type[Planner], name: str, value: Any) -> Any:
+    """Convert ``value`` (often text) to the type of the parameter's default."""
+    known = {p.name: p for p in planner_parameters(cls)}
+    if name not in known:
+        choices = ", ".join(known) or "none"
+        raise PlannerError(f"planner {cls.name!r} has no parameter {name!r} (it takes: {choices})")
+    kind = known[name].kind
+    if isinstance(value, kind) and not (kind is int and isinstance(value, bool)):
+        return value
+    text = str(value).strip()
+    try:
+        if kind is bool:
+            if text.lower() in ("1", "true", "yes", "on"):
+                return True
+            if text.lower() in ("0", "false", "no", "off"):
+                return False
+            raise ValueError(text)
+        if kind is int:
+            return int(text)
+        return kind(text)
+    except ValueError:
+        raise PlannerError(
+            f"parameter {name!r} of {cls.name!r} must be {kind.__name__}, got {value!r}"
+        ) from None
+
+
+def create_planner(spec: str, **params: Any) -> Planner:
+    """Build a planner from its name and parameters (text values are converted)."""
+    cls = planner_class(spec)
+    converted = {name: convert_parameter(cls, name, value) for name, value in params.items()}
+    try:
+        return cls(**converted)
+    except ValueError as error:
+        raise PlannerError(f"planner {spec!r}: {error}") from error

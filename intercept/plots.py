@@ -41,7 +41,7 @@ def plot_episode(episode: Episode, path: Path) -> None:
     right.plot(*robot[0], "bo", markersize=7, label="robot start")
     right.set_title("trails")
     for axes in (left, right):
-        axes.legend(loc="upper right", fontsize=8)
+        axes.legend(loc="best", fontsize=8, framealpha=0.8)
     figure.tight_layout()
     try:
         figure.savefig(path, dpi=110)

@@ -105,10 +105,6 @@ def _gunzip(data: bytes, path: Path) -> bytes:
 
 # -- the course text format ------------------------------------------------------------------
 
-_COURSE_BYTES = np.zeros(256, dtype=bool)
-_COURSE_BYTES[list(b"01 \t\r\n")] = True
-
-
 def parse_course(data: bytes, source: str = "<map>") -> np.ndarray:
     """Parse whitespace-separated 0/1 rows; line number = x, column = y.
 
@@ -120,11 +116,14 @@ def parse_course(data: bytes, source: str = "<map>") -> np.ndarray:
     if raw.size == 0 or not (raw > 32).any():
         raise MapError(f"{source}: empty file")
     is_digit = (raw == 48) | (raw == 49)
-    if not _COURSE_BYTES[raw].all() or (is_digit[1:] & is_digit[:-1]).any():
-        return _parse_course_slowly(data, source)
     line_ends = np.flatnonzero(raw == 10)
-    digits_before = np.concatenate(([0], np.cumsum(is_digit, dtype=np.int64)[line_ends]))
-    per_line = np.diff(np.append(digits_before, np.count_nonzero(is_digit)))
+    digits = int(np.count_nonzero(is_digit))
+    blanks = sum(int(np.count_nonzero(raw == code)) for code in b" \t\r")
+    if digits + blanks + line_ends.size != raw.size or (is_digit[1:] & is_digit[:-1]).any():
+        return _parse_course_slowly(data, source)
+    line_starts = np.concatenate(([0], line_ends + 1))
+    line_starts = line_starts[line_starts < raw.size]
+    per_line = np.add.reduceat(is_digit, line_starts, dtype=np.int64)
     rows = per_line[per_line > 0]
     if (rows != rows[0]).any():
         _raise_ragged(per_line, source)

@@ -36,6 +36,16 @@ class Search:
 
     def step(self, expansions: int | None = 1) -> list[Event]:
         """Run up to ``expansions`` more expansions (None: to the end); return the new events."""
+        self._advance(expansions)
+        return self.take_events()
+
+    def run(self) -> Cell:
+        """Finish the search and return the robot's next cell (events stay for take_events)."""
+        self._advance(None)
+        assert self.move is not None
+        return self.move
+
+    def _advance(self, expansions: int | None) -> None:
         while not self.done and (expansions is None or expansions > 0):
             try:
                 next(self._steps)
@@ -45,19 +55,13 @@ class Search:
             self.expansions += 1
             if expansions is not None:
                 expansions -= 1
-        return self.take_events()
-
-    def run(self) -> Cell:
-        """Finish the search and return the robot's next cell."""
-        self.step(None)
-        assert self.move is not None
-        return self.move
 
     def take_events(self) -> list[Event]:
         """Events recorded since the last call (empty when not recording)."""
         if not self._events:
             return []
-        events, self._events = self._events, []
+        events = self._events.copy()
+        self._events.clear()  # in place: the planner's emit is bound to this list
         return events
 
 

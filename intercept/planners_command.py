@@ -1,0 +1,25 @@
+"""``intercept planners``: every planner the registry knows, with its parameters."""
+
+from __future__ import annotations
+
+import argparse
+
+from planners.registry import PlannerError, planner_class, planner_names, planner_parameters
+
+
+def add_arguments(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument("name", nargs="?", help="show only this planner")
+
+
+def run(args: argparse.Namespace) -> int:
+    names = [args.name] if args.name else planner_names()
+    for name in names:
+        try:
+            cls = planner_class(name)
+        except PlannerError as error:  # a broken plug-in must not hide the others
+            print(f"{name:<15} (cannot load: {error})")
+            continue
+        params = ", ".join(f"{p.name}={p.default!r}" for p in planner_parameters(cls)) or "-"
+        print(f"{name:<15} {cls.summary}")
+        print(f"{'':<15} parameters: {params}")
+    return 0

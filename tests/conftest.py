@@ -1,0 +1,51 @@
+"""Shared fixtures: where the course maps live, and headless SDL for every test."""
+
+from __future__ import annotations
+
+import os
+from pathlib import Path
+
+import pytest
+
+from planners.grid import Grid
+from planners.mapio import read_map
+
+os.environ.setdefault("SDL_VIDEODRIVER", "dummy")
+os.environ.setdefault("SDL_AUDIODRIVER", "dummy")
+
+#: ../shared beside the repository: read-only reference data, never part of a clone.
+SHARED = Path(__file__).resolve().parents[1].parent / "shared"
+COURSE_MAPS = SHARED / "maps" / "ece276b"
+MOVINGAI_MAPS = SHARED / "maps" / "movingai"
+
+
+def _require(path: Path) -> Path:
+    if path.is_dir():
+        return path
+    message = f"{path} is absent: the course and Moving AI maps live in ../shared beside the repo"
+    if os.environ.get("CI") == "true":
+        pytest.fail(message + " (required under CI=true)")
+    pytest.skip(message)
+
+
+@pytest.fixture(scope="session")
+def course_maps() -> Path:
+    return _require(COURSE_MAPS)
+
+
+@pytest.fixture(scope="session")
+def movingai_maps() -> Path:
+    return _require(MOVINGAI_MAPS)
+
+
+@pytest.fixture(scope="session")
+def course_grid(course_maps: Path):
+    """Load a course map by name (cached for the session)."""
+    cache: dict[str, Grid] = {}
+
+    def load(name: str) -> Grid:
+        if name not in cache:
+            cache[name] = Grid(read_map(course_maps / f"{name}.txt.gz"))
+        return cache[name]
+
+    return load

@@ -1,0 +1,60 @@
+import numpy as np
+
+from game.engine.episode import Episode
+from planners.compat import course_planner
+from planners.grid import Grid
+from planners.registry import create_planner, planner_class
+from planners.targets import Minimax, minimax_step
+from planners.world import World
+
+
+def course_loop(robotplanner, envmap, robotstart, targetstart, limit=500):
+    """The course's own loop, reduced to the logical clock: plan, check, target moves, repeat."""
+    robotpos, targetpos = np.array(robotstart), np.array(targetstart)
+    grid = Grid(envmap != 0)
+    for moves in range(1, limit + 1):
+        new = robotplanner(envmap, robotpos, targetpos)
+        assert isinstance(new, np.ndarray) and new.shape == (2,) and new.dtype.kind == "i"
+        assert np.abs(new - robotpos).max() <= 1 and envmap[new[0], new[1]] == 0
+        targetpos = np.array(minimax_step(grid, tuple(targetpos), tuple(robotpos)))
+        robotpos = new
+        if np.abs(robotpos - targetpos).max() <= 1:
+            return moves
+    return None
+
+
+def random_envmap(seed=2, size=(25, 25)):
+    envmap = (np.random.default_rng(seed).random(size) < 0.2).astype(float)
+    envmap[0, 0] = envmap[-1, -1] = 0.0
+    return envmap
+
+
+def test_course_planner_drops_into_the_course_loop_and_matches_the_engine():
+    envmap = random_envmap()
+    moves = course_loop(course_planner("limited-astar", n=30), envmap, (0, 0), (24, 24))
+    episode = Episode(World(Grid(envmap != 0), (0, 0), (24, 24)),
+                      create_planner("limited-astar", n=30), Minimax())
+    episode.run()
+    assert moves == episode.moves
+
+
+def test_course_planner_accepts_int_maps_and_tuples():
+    robotplanner = course_planner("greedy")
+    new = robotplanner(np.zeros((3, 3), dtype=int), (0, 0), (2, 2))
+    assert new.tolist() == [1, 1]
+
+
+def test_a_course_function_works_as_a_planner(tmp_path):
+    plugin = tmp_path / "mine.py"
+    plugin.write_text(
+        "import numpy as np\n"
+        "def robotplanner(envmap, robotpos, targetpos):\n"
+        "    step = np.sign(targetpos - robotpos)\n"
+        "    new = robotpos + step\n"
+        "    return new if envmap[new[0], new[1]] == 0 else robotpos\n"
+    )
+    cls = planner_class(f"{plugin}:robotplanner")
+    episode = Episode(World(Grid.empty(6, 6), (0, 0), (5, 5)), cls(), Minimax(), max_moves=50)
+    episode.run()
+    assert episode.rounds[0].robot_after == (1, 1)
+    assert all(not r.expansions for r in episode.rounds)

@@ -1,0 +1,80 @@
+import pytest
+
+from intercept.cli import main
+from planners.scenario import Scenario, ScenarioError, load_scenario, save_scenario
+from planners.worlds import builtin_scenario
+
+GOOD = """
+[map]
+inline = '''
+....
+.#..
+....
+'''
+[robot]
+start = [0, 0]
+[target]
+start = [3, 2]
+policy = "random"
+[planner]
+name = "rtaa"
+n = 50
+[episode]
+seed = 7
+"""
+
+
+def test_a_scenario_file_sets_everything(tmp_path):
+    path = tmp_path / "s.toml"
+    path.write_text(GOOD)
+    scenario = load_scenario(path)
+    assert scenario.world.grid.shape == (4, 3)
+    assert scenario.world.grid.blocked[1, 1]  # drawn top row first: '#' is at x = 1, y = 1
+    assert (scenario.planner, scenario.planner_params) == ("rtaa", {"n": 50})
+    assert (scenario.target_policy, scenario.seed) == ("random", 7)
+
+
+def test_save_then_load_is_identical(tmp_path):
+    scenario = builtin_scenario()
+    save_scenario(scenario, tmp_path / "s.toml")
+    again = load_scenario(tmp_path / "s.toml")
+    assert again.world == scenario.world and again.planner == scenario.planner
+
+
+def test_a_scenario_can_point_at_a_map_file(tmp_path):
+    (tmp_path / "maps").mkdir()
+    (tmp_path / "maps" / "m.txt").write_text("0 0\n0 0\n0 0\n")
+    (tmp_path / "s.toml").write_text(
+        '[map]\npath = "maps/m.txt"\n[robot]\nstart = [0, 0]\n[target]\nstart = [2, 1]\n')
+    assert load_scenario(tmp_path / "s.toml").world.grid.shape == (3, 2)
+
+
+@pytest.mark.parametrize(
+    ("text", "message"),
+    [
+        ("[robot]\nstart = [0, 0]\n", "needs a [map] table"),
+        ("[map]\ninline = '.'\n[robot]\nstart = [0, 0]\n[target]\nstart = [0, 0]\n", "both start"),
+        ("[map]\ninline = '..'\n[robot]\nstart = [0]\n[target]\nstart = [1, 0]\n", "start must be"),
+        ("[map]\ninline = '.#'\n[robot]\nstart = [0, 0]\n[target]\nstart = [1, 0]\n", "obstacle"),
+        ("[map\n", "not valid TOML"),
+        ("[map]\ninline = '.x'\n", "use '#' or '.'"),
+    ],
+)
+def test_bad_scenarios_name_the_file_and_problem(tmp_path, text, message):
+    path = tmp_path / "s.toml"
+    path.write_text(text)
+    with pytest.raises((ScenarioError, ValueError), match=message.replace("[", r"\[")):
+        load_scenario(path)
+
+
+def test_cli_runs_a_scenario(tmp_path, capsys):
+    path = tmp_path / "s.toml"
+    path.write_text(GOOD)
+    assert main(["run", "--scenario", str(path)]) == 0
+    assert "caught:" in capsys.readouterr().out
+
+
+def test_scenario_dataclass_defaults_are_the_papers_setup():
+    scenario = Scenario(world=builtin_scenario().world)
+    assert (scenario.planner, scenario.target_policy, scenario.clock) == (
+        "limited-astar", "minimax", "logical")

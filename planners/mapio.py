@@ -113,14 +113,17 @@ def parse_course(data: bytes, source: str = "<map>") -> np.ndarray:
     accepts numeric spellings of 0 and 1 and names the first bad line.
     """
     raw = np.frombuffer(data, dtype=np.uint8)
-    if raw.size == 0 or not (raw > 32).any():
-        raise MapError(f"{source}: empty file")
     is_digit = (raw == 48) | (raw == 49)
-    line_ends = np.flatnonzero(raw == 10)
     digits = int(np.count_nonzero(is_digit))
+    line_ends = np.flatnonzero(raw == 10)
     blanks = sum(int(np.count_nonzero(raw == code)) for code in b" \t\r")
-    if digits + blanks + line_ends.size != raw.size or (is_digit[1:] & is_digit[:-1]).any():
+    if not digits or digits + blanks + line_ends.size != raw.size:
         return _parse_course_slowly(data, source)
+    if (is_digit[1:] & is_digit[:-1]).any():
+        return _parse_course_slowly(data, source)  # multi-digit values such as 10
+    regular = _parse_fixed_layout(raw, digits, line_ends)
+    if regular is not None:
+        return regular
     line_starts = np.concatenate(([0], line_ends + 1))
     line_starts = line_starts[line_starts < raw.size]
     per_line = np.add.reduceat(is_digit, line_starts, dtype=np.int64)
@@ -128,6 +131,23 @@ def parse_course(data: bytes, source: str = "<map>") -> np.ndarray:
     if (rows != rows[0]).any():
         _raise_ragged(per_line, source)
     return (raw[is_digit] == 49).reshape(rows.size, int(rows[0]))
+
+
+def _parse_fixed_layout(raw: np.ndarray, digits: int, line_ends: np.ndarray) -> np.ndarray | None:
+    """Files written by one program put every cell at the same column of every line; such a
+    file is a 2-D byte array, read without per-line bookkeeping. None if the layout varies."""
+    if line_ends.size == 0 or raw.size != line_ends[-1] + 1:
+        return None
+    line_length = int(line_ends[0]) + 1
+    if raw.size % line_length or (np.diff(line_ends) != line_length).any():
+        return None
+    lines = raw.reshape(-1, line_length)
+    columns = np.flatnonzero((lines[0] == 48) | (lines[0] == 49))
+    cells = lines[:, columns]
+    # Every line has a digit in each of these columns, and there are no other digits.
+    if cells.size != digits or not ((cells == 48) | (cells == 49)).all():
+        return None
+    return cells == 49
 
 
 def _raise_ragged(per_line: np.ndarray, source: str) -> None:

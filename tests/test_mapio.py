@@ -37,6 +37,11 @@ def test_course_text_accepts_wide_spacing_crlf_and_float_spellings():
     assert parse_course(b"0.0 1.000\n1e0 0\n").tolist() == [[False, True], [True, False]]
 
 
+@pytest.mark.parametrize("content", [b"0 1 \n 1 0\n", b"0 1\n1  0\n", b"0 1\n1 0", b"0 1\n\n1 0\n"])
+def test_irregular_layouts_read_the_same(content):
+    assert parse_course(content).tolist() == [[False, True], [True, False]]
+
+
 def test_gzip_is_detected_by_content(tmp_path):
     path = tmp_path / "map.txt"
     path.write_bytes(gzip.compress(b"0 0\n0 1\n"))

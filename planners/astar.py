@@ -4,6 +4,7 @@ from __future__ import annotations
 
 from collections import deque
 
+from planners.astar_kernel import compiled_astar
 from planners.bounded_astar import bounded_astar, euclidean_to, zero_heuristic
 from planners.events import Emit
 from planners.grid import Cell, Grid
@@ -19,6 +20,13 @@ def _positive(name: str, value: float) -> None:
 def first_step(path: list[Cell], robot: Cell) -> Cell:
     """The next cell along a planned path (stay when the path is just the robot's cell)."""
     return path[1] if len(path) > 1 else robot
+
+
+def unwatched_astar(grid: Grid, robot: Cell, target: Cell, weight: float) -> SearchSteps:
+    """The compiled A* (same result, no events) as one batch of expansions."""
+    path, expansions = compiled_astar(grid, robot, target, weight)
+    yield expansions
+    return first_step(path, robot)
 
 
 @register
@@ -39,6 +47,8 @@ class AStar(Planner):
 
     def plan(self, robot: Cell, target: Cell, emit: Emit) -> SearchSteps:
         assert self.grid is not None
+        if emit is None:
+            return (yield from unwatched_astar(self.grid, robot, target, self.epsilon))
         heuristic = euclidean_to(self.grid, target)
         tree = yield from bounded_astar(
             self.grid, robot, target, heuristic, emit, weight=self.epsilon
@@ -56,6 +66,8 @@ class Dijkstra(Planner):
 
     def plan(self, robot: Cell, target: Cell, emit: Emit) -> SearchSteps:
         assert self.grid is not None
+        if emit is None:
+            return (yield from unwatched_astar(self.grid, robot, target, 0.0))
         tree = yield from bounded_astar(self.grid, robot, target, zero_heuristic, emit)
         return first_step(tree.path, robot)
 

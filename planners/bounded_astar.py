@@ -123,16 +123,16 @@ def bounded_astar(
         emit(NodeOpened(start_cell, 0.0, h_cache[start], None))
 
     while open_heap:
-        f, _, node = heapq.heappop(open_heap)
+        f, order, node = heapq.heappop(open_heap)
         if node in closed or f > g[node] + weight * h_cache[node]:
             continue  # a stale heap entry
         node_x, node_y = divmod(node, stride)
         if max(abs(node_x - goal_x), abs(node_y - goal_y)) <= goal_radius:
             reached = True
-            heapq.heappush(open_heap, (f, next(tie), node))
+            heapq.heappush(open_heap, (f, order, node))  # back, in its place
             break
         if expansion_limit is not None and len(expanded) >= expansion_limit:
-            heapq.heappush(open_heap, (f, next(tie), node))
+            heapq.heappush(open_heap, (f, order, node))  # back, in its place
             break
         closed.add(node)
         expanded.append(node)
@@ -175,8 +175,9 @@ def bounded_astar(
     chosen, chosen_f = _best_frontier(frontier_heap, g, h_cache, closed, weight)
     if chosen is None:
         # Nothing left to head for (the target cannot be reached): go to the expanded cell
-        # closest to the target.
-        chosen = min(expanded or [start], key=lambda n: (h_cache[n], n))
+        # closest to the target in straight line.
+        straight = euclidean_to(grid, goal_cell)
+        chosen = min(expanded or [start], key=lambda n: (straight(n), n))
         chosen_f = g[chosen] + weight * h_cache[chosen]
     frontier = sorted({n for _, _, n in frontier_heap if n not in closed})
     tree = SearchTree(grid, start, g, parent, expanded, frontier, chosen, chosen_f, reached)

@@ -4,9 +4,12 @@ Both run an A* lookahead of at most n expansions, raise the h values of the expa
 that the robot does not walk back into the same dead end (the oscillation the paper's planner
 shows), and take one step towards the best frontier node before searching again.
 
-The target moves, so a learned value can overestimate once the goal has shifted. Following
-moving-target adaptive A* (Koenig, Likhachev & Sun 2007), every learned value is lowered by how
-far the target has moved since it was learned, and never below the Euclidean distance.
+The target moves, so a value learned towards one cell is kept as its excess over the
+straight-line distance and added to the straight-line distance to the target's new cell. This
+is not admissible in general (moving-target adaptive A* lowers learned values by how far the
+target moved instead), but that correction erased what was learned within a few moves of the
+minimax target and let RTAA* oscillate for the whole 20000 moves on map5; kept as an excess,
+the learned dead ends stay and both planners catch every small course scene.
 """
 
 from __future__ import annotations
@@ -18,49 +21,43 @@ from abc import abstractmethod
 from planners.astar import first_step
 from planners.bounded_astar import Heuristic, SearchTree, bounded_astar, euclidean_to
 from planners.events import Emit, HeuristicUpdated
-from planners.grid import Cell, Grid, euclidean
+from planners.grid import Cell, Grid
 from planners.protocol import Planner, SearchSteps
 from planners.registry import register
 
 
 class LearnedHeuristic:
-    """Learned h values on top of the Euclidean distance, corrected for the target's moves."""
+    """Learned h values kept as the excess over the Euclidean distance to the goal.
+
+    When the target moves, a learned value keeps its excess over the straight-line distance
+    to the target's new cell: "this pocket is a dead end" stays true when the target shifts.
+    """
 
     def __init__(self) -> None:
-        self._stored: dict[int, float] = {}  # value + drift at the time it was learned
+        self._excess: dict[int, float] = {}
         self._goal: Cell | None = None
-        self._drift = 0.0
-
-    def drift_towards(self, goal: Cell) -> float:
-        """The total drift once the goal is at ``goal`` (nothing is changed)."""
-        moved = 0.0 if self._goal is None else euclidean(self._goal, goal)
-        return self._drift + moved
 
     def function(self, grid: Grid, goal: Cell) -> Heuristic:
-        """h for a search towards ``goal``: the larger of Euclidean and the corrected value."""
         base = euclidean_to(grid, goal)
-        stored = self._stored
-        drift = self.drift_towards(goal)
+        excess = self._excess
 
         def h(index: int) -> float:
-            learned = stored.get(index)
-            straight = base(index)
-            return straight if learned is None else max(straight, learned - drift)
+            return base(index) + excess.get(index, 0.0)
 
         return h
 
-    def learn(self, goal: Cell, values: dict[int, float]) -> None:
+    def learn(self, grid: Grid, goal: Cell, values: dict[int, float]) -> None:
         """Record new h values found in a search towards ``goal``."""
-        self._drift = self.drift_towards(goal)
+        base = euclidean_to(grid, goal)
         self._goal = goal
         for index, value in values.items():
-            self._stored[index] = value + self._drift
+            self._excess[index] = max(0.0, value - base(index))
 
     def as_cells(self, grid: Grid) -> dict[Cell, float]:
         if self._goal is None:
             return {}
         h = self.function(grid, self._goal)
-        return {grid.cell(index): h(index) for index in self._stored}
+        return {grid.cell(index): h(index) for index in self._excess}
 
 
 class _LearningPlanner(Planner):
@@ -93,7 +90,7 @@ class _LearningPlanner(Planner):
         if emit is not None:
             for index, value in updates.items():
                 emit(HeuristicUpdated(self.grid.cell(index), value))
-        self._learned.learn(target, updates)
+        self._learned.learn(self.grid, target, updates)
         return first_step(tree.path, robot)
 
     @abstractmethod

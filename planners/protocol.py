@@ -4,7 +4,8 @@ A planner is reset on a world, then asked, once per robot move, for a :class:`Se
 runs to completion (``run()``) or ``k`` expansions at a time (``step(k)``) so a UI can pace it; it
 records events only when asked to. Its result is the robot's next cell.
 
-Planners write their search as a generator that ``yield``s once after each expansion and
+Planners write their search as a generator that ``yield``s once after each expansion (or
+``yield k`` after k expansions done at once, by a compiled search nobody watches) and
 ``return``s the next cell; they must change their own state only after the last ``yield``, so a
 search abandoned half-way (the user restarted) leaves the planner as it was.
 """
@@ -18,7 +19,7 @@ from typing import Any, ClassVar
 from planners.events import Emit, Event
 from planners.grid import Cell, Grid
 
-SearchSteps = Generator[None, None, Cell]
+SearchSteps = Generator[int | None, None, Cell]
 
 
 class Search:
@@ -48,13 +49,14 @@ class Search:
     def _advance(self, expansions: int | None) -> None:
         while not self.done and (expansions is None or expansions > 0):
             try:
-                next(self._steps)
+                batch = next(self._steps)
             except StopIteration as finished:
                 self.move = finished.value
                 break
-            self.expansions += 1
+            done = 1 if batch is None else batch
+            self.expansions += done
             if expansions is not None:
-                expansions -= 1
+                expansions -= done
 
     def take_events(self) -> list[Event]:
         """Events recorded since the last call (empty when not recording)."""

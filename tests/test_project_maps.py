@@ -1,0 +1,31 @@
+"""The maps and scenarios shipped in maps/ load and play."""
+
+from pathlib import Path
+
+import pytest
+
+from game.engine.episode import Episode
+from intercept.options import build_planner, build_policy
+from planners.mapio import read_map
+from planners.scenario import load_scenario
+
+MAPS = Path(__file__).resolve().parents[1] / "maps"
+
+
+@pytest.mark.parametrize("path", sorted(MAPS.glob("*.toml")), ids=lambda p: p.name)
+def test_shipped_scenarios_load_and_play(path):
+    scenario = load_scenario(path)
+    assert scenario.map_path is not None
+    assert (read_map(scenario.map_path) == scenario.world.grid.blocked).all()
+    episode = Episode(scenario.world, build_planner(scenario), build_policy(scenario), max_moves=30)
+    episode.run()
+    assert episode.moves > 0 and "illegal" not in episode.ending.reason
+
+
+def test_the_maze_makes_the_papers_planner_oscillate_but_not_rtaa():
+    scenario = load_scenario(MAPS / "maze41.toml")  # n = 100
+    stuck = Episode(scenario.world, build_planner(scenario), build_policy(scenario), max_moves=2000)
+    assert not stuck.run().caught
+    scenario.planner = "rtaa"
+    learning = Episode(scenario.world, build_planner(scenario), build_policy(scenario))
+    assert learning.run().caught

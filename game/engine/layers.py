@@ -62,11 +62,61 @@ LEGEND = {
 }
 
 
-def _paint(codes: np.ndarray, cells: Iterable[Cell], layer: Layer) -> None:
-    cells = list(cells)
-    if cells:
-        xs, ys = np.array(cells).T
-        codes[xs, ys] = layer
+#: A rectangle of cells ``x0 <= x < x1, y0 <= y < y1`` sampled every ``step`` cells.
+Window = tuple[int, int, int, int, int]
+
+
+CellSource = Iterable[Cell] | np.ndarray
+
+
+def _cell_array(cells: CellSource) -> np.ndarray:
+    """Cells as an (N, 2) int array; arrays pass through, so callers can cache big sets."""
+    if isinstance(cells, np.ndarray):
+        return cells.reshape(-1, 2)
+    listed = list(cells)
+    return np.array(listed, dtype=np.int64).reshape(-1, 2) if listed else np.empty((0, 2), int)
+
+
+def _paint(codes: np.ndarray, cells: CellSource, layer: Layer, window: Window) -> None:
+    x0, y0, x1, y1, step = window
+    array = _cell_array(cells)
+    if not len(array):
+        return
+    xs, ys = array[:, 0], array[:, 1]
+    inside = (xs >= x0) & (xs < x1) & (ys >= y0) & (ys < y1)
+    codes[(xs[inside] - x0) // step, (ys[inside] - y0) // step] = layer
+
+
+def layer_codes_window(
+    grid: Grid,
+    robot: Cell,
+    target: Cell,
+    window: Window,
+    overlay: SearchOverlay | None = None,
+    robot_trail: CellSource = (),
+    target_trail: CellSource = (),
+) -> np.ndarray:
+    """The codes of a window only, indexed [(x - x0) // step, (y - y0) // step].
+
+    Large maps are drawn a screenful at a time: a sampled cell shows the grid at the sample,
+    and every marked cell inside the window lands on the sample that covers it, so a robot or
+    an EXPANDED cell never disappears when zoomed out.
+    """
+    x0, y0, x1, y1, step = window
+    codes = grid.blocked[x0:x1:step, y0:y1:step].astype(np.uint8)  # FREE = 0, OBSTACLE = 1
+    if overlay is not None:
+        _paint(codes, overlay.open, Layer.OPEN, window)
+        _paint(codes, overlay.outer, Layer.OUTER, window)
+        _paint(codes, overlay.expanded, Layer.EXPANDED, window)
+    _paint(codes, target_trail, Layer.TARGET_TRAIL, window)
+    _paint(codes, robot_trail, Layer.ROBOT_TRAIL, window)
+    if overlay is not None:
+        _paint(codes, overlay.path, Layer.PATH, window)
+        if overlay.frontier is not None:
+            _paint(codes, [overlay.frontier], Layer.FRONTIER, window)
+    _paint(codes, [target], Layer.TARGET, window)
+    _paint(codes, [robot], Layer.ROBOT, window)
+    return codes
 
 
 def layer_codes(
@@ -78,20 +128,8 @@ def layer_codes(
     target_trail: Iterable[Cell] = (),
 ) -> np.ndarray:
     """A uint8 array indexed [x, y] with the topmost :class:`Layer` of every cell."""
-    codes = grid.blocked.astype(np.uint8)  # FREE = 0, OBSTACLE = 1
-    if overlay is not None:
-        _paint(codes, overlay.open, Layer.OPEN)
-        _paint(codes, overlay.outer, Layer.OUTER)
-        _paint(codes, overlay.expanded, Layer.EXPANDED)
-    _paint(codes, target_trail, Layer.TARGET_TRAIL)
-    _paint(codes, robot_trail, Layer.ROBOT_TRAIL)
-    if overlay is not None:
-        _paint(codes, overlay.path, Layer.PATH)
-        if overlay.frontier is not None:
-            _paint(codes, [overlay.frontier], Layer.FRONTIER)
-    _paint(codes, [target], Layer.TARGET)
-    _paint(codes, [robot], Layer.ROBOT)
-    return codes
+    window = (0, 0, grid.width, grid.height, 1)
+    return layer_codes_window(grid, robot, target, window, overlay, robot_trail, target_trail)
 
 
 def render_text(codes: np.ndarray) -> str:

@@ -1,0 +1,44 @@
+"""The windowed layer codes agree with the full-map codes and keep marks when sampling."""
+
+import numpy as np
+
+from game.engine.layers import Layer, layer_codes, layer_codes_window
+from game.engine.overlay import SearchOverlay
+from planners.generators import random_obstacles
+from planners.grid import Grid
+
+
+def _overlay() -> SearchOverlay:
+    overlay = SearchOverlay()
+    overlay.open = {(5, 5), (6, 5)}
+    overlay.expanded = {(4, 4)}
+    overlay.outer = {(7, 7)}
+    overlay.path = ((1, 1), (2, 2), (3, 3))
+    overlay.frontier = (3, 3)
+    return overlay
+
+
+def test_window_is_a_slice_of_the_full_codes():
+    blocked = random_obstacles(20, 15, 0.3, seed=4)
+    blocked[1, 1] = blocked[9, 9] = False
+    grid = Grid(blocked)
+    full = layer_codes(grid, (1, 1), (9, 9), _overlay(), [(1, 1), (1, 2)], [(9, 9)])
+    window = layer_codes_window(grid, (1, 1), (9, 9), (2, 3, 12, 10, 1), _overlay(),
+                                [(1, 1), (1, 2)], [(9, 9)])
+    assert np.array_equal(window, full[2:12, 3:10])
+
+
+def test_sampling_keeps_marked_cells_on_the_covering_sample():
+    grid = Grid.empty(100, 100)
+    codes = layer_codes_window(grid, (11, 13), (57, 99), (0, 0, 100, 100, 10), _overlay())
+    assert codes.shape == (10, 10)
+    assert codes[1, 1] == Layer.ROBOT
+    assert codes[5, 9] == Layer.TARGET
+    assert codes[0, 0] == Layer.FRONTIER  # drawn over the path, OPEN and EXPANDED it shares with
+
+
+def test_cells_given_as_arrays_are_painted():
+    grid = Grid.empty(10, 10)
+    trail = np.array([[2, 2], [3, 2]])
+    codes = layer_codes_window(grid, (0, 0), (9, 9), (0, 0, 10, 10, 1), robot_trail=trail)
+    assert codes[2, 2] == codes[3, 2] == Layer.ROBOT_TRAIL

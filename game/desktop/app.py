@@ -1,0 +1,303 @@
+"""The window and its main loop: routes input to the overlays, the global keys and the active
+mode, advances the mode by the clock's elapsed time, and draws map, panel and status bar.
+
+The clock is injected (anything with ``tick(fps) -> milliseconds``) so tests run a fixed number
+of frames with a fake one.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Sequence
+from typing import Protocol
+
+import pygame
+
+from game.desktop import export
+from game.desktop.keys import Binding, dispatch
+from game.desktop.modes.base import EpisodeMode, Line, Mode
+from game.desktop.modes.edit import EditMode
+from game.desktop.modes.evade import EvadeMode
+from game.desktop.modes.race import RaceMode
+from game.desktop.modes.watch import WatchMode
+from game.desktop.overlays import HelpSection, draw_confirm, draw_help, draw_prompt
+from game.desktop.panel import Panel, draw_status
+from game.desktop.prompt import Prompt
+from game.desktop.render import MapRenderer
+from game.desktop.session import Session
+from game.desktop.text import TextPainter
+from game.desktop.viewport import Rect, Viewport
+from planners.grid import Cell
+
+WINDOW_SIZE = (1280, 800)
+PANEL_WIDTH = 340
+STATUS_HEIGHT = 26
+FPS = 60
+TOAST_MS = 6000
+ZOOM_STEP = 1.25
+PAN_STEP = 80  # pixels per Ctrl+arrow
+
+
+class Clock(Protocol):
+    def tick(self, framerate: int = 0) -> int: ...
+
+
+class App:
+    bindings = (
+        Binding((pygame.K_F1,), "mode_0", "F1", "Edit mode"),
+        Binding((pygame.K_F2,), "mode_1", "F2", "Watch mode"),
+        Binding((pygame.K_F3,), "mode_2", "F3", "Evade mode"),
+        Binding((pygame.K_F4,), "mode_3", "F4", "Race mode"),
+        Binding((pygame.K_TAB,), "next_mode", "Tab", "next mode"),
+        Binding((pygame.K_h, pygame.K_QUESTION), "help", "H or ?", "this help"),
+        Binding((pygame.K_SLASH,), "help", "?", "this help", shift=True),
+        Binding((pygame.K_EQUALS, pygame.K_PLUS, pygame.K_KP_PLUS), "zoom_in", "+", "zoom in"),
+        Binding((pygame.K_MINUS, pygame.K_KP_MINUS), "zoom_out", "-", "zoom out"),
+        Binding((pygame.K_HOME,), "fit", "Home", "show the whole map"),
+        Binding((pygame.K_f,), "follow", "F", "centre on the robot"),
+        Binding((pygame.K_LEFT,), "pan_left", "Ctrl+arrows", "pan", ctrl=True),
+        Binding((pygame.K_RIGHT,), "pan_right", "Ctrl+arrows", "pan", ctrl=True),
+        Binding((pygame.K_UP,), "pan_up", "Ctrl+arrows", "pan", ctrl=True),
+        Binding((pygame.K_DOWN,), "pan_down", "Ctrl+arrows", "pan", ctrl=True),
+        Binding((pygame.K_F5,), "screenshot", "F5", "save a PNG screenshot"),
+        Binding((pygame.K_F6,), "gif", "F6", "save a GIF of the episode"),
+        Binding((pygame.K_q,), "quit", "Ctrl+Q", "quit (asks if edits are unsaved)", ctrl=True),
+    )
+    mouse_help = (
+        ("Mouse wheel", "zoom at the mouse"),
+        ("Middle drag", "pan (right drag too, outside Edit)"),
+    )
+
+    def __init__(self, session: Session, screen: pygame.Surface | None = None,
+                 clock: Clock | None = None, start_mode: int = 1) -> None:
+        pygame.display.init()  # not pygame.init(): the game has no sound to open
+        pygame.font.init()
+        self.screen = screen if screen is not None else pygame.display.set_mode(WINDOW_SIZE)
+        pygame.display.set_caption("Intercept")
+        self.clock = clock if clock is not None else pygame.time.Clock()
+        self.session = session
+        width, height = self.screen.get_size()
+        self.map_rect = Rect(0, 0, width - PANEL_WIDTH, height - STATUS_HEIGHT)
+        self.panel_rect = Rect(width - PANEL_WIDTH, 0, PANEL_WIDTH, height - STATUS_HEIGHT)
+        self.status_rect = Rect(0, height - STATUS_HEIGHT, width, STATUS_HEIGHT)
+        self.view = Viewport(session.editor.shape, self.map_rect)
+        self.text = TextPainter(18)
+        self.panel = Panel(self.text)
+        self.renderer = MapRenderer()
+        self.modes: list[Mode] = [EditMode(session, self), WatchMode(session, self),
+                                  EvadeMode(session, self), RaceMode(session, self)]
+        self.active = start_mode
+        self.running = True
+        self.showing_help = False
+        self.confirming_quit = False
+        self.prompting: Prompt | None = None
+        self.toast: tuple[str, bool, float] | None = None  # text, error, expiry time
+        self.now = 0.0  # milliseconds of the injected clock
+        self.mouse = (0, 0)
+        self.panning = False
+        self._screenshot_to: str | None = None
+
+    @property
+    def mode(self) -> Mode:
+        return self.modes[self.active]
+
+    # -- services for the modes ---------------------------------------------------------------
+
+    def notify(self, text: str, error: bool = False) -> None:
+        self.toast = (text, error, self.now + TOAST_MS * (2 if error else 1))
+
+    def prompt(self, label: str, text: str, on_submit: Callable[[str], None],
+               choices: Sequence[str] = ()) -> None:
+        self.prompting = Prompt(label, text, on_submit, choices)
+
+    # -- the loop -----------------------------------------------------------------------------
+
+    def run(self, frames: int | None = None) -> int:
+        """Run until quit (or for ``frames`` frames); returns the exit status."""
+        count = 0
+        while self.running and (frames is None or count < frames):
+            for event in pygame.event.get():
+                self.handle(event)
+            self.frame(self.clock.tick(FPS))
+            pygame.display.flip()
+            count += 1
+        return 0
+
+    def frame(self, elapsed_ms: float) -> None:
+        """Advance and draw one frame."""
+        self.now += elapsed_ms
+        if not (self.showing_help or self.confirming_quit or self.prompting):
+            self.mode.update(elapsed_ms)
+        self.draw()
+
+    # -- input --------------------------------------------------------------------------------
+
+    def handle(self, event: pygame.event.Event) -> None:
+        if event.type == pygame.QUIT:
+            self.action_quit()
+        elif self.confirming_quit:
+            if event.type == pygame.KEYDOWN:
+                self.running = event.key != pygame.K_y
+                self.confirming_quit = False
+        elif self.prompting is not None:
+            prompt = self.prompting
+            prompt.handle(event)
+            if not prompt.open and self.prompting is prompt:  # unless submitting opened another
+                self.prompting = None
+        elif self.showing_help:
+            if event.type == pygame.KEYDOWN:
+                self.showing_help = False
+        elif event.type == pygame.KEYDOWN:
+            if not dispatch(self, self.bindings, event):
+                self.mode.handle(event)
+        else:
+            self._mouse(event)
+
+    def _mouse(self, event: pygame.event.Event) -> None:
+        if event.type == pygame.MOUSEMOTION:
+            self.mouse = event.pos
+            if self.panning:
+                self.view.pan(*event.rel)
+                return
+        if event.type == pygame.MOUSEWHEEL:
+            self.view.zoom_at(ZOOM_STEP ** event.y, *self.mouse)
+            return
+        if self.mode.handle(event):
+            return
+        if event.type == pygame.MOUSEBUTTONDOWN and event.button in (2, 3):
+            self.panning = True
+        elif event.type == pygame.MOUSEBUTTONUP and event.button in (2, 3):
+            self.panning = False
+
+    # -- global actions -------------------------------------------------------------------------
+
+    def switch(self, index: int) -> None:
+        self.active = index % len(self.modes)
+        self.mode.activate()
+
+    def action_mode_0(self) -> None:
+        self.switch(0)
+
+    def action_mode_1(self) -> None:
+        self.switch(1)
+
+    def action_mode_2(self) -> None:
+        self.switch(2)
+
+    def action_mode_3(self) -> None:
+        self.switch(3)
+
+    def action_next_mode(self) -> None:
+        self.switch(self.active + 1)
+
+    def action_help(self) -> None:
+        self.showing_help = True
+
+    def action_zoom_in(self) -> None:
+        self.view.zoom_centre(ZOOM_STEP)
+
+    def action_zoom_out(self) -> None:
+        self.view.zoom_centre(1 / ZOOM_STEP)
+
+    def action_fit(self) -> None:
+        self.view.fit()
+
+    def action_follow(self) -> None:
+        self.view.centre_on(self.mode.scene().robot)
+
+    def action_pan_left(self) -> None:
+        self.view.pan(PAN_STEP, 0)
+
+    def action_pan_right(self) -> None:
+        self.view.pan(-PAN_STEP, 0)
+
+    def action_pan_up(self) -> None:
+        self.view.pan(0, PAN_STEP)
+
+    def action_pan_down(self) -> None:
+        self.view.pan(0, -PAN_STEP)
+
+    def action_screenshot(self) -> None:
+        self.prompt("Save screenshot as", "intercept-screenshot.png", self._screenshot_later)
+
+    def _screenshot_later(self, path: str) -> None:
+        self._screenshot_to = path.strip()  # taken after the next frame, without the prompt
+
+    def action_gif(self) -> None:
+        mode = self.mode
+        if not isinstance(mode, EpisodeMode):
+            self.notify("GIFs record an episode: switch to Watch, Evade or Race first")
+            return
+        self.prompt("Save GIF of this episode as", "intercept-episode.gif",
+                    lambda path: self._save_gif(mode, path.strip()))
+
+    def _save_gif(self, mode: EpisodeMode, path: str) -> None:
+        try:
+            frames = export.save_gif(mode.episode, path)
+        except (OSError, ValueError) as error:
+            self.notify(f"cannot save {path}: {error}", error=True)
+            return
+        self.notify(f"saved {path} ({frames} frames)")
+
+    def action_quit(self) -> None:
+        """Quit, but ask first when edits are unsaved."""
+        if self.session.editor.dirty:
+            self.confirming_quit = True
+        else:
+            self.running = False
+
+    # -- drawing --------------------------------------------------------------------------------
+
+    def hover(self) -> tuple[Cell | None, list[Line]]:
+        cell = self.view.cell_at(*self.mouse)
+        if cell is None:
+            return None, []
+        grid = self.mode.scene().grid
+        lines: list[Line] = [(f"Cell {cell}: {'obstacle' if grid.blocked[cell] else 'free'}",
+                              "title")]
+        values = self.mode.values_at(cell)
+        if values is not None:
+            g, h, f = values
+            lines.append((f"  g {g:.2f}   h {h:.2f}   f {f:.2f}", "text"))
+        return cell, lines
+
+    def help_sections(self) -> list[HelpSection]:
+        def rows(bindings: Sequence[Binding]) -> list[tuple[str, str]]:
+            seen: dict[str, str] = {}
+            for b in bindings:
+                seen.setdefault(b.label, b.help)
+            return list(seen.items())
+
+        sections: list[HelpSection] = [("Everywhere", rows(self.bindings) + list(self.mouse_help))]
+        for mode in self.modes:
+            sections.append((mode.name, rows(mode.bindings) + list(mode.extra_help)))
+        return sections
+
+    def draw(self) -> None:
+        scene = self.mode.scene()
+        self.renderer.draw(self.screen, self.view, scene)
+        _, hover_lines = self.hover()
+        lines = self.mode.panel() + [("", "text")] + hover_lines
+        self.panel.draw(self.screen, self.panel_rect, [m.name for m in self.modes], self.active,
+                        lines)
+        toast = self.toast if self.toast and self.toast[2] > self.now else None
+        message, error = (toast[0], toast[1]) if toast else (self.mode.hint, False)
+        right = f"{self.mode.name}  zoom {self.view.zoom:.2f}px  H help"
+        draw_status(self.screen, self.status_rect, self.text, message, error, right)
+        if self._screenshot_to is not None:
+            self._take_screenshot(self._screenshot_to)
+        if self.prompting is not None:
+            draw_prompt(self.screen, self.text, self.prompting, self.status_rect.top,
+                        self.map_rect.width)
+        if self.showing_help:
+            draw_help(self.screen, self.text, self.help_sections())
+        if self.confirming_quit:
+            draw_confirm(self.screen, self.text, "You have unsaved edits. Quit anyway?")
+
+    def _take_screenshot(self, path: str) -> None:
+        self._screenshot_to = None
+        try:
+            export.save_png(self.screen, path)
+        except (pygame.error, OSError) as error:
+            self.notify(f"cannot save {path}: {error}", error=True)
+            return
+        self.notify(f"saved {path}")

@@ -1,0 +1,46 @@
+"""``intercept play``: open the desktop game on a world (the built-in one by default)."""
+
+from __future__ import annotations
+
+import argparse
+import os
+import sys
+from pathlib import Path
+
+from intercept.options import add_world_arguments, scenario_from_args
+
+MODES = ("edit", "watch", "evade", "race")
+
+
+def add_arguments(parser: argparse.ArgumentParser) -> None:
+    add_world_arguments(parser)
+    parser.add_argument("--mode", choices=MODES, default="watch", help="mode to open in")
+    parser.add_argument("--scores", type=Path, metavar="FILE",
+                        help="best-scores file (default $INTERCEPT_SCORES or the data directory)")
+    parser.add_argument("--time-limit", type=float, default=10.0, metavar="SECONDS",
+                        help="end the episode when one planning call takes longer (10)")
+
+
+def run(args: argparse.Namespace) -> int:
+    scenario = scenario_from_args(args)  # bad files and options are reported before a window opens
+    os.environ.setdefault("PYGAME_HIDE_SUPPORT_PROMPT", "1")
+    import pygame
+
+    from game.desktop.app import WINDOW_SIZE, App
+    from game.desktop.session import Session
+    from game.engine.scores import ScoreBook
+    from intercept.options import build_planner
+
+    build_planner(scenario)  # an unknown planner or bad parameter fails here, in one line
+    try:
+        pygame.display.init()
+        screen = pygame.display.set_mode(WINDOW_SIZE)
+    except pygame.error as error:
+        print(f"intercept play: cannot open a window ({error}); "
+              "try the terminal app: intercept tui", file=sys.stderr)
+        return 2
+    session = Session(scenario, ScoreBook(args.scores), time_limit=args.time_limit)
+    try:
+        return App(session, screen, start_mode=MODES.index(args.mode)).run()
+    finally:
+        pygame.quit()

@@ -1,0 +1,51 @@
+"""Exports: a PNG of the window, and a GIF of an episode replayed from its recorded rounds
+(so it works the same for a planner's, a player's or a race's episode, without planning again).
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Iterator
+from pathlib import Path
+
+import imageio.v3 as iio
+import numpy as np
+import pygame
+
+from game.desktop.render import MapRenderer, Scene
+from game.desktop.viewport import Rect, Viewport
+from game.engine.episode import Episode
+
+GIF_SIDE = 640  # pixels of the longer side, at most
+GIF_MAX_ZOOM = 16.0
+GIF_FRAMES = 200  # at most; long episodes skip moves between frames
+GIF_FRAME_MS = 80
+
+
+def save_png(surface: pygame.Surface, path: str | Path) -> None:
+    pygame.image.save(surface, str(path))
+
+
+def episode_frames(episode: Episode, max_frames: int = GIF_FRAMES) -> Iterator[np.ndarray]:
+    """RGB frames (height, width, 3) of the episode's moves, first and last always included."""
+    grid = episode.world.grid
+    zoom = min(GIF_SIDE / grid.width, GIF_SIDE / grid.height, GIF_MAX_ZOOM)
+    size = (math.ceil(grid.width * zoom), math.ceil(grid.height * zoom))
+    view = Viewport(grid.shape, Rect(0, 0, *size))
+    canvas = pygame.Surface(size)
+    renderer = MapRenderer()
+    robots, targets = episode.trail("robot"), episode.trail("target")
+    every = max(1, math.ceil(len(robots) / max_frames))
+    moves = sorted(set(range(0, len(robots), every)) | {len(robots) - 1})
+    for number in moves:
+        scene = Scene(grid, robots[number], targets[number], robot_trail=robots[:number + 1],
+                      target_trail=targets[:number + 1], version=number)
+        renderer.draw(canvas, view, scene)
+        yield pygame.surfarray.array3d(canvas).transpose(1, 0, 2)
+
+
+def save_gif(episode: Episode, path: str | Path) -> int:
+    """Write the GIF; returns the number of frames."""
+    frames = list(episode_frames(episode))
+    iio.imwrite(Path(path), frames, extension=".gif", duration=GIF_FRAME_MS, loop=0)
+    return len(frames)

@@ -1,0 +1,61 @@
+"""Key bindings as data: the same table dispatches a key to a controller's ``action_*`` method
+and writes the help overlay, so the help can never disagree with what the keys do."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import pygame
+
+from planners.grid import Cell
+
+CTRL = pygame.KMOD_CTRL | pygame.KMOD_META
+SHIFT = pygame.KMOD_SHIFT
+
+
+@dataclass(frozen=True)
+class Binding:
+    keys: tuple[int, ...]
+    action: str  # the controller's method is action_<action>
+    label: str  # how the help names the keys
+    help: str
+    ctrl: bool = False
+    shift: bool | None = None  # None: either
+
+    def matches(self, event: pygame.event.Event) -> bool:
+        mod = getattr(event, "mod", 0)
+        if event.key not in self.keys or bool(mod & CTRL) != self.ctrl:
+            return False
+        return self.shift is None or bool(mod & SHIFT) == self.shift
+
+
+def find(bindings: tuple[Binding, ...], event: pygame.event.Event) -> Binding | None:
+    """The first binding matching a KEYDOWN event (so specific ones go first)."""
+    return next((b for b in bindings if b.matches(event)), None)
+
+
+def dispatch(controller: object, bindings: tuple[Binding, ...], event: pygame.event.Event) -> bool:
+    binding = find(bindings, event)
+    if binding is None:
+        return False
+    getattr(controller, f"action_{binding.action}")()
+    return True
+
+
+#: The target's four moves for the player in Evade, screen up = +y.
+TARGET_KEYS: dict[int, Cell] = {
+    pygame.K_LEFT: (-1, 0), pygame.K_a: (-1, 0),
+    pygame.K_RIGHT: (1, 0), pygame.K_d: (1, 0),
+    pygame.K_UP: (0, 1), pygame.K_w: (0, 1),
+    pygame.K_DOWN: (0, -1), pygame.K_s: (0, -1),
+}
+
+#: The robot's eight moves and "stay" for the player in Race: the letter block and the numpad.
+ROBOT_KEYS: dict[int, Cell] = {
+    pygame.K_q: (-1, 1), pygame.K_w: (0, 1), pygame.K_e: (1, 1),
+    pygame.K_a: (-1, 0), pygame.K_s: (0, 0), pygame.K_d: (1, 0),
+    pygame.K_z: (-1, -1), pygame.K_x: (0, -1), pygame.K_c: (1, -1),
+    pygame.K_KP7: (-1, 1), pygame.K_KP8: (0, 1), pygame.K_KP9: (1, 1),
+    pygame.K_KP4: (-1, 0), pygame.K_KP5: (0, 0), pygame.K_KP6: (1, 0),
+    pygame.K_KP1: (-1, -1), pygame.K_KP2: (0, -1), pygame.K_KP3: (1, -1),
+}

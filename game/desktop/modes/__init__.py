@@ -1,0 +1,1 @@
+"""One small controller per mode: Edit, Watch, Evade, Race."""

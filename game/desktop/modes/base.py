@@ -1,0 +1,137 @@
+"""What the app asks of a mode, and the part every episode-playing mode shares."""
+
+from __future__ import annotations
+
+from abc import ABC, abstractmethod
+from collections.abc import Callable, Sequence
+from typing import ClassVar, Protocol
+
+import pygame
+
+from game.desktop.keys import Binding, dispatch
+from game.desktop.render import Scene
+from game.desktop.session import Session
+from game.desktop.viewport import Viewport
+from game.engine.episode import Episode
+from game.engine.overlay import Stepper
+from planners.grid import Cell
+
+#: A panel line: its text and a style the panel turns into a colour.
+Line = tuple[str, str]
+
+
+class UI(Protocol):
+    """The services of the app a mode may use."""
+
+    view: Viewport
+
+    def notify(self, text: str, error: bool = False) -> None: ...
+
+    def prompt(self, label: str, text: str, on_submit: Callable[[str], None],
+               choices: Sequence[str] = ()) -> None: ...
+
+
+class Mode(ABC):
+    name: ClassVar[str]
+    hint: ClassVar[str]  # the status bar's reminder of the main keys
+    bindings: ClassVar[tuple[Binding, ...]] = ()
+    extra_help: ClassVar[tuple[tuple[str, str], ...]] = ()  # keys and mouse outside the table
+
+    def __init__(self, session: Session, ui: UI) -> None:
+        self.session = session
+        self.ui = ui
+
+    def activate(self) -> None:
+        """The mode was switched to."""
+
+    def handle(self, event: pygame.event.Event) -> bool:
+        """Handle an input event; True when it was used."""
+        if event.type == pygame.KEYDOWN:
+            return dispatch(self, self.bindings, event)
+        return self.handle_mouse(event)
+
+    def handle_mouse(self, event: pygame.event.Event) -> bool:
+        return False
+
+    def update(self, elapsed_ms: float) -> None:
+        """Advance by one frame of ``elapsed_ms``."""
+
+    def values_at(self, cell: Cell) -> tuple[float, float, float] | None:
+        return None
+
+    @abstractmethod
+    def scene(self) -> Scene: ...
+
+    @abstractmethod
+    def panel(self) -> list[Line]: ...
+
+
+class EpisodeMode(Mode):
+    """A mode that plays an episode on the edited world, rebuilt whenever the world changes."""
+
+    def __init__(self, session: Session, ui: UI) -> None:
+        super().__init__(session, ui)
+        self._world_version = -1
+        self.version = 0  # goes up whenever what the scene shows changes
+        self.stepper = self._new_stepper()
+        self._reported = False
+
+    @abstractmethod
+    def new_episode(self) -> Episode: ...
+
+    def _new_stepper(self) -> Stepper:
+        self._world_version = self.session.world_version
+        self._reported = False
+        return Stepper(self.new_episode())
+
+    @property
+    def episode(self) -> Episode:
+        return self.stepper.episode
+
+    def activate(self) -> None:
+        if self._world_version != self.session.world_version:
+            self.rebuild()
+
+    def rebuild(self) -> None:
+        """A fresh episode from the current world and planner."""
+        self.stepper = self._new_stepper()
+        self.changed()
+
+    def changed(self) -> None:
+        self.version += 1
+        if self.episode.finished and not self._reported:
+            self._reported = True
+            self.finished()
+
+    def finished(self) -> None:
+        """The episode just ended; say why."""
+        ending = self.episode.ending
+        assert ending is not None
+        self.ui.notify(ending.reason, error=not ending.caught)
+
+    def action_restart(self) -> None:
+        self.stepper.restart()
+        self._reported = False
+        self.changed()
+
+    def values_at(self, cell: Cell) -> tuple[float, float, float] | None:
+        return self.stepper.overlay.values_at(cell)
+
+    def scene(self) -> Scene:
+        episode = self.episode
+        return Scene(
+            episode.world.grid, episode.robot, episode.target, self.stepper.overlay,
+            episode.trail("robot"), episode.trail("target"), version=self.version,
+        )
+
+    def status_lines(self) -> list[Line]:
+        """Moves so far and how the episode stands."""
+        episode = self.episode
+        lines: list[Line] = [("Moves so far: %d" % episode.moves, "text")]
+        if episode.ending is None:
+            lines.append(("Not caught yet", "dim"))
+        elif episode.ending.caught:
+            lines.append(("CAUGHT: " + episode.ending.reason, "good"))
+        else:
+            lines.append(("Ended: " + episode.ending.reason, "warn"))
+        return lines

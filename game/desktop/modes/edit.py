@@ -1,0 +1,228 @@
+"""Edit: paint obstacles, move the starts, generate, resize, undo, save and load.
+
+All changes go through the engine's WorldEditor (which owns undo and the file formats); this
+controller only turns mouse drags and keys into its calls and tells the session the world
+changed.
+"""
+
+from __future__ import annotations
+
+import pygame
+
+from game.desktop.keys import Binding
+from game.desktop.modes.base import UI, Line, Mode
+from game.desktop.render import Scene
+from game.desktop.session import Session
+from game.engine.editor import WorldEditor
+from planners.grid import Cell
+
+BRUSHES = (1, 2, 3, 5, 9, 15, 25, 51)
+DENSITY_STEP = 0.05
+SAVE_FORMATS = ".txt .txt.gz .map .png, or .toml for a scenario"
+
+
+def line_cells(a: Cell, b: Cell) -> list[Cell]:
+    """Cells on the segment from a to b, so a fast drag leaves no gaps."""
+    steps = max(abs(b[0] - a[0]), abs(b[1] - a[1]))
+    if steps == 0:
+        return [a]
+    return [
+        (round(a[0] + (b[0] - a[0]) * i / steps), round(a[1] + (b[1] - a[1]) * i / steps))
+        for i in range(steps + 1)
+    ]
+
+
+class EditMode(Mode):
+    name = "Edit"
+    hint = "Left drag draw  Right drag erase  drag R/T to move  [ ] brush  N M O generate  Ctrl+Z undo  Ctrl+S save"
+    bindings = (
+        Binding((pygame.K_z,), "redo", "Ctrl+Shift+Z", "redo", ctrl=True, shift=True),
+        Binding((pygame.K_z,), "undo", "Ctrl+Z", "undo", ctrl=True),
+        Binding((pygame.K_y,), "redo", "Ctrl+Y", "redo", ctrl=True),
+        Binding((pygame.K_s,), "save", "Ctrl+S", "save the map or scenario", ctrl=True),
+        Binding((pygame.K_o,), "load", "Ctrl+O", "load a map or scenario", ctrl=True),
+        Binding((pygame.K_r,), "resize", "Ctrl+R", "resize the grid", ctrl=True),
+        Binding((pygame.K_RIGHTBRACKET,), "bigger_brush", "]", "bigger brush"),
+        Binding((pygame.K_LEFTBRACKET,), "smaller_brush", "[", "smaller brush"),
+        Binding((pygame.K_c,), "clear", "C", "clear all obstacles"),
+        Binding((pygame.K_n,), "random", "N", "random obstacles (a new seed each time)"),
+        Binding((pygame.K_PERIOD,), "denser", ".", "higher random density"),
+        Binding((pygame.K_COMMA,), "sparser", ",", "lower random density"),
+        Binding((pygame.K_m,), "maze", "M", "generate a maze"),
+        Binding((pygame.K_o,), "rooms", "O", "generate rooms"),
+    )
+    extra_help = (
+        ("Left drag", "draw obstacles (on the robot or target: move it)"),
+        ("Right drag", "erase obstacles"),
+    )
+
+    def __init__(self, session: Session, ui: UI) -> None:
+        super().__init__(session, ui)
+        self.brush = 0
+        self.density = 0.2
+        self.seed = 0
+        self.drag: str | None = None  # "paint", "erase", "robot" or "target"
+        self.last_cell: Cell | None = None
+        self._obstacles = (-1, 0)
+
+    @property
+    def editor(self) -> WorldEditor:
+        return self.session.editor
+
+    def obstacles(self) -> int:
+        """Obstacle count, counted once per world version (a big map takes a while)."""
+        if self._obstacles[0] != self.session.world_version:
+            self._obstacles = (self.session.world_version, int(self.editor.blocked.sum()))
+        return self._obstacles[1]
+
+    def edited(self, message: str | None = None) -> None:
+        self.session.world_edited()
+        self.ui.view.resize_map(self.editor.shape)
+        if message:
+            self.ui.notify(message)
+
+    # -- mouse ------------------------------------------------------------------------------
+
+    def handle_mouse(self, event: pygame.event.Event) -> bool:
+        if event.type == pygame.MOUSEBUTTONDOWN and event.button in (1, 3):
+            cell = self.ui.view.cell_at(*event.pos)
+            if cell is None:
+                return False
+            if event.button == 1 and cell in (self.editor.robot, self.editor.target):
+                self.drag = "robot" if cell == self.editor.robot else "target"
+            else:
+                self.drag = "paint" if event.button == 1 else "erase"
+                self.editor.begin_stroke()
+                self._paint(cell, cell)
+            self.last_cell = cell
+            return True
+        if event.type == pygame.MOUSEMOTION and self.drag is not None:
+            cell = self.ui.view.cell_at(*event.pos)
+            if cell is not None and self.last_cell is not None and self.drag in ("paint", "erase"):
+                self._paint(self.last_cell, cell)
+            if cell is not None:
+                self.last_cell = cell
+            return True
+        if event.type == pygame.MOUSEBUTTONUP and self.drag is not None:
+            if self.drag in ("robot", "target"):
+                if self.last_cell is not None and self.editor.place(self.drag, self.last_cell):
+                    self.edited()
+            else:
+                self.editor.end_stroke()
+            self.drag = None
+            return True
+        return False
+
+    def _paint(self, a: Cell, b: Cell) -> None:
+        size = BRUSHES[self.brush]
+        cells = {c for centre in line_cells(a, b) for c in self.editor.brush_cells(centre, size)}
+        if self.editor.paint(cells, obstacle=self.drag == "paint"):
+            self.edited()
+
+    # -- keys -------------------------------------------------------------------------------
+
+    def action_undo(self) -> None:
+        if self.editor.undo():
+            self.edited("undone")
+
+    def action_redo(self) -> None:
+        if self.editor.redo():
+            self.edited("redone")
+
+    def action_bigger_brush(self) -> None:
+        self.brush = min(self.brush + 1, len(BRUSHES) - 1)
+
+    def action_smaller_brush(self) -> None:
+        self.brush = max(self.brush - 1, 0)
+
+    def action_clear(self) -> None:
+        self.editor.clear()
+        self.edited("cleared")
+
+    def action_random(self) -> None:
+        self.seed += 1
+        self._generate("random", f"random obstacles, density {self.density:.2f}, seed {self.seed}")
+
+    def action_denser(self) -> None:
+        self.density = min(1.0, round(self.density + DENSITY_STEP, 2))
+
+    def action_sparser(self) -> None:
+        self.density = max(0.0, round(self.density - DENSITY_STEP, 2))
+
+    def action_maze(self) -> None:
+        self.seed += 1
+        self._generate("maze", f"maze, seed {self.seed}")
+
+    def action_rooms(self) -> None:
+        self.seed += 1
+        self._generate("rooms", f"rooms, seed {self.seed}")
+
+    def _generate(self, kind: str, message: str) -> None:
+        try:
+            self.editor.generate(kind, seed=self.seed, density=self.density)
+        except ValueError as error:
+            self.ui.notify(str(error), error=True)
+            return
+        self.edited(message)
+
+    def action_save(self) -> None:
+        path = self.editor.scenario.map_path
+        default = str(self.editor.recent[0]) if self.editor.recent else (path.name if path else "")
+        self.ui.prompt(f"Save as ({SAVE_FORMATS})", default, self.save,
+                       [str(p) for p in self.editor.recent])
+
+    def save(self, path: str) -> None:
+        self.session.synced_scenario()
+        try:
+            self.editor.save(path.strip())
+        except (ValueError, OSError) as error:
+            self.ui.notify(str(error), error=True)
+            return
+        self.ui.notify(f"saved {path.strip()}")
+
+    def action_load(self) -> None:
+        self.ui.prompt("Load map or scenario", "", self.load, [str(p) for p in self.editor.recent])
+
+    def load(self, path: str) -> None:
+        try:
+            self.editor.load(path.strip())
+        except (ValueError, OSError) as error:  # the current world stays
+            self.ui.notify(str(error), error=True)
+            return
+        if path.strip().lower().endswith(".toml"):
+            self.session.adopt_loaded_scenario()
+        self.edited(f"loaded {path.strip()}")
+
+    def action_resize(self) -> None:
+        width, height = self.editor.shape
+        self.ui.prompt("Resize to WIDTHxHEIGHT", f"{width}x{height}", self.resize)
+
+    def resize(self, text: str) -> None:
+        try:
+            width, height = (int(v) for v in text.lower().replace(" ", "").split("x"))
+            self.editor.resize(width, height)
+        except ValueError as error:
+            self.ui.notify(f"cannot resize to {text!r}: {error}", error=True)
+            return
+        self.edited(f"resized to {width}x{height}")
+
+    # -- drawing ----------------------------------------------------------------------------
+
+    def scene(self) -> Scene:
+        world = self.session.world()
+        robot, target = world.robot, world.target
+        cell = self.last_cell
+        if self.drag in ("robot", "target") and cell is not None and world.grid.is_free(cell):
+            robot, target = (cell, target) if self.drag == "robot" else (robot, cell)
+        return Scene(world.grid, robot, target, version=self.session.world_version)
+
+    def panel(self) -> list[Line]:
+        editor = self.editor
+        width, height = editor.shape
+        return [
+            ("Editing " + self.session.map_name + (" (unsaved)" if editor.dirty else ""), "title"),
+            (f"Size {width} x {height}, {self.obstacles()} obstacles", "text"),
+            (f"Robot {editor.robot}   Target {editor.target}", "text"),
+            (f"Brush {BRUSHES[self.brush]}   Random density {self.density:.2f}", "text"),
+            *[(f"  recent: {p.name}", "dim") for p in editor.recent[:3]],
+        ]

@@ -1,0 +1,71 @@
+"""Evade: the player steers the target while the planner chases; the score is moves survived."""
+
+from __future__ import annotations
+
+import pygame
+
+from game.desktop.keys import TARGET_KEYS, Binding
+from game.desktop.modes.base import EpisodeMode, Line
+from game.engine.episode import Episode
+from planners.grid import Cell
+from planners.targets import Steered
+
+
+class EvadeMode(EpisodeMode):
+    name = "Evade"
+    hint = "Arrows or WASD run  Space wait  R restart: survive as many moves as you can"
+    bindings = (
+        Binding((pygame.K_SPACE,), "wait", "Space", "stay put for one move"),
+        Binding((pygame.K_r,), "restart", "R", "start again"),
+    )
+    extra_help = (("Arrows / WASD", "move the target one cell (4 directions)"),)
+
+    def new_episode(self) -> Episode:
+        self.policy = Steered()
+        return self.session.episode(self.session.planner(), self.policy)
+
+    def handle(self, event: pygame.event.Event) -> bool:
+        if event.type == pygame.KEYDOWN and event.key in TARGET_KEYS and not event.mod & pygame.KMOD_CTRL:
+            self.run(TARGET_KEYS[event.key])
+            return True
+        return super().handle(event)
+
+    def run(self, direction: Cell | None) -> None:
+        """One round: the target goes ``direction`` (None: stays) and the planner replies."""
+        if self.episode.finished:
+            self.ui.notify("Caught! Press R to play again")
+            return
+        if direction is not None:
+            self.policy.press(direction)
+        self.stepper.step_move()
+        self.changed()
+
+    def action_wait(self) -> None:
+        self.run(None)
+
+    def action_restart(self) -> None:
+        self.rebuild()  # a fresh Steered policy: restarting must not replay old key presses
+
+    @property
+    def score(self) -> int:
+        return self.episode.moves
+
+    def finished(self) -> None:
+        ending = self.episode.ending
+        assert ending is not None
+        if not ending.caught and "move limit" not in ending.reason:
+            super().finished()  # the planner failed: no score
+            return
+        best = self.session.scores.record(self.session.score_key(), self.score)
+        news = "a new best!" if best else f"best {self.session.scores.best_for(self.session.score_key())}"
+        self.ui.notify(f"Caught after {self.score} moves: {news}  (R to play again)")
+
+    def panel(self) -> list[Line]:
+        best = self.session.scores.best_for(self.session.score_key())
+        return [
+            ("You are the target", "title"),
+            (f"Chased by: {self.session.planner_name}", "text"),
+            (f"Score (moves survived): {self.score}", "good"),
+            (f"Best on {self.session.map_name}: {best if best is not None else '-'}", "text"),
+            *self.status_lines(),
+        ]

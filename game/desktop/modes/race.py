@@ -1,0 +1,122 @@
+"""Race: the player steers a robot against the minimax target; afterwards the player's moves
+are shown beside the planner's on the same scene, and the optimum's when an oracle exists."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import pygame
+
+from game.desktop.keys import ROBOT_KEYS, Binding
+from game.desktop.modes.base import EpisodeMode, Line
+from game.desktop.render import Scene
+from game.desktop.session import ORACLE
+from game.engine.episode import Episode
+from planners.events import Emit
+from planners.grid import Cell
+from planners.protocol import Planner, SearchSteps, immediate
+from planners.registry import create_planner, planner_names
+from planners.targets import Minimax
+
+COMPARE_MOVE_FACTOR = 10  # the planner gets this many times the player's moves to catch
+
+
+class HumanRobot(Planner):
+    """A planner whose every decision is the key the player pressed: the engine then applies
+    its usual rules (timing, the target's reply, capture) to the player exactly as to a planner."""
+
+    name = "you"
+    summary = "the player at the keyboard"
+
+    def __init__(self) -> None:
+        super().__init__()
+        self.direction: Cell = (0, 0)
+
+    def plan(self, robot: Cell, target: Cell, emit: Emit) -> SearchSteps:
+        return (yield from immediate((robot[0] + self.direction[0], robot[1] + self.direction[1])))
+
+
+@dataclass(frozen=True)
+class Result:
+    """One chaser's run on the race's scene."""
+
+    label: str
+    moves: int
+    caught: bool
+    reason: str
+    trail: tuple[Cell, ...] = ()
+
+
+def chase(label: str, episode: Episode) -> Result:
+    ending = episode.run()
+    return Result(label, episode.moves, ending.caught, ending.reason, tuple(episode.trail("robot")))
+
+
+class RaceMode(EpisodeMode):
+    name = "Race"
+    hint = "QWE/AD/ZXC or numpad move, S stay, R restart: catch the target in fewer moves"
+    bindings = (Binding((pygame.K_r,), "restart", "R", "race again"),)
+    extra_help = (("Q W E / A S D / Z X C", "move your robot (S or numpad 5 stays)"),
+                  ("Numpad 1-9", "move your robot"))
+
+    def new_episode(self) -> Episode:
+        self.player = HumanRobot()
+        self.results: list[Result] = []
+        return self.session.episode(self.player, Minimax())
+
+    def handle(self, event: pygame.event.Event) -> bool:
+        if event.type == pygame.KEYDOWN and event.key in ROBOT_KEYS and not event.mod & pygame.KMOD_CTRL:
+            self.move(ROBOT_KEYS[event.key])
+            return True
+        return super().handle(event)
+
+    def move(self, direction: Cell) -> None:
+        episode = self.episode
+        if episode.finished:
+            self.ui.notify("The race is over: press R to race again")
+            return
+        robot = episode.robot
+        if not episode.world.grid.is_legal_robot_move(robot, (robot[0] + direction[0],
+                                                              robot[1] + direction[1])):
+            self.ui.notify("That way is blocked")
+            return
+        self.player.direction = direction
+        self.stepper.step_move()
+        self.changed()
+
+    def action_restart(self) -> None:
+        self.rebuild()
+
+    def finished(self) -> None:
+        super().finished()
+        limit = max(1000, COMPARE_MOVE_FACTOR * self.episode.moves)
+        session = self.session
+        self.results = [chase(session.planner_name,
+                              session.episode(session.planner(), Minimax(), max_moves=limit))]
+        if ORACLE in planner_names():
+            try:
+                oracle = create_planner(ORACLE)
+                self.results.append(chase("optimum (oracle)",
+                                          session.episode(oracle, Minimax(), max_moves=limit)))
+            except Exception as error:  # another engineer's code: report, keep the window
+                self.ui.notify(f"oracle failed: {type(error).__name__}: {error}", error=True)
+        self.version += 1
+
+    def scene(self) -> Scene:
+        scene = super().scene()
+        scene.overlay = None
+        if self.results:
+            scene.other_trail = self.results[0].trail
+        return scene
+
+    def panel(self) -> list[Line]:
+        lines: list[Line] = [("You are the robot", "title"), *self.status_lines()]
+        if not self.results:
+            return lines
+        lines.append(("Same scene, minimax target:", "title"))
+        lines.append((f"  you: {self.episode.moves} moves", "good"))
+        for result in self.results:
+            outcome = f"{result.moves} moves" if result.caught else result.reason
+            lines.append((f"  {result.label}: {outcome}", "text"))
+        lines.append(("  (green line: the planner's route)", "dim"))
+        return lines

@@ -1,0 +1,140 @@
+"""The map view: layer codes of the visible window, coloured through one lookup table, scaled
+onto the screen. Nothing here is drawn per cell except the crosses when zoomed in, so a
+5000 x 5000 map costs the same per frame as a small one.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass, field
+
+import numpy as np
+import pygame
+
+from game.desktop import palette
+from game.desktop.viewport import Rect, Viewport
+from game.engine.layers import Layer, Window, layer_codes_window
+from game.engine.overlay import SearchOverlay
+from planners.grid import Cell, Grid
+
+CROSS_ZOOM = 8.0  # from this many pixels per cell EXPANDED cells get the paper's x
+GRID_ZOOM = 14.0  # and from this many, thin grid lines
+MARKER_ZOOM = 6.0  # below this the robot and target get a marker bigger than their cell
+
+
+@dataclass
+class Scene:
+    """What one frame shows. ``version`` changes whenever trails or learned values change, so
+    the renderer converts them to arrays once per change instead of once per frame."""
+
+    grid: Grid
+    robot: Cell
+    target: Cell
+    overlay: SearchOverlay | None = None
+    robot_trail: Sequence[Cell] = ()
+    target_trail: Sequence[Cell] = ()
+    other_trail: Sequence[Cell] = ()  # the planner's route in a race
+    version: int = 0
+
+
+@dataclass
+class _Arrays:
+    version: int = -1
+    robot_trail: np.ndarray = field(default_factory=lambda: np.empty((0, 2), int))
+    target_trail: np.ndarray = field(default_factory=lambda: np.empty((0, 2), int))
+    learned_cells: np.ndarray = field(default_factory=lambda: np.empty((0, 2), int))
+    learned_levels: np.ndarray = field(default_factory=lambda: np.empty(0, np.uint8))
+
+
+def _cells(cells: Sequence[Cell] | dict[Cell, float]) -> np.ndarray:
+    return np.array(list(cells), dtype=np.int64).reshape(-1, 2)
+
+
+class MapRenderer:
+    def __init__(self) -> None:
+        self._arrays = _Arrays()
+
+    def _prepared(self, scene: Scene) -> _Arrays:
+        if self._arrays.version != scene.version:
+            learned = scene.overlay.learned if scene.overlay is not None else {}
+            values = np.fromiter(learned.values(), dtype=float, count=len(learned))
+            levels = np.empty(0, np.uint8)
+            if len(values):
+                span = max(float(values.max() - values.min()), 1e-9)
+                scaled = (values - values.min()) / span * (palette.HEAT_LEVELS - 1)
+                levels = np.rint(scaled).astype(np.uint8)
+            self._arrays = _Arrays(
+                scene.version, _cells(scene.robot_trail), _cells(scene.target_trail),
+                _cells(learned), levels,
+            )
+        return self._arrays
+
+    def codes(self, scene: Scene, window: Window) -> np.ndarray:
+        """Layer codes of the window with learned h tinting the free cells."""
+        arrays = self._prepared(scene)
+        codes = layer_codes_window(
+            scene.grid, scene.robot, scene.target, window, scene.overlay,
+            arrays.robot_trail, arrays.target_trail,
+        )
+        if len(arrays.learned_levels):
+            x0, y0, x1, y1, step = window
+            xs, ys = arrays.learned_cells[:, 0], arrays.learned_cells[:, 1]
+            inside = (xs >= x0) & (xs < x1) & (ys >= y0) & (ys < y1)
+            sx, sy = (xs[inside] - x0) // step, (ys[inside] - y0) // step
+            free = codes[sx, sy] == Layer.FREE
+            codes[sx[free], sy[free]] = palette.HEAT_BASE + arrays.learned_levels[inside][free]
+        return codes
+
+    def draw(self, target: pygame.Surface, view: Viewport, scene: Scene) -> None:
+        area = pygame.Rect(view.screen.left, view.screen.top, view.screen.width,
+                           view.screen.height)
+        target.fill(palette.BACKGROUND, area)
+        window = view.window()
+        x0, y0, x1, y1, _ = window
+        if x1 <= x0 or y1 <= y0:
+            return
+        codes = self.codes(scene, window)
+        image = pygame.surfarray.make_surface(palette.LOOKUP[codes[:, ::-1]])
+        rect = view.window_rect(window)
+        previous_clip = target.get_clip()
+        target.set_clip(area)
+        target.blit(pygame.transform.scale(image, (rect.width, rect.height)),
+                    (rect.left, rect.top))
+        if view.zoom >= GRID_ZOOM:
+            self._grid_lines(target, view, window, rect)
+        if scene.overlay is not None and view.zoom >= CROSS_ZOOM:
+            self._crosses(target, view, window, scene.overlay.expanded)
+        if scene.other_trail:
+            points = [view.cell_centre(c) for c in scene.other_trail]
+            if len(points) > 1:
+                pygame.draw.lines(target, palette.RACE_TRAIL, False, points,
+                                  max(1, int(view.zoom / 4)))
+        if view.zoom < MARKER_ZOOM:
+            for cell, layer in ((scene.target, Layer.TARGET), (scene.robot, Layer.ROBOT)):
+                pygame.draw.circle(target, palette.LAYER_COLOURS[layer], view.cell_centre(cell), 4)
+        target.set_clip(previous_clip)
+
+    def _grid_lines(self, target: pygame.Surface, view: Viewport, window: Window,
+                    rect: Rect) -> None:
+        x0, y0, x1, y1, _ = window
+        for x in range(x0, x1 + 1):
+            px = round(view.to_screen(x, 0)[0])
+            pygame.draw.line(target, palette.GRID_LINE, (px, rect.top),
+                             (px, rect.top + rect.height))
+        for y in range(y0, y1 + 1):
+            py = round(view.to_screen(0, y)[1])
+            pygame.draw.line(target, palette.GRID_LINE, (rect.left, py),
+                             (rect.left + rect.width, py))
+
+    def _crosses(self, target: pygame.Surface, view: Viewport, window: Window,
+                 expanded: set[Cell]) -> None:
+        x0, y0, x1, y1, _ = window
+        inset = max(2, round(view.zoom * 0.25))
+        width = max(1, round(view.zoom / 10))
+        for x, y in expanded:
+            if x0 <= x < x1 and y0 <= y < y1:
+                left, top = view.to_screen(x, y + 1)
+                l, t = round(left) + inset, round(top) + inset
+                r, b = round(left + view.zoom) - inset, round(top + view.zoom) - inset
+                pygame.draw.line(target, palette.CROSS, (l, t), (r, b), width)
+                pygame.draw.line(target, palette.CROSS, (l, b), (r, t), width)

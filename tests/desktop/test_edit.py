@@ -1,0 +1,132 @@
+"""Edit mode driven by synthetic mouse and key events."""
+
+import numpy as np
+import pygame
+
+from game.desktop.modes.edit import EditMode, line_cells
+from tests.desktop.helpers import key, mouse, type_text
+
+CTRL = pygame.KMOD_LCTRL
+
+
+def _edit(make_app):
+    app = make_app(mode=0)
+    assert isinstance(app.mode, EditMode)
+    return app, app.session.editor
+
+
+def _free_cell(editor, avoid=()):
+    xs, ys = np.nonzero(~editor.blocked)
+    return next((int(x), int(y)) for x, y in zip(xs, ys)
+                if (x, y) not in (editor.robot, editor.target, *avoid))
+
+
+def test_dragging_draws_a_gapless_stroke_and_one_undo_reverts_it(make_app):
+    app, editor = _edit(make_app)
+    editor.clear()
+    view = app.view
+    start, end = view.cell_centre((10, 20)), view.cell_centre((20, 20))
+    app.handle(mouse(pygame.MOUSEBUTTONDOWN, start))
+    app.handle(mouse(pygame.MOUSEMOTION, end))
+    app.handle(mouse(pygame.MOUSEBUTTONUP, end))
+    assert all(editor.blocked[x, 20] for x in range(10, 21))
+    app.handle(key(pygame.K_z, CTRL))
+    assert not editor.blocked.any()
+    app.handle(key(pygame.K_y, CTRL))
+    assert editor.blocked[15, 20]
+
+
+def test_right_drag_erases_with_the_chosen_brush(make_app):
+    app, editor = _edit(make_app)
+    editor.generate("random", density=1.0)
+    app.handle(key(pygame.K_RIGHTBRACKET))
+    app.handle(key(pygame.K_RIGHTBRACKET))  # brush 3
+    pos = app.view.cell_centre((20, 12))
+    app.handle(mouse(pygame.MOUSEBUTTONDOWN, pos, button=3))
+    app.handle(mouse(pygame.MOUSEBUTTONUP, pos, button=3))
+    assert not editor.blocked[19:22, 11:14].any()
+    assert editor.blocked[18, 12] and editor.blocked[22, 12]
+
+
+def test_robot_and_target_are_dragged_to_free_cells(make_app):
+    app, editor = _edit(make_app)
+    editor.clear()
+    app.handle(mouse(pygame.MOUSEBUTTONDOWN, app.view.cell_centre(editor.robot)))
+    app.handle(mouse(pygame.MOUSEMOTION, app.view.cell_centre((30, 5))))
+    app.handle(mouse(pygame.MOUSEBUTTONUP, app.view.cell_centre((30, 5))))
+    assert editor.robot == (30, 5)
+    assert not editor.blocked.any()  # moving the robot paints nothing
+
+
+def test_generators_and_density(make_app):
+    app, editor = _edit(make_app)
+    for _ in range(4):
+        app.handle(key(pygame.K_PERIOD))  # density 0.4
+    app.handle(key(pygame.K_n))
+    assert abs(editor.blocked.mean() - 0.4) < 0.1
+    app.handle(key(pygame.K_m))
+    maze = editor.blocked.copy()
+    app.handle(key(pygame.K_o))
+    assert not np.array_equal(maze, editor.blocked)
+    app.handle(key(pygame.K_c))
+    assert not editor.blocked.any()
+
+
+def test_resize_through_the_prompt(make_app):
+    app, editor = _edit(make_app)
+    app.handle(key(pygame.K_r, CTRL))
+    assert app.prompting is not None
+    app.prompting.text = ""
+    type_text(app, "30x20")
+    app.handle(key(pygame.K_RETURN))
+    assert editor.shape == (30, 20)
+    assert app.view.map_size == (30, 20)
+
+
+def test_save_and_load_a_scenario_and_pick_it_from_recent_files(make_app, tmp_path):
+    app, editor = _edit(make_app)
+    path = tmp_path / "mine.toml"
+    app.handle(key(pygame.K_s, CTRL))
+    app.prompting.text = ""
+    type_text(app, str(path))
+    app.handle(key(pygame.K_RETURN))
+    assert path.exists() and not editor.dirty
+    saved = editor.blocked.copy()
+    editor.clear()
+    app.handle(key(pygame.K_o, CTRL))
+    app.handle(key(pygame.K_DOWN))  # the first recent file
+    app.handle(key(pygame.K_RETURN))
+    assert np.array_equal(editor.blocked, saved)
+
+
+def test_a_malformed_map_keeps_the_world_and_shows_the_error(make_app, tmp_path):
+    app, editor = _edit(make_app)
+    bad = tmp_path / "bad.txt"
+    bad.write_text("0 1 0\n0 7\n")
+    before = editor.blocked.copy()
+    app.handle(key(pygame.K_o, CTRL))
+    type_text(app, str(bad))
+    app.handle(key(pygame.K_RETURN))
+    assert np.array_equal(editor.blocked, before)
+    assert app.toast is not None and app.toast[1] and "bad.txt" in app.toast[0]
+    app.frame(16)  # the error is drawn in the status bar without trouble
+
+
+def test_editing_restarts_the_episode_from_the_new_world(make_app):
+    app = make_app(mode=1)
+    app.handle(key(pygame.K_n))  # a whole move in Watch
+    assert app.mode.episode.moves == 1
+    app.handle(key(pygame.K_F1))
+    editor = app.session.editor
+    cell = _free_cell(editor)
+    app.handle(mouse(pygame.MOUSEBUTTONDOWN, app.view.cell_centre(cell)))
+    app.handle(mouse(pygame.MOUSEBUTTONUP, app.view.cell_centre(cell)))
+    app.handle(key(pygame.K_F2))
+    assert app.mode.episode.moves == 0
+    assert app.mode.episode.world.grid.blocked[cell]
+
+
+def test_line_cells_has_no_gaps():
+    cells = line_cells((0, 0), (5, 2))
+    assert cells[0] == (0, 0) and cells[-1] == (5, 2)
+    assert all(max(abs(a[0] - b[0]), abs(a[1] - b[1])) == 1 for a, b in zip(cells, cells[1:]))

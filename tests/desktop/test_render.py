@@ -1,0 +1,79 @@
+"""Known states drawn off-screen: the colour at each cell's centre is its layer's colour."""
+
+import pygame
+
+from game.desktop import palette
+from game.desktop.render import MapRenderer, Scene
+from game.desktop.viewport import Rect, Viewport
+from game.engine.layers import Layer
+from game.engine.overlay import SearchOverlay
+from planners.grid import Grid
+
+COLOURS = palette.LAYER_COLOURS
+
+
+def _scene() -> Scene:
+    blocked = Grid.empty(10, 10).blocked.copy()
+    blocked[5, 0:6] = True
+    overlay = SearchOverlay()
+    overlay.open = {(1, 5)}
+    overlay.expanded = {(1, 1), (2, 1)}
+    overlay.outer = {(1, 8)}
+    overlay.path = ((0, 0), (1, 1), (2, 2), (3, 3))
+    overlay.frontier = (3, 3)
+    return Scene(Grid(blocked), robot=(0, 0), target=(9, 9), overlay=overlay,
+                 robot_trail=[(0, 1)], target_trail=[(9, 8)])
+
+
+def _draw(scene: Scene, zoom_rect: Rect) -> tuple[pygame.Surface, Viewport]:
+    surface = pygame.Surface((zoom_rect.width, zoom_rect.height))
+    view = Viewport(scene.grid.shape, zoom_rect)
+    MapRenderer().draw(surface, view, scene)
+    return surface, view
+
+
+def _at(surface: pygame.Surface, view: Viewport, cell) -> tuple[int, int, int]:
+    return tuple(surface.get_at(view.cell_centre(cell)))[:3]
+
+
+def test_every_layer_has_its_colour_at_the_cell_centre():
+    surface, view = _draw(_scene(), Rect(0, 0, 60, 60))  # 6 px per cell: no marks, no crosses
+    expected = {
+        (5, 2): Layer.OBSTACLE, (7, 7): Layer.FREE, (0, 0): Layer.ROBOT, (9, 9): Layer.TARGET,
+        (2, 1): Layer.EXPANDED, (1, 5): Layer.OPEN, (1, 8): Layer.OUTER, (3, 3): Layer.FRONTIER,
+        (2, 2): Layer.PATH, (0, 1): Layer.ROBOT_TRAIL, (9, 8): Layer.TARGET_TRAIL,
+    }
+    for cell, layer in expected.items():
+        assert _at(surface, view, cell) == COLOURS[layer], (cell, layer)
+
+
+def test_y_is_drawn_upwards():
+    surface, view = _draw(_scene(), Rect(0, 0, 60, 60))
+    assert tuple(surface.get_at((3, 57)))[:3] == COLOURS[Layer.ROBOT]  # (0, 0) bottom left
+    assert tuple(surface.get_at((57, 3)))[:3] == COLOURS[Layer.TARGET]  # (9, 9) top right
+
+
+def test_expanded_cells_get_a_cross_when_zoomed_in():
+    surface, view = _draw(_scene(), Rect(0, 0, 300, 300))  # 30 px per cell
+    cx, cy = view.cell_centre((2, 1))
+    assert tuple(surface.get_at((cx, cy)))[:3] == palette.CROSS
+    assert tuple(surface.get_at((cx, cy - 12)))[:3] == COLOURS[Layer.EXPANDED]
+
+
+def test_learned_values_tint_free_cells_only():
+    scene = _scene()
+    assert scene.overlay is not None
+    scene.overlay.learned = {(7, 7): 1.0, (8, 7): 9.0, (5, 2): 5.0}
+    surface, view = _draw(scene, Rect(0, 0, 60, 60))
+    heat = palette.heat_colours()
+    assert _at(surface, view, (7, 7)) == tuple(heat[0])
+    assert _at(surface, view, (8, 7)) == tuple(heat[-1])
+    assert _at(surface, view, (5, 2)) == COLOURS[Layer.OBSTACLE]
+
+
+def test_a_zoomed_out_big_map_still_shows_robot_and_target():
+    grid = Grid.empty(2000, 2000)
+    scene = Scene(grid, robot=(10, 10), target=(1990, 1990))
+    surface, view = _draw(scene, Rect(0, 0, 400, 400))  # 0.2 px per cell
+    assert _at(surface, view, (10, 10)) == COLOURS[Layer.ROBOT]
+    assert _at(surface, view, (1990, 1990)) == COLOURS[Layer.TARGET]

@@ -57,7 +57,9 @@ class Search:
         """Events recorded since the last call (empty when not recording)."""
         if not self._events:
             return []
-        events, self._events = self._events, []
+        # Empty the list in place: the search's emit is bound to this very list.
+        events = self._events[:]
+        self._events.clear()
         return events
 
 

@@ -11,7 +11,7 @@ from game.engine.episode import Episode, Round
 
 #: Search events shown per second at each speed setting.
 SPEEDS = (1, 2, 5, 10, 25, 50, 100, 250, 500, 1000, 2500, 5000, 10000, 25000, 100000)
-DEFAULT_SPEED = 6
+DEFAULT_SPEED = 8
 MAX_EVENTS_PER_FRAME = 5000  # a cap so a very fast setting on a slow planner keeps frames going
 N_FACTOR = 1.25
 

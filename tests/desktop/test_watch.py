@@ -1,0 +1,123 @@
+"""Watch mode: stepping, playing, rewinding, switching planners, and planners that fail."""
+
+import pygame
+
+from game.desktop.modes.watch import WatchMode
+from planners.events import Emit
+from planners.protocol import Planner, SearchSteps, immediate
+from tests.desktop.helpers import key
+
+
+def _watch(make_app, **options):
+    app = make_app(mode=1, **options)
+    assert isinstance(app.mode, WatchMode)
+    return app, app.mode
+
+
+def test_right_shows_one_event_and_n_plays_one_move(make_app):
+    app, watch = _watch(make_app)
+    app.handle(key(pygame.K_RIGHT))
+    app.handle(key(pygame.K_RIGHT))
+    overlay = watch.stepper.overlay
+    assert overlay.goal == watch.episode.target  # SearchStarted, then the start node opened
+    assert len(overlay.open) == 1 and watch.episode.moves == 0
+    app.handle(key(pygame.K_n))
+    assert watch.episode.moves == 1
+    assert overlay.path and overlay.frontier is not None
+    app.handle(key(pygame.K_RIGHT, pygame.KMOD_LSHIFT))
+    assert watch.episode.moves == 2
+
+
+def test_left_rewinds_a_move_exactly(make_app):
+    app, watch = _watch(make_app)
+    for _ in range(3):
+        app.handle(key(pygame.K_n))
+    robot_after_2 = watch.episode.rounds[1].robot_after
+    app.handle(key(pygame.K_LEFT))
+    assert watch.episode.moves == 2 and watch.episode.robot == robot_after_2
+    app.handle(key(pygame.K_n))
+    assert watch.episode.moves == 3
+
+
+def test_space_plays_frames_until_paused_and_speed_changes(make_app):
+    app, watch = _watch(make_app)
+    app.handle(key(pygame.K_UP))
+    app.handle(key(pygame.K_UP))  # 2500 events a second
+    app.handle(key(pygame.K_SPACE))
+    app.run(frames=100)
+    moves = watch.episode.moves
+    assert watch.playing and moves > 0
+    app.handle(key(pygame.K_SPACE))
+    app.run(frames=10)
+    assert watch.episode.moves == moves
+
+
+def test_restart_goes_back_to_the_start(make_app):
+    app, watch = _watch(make_app)
+    app.handle(key(pygame.K_n))
+    app.handle(key(pygame.K_r))
+    assert watch.episode.moves == 0
+    assert watch.episode.robot == app.session.world().robot
+
+
+def test_switching_planner_and_n_rebuilds_the_episode(make_app):
+    app, watch = _watch(make_app)
+    app.handle(key(pygame.K_n))
+    app.handle(key(pygame.K_RIGHTBRACKET))
+    assert watch.episode.planner.parameters()["n"] == 375
+    assert watch.episode.moves == 0
+    for _ in range(len(app.session.choices())):
+        app.handle(key(pygame.K_p))
+        if app.session.planner_name == "rtaa":
+            break
+    assert watch.episode.planner.name == "rtaa"
+    for _ in range(4):
+        app.handle(key(pygame.K_n))
+    assert watch.stepper.overlay.learned  # the heat map has something to show
+    app.frame(16)
+
+
+def test_values_under_the_mouse_are_shown(make_app):
+    app, watch = _watch(make_app)
+    app.handle(key(pygame.K_n))
+    cell = next(iter(watch.stepper.overlay.expanded))
+    app.handle(pygame.event.Event(pygame.MOUSEMOTION, pos=app.view.cell_centre(cell), rel=(0, 0),
+                                  buttons=(0, 0, 0)))
+    _, lines = app.hover()
+    assert any(text.strip().startswith("g ") for text, _ in lines)
+
+
+class Raising(Planner):
+    name = "raising"
+
+    def plan(self, robot, target, emit: Emit) -> SearchSteps:
+        raise RuntimeError("boom")
+        yield
+
+
+class WallWalker(Planner):
+    name = "wall-walker"
+
+    def plan(self, robot, target, emit: Emit) -> SearchSteps:
+        return (yield from immediate((robot[0] + 5, robot[1])))
+
+
+def test_a_planner_that_raises_ends_the_episode_with_the_reason(make_app):
+    app, watch = _watch(make_app, make_planner=lambda name, **params: Raising())
+    app.handle(key(pygame.K_n))
+    assert watch.episode.ending is not None and "boom" in watch.episode.ending.reason
+    assert app.toast is not None and "boom" in app.toast[0]
+    app.handle(key(pygame.K_n))  # still usable
+    app.frame(16)
+
+
+def test_an_illegal_move_ends_the_episode(make_app):
+    app, watch = _watch(make_app, make_planner=lambda name, **params: WallWalker())
+    app.handle(key(pygame.K_n))
+    assert "illegal robot move" in watch.episode.ending.reason
+
+
+def test_a_slow_planner_hits_the_time_limit(make_app):
+    app, watch = _watch(make_app, time_limit=0.0)
+    app.handle(key(pygame.K_n))
+    assert "limit" in watch.episode.ending.reason

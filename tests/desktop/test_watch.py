@@ -41,15 +41,15 @@ def test_left_rewinds_a_move_exactly(make_app):
 
 def test_space_plays_frames_until_paused_and_speed_changes(make_app):
     app, watch = _watch(make_app)
-    app.handle(key(pygame.K_UP))
-    app.handle(key(pygame.K_UP))  # 2500 events a second
-    app.handle(key(pygame.K_SPACE))
-    app.run(frames=100)
+    app.handle(key(pygame.K_SPACE))  # 500 events a second: 1200 in 150 frames of 16 ms
+    app.run(frames=150)
     moves = watch.episode.moves
     assert watch.playing and moves > 0
     app.handle(key(pygame.K_SPACE))
     app.run(frames=10)
     assert watch.episode.moves == moves
+    app.handle(key(pygame.K_UP))
+    assert watch.speed == 9 and app.mode.panel()[4][0].startswith("Speed: 1000")
 
 
 def test_restart_goes_back_to_the_start(make_app):

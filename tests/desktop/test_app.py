@@ -1,0 +1,139 @@
+"""The window as a whole: the main loop, quitting, help, exports, and the play command."""
+
+import argparse
+
+import imageio.v3 as iio
+import pygame
+
+from game.desktop import command
+from intercept import cli
+from tests.desktop.helpers import key, type_text
+
+
+def test_the_main_loop_runs_a_given_number_of_frames(make_app):
+    app = make_app()
+    assert app.run(frames=5) == 0
+    assert app.clock.ticks == 5 and app.running
+
+
+def test_closing_without_edits_quits(make_app):
+    app = make_app()
+    pygame.event.post(pygame.event.Event(pygame.QUIT))
+    app.run(frames=10)
+    assert not app.running and app.clock.ticks == 1
+
+
+def test_closing_with_unsaved_edits_asks_first(make_app):
+    app = make_app(mode=0)
+    app.session.editor.clear()
+    assert app.session.editor.dirty
+    app.handle(pygame.event.Event(pygame.QUIT))
+    assert app.running and app.confirming_quit
+    app.frame(16)  # the question is drawn
+    app.handle(key(pygame.K_n))
+    assert app.running and not app.confirming_quit
+    app.handle(key(pygame.K_q, pygame.KMOD_LCTRL))
+    app.handle(key(pygame.K_y))
+    assert not app.running
+
+
+def test_help_lists_every_binding_and_any_key_closes_it(make_app):
+    app = make_app()
+    app.handle(key(pygame.K_h))
+    assert app.showing_help
+    app.frame(16)
+    labels = {label for _, rows in app.help_sections() for label, _ in rows}
+    for mode in app.modes:
+        assert {b.label for b in mode.bindings} <= labels
+    app.handle(key(pygame.K_x))
+    assert not app.showing_help
+
+
+def test_tab_and_function_keys_switch_modes(make_app):
+    app = make_app(mode=1)
+    app.handle(key(pygame.K_TAB))
+    assert app.mode.name == "Evade"
+    app.handle(key(pygame.K_F1))
+    assert app.mode.name == "Edit"
+    for name in ("Watch", "Evade", "Race", "Edit"):
+        app.handle(key(pygame.K_TAB))
+        app.frame(16)
+        assert app.mode.name == name
+
+
+def test_zoom_and_pan_keys_move_the_view(make_app):
+    app = make_app()
+    zoom = app.view.zoom
+    app.handle(key(pygame.K_EQUALS))
+    assert app.view.zoom > zoom
+    centre = app.view.centre
+    app.handle(key(pygame.K_RIGHT, pygame.KMOD_LCTRL))
+    assert app.view.centre[0] > centre[0]
+    app.handle(pygame.event.Event(pygame.MOUSEWHEEL, x=0, y=-1))
+    app.handle(key(pygame.K_HOME))
+    assert app.view.zoom == app.view.fit_zoom()
+
+
+def test_screenshot_and_gif_exports(make_app, tmp_path):
+    app = make_app(mode=1)
+    for _ in range(3):
+        app.handle(key(pygame.K_n))
+    png, gif = tmp_path / "shot.png", tmp_path / "run.gif"
+    app.handle(key(pygame.K_F5))
+    app.prompting.text = ""
+    type_text(app, str(png))
+    app.handle(key(pygame.K_RETURN))
+    app.frame(16)
+    assert pygame.image.load(str(png)).get_size() == (1280, 800)
+    app.handle(key(pygame.K_F6))
+    app.prompting.text = str(gif)
+    app.handle(key(pygame.K_RETURN))
+    assert iio.imread(gif, index=None).shape[0] == 4  # the start and three moves
+
+
+def _play_args(*argv: str) -> argparse.Namespace:
+    parser = argparse.ArgumentParser()
+    command.add_arguments(parser)
+    return parser.parse_args(list(argv))
+
+
+def test_no_display_says_so_in_one_line(monkeypatch, capsys):
+    pygame.display.quit()
+    monkeypatch.setenv("SDL_VIDEODRIVER", "no-such-driver")
+    assert command.run(_play_args()) == 2
+    message = capsys.readouterr().err.strip()
+    assert "\n" not in message and "intercept tui" in message
+
+
+def test_intercept_alone_opens_the_game_on_the_built_in_world(monkeypatch, tmp_path):
+    seen = {}
+
+    def fake_run(self, frames=None):
+        seen["map"] = self.session.map_name
+        seen["planner"] = self.session.planner_name
+        seen["mode"] = self.mode.name
+        return 0
+
+    monkeypatch.setattr("game.desktop.app.App.run", fake_run)
+    monkeypatch.setenv("INTERCEPT_SCORES", str(tmp_path / "scores.json"))
+    assert cli.main([]) == 0
+    assert seen == {"map": "built-in", "planner": "limited-astar", "mode": "Watch"}
+
+
+def test_a_given_world_is_opened(monkeypatch, tmp_path):
+    map_file = tmp_path / "tiny.txt"
+    map_file.write_text("0 0 0\n0 1 0\n0 0 0\n")
+    seen = {}
+    monkeypatch.setattr("game.desktop.app.App.run",
+                        lambda self, frames=None: seen.update(world=self.session.world()) or 0)
+    args = _play_args("--map", str(map_file), "--robot", "0,0", "--target", "2,2",
+                      "--scores", str(tmp_path / "s.json"))
+    assert command.run(args) == 0
+    assert seen["world"].grid.shape == (3, 3) and seen["world"].target == (2, 2)
+
+
+def test_a_bad_world_fails_before_a_window_opens(capsys):
+    pygame.display.quit()
+    assert cli.main(["play", "--map", "missing.txt", "--robot", "0,0", "--target", "1,1"]) == 2
+    assert "missing.txt: no such file" in capsys.readouterr().err
+    assert not pygame.display.get_init()

@@ -5,7 +5,7 @@ onto the screen. Nothing here is drawn per cell except the crosses when zoomed i
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Hashable, Sequence
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -24,8 +24,9 @@ MARKER_ZOOM = 6.0  # below this the robot and target get a marker bigger than th
 
 @dataclass
 class Scene:
-    """What one frame shows. ``version`` changes whenever trails or learned values change, so
-    the renderer converts them to arrays once per change instead of once per frame."""
+    """What one frame shows. ``version`` changes whenever the trails change (a mode passes its
+    episode and move count), so the renderer converts trails and learned values to arrays once
+    per change instead of once per frame."""
 
     grid: Grid
     robot: Cell
@@ -34,12 +35,12 @@ class Scene:
     robot_trail: Sequence[Cell] = ()
     target_trail: Sequence[Cell] = ()
     other_trail: Sequence[Cell] = ()  # the planner's route in a race
-    version: int = 0
+    version: Hashable = 0
 
 
 @dataclass
 class _Arrays:
-    version: int = -1
+    key: Hashable = None
     robot_trail: np.ndarray = field(default_factory=lambda: np.empty((0, 2), int))
     target_trail: np.ndarray = field(default_factory=lambda: np.empty((0, 2), int))
     learned_cells: np.ndarray = field(default_factory=lambda: np.empty((0, 2), int))
@@ -55,8 +56,9 @@ class MapRenderer:
         self._arrays = _Arrays()
 
     def _prepared(self, scene: Scene) -> _Arrays:
-        if self._arrays.version != scene.version:
-            learned = scene.overlay.learned if scene.overlay is not None else {}
+        learned = scene.overlay.learned if scene.overlay is not None else {}
+        key = (scene.version, len(learned))
+        if self._arrays.key != key:
             values = np.fromiter(learned.values(), dtype=float, count=len(learned))
             levels = np.empty(0, np.uint8)
             if len(values):
@@ -64,7 +66,7 @@ class MapRenderer:
                 scaled = (values - values.min()) / span * (palette.HEAT_LEVELS - 1)
                 levels = np.rint(scaled).astype(np.uint8)
             self._arrays = _Arrays(
-                scene.version, _cells(scene.robot_trail), _cells(scene.target_trail),
+                key, _cells(scene.robot_trail), _cells(scene.target_trail),
                 _cells(learned), levels,
             )
         return self._arrays

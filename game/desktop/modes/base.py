@@ -72,7 +72,6 @@ class EpisodeMode(Mode):
     def __init__(self, session: Session, ui: UI) -> None:
         super().__init__(session, ui)
         self._world_version = -1
-        self.version = 0  # goes up whenever what the scene shows changes
         self.stepper = self._new_stepper()
         self._reported = False
 
@@ -98,7 +97,7 @@ class EpisodeMode(Mode):
         self.changed()
 
     def changed(self) -> None:
-        self.version += 1
+        """The episode moved on: report its ending once."""
         if self.episode.finished and not self._reported:
             self._reported = True
             self.finished()
@@ -121,7 +120,8 @@ class EpisodeMode(Mode):
         episode = self.episode
         return Scene(
             episode.world.grid, episode.robot, episode.target, self.stepper.overlay,
-            episode.trail("robot"), episode.trail("target"), version=self.version,
+            episode.trail("robot"), episode.trail("target"),
+            version=(id(episode), episode.moves, episode.robot, episode.target),
         )
 
     def status_lines(self) -> list[Line]:

@@ -100,7 +100,6 @@ class RaceMode(EpisodeMode):
                                           session.episode(oracle, Minimax(), max_moves=limit)))
             except Exception as error:  # another engineer's code: report, keep the window
                 self.ui.notify(f"oracle failed: {type(error).__name__}: {error}", error=True)
-        self.version += 1
 
     def scene(self) -> Scene:
         scene = super().scene()

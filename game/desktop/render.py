@@ -1,5 +1,6 @@
-"""The map view: layer codes of the visible window, coloured through one lookup table, scaled
-onto the screen. Nothing here is drawn per cell except the crosses when zoomed in, so a
+"""The map view: layer codes of the visible window, written into an 8-bit surface whose
+palette is the colour lookup table (far cheaper than building RGB arrays), scaled onto the
+screen. Nothing here is drawn per cell except the crosses when zoomed in, so a
 5000 x 5000 map costs the same per frame as a small one.
 """
 
@@ -54,6 +55,15 @@ def _cells(cells: Sequence[Cell] | dict[Cell, float]) -> np.ndarray:
 class MapRenderer:
     def __init__(self) -> None:
         self._arrays = _Arrays()
+        self._image: pygame.Surface | None = None
+
+    def _image_of(self, codes: np.ndarray) -> pygame.Surface:
+        """The codes as an 8-bit image, y flipped so the top row is the largest y."""
+        if self._image is None or self._image.get_size() != codes.shape:
+            self._image = pygame.Surface(codes.shape, depth=8)
+            self._image.set_palette([tuple(int(v) for v in rgb) for rgb in palette.LOOKUP])
+        pygame.surfarray.blit_array(self._image, codes[:, ::-1])
+        return self._image
 
     def _prepared(self, scene: Scene) -> _Arrays:
         learned = scene.overlay.learned if scene.overlay is not None else {}
@@ -96,7 +106,7 @@ class MapRenderer:
         if x1 <= x0 or y1 <= y0:
             return
         codes = self.codes(scene, window)
-        image = pygame.surfarray.make_surface(palette.LOOKUP[codes[:, ::-1]])
+        image = self._image_of(codes)
         rect = view.window_rect(window)
         previous_clip = target.get_clip()
         target.set_clip(area)

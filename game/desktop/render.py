@@ -121,10 +121,29 @@ class MapRenderer:
             if len(points) > 1:
                 pygame.draw.lines(target, palette.RACE_TRAIL, False, points,
                                   max(1, int(view.zoom / 4)))
-        if view.zoom < MARKER_ZOOM:
-            for cell, layer in ((scene.target, Layer.TARGET), (scene.robot, Layer.ROBOT)):
-                pygame.draw.circle(target, palette.LAYER_COLOURS[layer], view.cell_centre(cell), 4)
+        self._map_outline(target, view)
+        for cell, layer in ((scene.target, Layer.TARGET), (scene.robot, Layer.ROBOT)):
+            self._marker(target, view, cell, palette.LAYER_COLOURS[layer])
         target.set_clip(previous_clip)
+
+    @staticmethod
+    def _marker(target: pygame.Surface, view: Viewport, cell: Cell,
+                colour: palette.Colour) -> None:
+        """A dot when cells are too small to see, else a ring that stops short of the
+        neighbours' centres."""
+        if view.zoom < MARKER_ZOOM:
+            pygame.draw.circle(target, colour, view.cell_centre(cell), 4)
+        else:
+            pygame.draw.circle(target, colour, view.cell_centre(cell), round(view.zoom * 0.9), 2)
+
+    @staticmethod
+    def _map_outline(target: pygame.Surface, view: Viewport) -> None:
+        """Where the map ends: obstacles and the background are both dark."""
+        left, top = view.to_screen(0, view.map_size[1])
+        right, bottom = view.to_screen(view.map_size[0], 0)
+        pygame.draw.rect(target, palette.DIM_TEXT,
+                         (round(left) - 1, round(top) - 1, round(right - left) + 2,
+                          round(bottom - top) + 2), 1)
 
     def _grid_lines(self, target: pygame.Surface, view: Viewport, window: Window,
                     rect: Rect) -> None:

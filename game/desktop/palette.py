@@ -40,7 +40,7 @@ TEXT = (228, 230, 235)
 DIM_TEXT = (150, 155, 165)
 ACCENT = (250, 224, 56)
 WARNING = (250, 120, 100)
-SHADE = (10, 12, 16, 215)
+SHADE = (10, 12, 16, 238)
 
 
 def heat_colours() -> np.ndarray:

@@ -43,21 +43,23 @@ class Clock(Protocol):
 
 class App:
     bindings = (
-        Binding((pygame.K_F1,), "mode_0", "F1", "Edit mode"),
-        Binding((pygame.K_F2,), "mode_1", "F2", "Watch mode"),
-        Binding((pygame.K_F3,), "mode_2", "F3", "Evade mode"),
-        Binding((pygame.K_F4,), "mode_3", "F4", "Race mode"),
+        Binding((pygame.K_F1,), "switch", "F1", "Edit mode", args=(0,)),
+        Binding((pygame.K_F2,), "switch", "F2", "Watch mode", args=(1,)),
+        Binding((pygame.K_F3,), "switch", "F3", "Evade mode", args=(2,)),
+        Binding((pygame.K_F4,), "switch", "F4", "Race mode", args=(3,)),
         Binding((pygame.K_TAB,), "next_mode", "Tab", "next mode"),
         Binding((pygame.K_h, pygame.K_QUESTION), "help", "H or ?", "this help"),
         Binding((pygame.K_SLASH,), "help", "?", "this help", shift=True),
-        Binding((pygame.K_EQUALS, pygame.K_PLUS, pygame.K_KP_PLUS), "zoom_in", "+", "zoom in"),
-        Binding((pygame.K_MINUS, pygame.K_KP_MINUS), "zoom_out", "-", "zoom out"),
+        Binding((pygame.K_EQUALS, pygame.K_PLUS, pygame.K_KP_PLUS), "zoom", "+", "zoom in",
+                args=(ZOOM_STEP,)),
+        Binding((pygame.K_MINUS, pygame.K_KP_MINUS), "zoom", "-", "zoom out",
+                args=(1 / ZOOM_STEP,)),
         Binding((pygame.K_HOME,), "fit", "Home", "show the whole map"),
         Binding((pygame.K_f,), "follow", "F", "centre on the robot"),
-        Binding((pygame.K_LEFT,), "pan_left", "Ctrl+arrows", "pan", ctrl=True),
-        Binding((pygame.K_RIGHT,), "pan_right", "Ctrl+arrows", "pan", ctrl=True),
-        Binding((pygame.K_UP,), "pan_up", "Ctrl+arrows", "pan", ctrl=True),
-        Binding((pygame.K_DOWN,), "pan_down", "Ctrl+arrows", "pan", ctrl=True),
+        Binding((pygame.K_LEFT,), "pan", "Ctrl+arrows", "pan", ctrl=True, args=(PAN_STEP, 0)),
+        Binding((pygame.K_RIGHT,), "pan", "Ctrl+arrows", "pan", ctrl=True, args=(-PAN_STEP, 0)),
+        Binding((pygame.K_UP,), "pan", "Ctrl+arrows", "pan", ctrl=True, args=(0, PAN_STEP)),
+        Binding((pygame.K_DOWN,), "pan", "Ctrl+arrows", "pan", ctrl=True, args=(0, -PAN_STEP)),
         Binding((pygame.K_F5,), "screenshot", "F5", "save a PNG screenshot"),
         Binding((pygame.K_F6,), "gif", "F6", "save a GIF of the episode"),
         Binding((pygame.K_q,), "quit", "Ctrl+Q", "quit (asks if edits are unsaved)", ctrl=True),
@@ -170,33 +172,18 @@ class App:
 
     # -- global actions -------------------------------------------------------------------------
 
-    def switch(self, index: int) -> None:
+    def action_switch(self, index: int) -> None:
         self.active = index % len(self.modes)
         self.mode.activate()
 
-    def action_mode_0(self) -> None:
-        self.switch(0)
-
-    def action_mode_1(self) -> None:
-        self.switch(1)
-
-    def action_mode_2(self) -> None:
-        self.switch(2)
-
-    def action_mode_3(self) -> None:
-        self.switch(3)
-
     def action_next_mode(self) -> None:
-        self.switch(self.active + 1)
+        self.action_switch(self.active + 1)
 
     def action_help(self) -> None:
         self.showing_help = True
 
-    def action_zoom_in(self) -> None:
-        self.view.zoom_centre(ZOOM_STEP)
-
-    def action_zoom_out(self) -> None:
-        self.view.zoom_centre(1 / ZOOM_STEP)
+    def action_zoom(self, factor: float) -> None:
+        self.view.zoom_centre(factor)
 
     def action_fit(self) -> None:
         self.view.fit()
@@ -204,17 +191,8 @@ class App:
     def action_follow(self) -> None:
         self.view.centre_on(self.mode.scene().robot)
 
-    def action_pan_left(self) -> None:
-        self.view.pan(PAN_STEP, 0)
-
-    def action_pan_right(self) -> None:
-        self.view.pan(-PAN_STEP, 0)
-
-    def action_pan_up(self) -> None:
-        self.view.pan(0, PAN_STEP)
-
-    def action_pan_down(self) -> None:
-        self.view.pan(0, -PAN_STEP)
+    def action_pan(self, dx: int, dy: int) -> None:
+        self.view.pan(dx, dy)
 
     def action_screenshot(self) -> None:
         self.prompt("Save screenshot as", "intercept-screenshot.png", self._screenshot_later)

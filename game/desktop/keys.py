@@ -21,6 +21,7 @@ class Binding:
     help: str
     ctrl: bool = False
     shift: bool | None = None  # None: either
+    args: tuple[object, ...] = ()  # passed to the action, so one method serves a family of keys
 
     def matches(self, event: pygame.event.Event) -> bool:
         mod = getattr(event, "mod", 0)
@@ -38,7 +39,7 @@ def dispatch(controller: object, bindings: tuple[Binding, ...], event: pygame.ev
     binding = find(bindings, event)
     if binding is None:
         return False
-    getattr(controller, f"action_{binding.action}")()
+    getattr(controller, f"action_{binding.action}")(*binding.args)
     return True
 
 

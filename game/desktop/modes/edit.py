@@ -42,14 +42,17 @@ class EditMode(Mode):
         Binding((pygame.K_s,), "save", "Ctrl+S", "save the map or scenario", ctrl=True),
         Binding((pygame.K_o,), "load", "Ctrl+O", "load a map or scenario", ctrl=True),
         Binding((pygame.K_r,), "resize", "Ctrl+R", "resize the grid", ctrl=True),
-        Binding((pygame.K_RIGHTBRACKET,), "bigger_brush", "]", "bigger brush"),
-        Binding((pygame.K_LEFTBRACKET,), "smaller_brush", "[", "smaller brush"),
+        Binding((pygame.K_RIGHTBRACKET,), "brush", "]", "bigger brush", args=(1,)),
+        Binding((pygame.K_LEFTBRACKET,), "brush", "[", "smaller brush", args=(-1,)),
         Binding((pygame.K_c,), "clear", "C", "clear all obstacles"),
-        Binding((pygame.K_n,), "random", "N", "random obstacles (a new seed each time)"),
-        Binding((pygame.K_PERIOD,), "denser", ".", "higher random density"),
-        Binding((pygame.K_COMMA,), "sparser", ",", "lower random density"),
-        Binding((pygame.K_m,), "maze", "M", "generate a maze"),
-        Binding((pygame.K_o,), "rooms", "O", "generate rooms"),
+        Binding((pygame.K_n,), "generate", "N", "random obstacles (a new seed each time)",
+                args=("random",)),
+        Binding((pygame.K_PERIOD,), "density", ".", "higher random density",
+                args=(DENSITY_STEP,)),
+        Binding((pygame.K_COMMA,), "density", ",", "lower random density",
+                args=(-DENSITY_STEP,)),
+        Binding((pygame.K_m,), "generate", "M", "generate a maze", args=("maze",)),
+        Binding((pygame.K_o,), "generate", "O", "generate rooms", args=("rooms",)),
     )
     extra_help = (
         ("Left drag", "draw obstacles (on the robot or target: move it)"),
@@ -129,41 +132,27 @@ class EditMode(Mode):
         if self.editor.redo():
             self.edited("redone")
 
-    def action_bigger_brush(self) -> None:
-        self.brush = min(self.brush + 1, len(BRUSHES) - 1)
-
-    def action_smaller_brush(self) -> None:
-        self.brush = max(self.brush - 1, 0)
+    def action_brush(self, step: int) -> None:
+        self.brush = min(max(self.brush + step, 0), len(BRUSHES) - 1)
 
     def action_clear(self) -> None:
         self.editor.clear()
         self.edited("cleared")
 
-    def action_random(self) -> None:
+    def action_density(self, step: float) -> None:
+        self.density = min(1.0, max(0.0, round(self.density + step, 2)))
+        self.ui.notify(f"random density {self.density:.2f} (N to generate)")
+
+    def action_generate(self, kind: str) -> None:
+        """A generated map, with a new seed each time so repeated presses differ."""
         self.seed += 1
-        self._generate("random", f"random obstacles, density {self.density:.2f}, seed {self.seed}")
-
-    def action_denser(self) -> None:
-        self.density = min(1.0, round(self.density + DENSITY_STEP, 2))
-
-    def action_sparser(self) -> None:
-        self.density = max(0.0, round(self.density - DENSITY_STEP, 2))
-
-    def action_maze(self) -> None:
-        self.seed += 1
-        self._generate("maze", f"maze, seed {self.seed}")
-
-    def action_rooms(self) -> None:
-        self.seed += 1
-        self._generate("rooms", f"rooms, seed {self.seed}")
-
-    def _generate(self, kind: str, message: str) -> None:
         try:
             self.editor.generate(kind, seed=self.seed, density=self.density)
         except ValueError as error:
             self.ui.notify(str(error), error=True)
             return
-        self.edited(message)
+        detail = f"density {self.density:.2f}, " if kind == "random" else ""
+        self.edited(f"{kind}: {detail}seed {self.seed}")
 
     def action_save(self) -> None:
         path = self.editor.scenario.map_path

@@ -28,10 +28,13 @@ class WatchMode(EpisodeMode):
         Binding((pygame.K_UP,), "faster", "Up", "faster"),
         Binding((pygame.K_DOWN,), "slower", "Down", "slower"),
         Binding((pygame.K_r,), "restart", "R", "restart the episode"),
-        Binding((pygame.K_p,), "next_planner", "P", "next planner", shift=False),
-        Binding((pygame.K_p,), "previous_planner", "Shift+P", "previous planner", shift=True),
-        Binding((pygame.K_RIGHTBRACKET,), "more_nodes", "]", "larger node limit n"),
-        Binding((pygame.K_LEFTBRACKET,), "fewer_nodes", "[", "smaller node limit n"),
+        Binding((pygame.K_p,), "switch_planner", "P", "next planner", shift=False, args=(1,)),
+        Binding((pygame.K_p,), "switch_planner", "Shift+P", "previous planner", shift=True,
+                args=(-1,)),
+        Binding((pygame.K_RIGHTBRACKET,), "scale_nodes", "]", "larger node limit n",
+                args=(N_FACTOR,)),
+        Binding((pygame.K_LEFTBRACKET,), "scale_nodes", "[", "smaller node limit n",
+                args=(1 / N_FACTOR,)),
     )
 
     def __init__(self, session: Session, ui: UI) -> None:
@@ -95,15 +98,11 @@ class WatchMode(EpisodeMode):
     def action_slower(self) -> None:
         self.speed = max(self.speed - 1, 0)
 
-    def action_next_planner(self) -> None:
-        self.session.next_planner(1)
+    def action_switch_planner(self, step: int) -> None:
+        self.session.next_planner(step)
         self.rebuild()
 
-    def action_previous_planner(self) -> None:
-        self.session.next_planner(-1)
-        self.rebuild()
-
-    def _scale_nodes(self, factor: float) -> None:
+    def action_scale_nodes(self, factor: float) -> None:
         n = self.session.node_limit()
         if n is None:
             self.ui.notify(f"{self.session.planner_name} has no node limit n")
@@ -111,12 +110,6 @@ class WatchMode(EpisodeMode):
         changed = round(n * factor)
         self.session.set_node_limit(changed if changed != n else n + (1 if factor > 1 else -1))
         self.rebuild()
-
-    def action_more_nodes(self) -> None:
-        self._scale_nodes(N_FACTOR)
-
-    def action_fewer_nodes(self) -> None:
-        self._scale_nodes(1 / N_FACTOR)
 
     # -- panel ------------------------------------------------------------------------------
 

@@ -10,6 +10,9 @@ from pathlib import Path
 from intercept.options import add_world_arguments, scenario_from_args
 
 MODES = ("edit", "watch", "evade", "race")
+#: SDL drivers that draw nowhere. SDL falls back to "offscreen" when it finds no display; only
+#: a user (or a test) who asks for one by SDL_VIDEODRIVER means to run without a window.
+HEADLESS_DRIVERS = ("dummy", "offscreen")
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
@@ -34,8 +37,12 @@ def run(args: argparse.Namespace) -> int:
     build_planner(scenario)  # an unknown planner or bad parameter fails here, in one line
     try:
         pygame.display.init()
+        driver = pygame.display.get_driver()
+        if driver in HEADLESS_DRIVERS and os.environ.get("SDL_VIDEODRIVER") != driver:
+            raise pygame.error("no display found")
         screen = pygame.display.set_mode(WINDOW_SIZE)
     except pygame.error as error:
+        pygame.display.quit()
         print(f"intercept play: cannot open a window ({error}); "
               "try the terminal app: intercept tui", file=sys.stderr)
         return 2

@@ -115,7 +115,7 @@ class MapRenderer:
         if view.zoom >= GRID_ZOOM:
             self._grid_lines(target, view, window, rect)
         if scene.overlay is not None and view.zoom >= CROSS_ZOOM:
-            self._crosses(target, view, window, scene.overlay.expanded)
+            self._crosses(target, view, window, codes, scene.overlay.expanded)
         if scene.other_trail:
             points = [view.cell_centre(c) for c in scene.other_trail]
             if len(points) > 1:
@@ -158,12 +158,14 @@ class MapRenderer:
                              (rect.left + rect.width, py))
 
     def _crosses(self, target: pygame.Surface, view: Viewport, window: Window,
-                 expanded: set[Cell]) -> None:
+                 codes: np.ndarray, expanded: set[Cell]) -> None:
+        """The paper's x on each EXPANDED cell not covered by a higher layer (the robot, the
+        path); zoomed in this far the window is never sampled, so codes are per cell."""
         x0, y0, x1, y1, _ = window
         inset = max(2, round(view.zoom * 0.25))
         width = max(1, round(view.zoom / 10))
         for x, y in expanded:
-            if x0 <= x < x1 and y0 <= y < y1:
+            if x0 <= x < x1 and y0 <= y < y1 and codes[x - x0, y - y0] == Layer.EXPANDED:
                 left, top = view.to_screen(x, y + 1)
                 l, t = round(left) + inset, round(top) + inset
                 r, b = round(left + view.zoom) - inset, round(top + view.zoom) - inset

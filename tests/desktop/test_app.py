@@ -105,6 +105,13 @@ def test_no_display_says_so_in_one_line(monkeypatch, capsys):
     assert "\n" not in message and "intercept tui" in message
 
 
+def test_falling_back_to_an_offscreen_driver_counts_as_no_display(monkeypatch, capsys):
+    pygame.display.quit()
+    monkeypatch.setattr(pygame.display, "get_driver", lambda: "offscreen")
+    assert command.run(_play_args()) == 2
+    assert "no display found" in capsys.readouterr().err
+
+
 def test_intercept_alone_opens_the_game_on_the_built_in_world(monkeypatch, tmp_path):
     seen = {}
 

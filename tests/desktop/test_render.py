@@ -58,6 +58,7 @@ def test_expanded_cells_get_a_cross_when_zoomed_in():
     cx, cy = view.cell_centre((2, 1))
     assert tuple(surface.get_at((cx, cy)))[:3] == palette.CROSS
     assert tuple(surface.get_at((cx, cy - 12)))[:3] == COLOURS[Layer.EXPANDED]
+    assert _at(surface, view, (1, 1)) == COLOURS[Layer.PATH]  # expanded, but the path is on top
 
 
 def test_learned_values_tint_free_cells_only():

@@ -26,7 +26,7 @@ from game.desktop.render import MapRenderer
 from game.desktop.session import Session
 from game.desktop.text import TextPainter
 from game.desktop.viewport import Rect, Viewport
-from planners.grid import Cell
+from planners.grid import Cell, Grid
 
 WINDOW_SIZE = (1280, 800)
 PANEL_WIDTH = 340
@@ -225,11 +225,11 @@ class App:
 
     # -- drawing --------------------------------------------------------------------------------
 
-    def hover(self) -> tuple[Cell | None, list[Line]]:
+    def hover(self, grid: Grid) -> tuple[Cell | None, list[Line]]:
+        """The cell under the mouse and its readout: what it is, and g/h/f if searched."""
         cell = self.view.cell_at(*self.mouse)
         if cell is None:
             return None, []
-        grid = self.mode.scene().grid
         lines: list[Line] = [(f"Cell {cell}: {'obstacle' if grid.blocked[cell] else 'free'}",
                               "title")]
         values = self.mode.values_at(cell)
@@ -253,7 +253,7 @@ class App:
     def draw(self) -> None:
         scene = self.mode.scene()
         self.renderer.draw(self.screen, self.view, scene)
-        _, hover_lines = self.hover()
+        _, hover_lines = self.hover(scene.grid)
         lines = self.mode.panel() + [("", "text")] + hover_lines
         self.panel.draw(self.screen, self.panel_rect, [m.name for m in self.modes], self.active,
                         lines)

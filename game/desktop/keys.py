@@ -43,6 +43,13 @@ def dispatch(controller: object, bindings: tuple[Binding, ...], event: pygame.ev
     return True
 
 
+def direction_of(event: pygame.event.Event, table: dict[int, Cell]) -> Cell | None:
+    """The move a plain (no Ctrl) direction key asks for, if it is one."""
+    if event.type != pygame.KEYDOWN or event.mod & CTRL:
+        return None
+    return table.get(event.key)
+
+
 #: The target's four moves for the player in Evade, screen up = +y.
 TARGET_KEYS: dict[int, Cell] = {
     pygame.K_LEFT: (-1, 0), pygame.K_a: (-1, 0),

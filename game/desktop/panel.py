@@ -62,8 +62,9 @@ class Panel:
             self.text.draw(surface, LEGEND[layer], palette.TEXT, x + SWATCH + 8, y)
             y += step
         self._swatch(surface, x, y, palette.LAYER_COLOURS[Layer.EXPANDED])
-        pygame.draw.line(surface, palette.CROSS, (x + 2, y + 2), (x + SWATCH - 3, y + SWATCH - 3), 2)
-        pygame.draw.line(surface, palette.CROSS, (x + 2, y + SWATCH - 3), (x + SWATCH - 3, y + 2), 2)
+        low, high = 2, SWATCH - 3
+        pygame.draw.line(surface, palette.CROSS, (x + low, y + low), (x + high, y + high), 2)
+        pygame.draw.line(surface, palette.CROSS, (x + low, y + high), (x + high, y + low), 2)
         self.text.draw(surface, "x: expanded (when zoomed in)", palette.TEXT, x + SWATCH + 8, y)
         y += step
         heat = palette.heat_colours()

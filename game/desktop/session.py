@@ -92,9 +92,10 @@ class Session:
     def node_limit(self) -> int | None:
         """The planner's n, if it has one."""
         try:
-            params = {p.name: p.default for p in planner_parameters(planner_class(self.planner_name))}
+            parameters = planner_parameters(planner_class(self.planner_name))
         except ValueError:
             return None
+        params = {p.name: p.default for p in parameters}
         if "n" not in params:
             return None
         return int(self.planner_params.get("n", params["n"]))
@@ -108,7 +109,8 @@ class Session:
         scenario = self.editor.scenario
         return create_policy(scenario.target_policy, **scenario.policy_params)
 
-    def episode(self, planner: Planner, policy: TargetPolicy, max_moves: int | None = None) -> Episode:
+    def episode(self, planner: Planner, policy: TargetPolicy,
+                max_moves: int | None = None) -> Episode:
         scenario = self.editor.scenario
         return Episode(
             self.world(), planner, policy,

@@ -83,7 +83,7 @@ def test_values_under_the_mouse_are_shown(make_app):
     cell = next(iter(watch.stepper.overlay.expanded))
     app.handle(pygame.event.Event(pygame.MOUSEMOTION, pos=app.view.cell_centre(cell), rel=(0, 0),
                                   buttons=(0, 0, 0)))
-    _, lines = app.hover()
+    _, lines = app.hover(watch.episode.world.grid)
     assert any(text.strip().startswith("g ") for text, _ in lines)
 
 

@@ -34,7 +34,8 @@ def line_cells(a: Cell, b: Cell) -> list[Cell]:
 
 class EditMode(Mode):
     name = "Edit"
-    hint = "Left drag draw  Right drag erase  drag R/T to move  [ ] brush  N M O generate  Ctrl+Z undo  Ctrl+S save"
+    hint = ("Left drag draw  Right drag erase  drag robot/target to move  [ ] brush  "
+            "N M O generate  Ctrl+Z undo  Ctrl+S save")
     bindings = (
         Binding((pygame.K_z,), "redo", "Ctrl+Shift+Z", "redo", ctrl=True, shift=True),
         Binding((pygame.K_z,), "undo", "Ctrl+Z", "undo", ctrl=True),

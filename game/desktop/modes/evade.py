@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import pygame
 
-from game.desktop.keys import TARGET_KEYS, Binding
+from game.desktop.keys import TARGET_KEYS, Binding, direction_of
 from game.desktop.modes.base import EpisodeMode, Line
 from game.engine.episode import Episode
 from planners.grid import Cell
@@ -21,12 +21,12 @@ class EvadeMode(EpisodeMode):
     extra_help = (("Arrows / WASD", "move the target one cell (4 directions)"),)
 
     def new_episode(self) -> Episode:
-        self.policy = Steered()
-        return self.session.episode(self.session.planner(), self.policy)
+        return self.session.episode(self.session.planner(), Steered())
 
     def handle(self, event: pygame.event.Event) -> bool:
-        if event.type == pygame.KEYDOWN and event.key in TARGET_KEYS and not event.mod & pygame.KMOD_CTRL:
-            self.run(TARGET_KEYS[event.key])
+        direction = direction_of(event, TARGET_KEYS)
+        if direction is not None:
+            self.run(direction)
             return True
         return super().handle(event)
 
@@ -35,8 +35,10 @@ class EvadeMode(EpisodeMode):
         if self.episode.finished:
             self.ui.notify("Caught! Press R to play again")
             return
+        policy = self.episode.policy
+        assert isinstance(policy, Steered)
         if direction is not None:
-            self.policy.press(direction)
+            policy.press(direction)
         self.stepper.step_move()
         self.changed()
 
@@ -56,8 +58,8 @@ class EvadeMode(EpisodeMode):
         if not ending.caught and "move limit" not in ending.reason:
             super().finished()  # the planner failed: no score
             return
-        best = self.session.scores.record(self.session.score_key(), self.score)
-        news = "a new best!" if best else f"best {self.session.scores.best_for(self.session.score_key())}"
+        scores, key = self.session.scores, self.session.score_key()
+        news = "a new best!" if scores.record(key, self.score) else f"best {scores.best_for(key)}"
         self.ui.notify(f"Caught after {self.score} moves: {news}  (R to play again)")
 
     def panel(self) -> list[Line]:

@@ -7,7 +7,7 @@ from dataclasses import dataclass
 
 import pygame
 
-from game.desktop.keys import ROBOT_KEYS, Binding
+from game.desktop.keys import ROBOT_KEYS, Binding, direction_of
 from game.desktop.modes.base import EpisodeMode, Line
 from game.desktop.render import Scene
 from game.desktop.session import ORACLE
@@ -60,13 +60,13 @@ class RaceMode(EpisodeMode):
                   ("Numpad 1-9", "move your robot"))
 
     def new_episode(self) -> Episode:
-        self.player = HumanRobot()
-        self.results: list[Result] = []
-        return self.session.episode(self.player, Minimax())
+        self.results: list[Result] = []  # filled when the race ends
+        return self.session.episode(HumanRobot(), Minimax())
 
     def handle(self, event: pygame.event.Event) -> bool:
-        if event.type == pygame.KEYDOWN and event.key in ROBOT_KEYS and not event.mod & pygame.KMOD_CTRL:
-            self.move(ROBOT_KEYS[event.key])
+        direction = direction_of(event, ROBOT_KEYS)
+        if direction is not None:
+            self.move(direction)
             return True
         return super().handle(event)
 
@@ -80,7 +80,9 @@ class RaceMode(EpisodeMode):
                                                               robot[1] + direction[1])):
             self.ui.notify("That way is blocked")
             return
-        self.player.direction = direction
+        player = episode.planner
+        assert isinstance(player, HumanRobot)
+        player.direction = direction
         self.stepper.step_move()
         self.changed()
 

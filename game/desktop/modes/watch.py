@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import time
+
 import pygame
 
 from game.desktop.keys import Binding
@@ -12,7 +14,8 @@ from game.engine.episode import Episode, Round
 #: Search events shown per second at each speed setting.
 SPEEDS = (1, 2, 5, 10, 25, 50, 100, 250, 500, 1000, 2500, 5000, 10000, 25000, 100000)
 DEFAULT_SPEED = 8
-MAX_EVENTS_PER_FRAME = 5000  # a cap so a very fast setting on a slow planner keeps frames going
+MAX_EVENTS_PER_FRAME = 5000  # however long the last frame took
+STEP_BUDGET_MS = 10.0  # planner time per frame, at most (checked every 64 events)
 N_FACTOR = 1.25
 
 
@@ -63,10 +66,12 @@ class WatchMode(EpisodeMode):
         if count <= 0:
             return
         self._budget -= count
-        shown = 0
-        while shown < count and not self.stepper.finished:
+        deadline = time.perf_counter() + STEP_BUDGET_MS / 1000.0
+        for shown in range(count):
+            if self.stepper.finished or (shown % 64 == 63 and time.perf_counter() > deadline):
+                self._budget = 0.0  # a slow planner slows the animation, not the window
+                break
             self.stepper.step_event()
-            shown += 1
         self.changed()
         if self.stepper.finished:
             self.playing = False

@@ -95,15 +95,22 @@ def layer_codes_window(
     overlay: SearchOverlay | None = None,
     robot_trail: CellSource = (),
     target_trail: CellSource = (),
+    pooled: np.ndarray | None = None,
 ) -> np.ndarray:
     """The codes of a window only, indexed [(x - x0) // step, (y - y0) // step].
 
     Large maps are drawn a screenful at a time: a sampled cell shows the grid at the sample,
     and every marked cell inside the window lands on the sample that covers it, so a robot or
-    an EXPANDED cell never disappears when zoomed out.
+    an EXPANDED cell never disappears when zoomed out. ``pooled``, the obstacles any-pooled
+    over step x step blocks (see :mod:`game.engine.pyramid`; x0 and y0 multiples of step),
+    shows a block as an obstacle when any of its cells is one, so thin walls stay visible.
     """
     x0, y0, x1, y1, step = window
-    codes = grid.blocked[x0:x1:step, y0:y1:step].astype(np.uint8)  # FREE = 0, OBSTACLE = 1
+    if pooled is None:
+        obstacles = grid.blocked[x0:x1:step, y0:y1:step]
+    else:
+        obstacles = pooled[x0 // step:-(-x1 // step), y0 // step:-(-y1 // step)]
+    codes = obstacles.astype(np.uint8)  # FREE = 0, OBSTACLE = 1
     if overlay is not None:
         _paint(codes, overlay.open, Layer.OPEN, window)
         _paint(codes, overlay.outer, Layer.OUTER, window)

@@ -42,3 +42,28 @@ def test_cells_given_as_arrays_are_painted():
     trail = np.array([[2, 2], [3, 2]])
     codes = layer_codes_window(grid, (0, 0), (9, 9), (0, 0, 10, 10, 1), robot_trail=trail)
     assert codes[2, 2] == codes[3, 2] == Layer.ROBOT_TRAIL
+
+
+def test_pooled_obstacles_keep_thin_walls_when_sampling():
+    from game.engine.pyramid import ObstaclePyramid
+
+    blocked = np.zeros((16, 16), bool)
+    blocked[:, 5] = True  # a wall one cell thick, missed by sampling every 4th row
+    grid = Grid(blocked)
+    window = (0, 0, 16, 16, 4)
+    sampled = layer_codes_window(grid, (0, 0), (15, 15), window)
+    pooled = layer_codes_window(grid, (0, 0), (15, 15), window,
+                                pooled=ObstaclePyramid(blocked).level(4))
+    assert not (sampled == Layer.OBSTACLE).any()
+    assert (pooled[1:3, 1] == Layer.OBSTACLE).all()
+
+
+def test_pyramid_levels_pool_every_block():
+    from game.engine.pyramid import ObstaclePyramid
+
+    blocked = random_obstacles(37, 21, 0.05, seed=1)
+    level = ObstaclePyramid(blocked).level(8)
+    assert level.shape == (5, 3)
+    for i in range(5):
+        for j in range(3):
+            assert level[i, j] == blocked[8 * i:8 * i + 8, 8 * j:8 * j + 8].any()

@@ -16,6 +16,7 @@ from game.desktop import palette
 from game.desktop.viewport import Rect, Viewport
 from game.engine.layers import Layer, Window, layer_codes_window
 from game.engine.overlay import SearchOverlay
+from game.engine.pyramid import ObstaclePyramid
 from planners.grid import Cell, Grid
 
 CROSS_ZOOM = 8.0  # from this many pixels per cell EXPANDED cells get the paper's x
@@ -56,6 +57,21 @@ class MapRenderer:
     def __init__(self) -> None:
         self._arrays = _Arrays()
         self._image: pygame.Surface | None = None
+        self._pyramid: tuple[Grid, ObstaclePyramid] | None = None
+        self._last_grid: Grid | None = None
+
+    def _pooled(self, grid: Grid, step: int) -> np.ndarray | None:
+        """Obstacles pooled for this step, from a pyramid kept for the current grid.
+
+        A grid seen for the first time is sampled instead: while a brush stroke changes the
+        grid every frame, building a pyramid per frame would make a big map crawl.
+        """
+        seen_before, self._last_grid = self._last_grid is grid, grid
+        if step == 1 or not seen_before:
+            return None
+        if self._pyramid is None or self._pyramid[0] is not grid:
+            self._pyramid = (grid, ObstaclePyramid(grid.blocked))
+        return self._pyramid[1].level(step)
 
     def _image_of(self, codes: np.ndarray) -> pygame.Surface:
         """The codes as an 8-bit image, y flipped so the top row is the largest y."""
@@ -86,7 +102,7 @@ class MapRenderer:
         arrays = self._prepared(scene)
         codes = layer_codes_window(
             scene.grid, scene.robot, scene.target, window, scene.overlay,
-            arrays.robot_trail, arrays.target_trail,
+            arrays.robot_trail, arrays.target_trail, self._pooled(scene.grid, window[4]),
         )
         if len(arrays.learned_levels):
             x0, y0, x1, y1, step = window

@@ -116,12 +116,12 @@ class Viewport:
     # -- what to draw -----------------------------------------------------------------------
 
     def window(self) -> Window:
-        """The visible cells, sampled so there is at most about one sample per pixel.
+        """The visible cells, sampled so there are at most about two samples per pixel.
 
-        ``x0`` and ``y0`` are multiples of the step, so samples stay on the same cells while
-        panning (no shimmer) and the sampled array is at most a screenful.
+        The step is a power of two (a level of the obstacle pyramid), and ``x0`` and ``y0`` are
+        multiples of it, so samples stay on the same blocks while panning (no shimmer).
         """
-        step = max(1, int(1.0 / self.zoom))
+        step = 1 if self.zoom >= 1.0 else 2 ** math.floor(math.log2(1.0 / self.zoom))
         s = self.screen
         left, top = self.to_world(s.left, s.top)
         right, bottom = self.to_world(s.left + s.width, s.top + s.height)

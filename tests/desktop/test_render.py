@@ -78,3 +78,16 @@ def test_a_zoomed_out_big_map_still_shows_robot_and_target():
     surface, view = _draw(scene, Rect(0, 0, 400, 400))  # 0.2 px per cell
     assert _at(surface, view, (10, 10)) == COLOURS[Layer.ROBOT]
     assert _at(surface, view, (1990, 1990)) == COLOURS[Layer.TARGET]
+
+
+def test_zoomed_out_thin_walls_stay_visible_once_the_grid_settles():
+    blocked = Grid.empty(400, 400).blocked.copy()
+    blocked[:, 201] = True  # one cell thick: sampling every 4th row would miss it
+    scene = Scene(Grid(blocked), robot=(10, 10), target=(390, 390))
+    surface = pygame.Surface((100, 100))
+    view = Viewport(scene.grid.shape, Rect(0, 0, 100, 100))
+    renderer = MapRenderer()
+    renderer.draw(surface, view, scene)
+    renderer.draw(surface, view, scene)
+    px, py = view.to_screen(100.5, 202.0)  # the middle of the 4 x 4 block holding the wall
+    assert tuple(surface.get_at((int(px), int(py))))[:3] == COLOURS[Layer.OBSTACLE]

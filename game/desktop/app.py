@@ -35,6 +35,7 @@ FPS = 60
 TOAST_MS = 6000
 ZOOM_STEP = 1.25
 PAN_STEP = 80  # pixels per Ctrl+arrow
+MIN_MAP_SIZE = 200
 
 
 class Clock(Protocol):
@@ -73,15 +74,13 @@ class App:
                  clock: Clock | None = None, start_mode: int = 1) -> None:
         pygame.display.init()  # not pygame.init(): the game has no sound to open
         pygame.font.init()
-        self.screen = screen if screen is not None else pygame.display.set_mode(WINDOW_SIZE)
+        self.screen = screen if screen is not None else pygame.display.set_mode(
+            WINDOW_SIZE, pygame.RESIZABLE)
         pygame.display.set_caption("Intercept")
         self.clock = clock if clock is not None else pygame.time.Clock()
         self.session = session
-        width, height = self.screen.get_size()
-        self.map_rect = Rect(0, 0, width - PANEL_WIDTH, height - STATUS_HEIGHT)
-        self.panel_rect = Rect(width - PANEL_WIDTH, 0, PANEL_WIDTH, height - STATUS_HEIGHT)
-        self.status_rect = Rect(0, height - STATUS_HEIGHT, width, STATUS_HEIGHT)
-        self.view = Viewport(session.editor.shape, self.map_rect)
+        self.view = Viewport(session.editor.shape, Rect(0, 0, *WINDOW_SIZE))
+        self.lay_out()
         self.text = TextPainter(18)
         self.panel = Panel(self.text)
         self.renderer = MapRenderer()
@@ -101,6 +100,20 @@ class App:
     @property
     def mode(self) -> Mode:
         return self.modes[self.active]
+
+    def lay_out(self) -> None:
+        """Place map, panel and status bar in the window's current size (also after a resize:
+        a projector's resolution is rarely the one the window opened with)."""
+        width, height = self.screen.get_size()
+        map_width = max(MIN_MAP_SIZE, width - PANEL_WIDTH)
+        map_height = max(MIN_MAP_SIZE, height - STATUS_HEIGHT)
+        self.map_rect = Rect(0, 0, map_width, map_height)
+        self.panel_rect = Rect(map_width, 0, PANEL_WIDTH, map_height)
+        self.status_rect = Rect(0, map_height, width, STATUS_HEIGHT)
+        resized = self.view.screen != self.map_rect
+        self.view.screen = self.map_rect
+        if resized:
+            self.view.fit()
 
     # -- services for the modes ---------------------------------------------------------------
 
@@ -136,6 +149,9 @@ class App:
     def handle(self, event: pygame.event.Event) -> None:
         if event.type == pygame.QUIT:
             self.action_quit()
+        elif event.type == pygame.VIDEORESIZE:
+            self.screen = pygame.display.get_surface() or self.screen
+            self.lay_out()
         elif self.confirming_quit:
             if event.type == pygame.KEYDOWN:
                 self.running = event.key != pygame.K_y

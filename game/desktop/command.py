@@ -40,7 +40,7 @@ def run(args: argparse.Namespace) -> int:
         driver = pygame.display.get_driver()
         if driver in HEADLESS_DRIVERS and os.environ.get("SDL_VIDEODRIVER") != driver:
             raise pygame.error("no display found")
-        screen = pygame.display.set_mode(WINDOW_SIZE)
+        screen = pygame.display.set_mode(WINDOW_SIZE, pygame.RESIZABLE)
     except pygame.error as error:
         pygame.display.quit()
         print(f"intercept play: cannot open a window ({error}); "

@@ -61,6 +61,14 @@ def test_tab_and_function_keys_switch_modes(make_app):
         assert app.mode.name == name
 
 
+def test_a_resized_window_is_laid_out_again(make_app):
+    app = make_app()
+    pygame.display.set_mode((1000, 700))
+    app.handle(pygame.event.Event(pygame.VIDEORESIZE, size=(1000, 700), w=1000, h=700))
+    assert app.view.screen.width == 1000 - 340 and app.status_rect.top == 700 - 26
+    app.frame(16)
+
+
 def test_zoom_and_pan_keys_move_the_view(make_app):
     app = make_app()
     zoom = app.view.zoom

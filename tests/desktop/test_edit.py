@@ -130,3 +130,16 @@ def test_line_cells_has_no_gaps():
     cells = line_cells((0, 0), (5, 2))
     assert cells[0] == (0, 0) and cells[-1] == (5, 2)
     assert all(max(abs(a[0] - b[0]), abs(a[1] - b[1])) == 1 for a, b in zip(cells, cells[1:]))
+
+
+def test_loading_a_scenario_takes_its_planner_too(make_app, tmp_path):
+    app, editor = _edit(make_app)
+    path = tmp_path / "rtaa.toml"
+    path.write_text(
+        '[map]\ninline = """\n....\n....\n"""\n[robot]\nstart = [0, 0]\n'
+        '[target]\nstart = [3, 1]\n[planner]\nname = "rtaa"\nn = 20\n'
+    )
+    app.mode.load(str(path))
+    assert app.session.planner_name == "rtaa" and app.session.planner_params == {"n": 20}
+    app.handle(key(pygame.K_F2))
+    assert app.mode.episode.planner.name == "rtaa" and app.mode.episode.world.grid.shape == (4, 2)

@@ -49,7 +49,8 @@ def test_space_plays_frames_until_paused_and_speed_changes(make_app):
     app.run(frames=10)
     assert watch.episode.moves == moves
     app.handle(key(pygame.K_UP))
-    assert watch.speed == 9 and app.mode.panel()[4][0].startswith("Speed: 1000")
+    assert watch.speed == 9
+    assert any(text.startswith("Speed: 1000 events/s") for text, _ in watch.panel())
 
 
 def test_restart_goes_back_to_the_start(make_app):

@@ -135,6 +135,7 @@ class WatchMode(EpisodeMode):
         lines: list[Line] = [
             ("Planner: " + session.planner_name, "title"),
             *[(f"  {k} = {v}", "text") for k, v in params.items()],
+            (f"Target: {session.editor.scenario.target_policy}", "text"),
             (f"Speed: {SPEEDS[self.speed]} events/s ({state})", "dim"),
             *self.status_lines(),
             (f"This move: {expansions} expansions, {ms:.2f} ms", "text"),

@@ -6,7 +6,7 @@ changed world the next time it looks and restarts its episode from it.
 
 from __future__ import annotations
 
-from collections.abc import Callable
+from collections.abc import Callable, Hashable
 from typing import Any
 
 from game.engine.editor import WorldEditor
@@ -52,6 +52,10 @@ class Session:
         if self._world is None:
             self._world = self.editor.world()
         return self._world
+
+    def setup(self) -> Hashable:
+        """What an episode is built from; when it changes, the modes restart theirs."""
+        return (self.world_version, self.planner_name, repr(sorted(self.planner_params.items())))
 
     def adopt_loaded_scenario(self) -> None:
         """After loading a scenario file, take its planner too."""

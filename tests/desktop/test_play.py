@@ -35,6 +35,14 @@ def test_evade_steers_the_target_and_keeps_the_best_score(make_app):
     assert evade.score == 0 and not evade.episode.finished
 
 
+def test_evade_chases_with_the_planner_chosen_in_watch(make_app):
+    app = make_app(mode=1)
+    while app.session.planner_name != "greedy":
+        app.handle(key(pygame.K_p))
+    app.handle(key(pygame.K_F3))
+    assert app.mode.episode.planner.name == "greedy"
+
+
 def test_race_moves_the_robot_ignores_walls_and_compares_afterwards(make_app, monkeypatch):
     monkeypatch.setattr(race, "planner_names", lambda: ["astar"])  # no oracle: skipped quietly
     app = make_app(small_scenario(CORRIDOR, (0, 1), (4, 1)), mode=3)

@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 from abc import ABC, abstractmethod
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Hashable, Sequence
 from typing import ClassVar, Protocol
 
 import pygame
@@ -71,7 +71,7 @@ class EpisodeMode(Mode):
 
     def __init__(self, session: Session, ui: UI) -> None:
         super().__init__(session, ui)
-        self._world_version = -1
+        self._setup: Hashable = None
         self.stepper = self._new_stepper()
         self._reported = False
 
@@ -79,7 +79,7 @@ class EpisodeMode(Mode):
     def new_episode(self) -> Episode: ...
 
     def _new_stepper(self) -> Stepper:
-        self._world_version = self.session.world_version
+        self._setup = self.session.setup()
         self._reported = False
         return Stepper(self.new_episode())
 
@@ -88,7 +88,7 @@ class EpisodeMode(Mode):
         return self.stepper.episode
 
     def activate(self) -> None:
-        if self._world_version != self.session.world_version:
+        if self._setup != self.session.setup():  # the world or the planner changed meanwhile
             self.rebuild()
 
     def rebuild(self) -> None:

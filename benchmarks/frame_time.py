@@ -41,18 +41,21 @@ def figures(samples: list[float]) -> str:
             f"max {max(samples):6.2f} ms")
 
 
-def measure(app: App, frames: int) -> tuple[list[float], list[float]]:
-    whole, drawing = [], []
+def measure(app: App, frames: int) -> dict[str, list[float]]:
+    """Per frame: wall time of the whole frame and of drawing, and the process's CPU time of
+    the whole frame (on a shared machine the wall time also counts waiting for a core)."""
+    figures: dict[str, list[float]] = {"whole frame": [], "drawing": [], "whole frame, CPU": []}
     for _ in range(frames):
-        started = time.perf_counter()
+        started, cpu = time.perf_counter(), time.process_time()
         app.mode.update(FRAME_MS)
         stepped = time.perf_counter()
         app.draw()
         pygame.display.flip()
         done = time.perf_counter()
-        whole.append((done - started) * 1000)
-        drawing.append((done - stepped) * 1000)
-    return whole, drawing
+        figures["whole frame"].append((done - started) * 1000)
+        figures["drawing"].append((done - stepped) * 1000)
+        figures["whole frame, CPU"].append((time.process_time() - cpu) * 1000)
+    return figures
 
 
 def main() -> None:
@@ -90,12 +93,16 @@ def main() -> None:
     }
     for name, arrange in views.items():
         arrange()
-        whole, drawing = measure(app, args.frames)
+        started = time.perf_counter()
+        app.draw()  # twice: the renderer builds the obstacle pyramid once a grid settles
+        app.draw()
+        print(f"{name}: first frames {(time.perf_counter() - started) * 1000:.0f} ms")
+        measured = measure(app, args.frames)
         sizes = watch.stepper.overlay.sizes()
-        print(f"{name}: step {app.view.window()[4]}, after {watch.episode.moves} moves, "
+        print(f"  sampling step {app.view.window()[4]}, after {watch.episode.moves} moves, "
               f"OPEN {sizes['open']} EXPANDED {sizes['expanded']} OUTER {sizes['outer']}")
-        print(f"  whole frame: {figures(whole)}")
-        print(f"  drawing:     {figures(drawing)}")
+        for label, samples in measured.items():
+            print(f"  {label + ':':18} {figures(samples)}")
     pygame.quit()
 
 

@@ -12,7 +12,7 @@ from typing import Protocol
 
 import pygame
 
-from game.desktop import export
+from game.desktop import export, palette
 from game.desktop.keys import Binding, dispatch
 from game.desktop.modes.base import EpisodeMode, Line, Mode
 from game.desktop.modes.edit import EditMode
@@ -269,7 +269,10 @@ class App:
     def draw(self) -> None:
         scene = self.mode.scene()
         self.renderer.draw(self.screen, self.view, scene)
-        _, hover_lines = self.hover(scene.grid)
+        cell, hover_lines = self.hover(scene.grid)
+        brush = self.mode.brush_at(cell) if cell is not None else None
+        if brush is not None:
+            self.outline(*brush)
         lines = self.mode.panel() + [("", "text")] + hover_lines
         self.panel.draw(self.screen, self.panel_rect, [m.name for m in self.modes], self.active,
                         lines)
@@ -286,6 +289,16 @@ class App:
             draw_help(self.screen, self.text, self.help_sections())
         if self.confirming_quit:
             draw_confirm(self.screen, self.text, "You have unsaved edits. Quit anyway?")
+
+    def outline(self, low: Cell, high: Cell) -> None:
+        """A frame around the cells from ``low`` to ``high`` (the brush under the mouse)."""
+        left, top = self.view.to_screen(low[0], high[1] + 1)
+        right, bottom = self.view.to_screen(high[0] + 1, low[1])
+        area = pygame.Rect(round(left), round(top), max(1, round(right - left)),
+                           max(1, round(bottom - top)))
+        self.screen.set_clip(self.map_rect.as_tuple())
+        pygame.draw.rect(self.screen, palette.ACCENT, area, 1)
+        self.screen.set_clip(None)
 
     def _take_screenshot(self, path: str) -> None:
         self._screenshot_to = None

@@ -24,17 +24,13 @@ STYLES: dict[str, palette.Colour] = {
 }
 
 
-def _rect(rect: Rect) -> pygame.Rect:
-    return pygame.Rect(rect.left, rect.top, rect.width, rect.height)
-
-
 class Panel:
     def __init__(self, painter: TextPainter) -> None:
         self.text = painter
 
     def draw(self, surface: pygame.Surface, rect: Rect, tabs: Sequence[str], active: int,
              lines: Sequence[Line]) -> None:
-        surface.fill(palette.PANEL, _rect(rect))
+        surface.fill(palette.PANEL, rect.as_tuple())
         x, y = rect.left + PADDING, rect.top + PADDING
         for index, tab in enumerate(tabs):
             label = f"F{index + 1} {tab}"
@@ -86,7 +82,7 @@ class Panel:
 
 def draw_status(surface: pygame.Surface, rect: Rect, painter: TextPainter, left: str,
                 error: bool, right: str) -> None:
-    surface.fill(palette.BACKGROUND, _rect(rect))
+    surface.fill(palette.BACKGROUND, rect.as_tuple())
     y = rect.top + (rect.height - painter.line_height) // 2 + 2
     colour = palette.WARNING if error else palette.TEXT
     painter.draw(surface, left, colour, rect.left + PADDING, y)

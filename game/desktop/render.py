@@ -114,8 +114,7 @@ class MapRenderer:
         return codes
 
     def draw(self, target: pygame.Surface, view: Viewport, scene: Scene) -> None:
-        area = pygame.Rect(view.screen.left, view.screen.top, view.screen.width,
-                           view.screen.height)
+        area = pygame.Rect(view.screen.as_tuple())
         target.fill(palette.BACKGROUND, area)
         window = view.window()
         x0, y0, x1, y1, _ = window

@@ -22,6 +22,10 @@ class Rect:
     width: int
     height: int
 
+    def as_tuple(self) -> tuple[int, int, int, int]:
+        """(left, top, width, height), what pygame.Rect takes."""
+        return (self.left, self.top, self.width, self.height)
+
     def contains(self, px: float, py: float) -> bool:
         return self.left <= px < self.left + self.width and self.top <= py < self.top + self.height
 

@@ -3,6 +3,7 @@
 import numpy as np
 import pygame
 
+from game.desktop import palette
 from game.desktop.modes.edit import EditMode, line_cells
 from tests.desktop.helpers import key, mouse, type_text
 
@@ -124,6 +125,17 @@ def test_editing_restarts_the_episode_from_the_new_world(make_app):
     app.handle(key(pygame.K_F2))
     assert app.mode.episode.moves == 0
     assert app.mode.episode.world.grid.blocked[cell]
+
+
+def test_the_brush_under_the_mouse_is_outlined(make_app):
+    app, editor = _edit(make_app)
+    app.handle(key(pygame.K_RIGHTBRACKET))
+    app.handle(key(pygame.K_RIGHTBRACKET))  # brush 3
+    assert app.mode.brush_at((10, 10)) == ((9, 9), (11, 11))
+    app.handle(mouse(pygame.MOUSEMOTION, app.view.cell_centre((10, 10))))
+    app.frame(16)
+    left, top = app.view.to_screen(9, 12)
+    assert tuple(app.screen.get_at((round(left) + 5, round(top))))[:3] == palette.ACCENT
 
 
 def test_line_cells_has_no_gaps():

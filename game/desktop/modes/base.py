@@ -59,6 +59,10 @@ class Mode(ABC):
     def values_at(self, cell: Cell) -> tuple[float, float, float] | None:
         return None
 
+    def brush_at(self, cell: Cell) -> tuple[Cell, Cell] | None:
+        """The lowest and highest cell a click at ``cell`` would change, for an outline."""
+        return None
+
     @abstractmethod
     def scene(self) -> Scene: ...
 

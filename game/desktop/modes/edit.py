@@ -198,6 +198,13 @@ class EditMode(Mode):
 
     # -- drawing ----------------------------------------------------------------------------
 
+    def brush_at(self, cell: Cell) -> tuple[Cell, Cell] | None:
+        cells = self.editor.brush_cells(cell, BRUSHES[self.brush])
+        if not cells:
+            return None
+        xs, ys = [c[0] for c in cells], [c[1] for c in cells]
+        return (min(xs), min(ys)), (max(xs), max(ys))
+
     def scene(self) -> Scene:
         world = self.session.world()
         robot, target = world.robot, world.target

@@ -43,6 +43,15 @@ def test_evade_chases_with_the_planner_chosen_in_watch(make_app):
     assert app.mode.episode.planner.name == "greedy"
 
 
+def test_a_planner_that_cannot_be_built_is_reported_and_the_mode_kept(make_app):
+    app = make_app(mode=1)
+    app.session.planner_params["n"] = "many"
+    app.handle(key(pygame.K_F3))
+    assert app.toast[1] and "'n'" in app.toast[0]
+    app.handle(key(pygame.K_UP))
+    app.frame(16)
+
+
 def test_race_moves_the_robot_ignores_walls_and_compares_afterwards(make_app, monkeypatch):
     monkeypatch.setattr(race, "planner_names", lambda: ["astar"])  # no oracle: skipped quietly
     app = make_app(small_scenario(CORRIDOR, (0, 1), (4, 1)), mode=3)

@@ -71,13 +71,14 @@ class Mode(ABC):
 
 
 class EpisodeMode(Mode):
-    """A mode that plays an episode on the edited world, rebuilt whenever the world changes."""
+    """A mode that plays an episode on the edited world, rebuilt whenever the world or the
+    planner changes."""
 
     def __init__(self, session: Session, ui: UI) -> None:
         super().__init__(session, ui)
         self._setup: Hashable = None
-        self.stepper = self._new_stepper()
         self._reported = False
+        self.stepper = self._new_stepper()
 
     @abstractmethod
     def new_episode(self) -> Episode: ...
@@ -96,8 +97,13 @@ class EpisodeMode(Mode):
             self.rebuild()
 
     def rebuild(self) -> None:
-        """A fresh episode from the current world and planner."""
-        self.stepper = self._new_stepper()
+        """A fresh episode from the current world and planner; a planner that cannot be built
+        (a bad parameter in a loaded scenario) is reported and the old episode kept."""
+        try:
+            self.stepper = self._new_stepper()
+        except ValueError as error:
+            self.ui.notify(str(error), error=True)
+            return
         self.changed()
 
     def changed(self) -> None:
@@ -131,7 +137,7 @@ class EpisodeMode(Mode):
     def status_lines(self) -> list[Line]:
         """Moves so far and how the episode stands."""
         episode = self.episode
-        lines: list[Line] = [("Moves so far: %d" % episode.moves, "text")]
+        lines: list[Line] = [(f"Moves so far: {episode.moves}", "text")]
         if episode.ending is None:
             lines.append(("Not caught yet", "dim"))
         elif episode.ending.caught:

@@ -49,12 +49,6 @@ class WatchMode(EpisodeMode):
     def new_episode(self) -> Episode:
         return self.session.episode(self.session.planner(), self.session.policy())
 
-    def rebuild(self) -> None:
-        try:
-            super().rebuild()
-        except ValueError as error:  # a bad planner parameter: keep the old episode
-            self.ui.notify(str(error), error=True)
-
     # -- pacing -----------------------------------------------------------------------------
 
     def update(self, elapsed_ms: float) -> None:

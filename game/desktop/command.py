@@ -7,7 +7,9 @@ import os
 import sys
 from pathlib import Path
 
-from intercept.options import add_world_arguments, scenario_from_args
+from game.desktop.session import DEFAULT_TIME_LIMIT, Session
+from game.engine.scores import ScoreBook
+from intercept.options import add_world_arguments, build_planner, scenario_from_args
 
 MODES = ("edit", "watch", "evade", "race")
 #: SDL drivers that draw nowhere. SDL falls back to "offscreen" when it finds no display; only
@@ -20,19 +22,17 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--mode", choices=MODES, default="watch", help="mode to open in")
     parser.add_argument("--scores", type=Path, metavar="FILE",
                         help="best-scores file (default $INTERCEPT_SCORES or the data directory)")
-    parser.add_argument("--time-limit", type=float, default=10.0, metavar="SECONDS",
-                        help="end the episode when one planning call takes longer (10)")
+    parser.add_argument("--time-limit", type=float, default=DEFAULT_TIME_LIMIT,
+                        metavar="SECONDS",
+                        help="end the episode when one planning call takes longer (%(default)s)")
 
 
 def run(args: argparse.Namespace) -> int:
     scenario = scenario_from_args(args)  # bad files and options are reported before a window opens
     os.environ.setdefault("PYGAME_HIDE_SUPPORT_PROMPT", "1")
-    import pygame
+    import pygame  # only now: a bad option is reported without loading SDL
 
     from game.desktop.app import WINDOW_SIZE, App
-    from game.desktop.session import Session
-    from game.engine.scores import ScoreBook
-    from intercept.options import build_planner
 
     build_planner(scenario)  # an unknown planner or bad parameter fails here, in one line
     try:

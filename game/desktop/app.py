@@ -50,7 +50,7 @@ class App:
         Binding((pygame.K_F4,), "switch", "F4", "Race mode", args=(3,)),
         Binding((pygame.K_TAB,), "next_mode", "Tab", "next mode"),
         Binding((pygame.K_h, pygame.K_QUESTION), "help", "H or ?", "this help"),
-        Binding((pygame.K_SLASH,), "help", "?", "this help", shift=True),
+        Binding((pygame.K_SLASH,), "help", "H or ?", "this help", shift=True),
         Binding((pygame.K_EQUALS, pygame.K_PLUS, pygame.K_KP_PLUS), "zoom", "+", "zoom in",
                 args=(ZOOM_STEP,)),
         Binding((pygame.K_MINUS, pygame.K_KP_MINUS), "zoom", "-", "zoom out",

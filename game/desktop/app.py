@@ -244,7 +244,7 @@ class App:
     def hover(self, grid: Grid) -> tuple[Cell | None, list[Line]]:
         """The cell under the mouse and its readout: what it is, and g/h/f if searched."""
         cell = self.view.cell_at(*self.mouse)
-        if cell is None:
+        if cell is None or not grid.in_bounds(cell):
             return None, []
         lines: list[Line] = [(f"Cell {cell}: {'obstacle' if grid.blocked[cell] else 'free'}",
                               "title")]
@@ -268,6 +268,7 @@ class App:
 
     def draw(self) -> None:
         scene = self.mode.scene()
+        self.view.resize_map(scene.grid.shape)  # a mode may still show an older world's size
         self.renderer.draw(self.screen, self.view, scene)
         cell, hover_lines = self.hover(scene.grid)
         brush = self.mode.brush_at(cell) if cell is not None else None

@@ -15,7 +15,7 @@ from game.engine.episode import Episode, Round
 SPEEDS = (1, 2, 5, 10, 25, 50, 100, 250, 500, 1000, 2500, 5000, 10000, 25000, 100000)
 DEFAULT_SPEED = 8
 MAX_EVENTS_PER_FRAME = 5000  # however long the last frame took
-STEP_BUDGET_MS = 10.0  # planner time per frame, at most (checked every 64 events)
+STEP_BUDGET_MS = 10.0  # planner time per frame, at most
 N_FACTOR = 1.25
 
 
@@ -61,8 +61,8 @@ class WatchMode(EpisodeMode):
             return
         self._budget -= count
         deadline = time.perf_counter() + STEP_BUDGET_MS / 1000.0
-        for shown in range(count):
-            if self.stepper.finished or (shown % 64 == 63 and time.perf_counter() > deadline):
+        for _ in range(count):
+            if self.stepper.finished or time.perf_counter() > deadline:
                 self._budget = 0.0  # a slow planner slows the animation, not the window
                 break
             self.stepper.step_event()

@@ -43,9 +43,10 @@ def _plugins() -> dict[str, Any]:
 
 
 def planner_names() -> list[str]:
-    """Every name :func:`planner_class` accepts (file paths aside), built-ins first."""
+    """Every name :func:`planner_class` accepts (file paths aside): built-ins, then plug-ins,
+    each alphabetically (registration order depends on what was imported first)."""
     _ensure_builtins()
-    return list(_BUILTIN) + sorted(set(_plugins()) - set(_BUILTIN))
+    return sorted(_BUILTIN) + sorted(set(_plugins()) - set(_BUILTIN))
 
 
 def planner_class(spec: str) -> type[Planner]:

@@ -1,0 +1,188 @@
+"""The map view: layer codes of the visible window, written into an 8-bit surface whose
+palette is the colour lookup table (far cheaper than building RGB arrays), scaled onto the
+screen. Nothing here is drawn per cell except the crosses when zoomed in, so a
+5000 x 5000 map costs the same per frame as a small one.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Hashable, Sequence
+from dataclasses import dataclass, field
+
+import numpy as np
+import pygame
+
+from game.desktop import palette
+from game.desktop.viewport import Rect, Viewport
+from game.engine.layers import Layer, Window, layer_codes_window
+from game.engine.overlay import SearchOverlay
+from game.engine.pyramid import ObstaclePyramid
+from planners.grid import Cell, Grid
+
+CROSS_ZOOM = 8.0  # from this many pixels per cell EXPANDED cells get the paper's x
+GRID_ZOOM = 14.0  # and from this many, thin grid lines
+MARKER_ZOOM = 6.0  # below this the robot and target get a marker bigger than their cell
+
+
+@dataclass
+class Scene:
+    """What one frame shows. ``version`` changes whenever the trails change (a mode passes its
+    episode and move count), so the renderer converts trails and learned values to arrays once
+    per change instead of once per frame."""
+
+    grid: Grid
+    robot: Cell
+    target: Cell
+    overlay: SearchOverlay | None = None
+    robot_trail: Sequence[Cell] = ()
+    target_trail: Sequence[Cell] = ()
+    other_trail: Sequence[Cell] = ()  # the planner's route in a race
+    version: Hashable = 0
+
+
+@dataclass
+class _Arrays:
+    key: Hashable = None
+    robot_trail: np.ndarray = field(default_factory=lambda: np.empty((0, 2), int))
+    target_trail: np.ndarray = field(default_factory=lambda: np.empty((0, 2), int))
+    learned_cells: np.ndarray = field(default_factory=lambda: np.empty((0, 2), int))
+    learned_levels: np.ndarray = field(default_factory=lambda: np.empty(0, np.uint8))
+
+
+def _cells(cells: Sequence[Cell] | dict[Cell, float]) -> np.ndarray:
+    return np.array(list(cells), dtype=np.int64).reshape(-1, 2)
+
+
+class MapRenderer:
+    def __init__(self) -> None:
+        self._arrays = _Arrays()
+        self._image: pygame.Surface | None = None
+        self._pyramid: tuple[Grid, ObstaclePyramid] | None = None
+        self._last_grid: Grid | None = None
+
+    def _pooled(self, grid: Grid, step: int) -> np.ndarray | None:
+        """Obstacles pooled for this step, from a pyramid kept for the current grid.
+
+        A grid seen for the first time is sampled instead: while a brush stroke changes the
+        grid every frame, building a pyramid per frame would make a big map crawl.
+        """
+        seen_before, self._last_grid = self._last_grid is grid, grid
+        if step == 1 or not seen_before:
+            return None
+        if self._pyramid is None or self._pyramid[0] is not grid:
+            self._pyramid = (grid, ObstaclePyramid(grid.blocked))
+        return self._pyramid[1].level(step)
+
+    def _image_of(self, codes: np.ndarray) -> pygame.Surface:
+        """The codes as an 8-bit image, y flipped so the top row is the largest y."""
+        if self._image is None or self._image.get_size() != codes.shape:
+            self._image = pygame.Surface(codes.shape, depth=8)
+            self._image.set_palette([tuple(int(v) for v in rgb) for rgb in palette.LOOKUP])
+        pygame.surfarray.blit_array(self._image, codes[:, ::-1])
+        return self._image
+
+    def _prepared(self, scene: Scene) -> _Arrays:
+        learned = scene.overlay.learned if scene.overlay is not None else {}
+        key = (scene.version, len(learned))
+        if self._arrays.key != key:
+            values = np.fromiter(learned.values(), dtype=float, count=len(learned))
+            levels = np.empty(0, np.uint8)
+            if len(values):
+                span = max(float(values.max() - values.min()), 1e-9)
+                scaled = (values - values.min()) / span * (palette.HEAT_LEVELS - 1)
+                levels = np.rint(scaled).astype(np.uint8)
+            self._arrays = _Arrays(
+                key, _cells(scene.robot_trail), _cells(scene.target_trail),
+                _cells(learned), levels,
+            )
+        return self._arrays
+
+    def codes(self, scene: Scene, window: Window) -> np.ndarray:
+        """Layer codes of the window with learned h tinting the free cells."""
+        arrays = self._prepared(scene)
+        codes = layer_codes_window(
+            scene.grid, scene.robot, scene.target, window, scene.overlay,
+            arrays.robot_trail, arrays.target_trail, self._pooled(scene.grid, window[4]),
+        )
+        if len(arrays.learned_levels):
+            x0, y0, x1, y1, step = window
+            xs, ys = arrays.learned_cells[:, 0], arrays.learned_cells[:, 1]
+            inside = (xs >= x0) & (xs < x1) & (ys >= y0) & (ys < y1)
+            sx, sy = (xs[inside] - x0) // step, (ys[inside] - y0) // step
+            free = codes[sx, sy] == Layer.FREE
+            codes[sx[free], sy[free]] = palette.HEAT_BASE + arrays.learned_levels[inside][free]
+        return codes
+
+    def draw(self, target: pygame.Surface, view: Viewport, scene: Scene) -> None:
+        area = pygame.Rect(view.screen.as_tuple())
+        target.fill(palette.BACKGROUND, area)
+        window = view.window()
+        x0, y0, x1, y1, _ = window
+        if x1 <= x0 or y1 <= y0:
+            return
+        codes = self.codes(scene, window)
+        image = self._image_of(codes)
+        rect = view.window_rect(window)
+        previous_clip = target.get_clip()
+        target.set_clip(area)
+        target.blit(pygame.transform.scale(image, (rect.width, rect.height)),
+                    (rect.left, rect.top))
+        if view.zoom >= GRID_ZOOM:
+            self._grid_lines(target, view, window, rect)
+        if scene.overlay is not None and view.zoom >= CROSS_ZOOM:
+            self._crosses(target, view, window, codes, scene.overlay.expanded)
+        if scene.other_trail:
+            points = [view.cell_centre(c) for c in scene.other_trail]
+            if len(points) > 1:
+                pygame.draw.lines(target, palette.RACE_TRAIL, False, points,
+                                  max(1, int(view.zoom / 4)))
+        self._map_outline(target, view)
+        for cell, layer in ((scene.target, Layer.TARGET), (scene.robot, Layer.ROBOT)):
+            self._marker(target, view, cell, palette.LAYER_COLOURS[layer])
+        target.set_clip(previous_clip)
+
+    @staticmethod
+    def _marker(target: pygame.Surface, view: Viewport, cell: Cell,
+                colour: palette.Colour) -> None:
+        """A dot when cells are too small to see, else a ring that stops short of the
+        neighbours' centres."""
+        if view.zoom < MARKER_ZOOM:
+            pygame.draw.circle(target, colour, view.cell_centre(cell), 4)
+        else:
+            pygame.draw.circle(target, colour, view.cell_centre(cell), round(view.zoom * 0.9), 2)
+
+    @staticmethod
+    def _map_outline(target: pygame.Surface, view: Viewport) -> None:
+        """Where the map ends: obstacles and the background are both dark."""
+        left, top = view.to_screen(0, view.map_size[1])
+        right, bottom = view.to_screen(view.map_size[0], 0)
+        pygame.draw.rect(target, palette.DIM_TEXT,
+                         (round(left) - 1, round(top) - 1, round(right - left) + 2,
+                          round(bottom - top) + 2), 1)
+
+    def _grid_lines(self, target: pygame.Surface, view: Viewport, window: Window,
+                    rect: Rect) -> None:
+        x0, y0, x1, y1, _ = window
+        for x in range(x0, x1 + 1):
+            px = round(view.to_screen(x, 0)[0])
+            pygame.draw.line(target, palette.GRID_LINE, (px, rect.top),
+                             (px, rect.top + rect.height))
+        for y in range(y0, y1 + 1):
+            py = round(view.to_screen(0, y)[1])
+            pygame.draw.line(target, palette.GRID_LINE, (rect.left, py),
+                             (rect.left + rect.width, py))
+
+    def _crosses(self, target: pygame.Surface, view: Viewport, window: Window,
+                 codes: np.ndarray, expanded: set[Cell]) -> None:
+        """The paper's x on each EXPANDED cell not covered by a higher layer (the robot, the
+        path); zoomed in this far the window is never sampled, so codes are per cell."""
+        x0, y0, x1, y1, _ = window
+        inset = max(2, round(view.zoom * 0.25))
+        width = max(1, round(view.zoom / 10))
+        for x, y in expanded:
+            if x0 <= x < x1 and y0 <= y < y1 and codes[x - x0, y - y0] == Layer.EXPANDED:
+                left, top = view.to_screen(x, y + 1)
+                l, t = round(left) + inset, round(top) + inset
+                r, b = round(left + view.zoom) - inset, round(top + view.zoom) - inset
+                pygame.draw.line(target, palette.CROSS, (l, t), (r, b), width)
+                pygame.draw.line(target, palette.CROSS, (l, b), (r, t), width)

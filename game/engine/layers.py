@@ -98,3 +98,61 @@ def render_text(codes: np.ndarray) -> str:
     """The codes as text, one line per y from the top (largest y) down, x to the right."""
     lookup = np.array([TEXT_SYMBOLS[layer] for layer in Layer])
     return "\n".join("".join(row) for row in lookup[codes.T[::-1]])
+
+
+def _paint_max(
+    codes: np.ndarray, cells: Iterable[Cell], layer: Layer, x0: int, y0: int, block: int
+) -> None:
+    """Raise the codes of the blocks holding ``cells`` to ``layer``; cells outside are skipped."""
+    cells = list(cells)
+    if not cells:
+        return
+    xs, ys = np.array(cells).T
+    bx, by = (xs - x0) // block, (ys - y0) // block
+    inside = (xs >= x0) & (ys >= y0) & (bx < codes.shape[0]) & (by < codes.shape[1])
+    np.maximum.at(codes, (bx[inside], by[inside]), np.uint8(layer))
+
+
+def layer_codes_window(
+    grid: Grid,
+    x0: int,
+    y0: int,
+    x1: int,
+    y1: int,
+    robot: Cell,
+    target: Cell,
+    overlay: SearchOverlay | None = None,
+    robot_trail: Iterable[Cell] = (),
+    target_trail: Iterable[Cell] = (),
+    block: int = 1,
+) -> np.ndarray:
+    """The codes of cells [x0, x1) x [y0, y1) only, optionally pooled into block x block squares.
+
+    A pooled square shows the topmost layer of its cells (codes are ordered by drawing priority,
+    so it is their maximum); squares at the far edges may be partly outside the window. Only the
+    window's slice of the grid and the overlay's cells are touched, so a view of a huge map costs
+    about its own size. With ``block=1`` it equals ``layer_codes(...)[x0:x1, y0:y1]``.
+    """
+    if not (0 <= x0 < x1 <= grid.width and 0 <= y0 < y1 <= grid.height) or block < 1:
+        raise ValueError(f"window [{x0}, {x1}) x [{y0}, {y1}) / {block} is not inside {grid!r}")
+    blocked = grid.blocked[x0:x1, y0:y1]
+    if block == 1:
+        codes = blocked.astype(np.uint8)
+    else:
+        width, height = -(-(x1 - x0) // block), -(-(y1 - y0) // block)
+        padded = np.zeros((width * block, height * block), dtype=bool)
+        padded[: x1 - x0, : y1 - y0] = blocked
+        codes = padded.reshape(width, block, height, block).any(axis=(1, 3)).astype(np.uint8)
+    if overlay is not None:
+        _paint_max(codes, overlay.open, Layer.OPEN, x0, y0, block)
+        _paint_max(codes, overlay.outer, Layer.OUTER, x0, y0, block)
+        _paint_max(codes, overlay.expanded, Layer.EXPANDED, x0, y0, block)
+    _paint_max(codes, target_trail, Layer.TARGET_TRAIL, x0, y0, block)
+    _paint_max(codes, robot_trail, Layer.ROBOT_TRAIL, x0, y0, block)
+    if overlay is not None:
+        _paint_max(codes, overlay.path, Layer.PATH, x0, y0, block)
+        if overlay.frontier is not None:
+            _paint_max(codes, [overlay.frontier], Layer.FRONTIER, x0, y0, block)
+    _paint_max(codes, [target], Layer.TARGET, x0, y0, block)
+    _paint_max(codes, [robot], Layer.ROBOT, x0, y0, block)
+    return codes

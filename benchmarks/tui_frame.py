@@ -1,0 +1,67 @@
+"""How long the terminal app's grid view takes to draw one frame of a huge map.
+
+Not a test: run ``PYTHONPATH=. python benchmarks/tui_frame.py [MAP]``. It times the pure path the
+widget uses (scene + viewport -> paint indices -> Strips) for a 200x60 view of map7 (5000x5000)
+at zoom 1 following the robot (from (1, 1): the scene table's (0, 0) is on map7's border wall), zoomed out by 8, and zoomed out to the whole map.
+"""
+
+from __future__ import annotations
+
+import argparse
+import statistics
+import time
+from pathlib import Path
+
+from game.engine.episode import Episode
+from game.engine.overlay import Stepper
+from planners.grid import Grid
+from planners.mapio import read_map
+from planners.registry import create_planner
+from planners.targets import create_policy
+from planners.world import World
+from tui.render import Scene, render_scene
+from tui.viewport import Viewport
+
+MAP7 = Path("/work/shared/maps/ece276b/map7.txt.gz")
+
+
+def time_frames(scene: Scene, view: Viewport, repeats: int) -> list[float]:
+    times = []
+    for _ in range(repeats):
+        started = time.perf_counter()
+        render_scene(scene, view)
+        times.append((time.perf_counter() - started) * 1000.0)
+    return times
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("map", nargs="?", type=Path, default=MAP7)
+    parser.add_argument("--size", default="200x60", help="view size in characters, COLSxROWS")
+    parser.add_argument("--repeats", type=int, default=30)
+    args = parser.parse_args()
+    cols, rows = (int(v) for v in args.size.split("x"))
+
+    started = time.perf_counter()
+    grid = Grid(read_map(args.map))
+    print(f"loaded {args.map.name} {grid.width}x{grid.height} in {time.perf_counter() - started:.1f} s")
+    episode = Episode(World(grid, (1, 1), (4998, 4998)), create_planner("limited-astar", n=300),
+                      create_policy("minimax"))
+    stepper = Stepper(episode)
+    for _ in range(20):
+        stepper.step_move()
+    stepper.step_events(500)  # a search half shown: OPEN, EXPANDED and a path to draw
+    scene = Scene(grid, episode.robot, episode.target, stepper.overlay,
+                  episode.trail("robot"), episode.trail("target"))
+    for label, zoom in (("zoom 1 (following the robot)", 1), ("zoom 8", 8), ("whole map", 0)):
+        view = Viewport(cols, rows)
+        view.set_zoom(zoom or view.fit_zoom(grid.width, grid.height), episode.robot)
+        if zoom == 0:
+            view.origin = (0, 0)
+        times = time_frames(scene, view, args.repeats)
+        print(f"{cols}x{rows} {label:30s} zoom {view.zoom:3d}: median {statistics.median(times):6.2f} ms,"
+              f" max {max(times):6.2f} ms over {args.repeats} frames")
+
+
+if __name__ == "__main__":
+    main()

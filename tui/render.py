@@ -1,0 +1,121 @@
+"""Pure drawing: a scene and a viewport in, rich Strips of half-block characters out.
+
+Each character shows two pixels with ``▀``: foreground = upper pixel, background = lower one.
+Pixels carry a *paint* index: 0 for outside the map, ``layer + 1`` for a Layer code, and
+``CURSOR`` for the editing cursor. Styles are built once per palette and pair of paints.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass
+from functools import lru_cache
+
+import numpy as np
+from rich.segment import Segment
+from rich.style import Style
+from textual.strip import Strip
+
+from game.engine.layers import Layer, layer_codes_window
+from game.engine.overlay import SearchOverlay
+from planners.grid import Cell, Grid
+from tui.viewport import Viewport
+
+HALF_BLOCK = "▀"
+VOID = 0
+CURSOR = len(Layer) + 1
+
+#: Colours per Layer, for dark and light themes; "void" is outside the map.
+PALETTES: dict[str, dict[str, str]] = {
+    "dark": {
+        "void": "#101418", "FREE": "#2b3038", "OBSTACLE": "#c8ccd4", "OPEN": "#2f7d4f",
+        "OUTER": "#8a5a9e", "EXPANDED": "#3d6fa8", "TARGET_TRAIL": "#8a4b36",
+        "ROBOT_TRAIL": "#2f8a8a", "PATH": "#e8c547", "FRONTIER": "#ff8c1a",
+        "TARGET": "#ff3b3b", "ROBOT": "#33d6ff", "cursor": "#ff00ff",
+    },
+    "light": {
+        "void": "#d0d4da", "FREE": "#f6f6f2", "OBSTACLE": "#30343c", "OPEN": "#8fd6a0",
+        "OUTER": "#c9a3dc", "EXPANDED": "#8db7e6", "TARGET_TRAIL": "#e0a890",
+        "ROBOT_TRAIL": "#8fd0d0", "PATH": "#d4a514", "FRONTIER": "#e06c00",
+        "TARGET": "#d81b1b", "ROBOT": "#0077b6", "cursor": "#c000c0",
+    },
+}
+
+
+def paint_colour(palette: str, paint: int) -> str:
+    colours = PALETTES[palette]
+    if paint == VOID:
+        return colours["void"]
+    if paint == CURSOR:
+        return colours["cursor"]
+    return colours[Layer(paint - 1).name]
+
+
+@lru_cache(maxsize=4096)
+def _segment(palette: str, upper: int, lower: int, length: int) -> Segment:
+    style = Style(color=paint_colour(palette, upper), bgcolor=paint_colour(palette, lower))
+    return Segment(HALF_BLOCK * length, style)
+
+
+@dataclass
+class Scene:
+    """What to draw: read-only references to the engine's state, never copies of it."""
+
+    grid: Grid
+    robot: Cell
+    target: Cell
+    overlay: SearchOverlay | None = None
+    robot_trail: Sequence[Cell] = ()
+    target_trail: Sequence[Cell] = ()
+    cursor: Cell | None = None
+
+
+def view_paints(scene: Scene, view: Viewport) -> np.ndarray:
+    """Paint indices of every pixel, indexed [col, pixel row] with pixel row 0 at the bottom."""
+    paints = np.zeros((view.cols, view.pixel_rows), dtype=np.uint8)
+    z = view.zoom
+    ox, oy = view.origin
+    span_x, span_y = view.span
+    x0, y0 = max(ox, 0), max(oy, 0)
+    x1, y1 = min(ox + span_x, scene.grid.width), min(oy + span_y, scene.grid.height)
+    if x0 >= x1 or y0 >= y1:
+        return paints
+    codes = layer_codes_window(
+        scene.grid, x0, y0, x1, y1, scene.robot, scene.target, scene.overlay,
+        scene.robot_trail, scene.target_trail, block=z,
+    )
+    px, py = (x0 - ox) // z, (y0 - oy) // z
+    paints[px : px + codes.shape[0], py : py + codes.shape[1]] = codes + 1
+    if scene.cursor is not None:
+        cx, cy = (scene.cursor[0] - ox) // z, (scene.cursor[1] - oy) // z
+        if 0 <= cx < view.cols and 0 <= cy < view.pixel_rows:
+            paints[cx, cy] = CURSOR
+    return paints
+
+
+def paints_to_strips(paints: np.ndarray, palette: str) -> list[Strip]:
+    """One Strip per character row from the top; runs of equal pairs share one Segment."""
+    cols, pixel_rows = paints.shape
+    padded = np.zeros((cols, pixel_rows + pixel_rows % 2), dtype=np.int32)
+    padded[:, :pixel_rows] = paints
+    strips = []
+    for top in range(padded.shape[1] - 1, 0, -2):
+        upper, lower = padded[:, top], padded[:, top - 1]
+        pairs = upper * 256 + lower
+        starts = np.flatnonzero(np.diff(pairs, prepend=-1))
+        ends = np.append(starts[1:], cols)
+        segments = [
+            _segment(palette, int(upper[s]), int(lower[s]), int(e - s))
+            for s, e in zip(starts, ends)
+        ]
+        strips.append(Strip(segments, cols))
+    return strips
+
+
+def render_scene(scene: Scene, view: Viewport, palette: str = "dark") -> list[Strip]:
+    return paints_to_strips(view_paints(scene, view), palette)
+
+
+def swatch(palette: str, layer: Layer) -> Style:
+    """The style of a legend swatch for ``layer``."""
+    return Style(color=paint_colour(palette, layer + 1))

@@ -1,0 +1,473 @@
+"""The Intercept terminal app: watch a planner chase the target, edit the world, or evade.
+
+The app owns the engine objects (a :class:`WorldEditor` for the world, an :class:`Episode`
+paced by a :class:`Stepper`) and turns keys, clicks and timer ticks into calls on them; widgets
+only draw what they are handed. Errors from user input or plug-in planners become notifications.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+from textual import on
+from textual.app import App, ComposeResult
+from textual.binding import Binding
+from textual.containers import Horizontal, VerticalScroll
+from textual.reactive import reactive
+from textual.timer import Timer
+from textual.widgets import Footer, Header, Markdown
+
+from game.engine.editor import WorldEditor
+from game.engine.episode import Episode, make_clock
+from game.engine.overlay import Stepper
+from planners.protocol import Planner
+from planners.registry import convert_parameter, create_planner, planner_class
+from planners.scenario import Scenario
+from planners.targets import Steered, TargetPolicy, create_policy
+from tui.commands import InterceptCommands
+from tui.grid_view import GridView
+from tui.panels import Legend, SettingsPanel, StatsPanel, planner_explanation
+from tui.render import Scene
+from tui.screens import ConfirmQuitScreen, HelpScreen, PathScreen
+
+TICKS_PER_SECOND = 20
+MAX_MOVES_PER_TICK = 5
+
+
+@dataclass(frozen=True)
+class Speed:
+    """How fast play runs: so many search events, or whole moves, per second."""
+
+    rate: float
+    unit: str  # "event" or "move"
+
+    @property
+    def label(self) -> str:
+        return f"{self.rate:g} {self.unit}s/s"
+
+
+SPEEDS = (
+    Speed(2, "event"), Speed(10, "event"), Speed(50, "event"), Speed(250, "event"),
+    Speed(1000, "event"), Speed(5000, "event"), Speed(2, "move"), Speed(10, "move"),
+    Speed(20, "move"), Speed(100, "move"),
+)
+DEFAULT_SPEED = 4
+
+WATCH_ACTIONS = {"play", "step_event", "step_move", "back", "slower", "faster", "restart"}
+EDIT_ACTIONS = {"toggle_wall", "place_robot", "place_target", "generate", "clear", "undo", "redo"}
+
+ARROWS = [
+    Binding(key, f"arrow({dx}, {dy})", "", show=False)
+    for key, dx, dy in (("up", 0, 1), ("down", 0, -1), ("left", -1, 0), ("right", 1, 0))
+]
+
+
+class InterceptApp(App[None]):
+    """Watch, edit and evade on one world."""
+
+    TITLE = "Intercept"
+    CSS_PATH = "app.tcss"
+    COMMANDS = App.COMMANDS | {InterceptCommands}
+
+    BINDINGS = [
+        Binding("space", "play", "Play/Pause"),
+        Binding("s", "step_event", "Event", tooltip="Reveal one search event"),
+        Binding("m", "step_move", "Move", tooltip="Finish the search and play the move"),
+        Binding("b,backspace", "back", "Back", tooltip="Back one move"),
+        Binding("left_square_bracket", "slower", "Slower"),
+        Binding("right_square_bracket", "faster", "Faster"),
+        Binding("r", "restart", "Restart", show=False),
+        Binding("space", "toggle_wall", "Wall", tooltip="Toggle the obstacle under the cursor"),
+        Binding("r", "place_robot", "Robot", tooltip="Put the robot at the cursor"),
+        Binding("t", "place_target", "Target", tooltip="Put the target at the cursor"),
+        Binding("g", "generate('random')", "Random", tooltip="Random obstacles"),
+        Binding("z", "generate('maze')", "Maze", tooltip="Generate a maze"),
+        Binding("x", "clear", "Clear map", show=False),
+        Binding("u", "undo", "Undo", show=False),
+        Binding("y", "redo", "Redo", show=False),
+        Binding("e", "toggle_edit", "Edit", tooltip="Edit the world / back to watching"),
+        Binding("v", "toggle_evade", "Evade", tooltip="You are the target: steer with arrows"),
+        Binding("n", "toggle_narration", "Narration", show=False),
+        Binding("ctrl+s", "save", "Save", show=False),
+        Binding("ctrl+o", "load", "Load", show=False),
+        Binding("ctrl+t", "change_theme", "Theme", show=False),
+        Binding("escape", "focus_grid", "Focus grid", show=False),
+        Binding("question_mark,f1", "help", "Help"),
+        Binding("q", "quit", "Quit"),
+        *ARROWS,
+    ]
+
+    mode: reactive[str] = reactive("watch", bindings=True, init=False)
+    playing: reactive[bool] = reactive(False, bindings=True, init=False)
+
+    def __init__(self, scenario: Scenario, lesson: str | None = None) -> None:
+        super().__init__()
+        self.editor = WorldEditor(scenario)
+        self.lesson = lesson
+        self.speed_index = DEFAULT_SPEED
+        self.cursor = scenario.world.robot
+        self._stroke_obstacle: bool | None = None
+        self._budget = 0.0
+        self._timer: Timer | None = None
+        self._planner = create_planner(scenario.planner, **scenario.planner_params)
+        self._policy = create_policy(scenario.target_policy, **scenario.policy_params)
+        self._new_episode()
+
+    # -- building the episode ------------------------------------------------------------
+
+    @property
+    def scenario(self) -> Scenario:
+        return self.editor.scenario
+
+    @property
+    def episode(self) -> Episode:
+        return self.stepper.episode
+
+    def _new_episode(self) -> None:
+        """A fresh episode on the edited world with the current planner and policy."""
+        scenario = self.scenario
+        policy = Steered() if self.mode == "evade" else self._policy
+        episode = Episode(self.editor.world(), self._planner, policy,
+                          clock=make_clock(scenario.clock), max_moves=scenario.max_moves,
+                          seed=scenario.seed)
+        self.stepper = Stepper(episode)
+        self._announced = None
+        self._budget = 0.0
+
+    def compose(self) -> ComposeResult:
+        yield Header()
+        with Horizontal(id="body"):
+            yield GridView(id="grid")
+            with VerticalScroll(id="sidebar"):
+                yield StatsPanel(id="stats")
+                yield SettingsPanel(self.scenario.planner, self.scenario.planner_params,
+                                    self.scenario.target_policy)
+                yield Legend(id="legend")
+            with VerticalScroll(id="narration"):
+                yield Markdown(self._narration_text(), id="narration-text")
+        yield Footer()
+
+    def on_mount(self) -> None:
+        self._timer = self.set_interval(1 / TICKS_PER_SECOND, self._tick, pause=True)
+        self.query_one("#narration").display = self.lesson is not None
+        self.query_one(GridView).focus()
+        self._refresh_view()
+
+    def _narration_text(self) -> str:
+        return self.lesson if self.lesson is not None else planner_explanation(type(self._planner))
+
+    # -- drawing -------------------------------------------------------------------------
+
+    def _scene(self) -> Scene:
+        episode = self.episode
+        if self.mode == "edit":
+            return Scene(episode.world.grid, episode.robot, episode.target, cursor=self.cursor)
+        return Scene(episode.world.grid, episode.robot, episode.target, self.stepper.overlay,
+                     episode.trail("robot"), episode.trail("target"))
+
+    def _refresh_view(self) -> None:
+        self.query_one(GridView).show(self._scene())
+        self.query_one(StatsPanel).show(self.stepper, self.mode, SPEEDS[self.speed_index].label)
+        self.sub_title = f"{self.scenario.planner} vs {self.episode.policy.name} ({self.mode})"
+        self._announce_if_ended()
+
+    def _announce_if_ended(self) -> None:
+        """Tell the user once how the episode ended (a planner error included) and stop."""
+        ending = self.episode.ending
+        if ending is not None and ending is not self._announced:
+            self._announced = ending
+            self.playing = False
+            if ending.caught:
+                self.notify(f"Caught! {ending.reason}", title="Intercept")
+            else:
+                self.notify(ending.reason, title="Episode ended", severity="error")
+
+    # -- modes ---------------------------------------------------------------------------
+
+    def check_action(self, action: str, parameters: tuple[object, ...]) -> bool | None:
+        if action in WATCH_ACTIONS:
+            return self.mode != "edit"
+        if action in EDIT_ACTIONS:
+            return self.mode == "edit"
+        return True
+
+    def watch_mode(self, old: str, new: str) -> None:
+        self.playing = False
+        if "evade" in (old, new):
+            self._new_episode()
+        if new == "edit":
+            self.cursor = self.episode.robot
+        self._refresh_view()
+
+    def watch_playing(self, playing: bool) -> None:
+        if self._timer is None:
+            return
+        if playing:
+            self._timer.resume()
+        else:
+            self._timer.pause()
+
+    def action_toggle_edit(self) -> None:
+        self.mode = "watch" if self.mode == "edit" else "edit"
+
+    def action_toggle_evade(self) -> None:
+        self.mode = "watch" if self.mode == "evade" else "evade"
+        if self.mode == "evade":
+            self.notify("You are the target: arrow keys move it, the robot replies.")
+
+    def action_toggle_narration(self) -> None:
+        pane = self.query_one("#narration")
+        pane.display = not pane.display
+
+    def action_focus_grid(self) -> None:
+        self.query_one(GridView).focus()
+
+    def action_help(self) -> None:
+        self.push_screen(HelpScreen(self.help_markdown()))
+
+    def help_markdown(self) -> str:
+        """The key reference, from the bindings so it cannot drift from them."""
+        lines = ["# Intercept", "",
+                 "A robot replans its search before every move to catch a moving target.",
+                 "Shift+arrows or the mouse wheel pan, right-drag pans, `+`/`-` zoom, "
+                 "`0` fits the map, `f` follows the robot. Ctrl+P opens the command palette.", "",
+                 "| key | action |", "|---|---|"]
+        for binding in self.BINDINGS:
+            if isinstance(binding, Binding) and binding.description:
+                keys = binding.key.replace(",", ", ")
+                lines.append(f"| `{keys}` | {binding.description} |")
+        lines += ["", "Arrows: pan (watch), steer the target (evade), move the cursor (edit)."]
+        return "\n".join(lines)
+
+    # -- watching ------------------------------------------------------------------------
+
+    def action_play(self) -> None:
+        if self.episode.finished:
+            self.notify("The episode has ended: r restarts, b goes back.", severity="warning")
+            return
+        self.playing = not self.playing
+
+    def _tick(self) -> None:
+        speed = SPEEDS[self.speed_index]
+        self._budget += speed.rate / TICKS_PER_SECOND
+        count = int(self._budget)
+        self._budget -= count
+        if count == 0:
+            return
+        if speed.unit == "event":
+            self.stepper.step_events(count)
+        else:
+            for _ in range(min(count, MAX_MOVES_PER_TICK)):
+                if self.stepper.step_move() is None:
+                    break
+        self._refresh_view()
+
+    def action_step_event(self) -> None:
+        self.playing = False
+        self.stepper.step_event()
+        self._refresh_view()
+
+    def action_step_move(self) -> None:
+        self.playing = False
+        self.stepper.step_move()
+        self._refresh_view()
+
+    def action_back(self) -> None:
+        self.playing = False
+        self.stepper.back()
+        self._announced = None
+        self._refresh_view()
+
+    def action_restart(self) -> None:
+        self.playing = False
+        self.stepper.restart()
+        self._announced = None
+        self._refresh_view()
+
+    def action_slower(self) -> None:
+        self.speed_index = max(0, self.speed_index - 1)
+        self._refresh_view()
+
+    def action_faster(self) -> None:
+        self.speed_index = min(len(SPEEDS) - 1, self.speed_index + 1)
+        self._refresh_view()
+
+    def action_arrow(self, dx: int, dy: int) -> None:
+        grid = self.query_one(GridView)
+        if self.mode == "edit":
+            x, y = self.cursor[0] + dx, self.cursor[1] + dy
+            if self.editor.in_bounds((x, y)):
+                self.cursor = (x, y)
+                grid.reveal(self.cursor)
+                self._refresh_view()
+        elif self.mode == "evade":
+            policy = self.episode.policy
+            assert isinstance(policy, Steered)
+            policy.press((dx, dy))
+            if not self.playing:
+                self.stepper.step_move()
+                self._refresh_view()
+        else:
+            grid.action_pan(dx, dy)
+
+    # -- settings ------------------------------------------------------------------------
+
+    @on(SettingsPanel.Changed)
+    def settings_changed(self, event: SettingsPanel.Changed) -> None:
+        try:
+            self._apply_settings(event.planner, event.params, event.policy)
+        except ValueError as error:
+            self.notify(str(error), title="Settings not applied", severity="error")
+
+    def _apply_settings(self, name: str, params: dict[str, Any], policy_name: str) -> None:
+        """Build the new planner and policy first, so a bad value changes nothing."""
+        cls = planner_class(name)
+        converted = {key: convert_parameter(cls, key, value) for key, value in params.items()}
+        planner = create_planner(name, **converted)
+        policy = self._policy if policy_name == "keyboard" else create_policy(policy_name)
+        scenario = self.scenario
+        scenario.planner, scenario.planner_params = name, converted
+        if policy_name != "keyboard":
+            scenario.target_policy, scenario.policy_params = policy_name, {}
+        self._use(planner, policy)
+        if policy_name == "keyboard":
+            self.mode = "evade"
+        elif self.mode == "evade":
+            self.mode = "watch"
+
+    def _use(self, planner: Planner, policy: TargetPolicy) -> None:
+        self._planner, self._policy = planner, policy
+        self._new_episode()
+        if self.lesson is None:
+            self.query_one("#narration-text", Markdown).update(self._narration_text())
+        self._refresh_view()
+
+    # -- editing -------------------------------------------------------------------------
+
+    def _edited(self) -> None:
+        """The world changed: start a fresh episode on it."""
+        self._new_episode()
+        self._refresh_view()
+
+    def action_toggle_wall(self) -> None:
+        if self.editor.paint([self.cursor], obstacle=not self.editor.blocked[self.cursor]):
+            self._edited()
+
+    def action_place_robot(self) -> None:
+        self._place("robot")
+
+    def action_place_target(self) -> None:
+        self._place("target")
+
+    def _place(self, who: str) -> None:
+        if self.editor.place(who, self.cursor):
+            self._edited()
+        else:
+            self.notify(f"The {who} needs a free cell apart from the other one.",
+                        severity="warning")
+
+    def action_generate(self, kind: str) -> None:
+        self.editor.generate(kind, seed=self.scenario.seed + len(self.editor.recent))
+        self._edited()
+
+    def action_clear(self) -> None:
+        self.editor.clear()
+        self._edited()
+
+    def action_undo(self) -> None:
+        if self.editor.undo():
+            self._edited()
+
+    def action_redo(self) -> None:
+        if self.editor.redo():
+            self._edited()
+
+    @on(GridView.CellPressed)
+    def cell_pressed(self, event: GridView.CellPressed) -> None:
+        if self.mode != "edit":
+            return
+        self.cursor = event.cell
+        self._stroke_obstacle = not bool(self.editor.blocked[event.cell])
+        self.editor.begin_stroke()
+        self._paint_stroke(event.cell)
+
+    @on(GridView.CellDragged)
+    def cell_dragged(self, event: GridView.CellDragged) -> None:
+        if self.mode == "edit" and self._stroke_obstacle is not None:
+            self.cursor = event.cell
+            self._paint_stroke(event.cell)
+
+    @on(GridView.DragEnded)
+    def drag_ended(self) -> None:
+        if self._stroke_obstacle is not None:
+            self.editor.end_stroke()
+            self._stroke_obstacle = None
+
+    def _paint_stroke(self, cell: tuple[int, int]) -> None:
+        assert self._stroke_obstacle is not None
+        if self.editor.paint([cell], obstacle=self._stroke_obstacle):
+            self._edited()
+        else:
+            self._refresh_view()
+
+    @on(GridView.CellHovered)
+    def cell_hovered(self, event: GridView.CellHovered) -> None:
+        values = None if event.cell is None else self.stepper.overlay.values_at(event.cell)
+        where = "" if event.cell is None else f"  {event.cell}"
+        readout = "" if values is None else "  g={:.1f} h={:.1f} f={:.1f}".format(*values)
+        self.sub_title = (f"{self.scenario.planner} vs {self.episode.policy.name} "
+                          f"({self.mode}){where}{readout}")
+
+    # -- files ---------------------------------------------------------------------------
+
+    def _default_path(self) -> str:
+        recent = self.editor.recent[0] if self.editor.recent else self.scenario.map_path
+        return str(recent) if recent is not None else "map.txt"
+
+    def action_save(self) -> None:
+        self.push_screen(PathScreen("Save the map (.txt, .map, .png) or scenario (.toml) to:",
+                                    self._default_path()), self.save_to)
+
+    def action_load(self) -> None:
+        self.push_screen(PathScreen("Load a map or scenario from:", self._default_path()),
+                         self.load_from)
+
+    def save_to(self, path: str | None) -> None:
+        if path is None:
+            return
+        try:
+            self.editor.save(path)
+        except (ValueError, OSError) as error:
+            self.notify(str(error), title="Not saved", severity="error")
+            return
+        self.notify(f"Saved {path}")
+
+    def load_from(self, path: str | None) -> None:
+        if path is None:
+            return
+        try:
+            self.editor.load(path)
+        except (ValueError, OSError) as error:
+            self.notify(str(error), title="Not loaded", severity="error")
+            return
+        try:
+            planner = create_planner(self.scenario.planner, **self.scenario.planner_params)
+            policy = create_policy(self.scenario.target_policy, **self.scenario.policy_params)
+        except ValueError as error:
+            self.notify(f"{error}; keeping the current planner and target", severity="error")
+            planner, policy = self._planner, self._policy
+        self.cursor = self.editor.robot
+        self._use(planner, policy)
+        self.run_worker(self.query_one(SettingsPanel).show(
+            self.scenario.planner, self.scenario.planner_params, self.scenario.target_policy))
+        self.notify(f"Loaded {Path(path).name}")
+
+    # -- quitting ------------------------------------------------------------------------
+
+    async def action_quit(self) -> None:
+        if not self.editor.dirty:
+            self.exit()
+            return
+        self.push_screen(ConfirmQuitScreen(), lambda quit_: self.exit() if quit_ else None)

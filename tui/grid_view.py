@@ -1,0 +1,201 @@
+"""The grid widget: a viewport over the world, drawn with the Line API from numpy arrays.
+
+It keeps only view state (origin, zoom, following) and the Strips of the last frame; the world it
+draws arrives as a :class:`~tui.render.Scene` through :meth:`GridView.show`. Mouse presses and
+drags on cells go up as messages; what they mean (painting, nothing) is the app's business.
+"""
+
+from __future__ import annotations
+
+from textual import events
+from textual.binding import Binding
+from textual.message import Message
+from textual.strip import Strip
+from textual.widget import Widget
+
+from planners.grid import Cell
+from tui.render import Scene, render_scene
+from tui.viewport import ZOOMS, Viewport
+
+PAN_STEP = 4
+
+
+class GridView(Widget, can_focus=True):
+    """Half-block picture of the scene; follows the robot unless the user pans away."""
+
+    BINDINGS = [
+        Binding("shift+left", "pan(-1, 0)", "Pan", show=False),
+        Binding("shift+right", "pan(1, 0)", "Pan", show=False),
+        Binding("shift+up", "pan(0, 1)", "Pan", show=False),
+        Binding("shift+down", "pan(0, -1)", "Pan", show=False),
+        Binding("plus,equals_sign", "zoom(-1)", "Zoom in", show=False),
+        Binding("minus", "zoom(1)", "Zoom out", show=False),
+        Binding("0", "fit", "Fit map", show=False),
+        Binding("f", "follow", "Follow robot", show=False),
+    ]
+
+    class CellPressed(Message):
+        """A mouse button went down on ``cell`` (button 1 = left)."""
+
+        def __init__(self, cell: Cell, button: int) -> None:
+            super().__init__()
+            self.cell, self.button = cell, button
+
+    class CellDragged(Message):
+        """The mouse moved onto ``cell`` with the left button held."""
+
+        def __init__(self, cell: Cell) -> None:
+            super().__init__()
+            self.cell = cell
+
+    class DragEnded(Message):
+        """The left button went up after a press on the grid."""
+
+    class CellHovered(Message):
+        """The mouse is over ``cell`` (None: off the map)."""
+
+        def __init__(self, cell: Cell | None) -> None:
+            super().__init__()
+            self.cell = cell
+
+    def __init__(self, *, id: str | None = None) -> None:
+        super().__init__(id=id)
+        self.viewport = Viewport()
+        self.following = True
+        self.scene: Scene | None = None
+        self._strips: list[Strip] | None = None
+        self._dragging: int | None = None
+        self._pan_from: tuple[int, int] | None = None
+
+    # -- drawing ---------------------------------------------------------------------------
+
+    def show(self, scene: Scene) -> None:
+        """Draw a new scene (follows the robot if following)."""
+        first = self.scene is None
+        self.scene = scene
+        if first:
+            self._place(recentre=True)
+        elif self.following:
+            self._place(recentre=False)
+        self._redraw()
+
+    def _place(self, recentre: bool) -> None:
+        """Centre a map that fits in the view; otherwise keep the robot in view."""
+        assert self.scene is not None
+        grid = self.scene.grid
+        span_x, span_y = self.viewport.span
+        if span_x >= grid.width and span_y >= grid.height:
+            self.viewport.centre_on((grid.width // 2, grid.height // 2))
+        elif recentre:
+            self.viewport.centre_on(self.scene.robot)
+        else:
+            self.viewport.follow(self.scene.robot)
+
+    def _redraw(self) -> None:
+        self._strips = None
+        self.refresh()
+
+    def _palette(self) -> str:
+        return "dark" if self.app.current_theme.dark else "light"
+
+    def on_mount(self) -> None:
+        self.app.theme_changed_signal.subscribe(self, lambda _theme: self._redraw())
+
+    def on_resize(self, event: events.Resize) -> None:
+        centre = self.viewport.centre()
+        self.viewport.cols, self.viewport.rows = max(1, event.size.width), max(1, event.size.height)
+        if self.scene is not None and self.following:
+            self._place(recentre=True)
+        else:
+            self.viewport.centre_on(centre)
+        self._redraw()
+
+    def render_line(self, y: int) -> Strip:
+        if self.scene is None:
+            return Strip.blank(self.size.width)
+        if self._strips is None:
+            self._strips = render_scene(self.scene, self.viewport, self._palette())
+        return self._strips[y] if y < len(self._strips) else Strip.blank(self.size.width)
+
+    # -- view actions ----------------------------------------------------------------------
+
+    def action_pan(self, dx: int, dy: int) -> None:
+        self.following = False
+        self.viewport.pan(dx * PAN_STEP, dy * PAN_STEP)
+        self._redraw()
+
+    def action_zoom(self, direction: int) -> None:
+        index = ZOOMS.index(self.viewport.zoom) + direction
+        if 0 <= index < len(ZOOMS):
+            keep = self.scene.robot if self.scene and self.following else self.viewport.centre()
+            self.viewport.set_zoom(ZOOMS[index], keep)
+            self._redraw()
+
+    def action_fit(self) -> None:
+        """Zoom out just enough to show the whole map."""
+        if self.scene is not None:
+            grid = self.scene.grid
+            self.viewport.set_zoom(self.viewport.fit_zoom(grid.width, grid.height),
+                                   (grid.width // 2, grid.height // 2))
+            self.following = False
+            self._redraw()
+
+    def action_follow(self) -> None:
+        self.following = True
+        if self.scene is not None:
+            self._place(recentre=True)
+        self._redraw()
+
+    def reveal(self, cell: Cell) -> None:
+        """Pan so ``cell`` is in view (the editing cursor)."""
+        if self.viewport.follow(cell, margin=0.0):
+            self.following = False
+            self._redraw()
+
+    # -- mouse -----------------------------------------------------------------------------
+
+    def cell_at(self, x: int, y: int, upper: bool = True) -> Cell | None:
+        """The map cell under widget position (x, y), or None outside the map."""
+        cell = self.viewport.cell_at(x, y, upper)
+        if self.scene is None or not self.scene.grid.in_bounds(cell):
+            return None
+        return cell
+
+    def on_mouse_down(self, event: events.MouseDown) -> None:
+        if event.button == 1:
+            cell = self.cell_at(event.x, event.y)
+            if cell is not None:
+                self._dragging = 1
+                self.capture_mouse()
+                self.post_message(self.CellPressed(cell, event.button))
+        else:
+            self._pan_from = (event.x, event.y)
+            self.capture_mouse()
+
+    def on_mouse_move(self, event: events.MouseMove) -> None:
+        cell = self.cell_at(event.x, event.y)
+        if self._dragging is not None and cell is not None:
+            self.post_message(self.CellDragged(cell))
+        elif self._pan_from is not None:
+            dx, dy = self._pan_from[0] - event.x, 2 * (event.y - self._pan_from[1])
+            self._pan_from = (event.x, event.y)
+            if dx or dy:
+                self.following = False
+                self.viewport.pan(dx, dy)
+                self._redraw()
+        else:
+            self.post_message(self.CellHovered(cell))
+
+    def on_mouse_up(self, event: events.MouseUp) -> None:
+        if self._dragging is not None:
+            self.post_message(self.DragEnded())
+        self._dragging = self._pan_from = None
+        self.release_mouse()
+
+    def on_mouse_scroll_up(self, event: events.MouseScrollUp) -> None:
+        event.stop()
+        self.action_pan(*((-1, 0) if event.shift else (0, 1)))
+
+    def on_mouse_scroll_down(self, event: events.MouseScrollDown) -> None:
+        event.stop()
+        self.action_pan(*((1, 0) if event.shift else (0, -1)))

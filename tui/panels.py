@@ -1,0 +1,187 @@
+"""Side panels: settings (planner, parameters, target policy), live stats, legend, narration.
+
+Panels show state they are handed and report the user's choices as messages; they never drive
+the episode themselves.
+"""
+
+from __future__ import annotations
+
+import inspect
+from typing import Any
+
+from rich.table import Table
+from rich.text import Text
+from textual.app import ComposeResult
+from textual.containers import Vertical
+from textual.message import Message
+from textual.widgets import Input, Label, Select, Static
+
+from game.engine.layers import LEGEND, Layer
+from game.engine.overlay import Stepper
+from planners.protocol import Planner
+from planners.registry import planner_class, planner_names, planner_parameters
+from planners.targets import POLICIES
+from tui.render import paint_colour
+
+#: Policies the picker offers; the keyboard target is evade mode (key v).
+PICKABLE_POLICIES = [name for name in POLICIES if name not in ("keyboard", "scripted")]
+
+
+class SettingsPanel(Vertical):
+    """Planner picker, one Input per planner parameter, and the target policy picker."""
+
+    class Changed(Message):
+        """The user chose a planner, a parameter value or a policy; values are still text."""
+
+        def __init__(self, planner: str, params: dict[str, str], policy: str) -> None:
+            super().__init__()
+            self.planner, self.params, self.policy = planner, params, policy
+
+    def __init__(self, planner: str, params: dict[str, Any], policy: str) -> None:
+        super().__init__(id="settings")
+        self._planner, self._params, self._policy = planner, dict(params), policy
+
+    def compose(self) -> ComposeResult:
+        names = planner_names()
+        if self._planner not in names:
+            names.append(self._planner)  # a planner loaded from a file
+        yield Label("Planner")
+        yield Select([(n, n) for n in names], value=self._planner, allow_blank=False,
+                     id="planner", compact=True)
+        yield Vertical(id="params")
+        yield Label("Target")
+        yield Select([(p, p) for p in PICKABLE_POLICIES], allow_blank=True, prompt="keyboard",
+                     value=self._policy if self._policy in PICKABLE_POLICIES else Select.NULL,
+                     id="policy", compact=True)
+
+    async def on_mount(self) -> None:
+        await self._show_parameters()
+
+    async def show(self, planner: str, params: dict[str, Any], policy: str) -> None:
+        """Show settings chosen elsewhere (a loaded scenario, evade mode) without reporting them."""
+        self._planner, self._params, self._policy = planner, dict(params), policy
+        with self.prevent(Select.Changed):
+            self.query_one("#planner", Select).value = planner
+            self.query_one("#policy", Select).value = (
+                policy if policy in PICKABLE_POLICIES else Select.NULL
+            )
+        await self._show_parameters()
+
+    async def _show_parameters(self) -> None:
+        box = self.query_one("#params", Vertical)
+        await box.remove_children()
+        try:
+            parameters = planner_parameters(planner_class(self._planner))
+        except ValueError:
+            parameters = []
+        widgets = []
+        for p in parameters:
+            value = self._params.get(p.name, p.default)
+            widgets += [Label(p.name),
+                        Input(str(value), id=f"param-{p.name}", compact=True, select_on_focus=True)]
+        await box.mount_all(widgets)
+
+    def _values(self) -> dict[str, str]:
+        return {i.id.removeprefix("param-"): i.value for i in self.query("#params Input").results(Input)
+                if i.id is not None}
+
+    def _report(self) -> None:
+        policy = self.query_one("#policy", Select).value
+        self.post_message(self.Changed(
+            str(self.query_one("#planner", Select).value), self._values(),
+            "keyboard" if policy is Select.NULL else str(policy),
+        ))
+
+    async def on_select_changed(self, event: Select.Changed) -> None:
+        event.stop()
+        if event.select.id == "planner" and event.value != self._planner:
+            self._planner, self._params = str(event.value), {}
+            await self._show_parameters()
+        self._report()
+
+    def on_input_submitted(self, event: Input.Submitted) -> None:
+        event.stop()
+        self._report()
+
+
+def stats_table(stepper: Stepper, mode: str, speed: str) -> Table:
+    """The numbers a student watches: this move's cost, the set sizes, the outcome."""
+    episode = stepper.episode
+    pending = episode.pending
+    if pending is not None:
+        expansions, ms, label = pending.expansions, pending.seconds * 1000, "planning"
+    elif stepper.last_round is not None:
+        last = stepper.last_round
+        expansions, ms, label = last.expansions, last.seconds * 1000, "last move"
+    else:
+        expansions, ms, label = 0, 0.0, "not started"
+    sizes = stepper.overlay.sizes()
+    table = Table.grid(padding=(0, 1))
+    table.add_column(style="bold")
+    table.add_column()
+    rows = [
+        ("mode", mode),
+        ("speed", speed),
+        ("moves", str(episode.moves)),
+        ("robot", f"{episode.robot}"),
+        ("target", f"{episode.target}"),
+        (label, f"{expansions} exp, {ms:.1f} ms"),
+        ("OPEN", str(sizes["open"])),
+        ("EXPANDED", str(sizes["expanded"])),
+        ("OUTER", str(sizes["outer"])),
+    ]
+    for name, value in rows:
+        table.add_row(name, value)
+    ending = episode.ending
+    if ending is None:
+        table.add_row("status", "chasing")
+    elif ending.caught:
+        table.add_row("status", Text(f"CAUGHT: {ending.reason}", style="bold green"))
+    else:
+        table.add_row("status", Text(f"ended: {ending.reason}", style="bold red"))
+    return table
+
+
+class StatsPanel(Static):
+    """Live figures of the episode, redrawn after every step."""
+
+    def show(self, stepper: Stepper, mode: str, speed: str) -> None:
+        self.update(stats_table(stepper, mode, speed))
+
+
+def legend_text(palette: str) -> Text:
+    text = Text()
+    for layer in reversed(Layer):
+        text.append("██", style=paint_colour(palette, layer + 1))
+        text.append(f" {LEGEND[layer]}\n")
+    text.rstrip()
+    return text
+
+
+class Legend(Static):
+    """What each colour means, in the colours of the current theme."""
+
+    def on_mount(self) -> None:
+        self._draw()
+        self.app.theme_changed_signal.subscribe(self, lambda _theme: self._draw())
+
+    def _draw(self) -> None:
+        self.update(legend_text("dark" if self.app.current_theme.dark else "light"))
+
+
+def planner_explanation(planner: type[Planner]) -> str:
+    """The built-in narration: what the chosen planner does and how to read the picture."""
+    doc = inspect.cleandoc(planner.__doc__ or "")
+    params = ", ".join(f"`{p.name}` = {p.default}" for p in planner_parameters(planner))
+    return "\n\n".join(part for part in (
+        f"# {planner.name}",
+        f"**{planner.summary}**" if planner.summary else "",
+        doc,
+        f"Parameters: {params}." if params else "",
+        "## Reading the picture",
+        "Before every move the robot searches towards the target. Green cells are **OPEN** "
+        "(generated, waiting to be expanded), blue cells are **EXPANDED**, purple cells are "
+        "**OUTER** (generated after the node limit was reached). The orange cell is the chosen "
+        "frontier node and the yellow line the path the robot will follow. Press `s` to reveal "
+        "one search event, `m` for a whole move, `b` to go back.",
+    ) if part)

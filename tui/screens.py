@@ -1,0 +1,63 @@
+"""Modal screens: help, asking for a file path, and confirming a quit that would lose edits."""
+
+from __future__ import annotations
+
+from textual.app import ComposeResult
+from textual.binding import Binding
+from textual.containers import Horizontal, Vertical, VerticalScroll
+from textual.screen import ModalScreen
+from textual.widgets import Button, Input, Label, Markdown
+
+
+class HelpScreen(ModalScreen[None]):
+    """Every key of the app, grouped as the app's bindings are."""
+
+    BINDINGS = [Binding("escape,q,question_mark,f1", "dismiss", "Close help")]
+
+    def __init__(self, markdown: str) -> None:
+        super().__init__()
+        self._markdown = markdown
+
+    def compose(self) -> ComposeResult:
+        with VerticalScroll(id="help-box"):
+            yield Markdown(self._markdown)
+            yield Label("Esc closes this help.", classes="hint")
+
+
+class PathScreen(ModalScreen[str | None]):
+    """Asks for a file path; dismisses with the text, or None when cancelled."""
+
+    BINDINGS = [Binding("escape", "dismiss(None)", "Cancel")]
+
+    def __init__(self, prompt: str, value: str = "") -> None:
+        super().__init__()
+        self._prompt, self._value = prompt, value
+
+    def compose(self) -> ComposeResult:
+        with Vertical(id="path-box", classes="dialog"):
+            yield Label(self._prompt)
+            yield Input(self._value, placeholder="path/to/map.txt or scenario.toml", id="path")
+            yield Label("Enter to confirm, Esc to cancel.", classes="hint")
+
+    def on_input_submitted(self, event: Input.Submitted) -> None:
+        event.stop()
+        self.dismiss(event.value.strip() or None)
+
+
+class ConfirmQuitScreen(ModalScreen[bool]):
+    """Quitting with unsaved edits asks first; dismisses with True to quit."""
+
+    BINDINGS = [
+        Binding("y", "dismiss(True)", "Quit"),
+        Binding("n,escape", "dismiss(False)", "Stay"),
+    ]
+
+    def compose(self) -> ComposeResult:
+        with Vertical(id="quit-box", classes="dialog"):
+            yield Label("The map has unsaved edits. Quit anyway?")
+            with Horizontal(classes="buttons"):
+                yield Button("Quit (y)", variant="error", id="quit")
+                yield Button("Stay (n)", variant="primary", id="stay")
+
+    def on_button_pressed(self, event: Button.Pressed) -> None:
+        self.dismiss(event.button.id == "quit")

@@ -101,16 +101,17 @@ def render_text(codes: np.ndarray) -> str:
 
 
 def _paint_max(
-    codes: np.ndarray, cells: Iterable[Cell], layer: Layer, x0: int, y0: int, block: int
+    codes: np.ndarray, cells: Iterable[Cell], layer: Layer, window: tuple[int, int, int, int],
+    block: int,
 ) -> None:
     """Raise the codes of the blocks holding ``cells`` to ``layer``; cells outside are skipped."""
     cells = list(cells)
     if not cells:
         return
+    x0, y0, x1, y1 = window
     xs, ys = np.array(cells).T
-    bx, by = (xs - x0) // block, (ys - y0) // block
-    inside = (xs >= x0) & (ys >= y0) & (bx < codes.shape[0]) & (by < codes.shape[1])
-    np.maximum.at(codes, (bx[inside], by[inside]), np.uint8(layer))
+    inside = (xs >= x0) & (xs < x1) & (ys >= y0) & (ys < y1)
+    np.maximum.at(codes, ((xs[inside] - x0) // block, (ys[inside] - y0) // block), np.uint8(layer))
 
 
 def layer_codes_window(
@@ -135,6 +136,7 @@ def layer_codes_window(
     """
     if not (0 <= x0 < x1 <= grid.width and 0 <= y0 < y1 <= grid.height) or block < 1:
         raise ValueError(f"window [{x0}, {x1}) x [{y0}, {y1}) / {block} is not inside {grid!r}")
+    window = (x0, y0, x1, y1)
     blocked = grid.blocked[x0:x1, y0:y1]
     if block == 1:
         codes = blocked.astype(np.uint8)
@@ -144,15 +146,15 @@ def layer_codes_window(
         padded[: x1 - x0, : y1 - y0] = blocked
         codes = padded.reshape(width, block, height, block).any(axis=(1, 3)).astype(np.uint8)
     if overlay is not None:
-        _paint_max(codes, overlay.open, Layer.OPEN, x0, y0, block)
-        _paint_max(codes, overlay.outer, Layer.OUTER, x0, y0, block)
-        _paint_max(codes, overlay.expanded, Layer.EXPANDED, x0, y0, block)
-    _paint_max(codes, target_trail, Layer.TARGET_TRAIL, x0, y0, block)
-    _paint_max(codes, robot_trail, Layer.ROBOT_TRAIL, x0, y0, block)
+        _paint_max(codes, overlay.open, Layer.OPEN, window, block)
+        _paint_max(codes, overlay.outer, Layer.OUTER, window, block)
+        _paint_max(codes, overlay.expanded, Layer.EXPANDED, window, block)
+    _paint_max(codes, target_trail, Layer.TARGET_TRAIL, window, block)
+    _paint_max(codes, robot_trail, Layer.ROBOT_TRAIL, window, block)
     if overlay is not None:
-        _paint_max(codes, overlay.path, Layer.PATH, x0, y0, block)
+        _paint_max(codes, overlay.path, Layer.PATH, window, block)
         if overlay.frontier is not None:
-            _paint_max(codes, [overlay.frontier], Layer.FRONTIER, x0, y0, block)
-    _paint_max(codes, [target], Layer.TARGET, x0, y0, block)
-    _paint_max(codes, [robot], Layer.ROBOT, x0, y0, block)
+            _paint_max(codes, [overlay.frontier], Layer.FRONTIER, window, block)
+    _paint_max(codes, [target], Layer.TARGET, window, block)
+    _paint_max(codes, [robot], Layer.ROBOT, window, block)
     return codes

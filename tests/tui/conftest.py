@@ -1,0 +1,33 @@
+"""Shared set-up of the terminal app tests: a fixed size, the built-in world, no wall clock."""
+
+from __future__ import annotations
+
+import pytest
+
+from planners.worlds import builtin_scenario
+from tui.app import InterceptApp
+
+SIZE = (100, 34)
+
+
+class FrozenTime:
+    """Stands in for the ``time`` module inside the engine: planning always takes 0 s."""
+
+    @staticmethod
+    def perf_counter() -> float:
+        return 0.0
+
+
+@pytest.fixture(autouse=True)
+def frozen_planning_time(monkeypatch: pytest.MonkeyPatch) -> None:
+    """Make the ms figures shown by the app deterministic."""
+    monkeypatch.setattr("game.engine.episode.time", FrozenTime)
+
+
+@pytest.fixture
+def app() -> InterceptApp:
+    return InterceptApp(builtin_scenario())
+
+
+def error_messages(app: InterceptApp) -> list[str]:
+    return [n.message for n in app._notifications if n.severity == "error"]

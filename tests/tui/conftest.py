@@ -7,9 +7,6 @@ import pytest
 from planners.worlds import builtin_scenario
 from tui.app import InterceptApp
 
-SIZE = (100, 34)
-
-
 class FrozenTime:
     """Stands in for the ``time`` module inside the engine: planning always takes 0 s."""
 
@@ -27,7 +24,3 @@ def frozen_planning_time(monkeypatch: pytest.MonkeyPatch) -> None:
 @pytest.fixture
 def app() -> InterceptApp:
     return InterceptApp(builtin_scenario())
-
-
-def error_messages(app: InterceptApp) -> list[str]:
-    return [n.message for n in app._notifications if n.severity == "error"]

@@ -1,0 +1,276 @@
+"""The terminal app driven like a user: keys and clicks in, app and engine state checked."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+from textual.pilot import Pilot
+
+from planners.scenario import Scenario
+from planners.worlds import builtin_scenario
+from tui.app import InterceptApp
+from tui.grid_view import GridView
+from tui.screens import ConfirmQuitScreen, HelpScreen, PathScreen
+from tui_helpers import SIZE, error_messages, play
+
+
+def grid_position(app: InterceptApp, cell: tuple[int, int]) -> tuple[int, int]:
+    """Where to click (relative to the grid widget) to hit ``cell``'s upper or lower half."""
+    view = app.query_one(GridView).viewport
+    col = (cell[0] - view.origin[0]) // view.zoom
+    pixel = (cell[1] - view.origin[1]) // view.zoom
+    return col, view.rows - 1 - pixel // 2
+
+
+def test_move_key_plays_one_move(app: InterceptApp) -> None:
+    async def script(pilot: Pilot) -> None:
+        start = app.episode.robot
+        await pilot.press("m")
+        assert app.episode.moves == 1
+        assert app.episode.robot != start
+        assert app.stepper.overlay.expanded  # the search was shown
+
+    play(app, script)
+
+
+def test_event_key_reveals_the_search_one_event_at_a_time(app: InterceptApp) -> None:
+    async def script(pilot: Pilot) -> None:
+        await pilot.press("s", "s", "s")
+        assert app.episode.moves == 0
+        assert app.episode.pending is not None
+        shown = app.stepper.overlay
+        assert len(shown.open) + len(shown.expanded) > 0
+
+    play(app, script)
+
+
+def test_back_restores_the_previous_move(app: InterceptApp) -> None:
+    async def script(pilot: Pilot) -> None:
+        await pilot.press("m", "m")
+        before = (app.episode.robot, app.episode.target, app.episode.moves)
+        await pilot.press("m")
+        assert app.episode.moves == 3
+        await pilot.press("b")
+        assert (app.episode.robot, app.episode.target, app.episode.moves) == before
+
+    play(app, script)
+
+
+def test_play_runs_on_the_timer_and_space_pauses(app: InterceptApp) -> None:
+    async def script(pilot: Pilot) -> None:
+        await pilot.press("right_square_bracket", "right_square_bracket", "right_square_bracket")
+        await pilot.press("space")
+        assert app.playing
+        await pilot.pause(0.3)
+        await pilot.press("space")
+        assert not app.playing
+        assert app.episode.moves > 0
+
+    play(app, script)
+
+
+def test_clicking_in_edit_mode_draws_a_wall(app: InterceptApp) -> None:
+    async def script(pilot: Pilot) -> None:
+        await pilot.press("e")
+        cell = (5, 2)
+        assert not app.editor.blocked[cell]
+        x, y = grid_position(app, cell)
+        await pilot.click(GridView, offset=(x, y))
+        # One character holds two cells; the click hits the upper one of the pair.
+        hit = app.query_one(GridView).viewport.cell_at(x, y)
+        assert app.editor.blocked[hit]
+        assert app.episode.world.grid.blocked[hit]  # the episode runs on the edited world
+        assert app.editor.dirty
+
+    play(app, script)
+
+
+def test_cursor_and_space_toggle_a_wall_and_undo_removes_it(app: InterceptApp) -> None:
+    async def script(pilot: Pilot) -> None:
+        await pilot.press("e", "right", "right", "space")
+        cell = (app.episode.world.robot[0] + 2, app.episode.world.robot[1])
+        assert app.cursor == cell
+        assert app.editor.blocked[cell]
+        await pilot.press("u")
+        assert not app.editor.blocked[cell]
+
+    play(app, script)
+
+
+def test_generators_and_placing_the_robot(app: InterceptApp) -> None:
+    async def script(pilot: Pilot) -> None:
+        before = app.editor.blocked.copy()
+        await pilot.press("e", "z")
+        assert not np.array_equal(app.editor.blocked, before)
+        await pilot.press("x", "up", "up", "r")
+        assert app.episode.world.robot == (2, 4)
+
+    play(app, script)
+
+
+def test_evade_arrow_moves_the_target(app: InterceptApp) -> None:
+    async def script(pilot: Pilot) -> None:
+        await pilot.press("v")
+        assert app.mode == "evade"
+        target = app.episode.target
+        await pilot.press("right")
+        assert app.episode.moves == 1
+        assert app.episode.target == (target[0] + 1, target[1])
+
+    play(app, script)
+
+
+def test_bad_map_path_notifies_and_keeps_the_world(app: InterceptApp, tmp_path: Path) -> None:
+    async def script(pilot: Pilot) -> None:
+        world = app.episode.world
+        await pilot.press("ctrl+o")
+        assert isinstance(app.screen, PathScreen)
+        app.screen.query_one("Input").value = str(tmp_path / "missing.txt")
+        await pilot.press("enter")
+        await pilot.pause()
+        assert any("missing.txt" in m for m in error_messages(app))
+        assert app.episode.world == world
+        assert np.array_equal(app.editor.blocked, world.grid.blocked)
+
+    play(app, script)
+
+
+def test_save_then_load_round_trips_the_map(app: InterceptApp, tmp_path: Path) -> None:
+    path = tmp_path / "edited.txt"
+    async def script(pilot: Pilot) -> None:
+        await pilot.press("e", "right", "space")
+        edited = app.editor.blocked.copy()
+        app.save_to(str(path))
+        assert not app.editor.dirty
+        await pilot.press("x")
+        app.load_from(str(path))
+        await pilot.pause()
+        assert np.array_equal(app.editor.blocked, edited)
+
+    play(app, script)
+
+
+def test_quit_with_unsaved_edits_asks_first(app: InterceptApp) -> None:
+    async def script(pilot: Pilot) -> None:
+        await pilot.press("e", "right", "space", "q")
+        assert isinstance(app.screen, ConfirmQuitScreen)
+        await pilot.press("n")
+        assert not isinstance(app.screen, ConfirmQuitScreen)
+        assert app.is_running
+
+    play(app, script)
+
+
+def test_planner_exception_ends_the_episode_with_the_reason(tmp_path: Path) -> None:
+    plugin = tmp_path / "boom.py"
+    plugin.write_text(
+        "from planners.protocol import Planner\n"
+        "class Boom(Planner):\n"
+        "    name = 'boom'\n"
+        "    def plan(self, robot, target, emit):\n"
+        "        raise RuntimeError('no plan today')\n"
+        "        yield\n"
+    )
+    scenario = builtin_scenario()
+    scenario.planner, scenario.planner_params = f"{plugin}:Boom", {}
+    app = InterceptApp(scenario)
+    async def script(pilot: Pilot) -> None:
+        await pilot.press("m")
+        assert app.episode.ending is not None and not app.episode.ending.caught
+        assert "no plan today" in app.episode.ending.reason
+        assert any("no plan today" in m for m in error_messages(app))
+        await pilot.press("m")  # nothing more happens, nothing crashes
+        assert app.episode.moves == 0
+
+    play(app, script)
+
+
+def test_bad_parameter_notifies_and_keeps_the_planner(app: InterceptApp) -> None:
+    async def script(pilot: Pilot) -> None:
+        planner = app.episode.planner
+        app.query_one("#param-n").value = "lots"
+        app.query_one("#param-n").focus()
+        await pilot.press("enter")
+        await pilot.pause()
+        assert error_messages(app)
+        assert app.episode.planner is planner
+
+    play(app, script)
+
+
+def test_choosing_a_planner_and_a_parameter(app: InterceptApp) -> None:
+    async def script(pilot: Pilot) -> None:
+        app.query_one("#planner").value = "astar"
+        await pilot.pause()
+        assert app.episode.planner.name == "astar"
+        app.query_one("#param-epsilon").value = "2.5"
+        app.query_one("#param-epsilon").focus()
+        await pilot.press("enter")
+        await pilot.pause()
+        assert app.episode.planner.parameters() == {"epsilon": 2.5}
+        assert app.scenario.planner_params == {"epsilon": 2.5}
+
+    play(app, script)
+
+
+def test_command_palette_runs_an_action(app: InterceptApp) -> None:
+    async def script(pilot: Pilot) -> None:
+        await pilot.press("ctrl+p")
+        await pilot.press(*"Move (m)")
+        await pilot.pause(0.5)
+        await pilot.press("enter")
+        await pilot.pause()
+        assert app.episode.moves == 1
+
+    play(app, script)
+
+
+def test_help_and_narration(app: InterceptApp) -> None:
+    async def script(pilot: Pilot) -> None:
+        await pilot.press("question_mark")
+        assert isinstance(app.screen, HelpScreen)
+        await pilot.press("escape")
+        narration = app.query_one("#narration")
+        assert not narration.display
+        await pilot.press("n")
+        assert narration.display
+
+    play(app, script)
+
+
+def test_lesson_text_is_shown(tmp_path: Path) -> None:
+    app = InterceptApp(builtin_scenario(), lesson="# Lesson one\n\nWatch OUTER grow.")
+    async def script(pilot: Pilot) -> None:
+        assert app.query_one("#narration").display
+        assert "Watch OUTER grow." in app.query_one("#narration-text").source
+
+    play(app, script)
+
+
+def test_large_map_zooms_out_and_stays_small_in_time() -> None:
+    from planners.grid import Grid
+    from planners.world import World
+
+    grid = Grid(np.zeros((3000, 2000), dtype=bool))
+    app = InterceptApp(Scenario(World(grid, (1, 1), (2900, 1900)), planner_params={"n": 50}))
+    async def script(pilot: Pilot) -> None:
+        view = app.query_one(GridView)
+        await pilot.press("minus", "minus")
+        assert view.viewport.zoom == 4
+        await pilot.press("0")
+        assert view.viewport.span[0] >= 3000 and view.viewport.span[1] >= 2000
+        await pilot.press("f", "m")
+        assert app.episode.moves == 1
+
+    play(app, script)
+
+
+def test_works_at_80_by_24(app: InterceptApp) -> None:
+    async def script(pilot: Pilot) -> None:
+        view = app.query_one(GridView)
+        assert view.size.width >= 40 and view.size.height >= 20
+        await pilot.press("m")
+        assert app.episode.moves == 1
+
+    play(app, script, size=(80, 24))

@@ -57,7 +57,9 @@ class Search:
         """Events recorded since the last call (empty when not recording)."""
         if not self._events:
             return []
-        events, self._events = self._events, []
+        # Emptied in place: the planner's emit callback is bound to this very list.
+        events = list(self._events)
+        self._events.clear()
         return events
 
 

@@ -93,10 +93,18 @@ class SettingsPanel(Vertical):
         ))
 
     async def on_select_changed(self, event: Select.Changed) -> None:
+        """Report real choices only: a Select also posts Changed when it is first shown."""
         event.stop()
-        if event.select.id == "planner" and event.value != self._planner:
-            self._planner, self._params = str(event.value), {}
+        value = "keyboard" if event.value is Select.NULL else str(event.value)
+        if event.select.id == "planner":
+            if value == self._planner:
+                return
+            self._planner, self._params = value, {}
             await self._show_parameters()
+        elif value == self._policy:
+            return
+        else:
+            self._policy = value
         self._report()
 
     def on_input_submitted(self, event: Input.Submitted) -> None:
@@ -135,10 +143,10 @@ def stats_table(stepper: Stepper, mode: str, speed: str) -> Table:
     ending = episode.ending
     if ending is None:
         table.add_row("status", "chasing")
-    elif ending.caught:
-        table.add_row("status", Text(f"CAUGHT: {ending.reason}", style="bold green"))
     else:
-        table.add_row("status", Text(f"ended: {ending.reason}", style="bold red"))
+        table.add_row("status", Text("CAUGHT", style="bold green") if ending.caught
+                      else Text("ENDED", style="bold red"))
+        table.add_row("", ending.reason)
     return table
 
 

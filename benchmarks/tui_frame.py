@@ -2,7 +2,8 @@
 
 Not a test: run ``PYTHONPATH=. python benchmarks/tui_frame.py [MAP]``. It times the pure path the
 widget uses (scene + viewport -> paint indices -> Strips) for a 200x60 view of map7 (5000x5000)
-at zoom 1 following the robot (from (1, 1): the scene table's (0, 0) is on map7's border wall), zoomed out by 8, and zoomed out to the whole map.
+at zoom 1 following the robot, zoomed out by 8, and zoomed out to the whole map. The robot starts
+at (1, 1): the scene table's (0, 0) is on map7's border wall.
 """
 
 from __future__ import annotations

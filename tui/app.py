@@ -72,12 +72,12 @@ class InterceptApp(App[None]):
     COMMANDS = App.COMMANDS | {InterceptCommands}
 
     BINDINGS = [
-        Binding("space", "play", "Play/Pause"),
+        Binding("space", "play", "Play", tooltip="Play or pause"),
         Binding("s", "step_event", "Event", tooltip="Reveal one search event"),
         Binding("m", "step_move", "Move", tooltip="Finish the search and play the move"),
         Binding("b,backspace", "back", "Back", tooltip="Back one move"),
-        Binding("left_square_bracket", "slower", "Slower"),
-        Binding("right_square_bracket", "faster", "Faster"),
+        Binding("left_square_bracket", "slower", "Slower", show=False),
+        Binding("right_square_bracket", "faster", "Faster", show=False),
         Binding("r", "restart", "Restart", show=False),
         Binding("space", "toggle_wall", "Wall", tooltip="Toggle the obstacle under the cursor"),
         Binding("r", "place_robot", "Robot", tooltip="Put the robot at the cursor"),
@@ -110,6 +110,7 @@ class InterceptApp(App[None]):
         self.cursor = scenario.world.robot
         self._stroke_obstacle: bool | None = None
         self._budget = 0.0
+        self._generated = 0
         self._timer: Timer | None = None
         self._planner = create_planner(scenario.planner, **scenario.planner_params)
         self._policy = create_policy(scenario.target_policy, **scenario.policy_params)
@@ -147,7 +148,7 @@ class InterceptApp(App[None]):
                 yield Legend(id="legend")
             with VerticalScroll(id="narration"):
                 yield Markdown(self._narration_text(), id="narration-text")
-        yield Footer()
+        yield Footer(compact=True)
 
     def on_mount(self) -> None:
         self._timer = self.set_interval(1 / TICKS_PER_SECOND, self._tick, pause=True)
@@ -233,11 +234,14 @@ class InterceptApp(App[None]):
                  "A robot replans its search before every move to catch a moving target.",
                  "Shift+arrows or the mouse wheel pan, right-drag pans, `+`/`-` zoom, "
                  "`0` fits the map, `f` follows the robot. Ctrl+P opens the command palette.", "",
-                 "| key | action |", "|---|---|"]
+                 "| key | action | when |", "|---|---|---|"]
         for binding in self.BINDINGS:
             if isinstance(binding, Binding) and binding.description:
                 keys = binding.key.replace(",", ", ")
-                lines.append(f"| `{keys}` | {binding.description} |")
+                name = binding.action.partition("(")[0]
+                when = ("watch, evade" if name in WATCH_ACTIONS
+                        else "edit" if name in EDIT_ACTIONS else "always")
+                lines.append(f"| `{keys}` | {binding.tooltip or binding.description} | {when} |")
         lines += ["", "Arrows: pan (watch), steer the target (evade), move the cursor (edit)."]
         return "\n".join(lines)
 
@@ -369,7 +373,8 @@ class InterceptApp(App[None]):
                         severity="warning")
 
     def action_generate(self, kind: str) -> None:
-        self.editor.generate(kind, seed=self.scenario.seed + len(self.editor.recent))
+        self._generated += 1  # each press a new map, the same ones every session
+        self.editor.generate(kind, seed=self.scenario.seed + self._generated)
         self._edited()
 
     def action_clear(self) -> None:

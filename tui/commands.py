@@ -12,6 +12,9 @@ from functools import partial
 from textual.binding import Binding
 from textual.command import DiscoveryHit, Hit, Hits, Provider
 
+#: Actions Textual's own palette entries already offer (Quit, Theme).
+SYSTEM_ACTIONS = {"quit", "change_theme"}
+
 
 class InterceptCommands(Provider):
     """Every action of the Intercept app, searchable by its description."""
@@ -23,7 +26,8 @@ class InterceptCommands(Provider):
                 continue
             seen.add(binding.action)
             name = binding.action.partition("(")[0]
-            if binding.description and self.app.check_action(name, ()):
+            if (binding.description and name not in SYSTEM_ACTIONS
+                    and self.app.check_action(name, ())):
                 yield binding
 
     def _title(self, binding: Binding) -> str:

@@ -115,7 +115,3 @@ def paints_to_strips(paints: np.ndarray, palette: str) -> list[Strip]:
 def render_scene(scene: Scene, view: Viewport, palette: str = "dark") -> list[Strip]:
     return paints_to_strips(view_paints(scene, view), palette)
 
-
-def swatch(palette: str, layer: Layer) -> Style:
-    """The style of a legend swatch for ``layer``."""
-    return Style(color=paint_colour(palette, layer + 1))

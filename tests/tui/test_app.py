@@ -12,7 +12,7 @@ from planners.worlds import builtin_scenario
 from tui.app import InterceptApp
 from tui.grid_view import GridView
 from tui.screens import ConfirmQuitScreen, HelpScreen, PathScreen
-from tui_helpers import SIZE, error_messages, play
+from tui_helpers import error_messages, play
 
 
 def grid_position(app: InterceptApp, cell: tuple[int, int]) -> tuple[int, int]:

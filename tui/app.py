@@ -171,8 +171,11 @@ class InterceptApp(App[None]):
     def _refresh_view(self) -> None:
         self.query_one(GridView).show(self._scene())
         self.query_one(StatsPanel).show(self.stepper, self.mode, SPEEDS[self.speed_index].label)
-        self.sub_title = f"{self.scenario.planner} vs {self.episode.policy.name} ({self.mode})"
+        self.sub_title = self._title()
         self._announce_if_ended()
+
+    def _title(self, readout: str = "") -> str:
+        return f"{self.scenario.planner} vs {self.episode.policy.name} ({self.mode}){readout}"
 
     def _announce_if_ended(self) -> None:
         """Tell the user once how the episode ended (a planner error included) and stop."""
@@ -198,6 +201,7 @@ class InterceptApp(App[None]):
         self.playing = False
         if "evade" in (old, new):
             self._new_episode()
+            self._show_settings()
         if new == "edit":
             self.cursor = self.episode.robot
         self._refresh_view()
@@ -281,13 +285,11 @@ class InterceptApp(App[None]):
     def action_back(self) -> None:
         self.playing = False
         self.stepper.back()
-        self._announced = None
         self._refresh_view()
 
     def action_restart(self) -> None:
         self.playing = False
         self.stepper.restart()
-        self._announced = None
         self._refresh_view()
 
     def action_slower(self) -> None:
@@ -340,6 +342,12 @@ class InterceptApp(App[None]):
             self.mode = "evade"
         elif self.mode == "evade":
             self.mode = "watch"
+
+    def _show_settings(self) -> None:
+        """Bring the settings panel in line with choices made elsewhere (a file, evade mode)."""
+        policy = "keyboard" if self.mode == "evade" else self.scenario.target_policy
+        self.run_worker(self.query_one(SettingsPanel).show(
+            self.scenario.planner, self.scenario.planner_params, policy))
 
     def _use(self, planner: Planner, policy: TargetPolicy) -> None:
         self._planner, self._policy = planner, policy
@@ -419,11 +427,13 @@ class InterceptApp(App[None]):
 
     @on(GridView.CellHovered)
     def cell_hovered(self, event: GridView.CellHovered) -> None:
-        values = None if event.cell is None else self.stepper.overlay.values_at(event.cell)
-        where = "" if event.cell is None else f"  {event.cell}"
+        """Show the cell under the mouse and, if the search has seen it, its g, h and f."""
+        if event.cell is None:
+            self.sub_title = self._title()
+            return
+        values = self.stepper.overlay.values_at(event.cell)
         readout = "" if values is None else "  g={:.1f} h={:.1f} f={:.1f}".format(*values)
-        self.sub_title = (f"{self.scenario.planner} vs {self.episode.policy.name} "
-                          f"({self.mode}){where}{readout}")
+        self.sub_title = self._title(f"  {event.cell}{readout}")
 
     # -- files ---------------------------------------------------------------------------
 
@@ -465,8 +475,7 @@ class InterceptApp(App[None]):
             planner, policy = self._planner, self._policy
         self.cursor = self.editor.robot
         self._use(planner, policy)
-        self.run_worker(self.query_one(SettingsPanel).show(
-            self.scenario.planner, self.scenario.planner_params, self.scenario.target_policy))
+        self._show_settings()
         self.notify(f"Loaded {Path(path).name}")
 
     # -- quitting ------------------------------------------------------------------------

@@ -274,3 +274,16 @@ def test_works_at_80_by_24(app: InterceptApp) -> None:
         assert app.episode.moves == 1
 
     play(app, script, size=(80, 24))
+
+
+def test_evade_mode_shows_in_the_target_picker_and_back(app: InterceptApp) -> None:
+    async def script(pilot: Pilot) -> None:
+        await pilot.press("v")
+        await pilot.pause()
+        assert app.query_one("#policy").is_blank()
+        await pilot.press("v")
+        await pilot.pause()
+        assert app.query_one("#policy").value == "minimax"
+        assert app.episode.policy.name == "minimax"
+
+    play(app, script)

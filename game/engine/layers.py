@@ -8,6 +8,7 @@ is drawn on top of what.
 from __future__ import annotations
 
 from collections.abc import Iterable
+from itertools import chain
 from enum import IntEnum
 
 import numpy as np
@@ -100,18 +101,26 @@ def render_text(codes: np.ndarray) -> str:
     return "\n".join("".join(row) for row in lookup[codes.T[::-1]])
 
 
-def _paint_max(
+def _paint_window(
     codes: np.ndarray, cells: Iterable[Cell], layer: Layer, window: tuple[int, int, int, int],
     block: int,
 ) -> None:
-    """Raise the codes of the blocks holding ``cells`` to ``layer``; cells outside are skipped."""
-    cells = list(cells)
-    if not cells:
+    """Set the blocks holding ``cells`` to ``layer``; cells outside the window are skipped.
+
+    ``cells`` are (x, y) tuples, or anything with ``__array__`` giving an n x 2 integer array (a
+    front end may keep a large set that way). Layers are painted in increasing order over
+    obstacle codes, so plain assignment leaves every block at the maximum of its cells' codes.
+    """
+    if hasattr(cells, "__array__"):
+        xy = np.asarray(cells, dtype=np.int64).reshape(-1, 2)
+    else:
+        xy = np.fromiter(chain.from_iterable(cells), dtype=np.int64).reshape(-1, 2)
+    if xy.size == 0:
         return
     x0, y0, x1, y1 = window
-    xs, ys = np.array(cells).T
+    xs, ys = xy[:, 0], xy[:, 1]
     inside = (xs >= x0) & (xs < x1) & (ys >= y0) & (ys < y1)
-    np.maximum.at(codes, ((xs[inside] - x0) // block, (ys[inside] - y0) // block), np.uint8(layer))
+    codes[(xs[inside] - x0) // block, (ys[inside] - y0) // block] = layer
 
 
 def layer_codes_window(
@@ -142,19 +151,23 @@ def layer_codes_window(
         codes = blocked.astype(np.uint8)
     else:
         width, height = -(-(x1 - x0) // block), -(-(y1 - y0) // block)
-        padded = np.zeros((width * block, height * block), dtype=bool)
-        padded[: x1 - x0, : y1 - y0] = blocked
-        codes = padded.reshape(width, block, height, block).any(axis=(1, 3)).astype(np.uint8)
+        if blocked.shape != (width * block, height * block):
+            padded = np.zeros((width * block, height * block), dtype=bool)
+            padded[: x1 - x0, : y1 - y0] = blocked
+            blocked = padded
+        # One axis at a time: about three times faster than reducing both axes at once.
+        columns = blocked.reshape(width, block, height * block).any(axis=1)
+        codes = columns.reshape(width, height, block).any(axis=2).astype(np.uint8)
     if overlay is not None:
-        _paint_max(codes, overlay.open, Layer.OPEN, window, block)
-        _paint_max(codes, overlay.outer, Layer.OUTER, window, block)
-        _paint_max(codes, overlay.expanded, Layer.EXPANDED, window, block)
-    _paint_max(codes, target_trail, Layer.TARGET_TRAIL, window, block)
-    _paint_max(codes, robot_trail, Layer.ROBOT_TRAIL, window, block)
+        _paint_window(codes, overlay.open, Layer.OPEN, window, block)
+        _paint_window(codes, overlay.outer, Layer.OUTER, window, block)
+        _paint_window(codes, overlay.expanded, Layer.EXPANDED, window, block)
+    _paint_window(codes, target_trail, Layer.TARGET_TRAIL, window, block)
+    _paint_window(codes, robot_trail, Layer.ROBOT_TRAIL, window, block)
     if overlay is not None:
-        _paint_max(codes, overlay.path, Layer.PATH, window, block)
+        _paint_window(codes, overlay.path, Layer.PATH, window, block)
         if overlay.frontier is not None:
-            _paint_max(codes, [overlay.frontier], Layer.FRONTIER, window, block)
-    _paint_max(codes, [target], Layer.TARGET, window, block)
-    _paint_max(codes, [robot], Layer.ROBOT, window, block)
+            _paint_window(codes, [overlay.frontier], Layer.FRONTIER, window, block)
+    _paint_window(codes, [target], Layer.TARGET, window, block)
+    _paint_window(codes, [robot], Layer.ROBOT, window, block)
     return codes

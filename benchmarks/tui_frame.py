@@ -2,8 +2,9 @@
 
 Not a test: run ``PYTHONPATH=. python benchmarks/tui_frame.py [MAP]``. It times the pure path the
 widget uses (scene + viewport -> paint indices -> Strips) for a 200x60 view of map7 (5000x5000)
-at zoom 1 following the robot, zoomed out by 8, and zoomed out to the whole map. The robot starts
-at (1, 1): the scene table's (0, 0) is on map7's border wall.
+at zoom 1 following the robot, zoomed out by 8, and zoomed out to the whole map; once with the
+paper's planner (n = 300) and once in the middle of a plain A* search with a large EXPANDED set.
+The robot starts at (1, 1): the scene table's (0, 0) is on map7's border wall.
 """
 
 from __future__ import annotations
@@ -20,15 +21,30 @@ from planners.mapio import read_map
 from planners.registry import create_planner
 from planners.targets import create_policy
 from planners.world import World
+from tui.cell_sets import drawable_overlay
 from tui.render import Scene, render_scene
 from tui.viewport import Viewport
 
 MAP7 = Path("/work/shared/maps/ece276b/map7.txt.gz")
 
 
-def time_frames(scene: Scene, view: Viewport, repeats: int) -> list[float]:
+def stepper_on(grid: Grid, planner: str, **params: int) -> Stepper:
+    """A stepper as the app builds it (its overlay keeps arrays for drawing)."""
+    episode = Episode(World(grid, (1, 1), (4998, 4998)), create_planner(planner, **params),
+                      create_policy("minimax"))
+    stepper = Stepper(episode)
+    stepper.overlay = drawable_overlay()
+    return stepper
+
+
+def time_frames(stepper: Stepper, view: Viewport, repeats: int) -> list[float]:
+    """Milliseconds per frame, a few search events apart as while playing."""
+    episode = stepper.episode
     times = []
     for _ in range(repeats):
+        stepper.step_events(50)
+        scene = Scene(episode.world.grid, episode.robot, episode.target, stepper.overlay,
+                      episode.trail("robot"), episode.trail("target"))
         started = time.perf_counter()
         render_scene(scene, view)
         times.append((time.perf_counter() - started) * 1000.0)
@@ -45,23 +61,25 @@ def main() -> None:
 
     started = time.perf_counter()
     grid = Grid(read_map(args.map))
-    print(f"loaded {args.map.name} {grid.width}x{grid.height} in {time.perf_counter() - started:.1f} s")
-    episode = Episode(World(grid, (1, 1), (4998, 4998)), create_planner("limited-astar", n=300),
-                      create_policy("minimax"))
-    stepper = Stepper(episode)
+    print(f"loaded {args.map.name} {grid.width}x{grid.height} in "
+          f"{time.perf_counter() - started:.1f} s")
+    paper = stepper_on(grid, "limited-astar", n=300)
     for _ in range(20):
-        stepper.step_move()
-    stepper.step_events(500)  # a search half shown: OPEN, EXPANDED and a path to draw
-    scene = Scene(grid, episode.robot, episode.target, stepper.overlay,
-                  episode.trail("robot"), episode.trail("target"))
-    for label, zoom in (("zoom 1 (following the robot)", 1), ("zoom 8", 8), ("whole map", 0)):
-        view = Viewport(cols, rows)
-        view.set_zoom(zoom or view.fit_zoom(grid.width, grid.height), episode.robot)
-        if zoom == 0:
-            view.origin = (0, 0)
-        times = time_frames(scene, view, args.repeats)
-        print(f"{cols}x{rows} {label:30s} zoom {view.zoom:3d}: median {statistics.median(times):6.2f} ms,"
-              f" max {max(times):6.2f} ms over {args.repeats} frames")
+        paper.step_move()
+    astar = stepper_on(grid, "astar")
+    astar.step_events(200_000)
+    for name, stepper in (("limited-astar n=300", paper), ("astar mid-search", astar)):
+        sizes = stepper.overlay.sizes()
+        print(f"{name}: {sizes['expanded']} expanded, {sizes['open']} open")
+        for label, zoom in (("zoom 1, following the robot", 1), ("zoom 8", 8), ("whole map", 0)):
+            view = Viewport(cols, rows)
+            view.set_zoom(zoom or view.fit_zoom(grid.width, grid.height), stepper.episode.robot)
+            if zoom == 0:
+                view.origin = (0, 0)
+            times = time_frames(stepper, view, args.repeats)
+            print(f"  {cols}x{rows} {label:28s} (zoom {view.zoom:2d}): median "
+                  f"{statistics.median(times):6.2f} ms, max {max(times):6.2f} ms "
+                  f"over {args.repeats} frames")
 
 
 if __name__ == "__main__":

@@ -20,12 +20,13 @@ from textual.timer import Timer
 from textual.widgets import Footer, Header, Markdown
 
 from game.engine.editor import WorldEditor
-from game.engine.episode import Episode, make_clock
+from game.engine.episode import Episode, Round, make_clock
 from game.engine.overlay import Stepper
 from planners.protocol import Planner
 from planners.registry import convert_parameter, create_planner, planner_class
 from planners.scenario import Scenario
 from planners.targets import Steered, TargetPolicy, create_policy
+from tui.cell_sets import drawable_overlay
 from tui.commands import InterceptCommands
 from tui.grid_view import GridView
 from tui.panels import Legend, SettingsPanel, StatsPanel, planner_explanation
@@ -33,7 +34,9 @@ from tui.render import Scene
 from tui.screens import ConfirmQuitScreen, HelpScreen, PathScreen
 
 TICKS_PER_SECOND = 20
-MAX_MOVES_PER_TICK = 5
+#: A tick shows at most this many search events, so a huge search spreads over many ticks and
+#: the app keeps answering keys while it runs.
+EVENTS_PER_TICK = 20000
 
 
 @dataclass(frozen=True)
@@ -134,6 +137,7 @@ class InterceptApp(App[None]):
                           clock=make_clock(scenario.clock), max_moves=scenario.max_moves,
                           seed=scenario.seed)
         self.stepper = Stepper(episode)
+        self.stepper.overlay = drawable_overlay()
         self._announced = None
         self._budget = 0.0
 
@@ -265,12 +269,21 @@ class InterceptApp(App[None]):
         if count == 0:
             return
         if speed.unit == "event":
-            self.stepper.step_events(count)
+            self.stepper.step_events(min(count, EVENTS_PER_TICK))
         else:
-            for _ in range(min(count, MAX_MOVES_PER_TICK)):
-                if self.stepper.step_move() is None:
-                    break
+            self._play_moves(count)
         self._refresh_view()
+
+    def _play_moves(self, moves: int) -> None:
+        """Up to ``moves`` whole moves, each search shown, within one tick's event budget."""
+        for _ in range(EVENTS_PER_TICK):
+            result = self.stepper.step_event()
+            if result is None:  # the episode has ended
+                return
+            if isinstance(result, Round):
+                moves -= 1
+                if moves == 0:
+                    return
 
     def action_step_event(self) -> None:
         self.playing = False

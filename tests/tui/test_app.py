@@ -11,6 +11,7 @@ from planners.scenario import Scenario
 from planners.worlds import builtin_scenario
 from tui.app import InterceptApp
 from tui.grid_view import GridView
+from tui.render import PALETTES
 from tui.screens import ConfirmQuitScreen, HelpScreen, PathScreen
 from tui_helpers import error_messages, play
 
@@ -285,5 +286,38 @@ def test_evade_mode_shows_in_the_target_picker_and_back(app: InterceptApp) -> No
         await pilot.pause()
         assert app.query_one("#policy").value == "minimax"
         assert app.episode.policy.name == "minimax"
+
+    play(app, script)
+
+
+def test_dragging_paints_a_stroke_that_one_undo_removes(app: InterceptApp) -> None:
+    async def script(pilot: Pilot) -> None:
+        await pilot.press("e")
+        view = app.query_one(GridView)
+        start, end = grid_position(app, (5, 2)), grid_position(app, (9, 2))
+        await pilot.mouse_down(GridView, offset=start)
+        for x in range(start[0] + 1, end[0] + 1):
+            await pilot.hover(GridView, offset=(x, start[1]))
+        await pilot.mouse_up(GridView, offset=end)
+        painted = [view.viewport.cell_at(x, start[1]) for x in range(start[0], end[0] + 1)]
+        assert all(app.editor.blocked[c] for c in painted)
+        await pilot.press("u")
+        assert not any(app.editor.blocked[c] for c in painted)
+
+    play(app, script)
+
+
+def test_light_theme_redraws_the_grid_in_light_colours(app: InterceptApp) -> None:
+    async def script(pilot: Pilot) -> None:
+        view = app.query_one(GridView)
+
+        def colours() -> set[str]:
+            return {segment.style.color.name for segment in view.render_line(0)}
+
+        assert colours() <= set(PALETTES["dark"].values())
+        app.theme = "textual-light"
+        await pilot.pause()
+        assert colours() <= set(PALETTES["light"].values())
+        assert not colours() & set(PALETTES["dark"].values())
 
     play(app, script)

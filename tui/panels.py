@@ -122,7 +122,7 @@ def stats_table(stepper: Stepper, mode: str, speed: str) -> Table:
         last = stepper.last_round
         expansions, ms, label = last.expansions, last.seconds * 1000, "last move"
     else:
-        expansions, ms, label = 0, 0.0, "not started"
+        expansions, ms, label = 0, 0.0, "none yet"
     sizes = stepper.overlay.sizes()
     table = Table.grid(padding=(0, 1))
     table.add_column(style="bold")
@@ -133,7 +133,9 @@ def stats_table(stepper: Stepper, mode: str, speed: str) -> Table:
         ("moves", str(episode.moves)),
         ("robot", f"{episode.robot}"),
         ("target", f"{episode.target}"),
-        (label, f"{expansions} exp, {ms:.1f} ms"),
+        ("this move", label),
+        ("expansions", str(expansions)),
+        ("ms", f"{ms:.1f}"),
         ("OPEN", str(sizes["open"])),
         ("EXPANDED", str(sizes["expanded"])),
         ("OUTER", str(sizes["outer"])),

@@ -14,7 +14,7 @@ from textual.strip import Strip
 from textual.widget import Widget
 
 from planners.grid import Cell
-from tui.render import Scene, render_scene
+from tui.render import Scene, palette_for, render_scene
 from tui.viewport import ZOOMS, Viewport
 
 PAN_STEP = 4
@@ -64,7 +64,7 @@ class GridView(Widget, can_focus=True):
         self.following = True
         self.scene: Scene | None = None
         self._strips: list[Strip] | None = None
-        self._dragging: int | None = None
+        self._painting = False
         self._pan_from: tuple[int, int] | None = None
 
     # -- drawing ---------------------------------------------------------------------------
@@ -95,9 +95,6 @@ class GridView(Widget, can_focus=True):
         self._strips = None
         self.refresh()
 
-    def _palette(self) -> str:
-        return "dark" if self.app.current_theme.dark else "light"
-
     def on_mount(self) -> None:
         self.app.theme_changed_signal.subscribe(self, lambda _theme: self._redraw())
 
@@ -114,7 +111,8 @@ class GridView(Widget, can_focus=True):
         if self.scene is None:
             return Strip.blank(self.size.width)
         if self._strips is None:
-            self._strips = render_scene(self.scene, self.viewport, self._palette())
+            palette = palette_for(self.app.current_theme.dark)
+            self._strips = render_scene(self.scene, self.viewport, palette)
         return self._strips[y] if y < len(self._strips) else Strip.blank(self.size.width)
 
     # -- view actions ----------------------------------------------------------------------
@@ -165,7 +163,7 @@ class GridView(Widget, can_focus=True):
         if event.button == 1:
             cell = self.cell_at(event.x, event.y)
             if cell is not None:
-                self._dragging = 1
+                self._painting = True
                 self.capture_mouse()
                 self.post_message(self.CellPressed(cell, event.button))
         else:
@@ -174,7 +172,7 @@ class GridView(Widget, can_focus=True):
 
     def on_mouse_move(self, event: events.MouseMove) -> None:
         cell = self.cell_at(event.x, event.y)
-        if self._dragging is not None and cell is not None:
+        if self._painting and cell is not None:
             self.post_message(self.CellDragged(cell))
         elif self._pan_from is not None:
             dx, dy = self._pan_from[0] - event.x, 2 * (event.y - self._pan_from[1])
@@ -187,9 +185,9 @@ class GridView(Widget, can_focus=True):
             self.post_message(self.CellHovered(cell))
 
     def on_mouse_up(self, event: events.MouseUp) -> None:
-        if self._dragging is not None:
+        if self._painting:
             self.post_message(self.DragEnded())
-        self._dragging = self._pan_from = None
+        self._painting, self._pan_from = False, None
         self.release_mouse()
 
     def on_mouse_scroll_up(self, event: events.MouseScrollUp) -> None:

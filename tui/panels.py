@@ -21,7 +21,7 @@ from game.engine.overlay import Stepper
 from planners.protocol import Planner
 from planners.registry import planner_class, planner_names, planner_parameters
 from planners.targets import POLICIES
-from tui.render import paint_colour
+from tui.render import paint_colour, palette_for
 
 #: Policies the picker offers; the keyboard target is evade mode (key v).
 PICKABLE_POLICIES = [name for name in POLICIES if name not in ("keyboard", "scripted")]
@@ -176,7 +176,7 @@ class Legend(Static):
         self.app.theme_changed_signal.subscribe(self, lambda _theme: self._draw())
 
     def _draw(self) -> None:
-        self.update(legend_text("dark" if self.app.current_theme.dark else "light"))
+        self.update(legend_text(palette_for(self.app.current_theme.dark)))
 
 
 def planner_explanation(planner: type[Planner]) -> str:

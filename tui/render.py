@@ -42,6 +42,11 @@ PALETTES: dict[str, dict[str, str]] = {
 }
 
 
+def palette_for(dark: bool) -> str:
+    """The grid palette that suits a dark or a light Textual theme."""
+    return "dark" if dark else "light"
+
+
 def paint_colour(palette: str, paint: int) -> str:
     colours = PALETTES[palette]
     if paint == VOID:

@@ -85,4 +85,6 @@ def _as_array(cells: list[Cell]) -> np.ndarray:
 
 def drawable_overlay() -> SearchOverlay:
     """An empty overlay whose OPEN, EXPANDED and OUTER sets are :class:`CellSet` s."""
-    return SearchOverlay(open=CellSet(), expanded=CellSet(), outer=CellSet())  # type: ignore[arg-type]
+    # The fields are typed set[Cell]; the overlay only adds, discards, clears and iterates them.
+    fields: dict[str, Any] = {"open": CellSet(), "expanded": CellSet(), "outer": CellSet()}
+    return SearchOverlay(**fields)

@@ -82,8 +82,8 @@ class SettingsPanel(Vertical):
         await box.mount_all(widgets)
 
     def _values(self) -> dict[str, str]:
-        return {i.id.removeprefix("param-"): i.value for i in self.query("#params Input").results(Input)
-                if i.id is not None}
+        inputs = self.query("#params Input").results(Input)
+        return {i.id.removeprefix("param-"): i.value for i in inputs if i.id is not None}
 
     def _report(self) -> None:
         policy = self.query_one("#policy", Select).value

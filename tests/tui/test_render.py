@@ -15,7 +15,8 @@ def pictures(draw: st.DrawFn) -> tuple[Grid, SearchOverlay, tuple[int, int], tup
     seed = draw(st.integers(0, 1000))
     rng = np.random.default_rng(seed)
     grid = Grid(rng.random((width, height)) < 0.3)
-    cells = [(int(x), int(y)) for x, y in zip(rng.integers(width, size=20), rng.integers(height, size=20))]
+    xs, ys = rng.integers(width, size=20), rng.integers(height, size=20)
+    cells = [(int(x), int(y)) for x, y in zip(xs, ys)]
     overlay = SearchOverlay(open=set(cells[:6]), expanded=set(cells[6:12]), outer=set(cells[12:15]),
                             frontier=cells[15], path=tuple(cells[16:19]))
     return grid, overlay, cells[19], (0, 0)

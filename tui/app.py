@@ -345,11 +345,14 @@ class InterceptApp(App[None]):
         cls = planner_class(name)
         converted = {key: convert_parameter(cls, key, value) for key, value in params.items()}
         planner = create_planner(name, **converted)
-        policy = self._policy if policy_name == "keyboard" else create_policy(policy_name)
         scenario = self.scenario
+        if policy_name == "keyboard":  # evade mode: the chosen policy waits for its return
+            policy = self._policy
+        else:  # the scenario's own policy keeps its settings (a scripted path)
+            policy_params = scenario.policy_params if policy_name == scenario.target_policy else {}
+            policy = create_policy(policy_name, **policy_params)
+            scenario.target_policy, scenario.policy_params = policy_name, policy_params
         scenario.planner, scenario.planner_params = name, converted
-        if policy_name != "keyboard":
-            scenario.target_policy, scenario.policy_params = policy_name, {}
         self._use(planner, policy)
         if policy_name == "keyboard":
             self.mode = "evade"

@@ -24,7 +24,7 @@ from planners.targets import POLICIES
 from tui.render import paint_colour, palette_for
 
 #: Policies the picker offers; the keyboard target is evade mode (key v).
-PICKABLE_POLICIES = [name for name in POLICIES if name not in ("keyboard", "scripted")]
+PICKABLE_POLICIES = [name for name in POLICIES if name != "keyboard"]
 
 
 class SettingsPanel(Vertical):

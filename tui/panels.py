@@ -181,11 +181,14 @@ class Legend(Static):
 
 def planner_explanation(planner: type[Planner]) -> str:
     """The built-in narration: what the chosen planner does and how to read the picture."""
-    doc = inspect.cleandoc(planner.__doc__ or "")
+    def plain(text: str) -> str:  # "A*" and "RTAA*" must not start emphasis
+        return text.replace("*", r"\*")
+
+    doc = plain(inspect.cleandoc(planner.__doc__ or ""))
     params = ", ".join(f"`{p.name}` = {p.default}" for p in planner_parameters(planner))
     return "\n\n".join(part for part in (
         f"# {planner.name}",
-        f"**{planner.summary}**" if planner.summary else "",
+        f"**{plain(planner.summary)}**" if planner.summary else "",
         doc,
         f"Parameters: {params}." if params else "",
         "## Reading the picture",

@@ -321,3 +321,14 @@ def test_light_theme_redraws_the_grid_in_light_colours(app: InterceptApp) -> Non
         assert not colours() & set(PALETTES["dark"].values())
 
     play(app, script)
+
+
+def test_builtin_narration_explains_the_planner_and_follows_the_picker(app: InterceptApp) -> None:
+    async def script(pilot: Pilot) -> None:
+        text = app.query_one("#narration-text")
+        assert "limited-astar" in text.source and r"A\*" in text.source
+        app.query_one("#planner").value = "rtaa"
+        await pilot.pause()
+        assert "# rtaa" in text.source
+
+    play(app, script)

@@ -167,8 +167,9 @@ class InterceptApp(App[None]):
 
     def _scene(self) -> Scene:
         episode = self.episode
-        if self.mode == "edit":
-            return Scene(episode.world.grid, episode.robot, episode.target, cursor=self.cursor)
+        if self.mode == "edit":  # the world being edited: its starts, no search
+            world = episode.world
+            return Scene(world.grid, world.robot, world.target, cursor=self.cursor)
         return Scene(episode.world.grid, episode.robot, episode.target, self.stepper.overlay,
                      episode.trail("robot"), episode.trail("target"))
 
@@ -207,7 +208,7 @@ class InterceptApp(App[None]):
             self._new_episode()
             self._show_settings()
         if new == "edit":
-            self.cursor = self.episode.robot
+            self.cursor = self.episode.world.robot
         self._refresh_view()
 
     def watch_playing(self, playing: bool) -> None:

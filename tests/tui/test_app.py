@@ -332,3 +332,17 @@ def test_builtin_narration_explains_the_planner_and_follows_the_picker(app: Inte
         assert "# rtaa" in text.source
 
     play(app, script)
+
+
+def test_hovering_a_searched_cell_shows_its_g_h_f(app: InterceptApp) -> None:
+    async def script(pilot: Pilot) -> None:
+        await pilot.press("m")
+        view = app.query_one(GridView)
+        # The mouse points at a character; the readout is for its upper cell.
+        cell = next(c for c in sorted(app.stepper.overlay.g)
+                    if view.viewport.cell_at(*grid_position(app, c)) == c)
+        await pilot.hover(GridView, offset=grid_position(app, cell))
+        await pilot.pause()
+        assert f"{cell}  g=" in app.sub_title
+
+    play(app, script)

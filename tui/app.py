@@ -251,7 +251,8 @@ class InterceptApp(App[None]):
                 when = ("watch, evade" if name in WATCH_ACTIONS
                         else "edit" if name in EDIT_ACTIONS else "always")
                 lines.append(f"| `{keys}` | {binding.tooltip or binding.description} | {when} |")
-        lines += ["", "Arrows: pan (watch), steer the target (evade), move the cursor (edit)."]
+        lines += ["", "Arrows: pan (watch), steer the target (evade), move the cursor (edit).",
+                  "In edit mode a click toggles a wall and a drag paints (or erases) a stroke."]
         return "\n".join(lines)
 
     # -- watching ------------------------------------------------------------------------

@@ -41,12 +41,15 @@ class SettingsPanel(Vertical):
         super().__init__(id="settings")
         self._planner, self._params, self._policy = planner, dict(params), policy
 
-    def compose(self) -> ComposeResult:
+    def _planner_options(self) -> list[tuple[str, str]]:
         names = planner_names()
         if self._planner not in names:
             names.append(self._planner)  # a planner loaded from a file
+        return [(n, n) for n in names]
+
+    def compose(self) -> ComposeResult:
         yield Label("Planner")
-        yield Select([(n, n) for n in names], value=self._planner, allow_blank=False,
+        yield Select(self._planner_options(), value=self._planner, allow_blank=False,
                      id="planner", compact=True)
         yield Vertical(id="params")
         yield Label("Target")
@@ -61,7 +64,9 @@ class SettingsPanel(Vertical):
         """Show settings chosen elsewhere (a loaded scenario, evade mode) without reporting them."""
         self._planner, self._params, self._policy = planner, dict(params), policy
         with self.prevent(Select.Changed):
-            self.query_one("#planner", Select).value = planner
+            picker = self.query_one("#planner", Select)
+            picker.set_options(self._planner_options())
+            picker.value = planner
             self.query_one("#policy", Select).value = (
                 policy if policy in PICKABLE_POLICIES else Select.NULL
             )

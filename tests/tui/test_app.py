@@ -346,3 +346,23 @@ def test_hovering_a_searched_cell_shows_its_g_h_f(app: InterceptApp) -> None:
         assert f"{cell}  g=" in app.sub_title
 
     play(app, script)
+
+
+def test_loading_a_scenario_shows_its_planner_and_target(app: InterceptApp, tmp_path: Path) -> None:
+    path = tmp_path / "chase.toml"
+    path.write_text(
+        '[map]\ninline = """\n......\n..#...\n......\n"""\n'
+        '[robot]\nstart = [0, 0]\n[target]\nstart = [5, 2]\npolicy = "stationary"\n'
+        '[planner]\nname = "astar"\nepsilon = 2.0\n'
+    )
+
+    async def script(pilot: Pilot) -> None:
+        app.load_from(str(path))
+        await pilot.pause()
+        assert app.episode.world.grid.shape == (6, 3)
+        assert app.episode.planner.name == "astar" and app.episode.policy.name == "stationary"
+        assert app.query_one("#planner").value == "astar"
+        assert app.query_one("#policy").value == "stationary"
+        assert app.query_one("#param-epsilon").value == "2.0"
+
+    play(app, script)

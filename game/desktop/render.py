@@ -63,8 +63,9 @@ class MapRenderer:
     def _pooled(self, grid: Grid, step: int) -> np.ndarray | None:
         """Obstacles pooled for this step, from a pyramid kept for the current grid.
 
-        A grid seen for the first time is sampled instead: while a brush stroke changes the
-        grid every frame, building a pyramid per frame would make a big map crawl.
+        A grid seen for the first time is pooled for the window only: while a brush stroke
+        changes the grid every frame, building a whole pyramid per frame would make a big map
+        crawl.
         """
         seen_before, self._last_grid = self._last_grid is grid, grid
         if step == 1 or not seen_before:
@@ -175,7 +176,7 @@ class MapRenderer:
     def _crosses(self, target: pygame.Surface, view: Viewport, window: Window,
                  codes: np.ndarray, expanded: set[Cell]) -> None:
         """The paper's x on each EXPANDED cell not covered by a higher layer (the robot, the
-        path); zoomed in this far the window is never sampled, so codes are per cell."""
+        path); zoomed in this far a block is one cell, so codes are per cell."""
         x0, y0, x1, y1, _ = window
         inset = max(2, round(view.zoom * 0.25))
         width = max(1, round(view.zoom / 10))

@@ -8,6 +8,7 @@ is drawn on top of what.
 from __future__ import annotations
 
 from collections.abc import Iterable
+from itertools import chain
 from enum import IntEnum
 
 import numpy as np
@@ -70,11 +71,11 @@ CellSource = Iterable[Cell] | np.ndarray
 
 
 def _cell_array(cells: CellSource) -> np.ndarray:
-    """Cells as an (N, 2) int array; arrays pass through, so callers can cache big sets."""
-    if isinstance(cells, np.ndarray):
-        return cells.reshape(-1, 2)
-    listed = list(cells)
-    return np.array(listed, dtype=np.int64).reshape(-1, 2) if listed else np.empty((0, 2), int)
+    """Cells as an (N, 2) int array. Arrays, and sets that offer ``__array__``, pass through,
+    so a front end can keep a large set as an array instead of converting it every frame."""
+    if hasattr(cells, "__array__"):
+        return np.asarray(cells, dtype=np.int64).reshape(-1, 2)
+    return np.fromiter(chain.from_iterable(cells), dtype=np.int64).reshape(-1, 2)
 
 
 def _paint(codes: np.ndarray, cells: CellSource, layer: Layer, window: Window) -> None:
@@ -85,6 +86,20 @@ def _paint(codes: np.ndarray, cells: CellSource, layer: Layer, window: Window) -
     xs, ys = array[:, 0], array[:, 1]
     inside = (xs >= x0) & (xs < x1) & (ys >= y0) & (ys < y1)
     codes[(xs[inside] - x0) // step, (ys[inside] - y0) // step] = layer
+
+
+def pool_window(blocked: np.ndarray, step: int) -> np.ndarray:
+    """Any-pool step x step blocks (partial blocks at the far edges included)."""
+    if step == 1:
+        return blocked
+    width, height = -(-blocked.shape[0] // step), -(-blocked.shape[1] // step)
+    if blocked.shape != (width * step, height * step):
+        padded = np.zeros((width * step, height * step), dtype=bool)
+        padded[: blocked.shape[0], : blocked.shape[1]] = blocked
+        blocked = padded
+    # One axis at a time: about three times faster than reducing both axes at once.
+    columns = blocked.reshape(width, step, height * step).any(axis=1)
+    return columns.reshape(width, height, step).any(axis=2)
 
 
 def layer_codes_window(
@@ -99,17 +114,20 @@ def layer_codes_window(
 ) -> np.ndarray:
     """The codes of a window only, indexed [(x - x0) // step, (y - y0) // step].
 
-    Large maps are drawn a screenful at a time: a sampled cell shows the grid at the sample,
-    and every marked cell inside the window lands on the sample that covers it, so a robot or
-    an EXPANDED cell never disappears when zoomed out. ``pooled``, the obstacles any-pooled
-    over step x step blocks (see :mod:`game.engine.pyramid`; x0 and y0 multiples of step),
-    shows a block as an obstacle when any of its cells is one, so thin walls stay visible.
+    Large maps are drawn a screenful at a time, one code per step x step block: a block shows
+    the topmost layer of its cells (codes are ordered by drawing priority, so it is their
+    maximum), so thin walls, the robot or an EXPANDED cell never disappear when zoomed out.
+    Only the window's slice of the grid and the overlay's cells are touched. ``pooled``, the
+    obstacles already any-pooled over step x step blocks (:mod:`game.engine.pyramid`; x0 and
+    y0 multiples of step), saves pooling the window again every frame.
     """
     x0, y0, x1, y1, step = window
-    if pooled is None:
-        obstacles = grid.blocked[x0:x1:step, y0:y1:step]
-    else:
+    x1, y1 = min(x1, grid.width), min(y1, grid.height)
+    window = (x0, y0, x1, y1, step)
+    if pooled is not None:
         obstacles = pooled[x0 // step:-(-x1 // step), y0 // step:-(-y1 // step)]
+    else:
+        obstacles = pool_window(grid.blocked[x0:x1, y0:y1], step)
     codes = obstacles.astype(np.uint8)  # FREE = 0, OBSTACLE = 1
     if overlay is not None:
         _paint(codes, overlay.open, Layer.OPEN, window)

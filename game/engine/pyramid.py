@@ -9,13 +9,7 @@ from __future__ import annotations
 
 import numpy as np
 
-
-def pool_twice(blocked: np.ndarray) -> np.ndarray:
-    """Any-pool 2 x 2 blocks (an odd edge is padded with free cells)."""
-    width, height = blocked.shape
-    padded = np.zeros((width + width % 2, height + height % 2), dtype=bool)
-    padded[:width, :height] = blocked
-    return padded.reshape(padded.shape[0] // 2, 2, padded.shape[1] // 2, 2).any(axis=(1, 3))
+from game.engine.layers import pool_window
 
 
 class ObstaclePyramid:
@@ -28,5 +22,5 @@ class ObstaclePyramid:
         if step < 1 or step & (step - 1):
             raise ValueError(f"pyramid levels are powers of two, got {step}")
         if step not in self.levels:
-            self.levels[step] = pool_twice(self.level(step // 2))
+            self.levels[step] = pool_window(self.level(step // 2), 2)
         return self.levels[step]

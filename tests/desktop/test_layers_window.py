@@ -1,4 +1,4 @@
-"""The windowed layer codes agree with the full-map codes and keep marks when sampling."""
+"""The windowed layer codes agree with the full-map codes and keep marks when zoomed out."""
 
 import numpy as np
 
@@ -28,7 +28,7 @@ def test_window_is_a_slice_of_the_full_codes():
     assert np.array_equal(window, full[2:12, 3:10])
 
 
-def test_sampling_keeps_marked_cells_on_the_covering_sample():
+def test_zoomed_out_blocks_keep_marked_cells():
     grid = Grid.empty(100, 100)
     codes = layer_codes_window(grid, (11, 13), (57, 99), (0, 0, 100, 100, 10), _overlay())
     assert codes.shape == (10, 10)
@@ -44,18 +44,18 @@ def test_cells_given_as_arrays_are_painted():
     assert codes[2, 2] == codes[3, 2] == Layer.ROBOT_TRAIL
 
 
-def test_pooled_obstacles_keep_thin_walls_when_sampling():
+def test_zoomed_out_blocks_keep_thin_walls_with_or_without_the_pyramid():
     from game.engine.pyramid import ObstaclePyramid
 
     blocked = np.zeros((16, 16), bool)
     blocked[:, 5] = True  # a wall one cell thick, missed by sampling every 4th row
     grid = Grid(blocked)
     window = (0, 0, 16, 16, 4)
-    sampled = layer_codes_window(grid, (0, 0), (15, 15), window)
+    on_the_fly = layer_codes_window(grid, (0, 0), (15, 15), window)
     pooled = layer_codes_window(grid, (0, 0), (15, 15), window,
                                 pooled=ObstaclePyramid(blocked).level(4))
-    assert not (sampled == Layer.OBSTACLE).any()
     assert (pooled[1:3, 1] == Layer.OBSTACLE).all()
+    assert (on_the_fly == pooled).all()
 
 
 def test_pyramid_levels_pool_every_block():

@@ -53,7 +53,9 @@ def main() -> None:
     print("|---|---|---|---|---|")
     for name in args.planners.split(","):
         queue: multiprocessing.Queue = multiprocessing.Queue()
-        process = multiprocessing.Process(target=measure, args=(name, args.moves, args.seconds, queue))
+        process = multiprocessing.Process(
+            target=measure, args=(name, args.moves, args.seconds, queue)
+        )
         process.start()
         result = queue.get()
         process.join()

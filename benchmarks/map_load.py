@@ -35,8 +35,8 @@ def main() -> None:
     print("|---|---|---|---|")
     for path in sorted(COURSE.glob("map*.txt.gz")):
         shape = read_map(path).shape
-        ours = best_of(args.repeat, lambda: read_map(path))
-        theirs = f"{best_of(1, lambda: np.loadtxt(path)):.2f}" if args.loadtxt else "-"
+        ours = best_of(args.repeat, lambda path=path: read_map(path))
+        theirs = f"{best_of(1, lambda path=path: np.loadtxt(path)):.2f}" if args.loadtxt else "-"
         print(f"| {path.name} | {shape[0]}x{shape[1]} | {ours:.3f} | {theirs} |", flush=True)
 
 

@@ -1,1 +1,1 @@
-"""The ``intercept`` command line: subcommands that drive the core, the engine and the front ends."""
+"""The ``intercept`` command line: subcommands driving the core, the engine and the front ends."""

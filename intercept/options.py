@@ -19,7 +19,7 @@ from planners.worlds import builtin_scenario
 def add_world_arguments(parser: argparse.ArgumentParser, require_world: bool = False) -> None:
     world = parser.add_argument_group("world")
     world.add_argument("--scenario", type=Path, help="scenario TOML file (map, starts, planner)")
-    world.add_argument("--map", type=Path, help="map file: course .txt[.gz], Moving AI .map or .png")
+    world.add_argument("--map", type=Path, help="map: course .txt[.gz], Moving AI .map or .png")
     world.add_argument("--robot", type=parse_cell, metavar="X,Y", help="robot start cell")
     world.add_argument("--target", type=parse_cell, metavar="X,Y", help="target start cell")
     world.add_argument(

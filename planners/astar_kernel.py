@@ -47,7 +47,8 @@ def _compile():
                 break
             right = child + 1
             if right < size and (
-                keys[right] < keys[child] or (keys[right] == keys[child] and ties[right] < ties[child])
+                keys[right] < keys[child]
+                or (keys[right] == keys[child] and ties[right] < ties[child])
             ):
                 child = right
             if key < keys[child] or (key == keys[child] and tie < ties[child]):

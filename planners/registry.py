@@ -33,8 +33,8 @@ def register(cls: type[Planner]) -> type[Planner]:
 
 def _ensure_builtins() -> None:
     # Importing the modules runs their @register decorators.
-    import planners.greedy  # noqa: F401
     import planners.astar  # noqa: F401
+    import planners.greedy  # noqa: F401
     import planners.learning  # noqa: F401
 
 

@@ -118,7 +118,8 @@ def scenario_from_dict(data: dict[str, Any], path: Path) -> Scenario:
         if not isinstance(data.get(key), dict):
             raise ScenarioError(f"{source}: needs a [{key}] table with start = [x, y]")
     try:
-        world = World(grid, _cell(data["robot"], "robot", source), _cell(data["target"], "target", source))
+        robot = _cell(data["robot"], "robot", source)
+        world = World(grid, robot, _cell(data["target"], "target", source))
     except WorldError as error:
         raise ScenarioError(f"{source}: {error}") from None
     target = dict(data["target"])
@@ -162,7 +163,9 @@ def scenario_to_dict(scenario: Scenario, base: Path, inline: bool | None = None)
     }
 
 
-def save_scenario(scenario: Scenario, path: str | os.PathLike[str], inline: bool | None = None) -> None:
+def save_scenario(
+    scenario: Scenario, path: str | os.PathLike[str], inline: bool | None = None
+) -> None:
     """Write the scenario atomically."""
     path = Path(path)
     tables = scenario_to_dict(scenario, path.resolve().parent, inline)

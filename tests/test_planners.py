@@ -6,7 +6,12 @@ from hypothesis import given, settings
 
 from game.engine.episode import Episode
 from planners.events import (
-    FrontierChosen, NodeExpanded, NodeOpened, OuterAdded, PathPlanned, SearchStarted,
+    FrontierChosen,
+    NodeExpanded,
+    NodeOpened,
+    OuterAdded,
+    PathPlanned,
+    SearchStarted,
 )
 from planners.grid import Grid
 from planners.registry import create_planner, planner_names

@@ -6,7 +6,14 @@ from hypothesis import strategies as st
 
 from planners.grid import Grid
 from planners.targets import (
-    Flee, Minimax, RandomWalk, Scripted, Stationary, Steered, create_policy, minimax_step,
+    Flee,
+    Minimax,
+    RandomWalk,
+    Scripted,
+    Stationary,
+    Steered,
+    create_policy,
+    minimax_step,
 )
 from tests.strategies import worlds
 

@@ -111,7 +111,7 @@ def paints_to_strips(paints: np.ndarray, palette: str) -> list[Strip]:
         ends = np.append(starts[1:], cols)
         segments = [
             _segment(palette, int(upper[s]), int(lower[s]), int(e - s))
-            for s, e in zip(starts, ends)
+            for s, e in zip(starts, ends, strict=False)
         ]
         strips.append(Strip(segments, cols))
     return strips

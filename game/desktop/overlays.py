@@ -47,7 +47,7 @@ def draw_confirm(surface: pygame.Surface, painter: TextPainter, question: str) -
     width, height = surface.get_size()
     lines = (question, "Y: quit      any other key: stay")
     y = height // 2 - painter.line_height
-    for text, colour in zip(lines, (palette.ACCENT, palette.TEXT)):
+    for text, colour in zip(lines, (palette.ACCENT, palette.TEXT), strict=False):
         painter.draw(surface, text, colour, (width - painter.width(text)) // 2, y)
         y += painter.line_height * 2
 

@@ -183,7 +183,8 @@ class MapRenderer:
         for x, y in expanded:
             if x0 <= x < x1 and y0 <= y < y1 and codes[x - x0, y - y0] == Layer.EXPANDED:
                 left, top = view.to_screen(x, y + 1)
-                l, t = round(left) + inset, round(top) + inset
-                r, b = round(left + view.zoom) - inset, round(top + view.zoom) - inset
-                pygame.draw.line(target, palette.CROSS, (l, t), (r, b), width)
-                pygame.draw.line(target, palette.CROSS, (l, b), (r, t), width)
+                x_left, y_top = round(left) + inset, round(top) + inset
+                x_right = round(left + view.zoom) - inset
+                y_bottom = round(top + view.zoom) - inset
+                pygame.draw.line(target, palette.CROSS, (x_left, y_top), (x_right, y_bottom), width)
+                pygame.draw.line(target, palette.CROSS, (x_left, y_bottom), (x_right, y_top), width)

@@ -8,8 +8,8 @@ is drawn on top of what.
 from __future__ import annotations
 
 from collections.abc import Iterable
-from itertools import chain
 from enum import IntEnum
+from itertools import chain
 
 import numpy as np
 

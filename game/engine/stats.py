@@ -22,7 +22,7 @@ class EpisodeStats:
 
     @classmethod
     def of(cls, episode: Episode) -> EpisodeStats:
-        ms = np.array([r.seconds * 1000.0 for r in episode.rounds]) if episode.rounds else np.zeros(1)
+        ms = np.array([r.seconds * 1000.0 for r in episode.rounds] or [0.0])
         expansions = [r.expansions for r in episode.rounds] or [0]
         ending = episode.ending
         return cls(

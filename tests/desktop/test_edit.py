@@ -18,7 +18,7 @@ def _edit(make_app):
 
 def _free_cell(editor, avoid=()):
     xs, ys = np.nonzero(~editor.blocked)
-    return next((int(x), int(y)) for x, y in zip(xs, ys)
+    return next((int(x), int(y)) for x, y in zip(xs, ys, strict=False)
                 if (x, y) not in (editor.robot, editor.target, *avoid))
 
 
@@ -141,7 +141,7 @@ def test_the_brush_under_the_mouse_is_outlined(make_app):
 def test_line_cells_has_no_gaps():
     cells = line_cells((0, 0), (5, 2))
     assert cells[0] == (0, 0) and cells[-1] == (5, 2)
-    assert all(max(abs(a[0] - b[0]), abs(a[1] - b[1])) == 1 for a, b in zip(cells, cells[1:]))
+    assert all(max(abs(a[0] - b[0]), abs(a[1] - b[1])) == 1 for a, b in zip(cells, cells[1:], strict=False))
 
 
 def test_loading_a_scenario_takes_its_planner_too(make_app, tmp_path):

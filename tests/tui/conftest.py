@@ -7,6 +7,7 @@ import pytest
 from planners.worlds import builtin_scenario
 from tui.app import InterceptApp
 
+
 class FrozenTime:
     """Stands in for the ``time`` module inside the engine: planning always takes 0 s."""
 

@@ -6,6 +6,7 @@ from pathlib import Path
 
 import numpy as np
 from textual.pilot import Pilot
+from tui_helpers import error_messages, play
 
 from planners.scenario import Scenario
 from planners.worlds import builtin_scenario
@@ -13,7 +14,6 @@ from tui.app import InterceptApp
 from tui.grid_view import GridView
 from tui.render import PALETTES
 from tui.screens import ConfirmQuitScreen, HelpScreen, PathScreen
-from tui_helpers import error_messages, play
 
 
 def grid_position(app: InterceptApp, cell: tuple[int, int]) -> tuple[int, int]:

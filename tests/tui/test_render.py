@@ -16,7 +16,7 @@ def pictures(draw: st.DrawFn) -> tuple[Grid, SearchOverlay, tuple[int, int], tup
     rng = np.random.default_rng(seed)
     grid = Grid(rng.random((width, height)) < 0.3)
     xs, ys = rng.integers(width, size=20), rng.integers(height, size=20)
-    cells = [(int(x), int(y)) for x, y in zip(xs, ys)]
+    cells = [(int(x), int(y)) for x, y in zip(xs, ys, strict=False)]
     overlay = SearchOverlay(open=set(cells[:6]), expanded=set(cells[6:12]), outer=set(cells[12:15]),
                             frontier=cells[15], path=tuple(cells[16:19]))
     return grid, overlay, cells[19], (0, 0)

@@ -7,10 +7,10 @@ no timer running, a fixed terminal size.
 from __future__ import annotations
 
 from textual.pilot import Pilot
+from tui_helpers import SIZE
 
 from planners.worlds import builtin_scenario
 from tui.app import InterceptApp
-from tui_helpers import SIZE
 
 
 def test_start_screen(snap_compare) -> None:

@@ -1,7 +1,7 @@
 """Event-by-event pacing, as the app's s key uses it, shows the whole search."""
 
-from game.engine.overlay import Stepper
 from game.engine.episode import Episode, Round
+from game.engine.overlay import Stepper
 from intercept.options import build_planner, build_policy
 from planners.worlds import builtin_scenario
 

@@ -99,7 +99,7 @@ def main() -> None:
         print(f"{name}: first frames {(time.perf_counter() - started) * 1000:.0f} ms")
         measured = measure(app, args.frames)
         sizes = watch.stepper.overlay.sizes()
-        print(f"  sampling step {app.view.window()[4]}, after {watch.episode.moves} moves, "
+        print(f"  block step {app.view.window()[4]}, after {watch.episode.moves} moves, "
               f"OPEN {sizes['open']} EXPANDED {sizes['expanded']} OUTER {sizes['outer']}")
         for label, samples in measured.items():
             print(f"  {label + ':':18} {figures(samples)}")

@@ -54,7 +54,7 @@ class Grid:
     __slots__ = ("blocked", "corner_cutting", "_padded", "_stride")
 
     def __init__(self, blocked: np.ndarray, corner_cutting: bool = True) -> None:
-        array = np.array(blocked, dtype=bool, copy=True)
+        array = np.array(blocked, dtype=bool, order="C")  # a copy, x-major in memory
         if array.ndim != 2 or array.shape[0] == 0 or array.shape[1] == 0:
             raise ValueError(f"a grid needs a non-empty 2-D array, got shape {array.shape}")
         array.setflags(write=False)

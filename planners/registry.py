@@ -36,6 +36,7 @@ def _ensure_builtins() -> None:
     import planners.astar  # noqa: F401
     import planners.greedy  # noqa: F401
     import planners.learning  # noqa: F401
+    import planners.oracle  # noqa: F401
 
 
 def _plugins() -> dict[str, Any]:

@@ -1,0 +1,163 @@
+"""The compiled inner loops of the oracle (planners.oracle): the only module that imports numba.
+
+Cells are flat indices of the grid's padded layout (``Grid.padded_free``, a blocked border, so
+no bounds checks). A joint state is a (robot, target) pair of such indices, stored in two int32
+arrays in breadth-first order, so each BFS level is a contiguous slice. The visited set is an
+open-addressing hash table of int64 keys ``target * cells + robot`` (-1 = empty slot) with
+linear probing, kept at most half full.
+
+Kept apart from planners.oracle so that registering the planner does not load numba (half a
+second); the first solve compiles these functions once and caches them on disk.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from numba import njit
+
+EMPTY = -1
+#: expand_level's status codes.
+LEVEL_DONE, LEVEL_CAUGHT, LEVEL_FULL = 0, 1, 2
+#: One state has at most 9 successors (8 moves and staying).
+MAX_SUCCESSORS = 9
+
+_GOLDEN = np.uint64(0x9E3779B97F4A7C15)
+
+
+@njit(cache=True, inline="always")
+def _slot(key: int, shift: np.uint64) -> int:
+    # Keys that differ only in their last 3 bits (a robot's neighbours in y, same target cell)
+    # share a 64-byte line of the table: one state's successors touch few cache lines.
+    line = np.int64((np.uint64(key >> 3) * _GOLDEN) >> shift)
+    return (line << 3) | (key & 7)
+
+
+@njit(cache=True)
+def insert(table: np.ndarray, shift: np.uint64, key: int) -> bool:
+    """Add ``key``; True when it was not in the table yet."""
+    mask = np.int64(table.size - 1)
+    slot = _slot(key, shift)
+    while True:
+        found = table[slot]
+        if found == EMPTY:
+            table[slot] = key
+            return True
+        if found == key:
+            return False
+        slot = (slot + np.int64(1)) & mask
+
+
+@njit(cache=True)
+def rehash(robots: np.ndarray, targets: np.ndarray, count: int, cells: int,
+           table: np.ndarray, shift: np.uint64) -> None:
+    """Fill an empty (larger) table with the first ``count`` states."""
+    for i in range(count):
+        insert(table, shift, np.int64(targets[i]) * cells + robots[i])
+
+
+@njit(cache=True, inline="always")
+def free_around(free: np.ndarray, stride: int, cell: int) -> int:
+    """Bit 3 * (dx + 1) + (dy + 1) set when cell + (dx, dy) is free (bit 4: the cell itself)."""
+    bits = 0
+    for k in range(9):
+        if free[cell + (k // 3 - 1) * stride + k % 3 - 1]:
+            bits |= 1 << k
+    return bits
+
+
+@njit(cache=True, inline="always")
+def legal_steps(free_bits: int, corner_cutting: bool) -> int:
+    """The robot's legal moves (Grid.can_step, staying included) as bits like free_around's."""
+    if corner_cutting:
+        return free_bits
+    steps = free_bits
+    for k in (0, 2, 6, 8):  # diagonals pass between cells (dx, 0) and (0, dy)
+        dx, dy = k // 3 - 1, k % 3 - 1
+        if not (free_bits >> (3 * (dx + 1) + 1)) & 1 or not (free_bits >> (3 + dy + 1)) & 1:
+            steps &= ~(1 << k)
+    return steps
+
+
+@njit(cache=True, inline="always")
+def minimax_reply(free: np.ndarray, stride: int, robot: int, target: int, robot_bits: int) -> int:
+    """The course target's next cell (planners.targets.minimax_step) on flat indices;
+    ``robot_bits`` is free_around(robot): the cells the robot reaches, obstacles ignored."""
+    rx, ry = robot // stride, robot % stride
+    tx, ty = target // stride, target % stride
+    best, best_score = target, -1
+    for c in range(4):  # the protocol's tie order: x-1, y-1, y+1, x+1
+        cx = tx - 1 if c == 0 else (tx + 1 if c == 3 else tx)
+        cy = ty - 1 if c == 1 else (ty + 1 if c == 2 else ty)
+        candidate = cx * stride + cy
+        if not free[candidate]:
+            continue
+        score = (cx - rx) ** 2 + (cy - ry) ** 2
+        for k in range(9):
+            if (robot_bits >> k) & 1:
+                d = (cx - rx - k // 3 + 1) ** 2 + (cy - ry - k % 3 + 1) ** 2
+                if d < score:
+                    score = d
+        if score > best_score:
+            best, best_score = candidate, score
+    return best
+
+
+@njit(cache=True)
+def expand_level(free: np.ndarray, stride: int, corner_cutting: bool, robots: np.ndarray,
+                 targets: np.ndarray, start: int, stop: int, count: int, room: int,
+                 table: np.ndarray, shift: np.uint64) -> tuple[int, int, int, int]:
+    """Expand states[start:stop], appending unseen successors at states[count:].
+
+    Returns (status, next index to expand, new count, catching robot cell):
+    LEVEL_CAUGHT when the state at the returned index can catch by moving to that cell,
+    LEVEL_FULL when expanding the state at the index could take the count past ``room`` (the
+    caller's bound: array capacity, half the table, or its state limit),
+    LEVEL_DONE when the slice is expanded.
+    """
+    cells = free.size
+    for i in range(start, stop):
+        if count + MAX_SUCCESSORS > room:
+            return LEVEL_FULL, i, count, -1
+        robot = np.int64(robots[i])
+        around = free_around(free, stride, robot)
+        steps = legal_steps(around, corner_cutting)
+        reply = minimax_reply(free, stride, robot, np.int64(targets[i]), around)
+        rx, ry = robot // stride, robot % stride
+        gap_x, gap_y = reply // stride - rx, reply % stride - ry
+        if abs(gap_x) <= 2 and abs(gap_y) <= 2:
+            for k in range(9):
+                if (steps >> k) & 1 and abs(gap_x - k // 3 + 1) <= 1 and abs(gap_y - k % 3 + 1) <= 1:
+                    return LEVEL_CAUGHT, i, count, robot + (k // 3 - 1) * stride + k % 3 - 1
+        base = reply * cells + robot
+        for k in range(9):
+            if (steps >> k) & 1:
+                offset = (k // 3 - 1) * stride + k % 3 - 1
+                if insert(table, shift, base + offset):
+                    robots[count] = robot + offset
+                    targets[count] = reply
+                    count += 1
+    return LEVEL_DONE, stop, count, -1
+
+
+@njit(cache=True)
+def find_predecessor(free: np.ndarray, stride: int, corner_cutting: bool, robots: np.ndarray,
+                     targets: np.ndarray, start: int, stop: int, robot: int, target: int) -> int:
+    """Index in states[start:stop] of a state with (robot, target) as a successor, or -1."""
+    rx, ry = robot // stride, robot % stride
+    for i in range(start, stop):
+        source = np.int64(robots[i])
+        dx, dy = rx - source // stride, ry - source % stride
+        if abs(dx) > 1 or abs(dy) > 1:
+            continue
+        around = free_around(free, stride, source)
+        if not (legal_steps(around, corner_cutting) >> (3 * (dx + 1) + dy + 1)) & 1:
+            continue
+        if minimax_reply(free, stride, source, np.int64(targets[i]), around) == target:
+            return i
+    return -1
+
+
+@njit(cache=True)
+def reply_of(free: np.ndarray, stride: int, robot: int, target: int) -> int:
+    """minimax_reply for one state, for callers outside the kernels."""
+    return minimax_reply(free, stride, robot, target, free_around(free, stride, robot))

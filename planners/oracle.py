@@ -88,9 +88,9 @@ class _States:
                 [self.targets, np.empty(size - self.targets.size, np.int32)]
             )
         if need > self.table.size // 2:
+            old = self.table
             self._set_table(self.bits + 1)
-            self.kernel.rehash(self.robots, self.targets, self.count, self.cells, self.table,
-                               self.shift)
+            self.kernel.rehash(old, self.table, self.shift)
 
     def nbytes(self) -> int:
         return self.robots.nbytes + self.targets.nbytes + self.table.nbytes

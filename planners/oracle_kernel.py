@@ -48,11 +48,15 @@ def insert(table: np.ndarray, shift: np.uint64, key: int) -> bool:
 
 
 @njit(cache=True)
-def rehash(robots: np.ndarray, targets: np.ndarray, count: int, cells: int,
-           table: np.ndarray, shift: np.uint64) -> None:
-    """Fill an empty (larger) table with the first ``count`` states."""
-    for i in range(count):
-        insert(table, shift, np.int64(targets[i]) * cells + robots[i])
+def rehash(old: np.ndarray, table: np.ndarray, shift: np.uint64) -> None:
+    """Move every key of ``old`` into the empty ``table`` of twice its size.
+
+    A key's line in the larger table is its old line's index with one more hash bit, so walking
+    ``old`` in order writes ``table`` almost in order: a stream, not random accesses.
+    """
+    for key in old:
+        if key != EMPTY:
+            insert(table, shift, key)
 
 
 @njit(cache=True, inline="always")

@@ -1,0 +1,144 @@
+"""Running benchmark work: one episode or one oracle search per task, in worker processes.
+
+Every task runs in a fresh process (``max_tasks_per_child=1``), so a task's peak memory is the
+process's RSS high-water mark minus its RSS when the task started (after loading the map), and
+``--workers 1`` and ``--workers N`` run the same code the same way. Results come back in task
+order whatever order they finish in. Nothing here prints.
+"""
+
+from __future__ import annotations
+
+import multiprocessing
+import resource
+import time
+from collections.abc import Callable, Sequence
+from concurrent.futures import ProcessPoolExecutor
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any, TypeVar
+
+from game.engine.episode import Episode, make_clock
+from game.engine.stats import EpisodeStats
+from intercept.suites import Scene
+from planners.registry import create_planner
+from planners.targets import Minimax
+
+T = TypeVar("T")
+R = TypeVar("R")
+
+
+@dataclass(frozen=True)
+class EpisodeTask:
+    """One planner on one scene against the minimax target."""
+
+    scene: Scene
+    planner: str
+    params: dict[str, Any] = field(default_factory=dict)
+    clock: str = "logical"
+    max_moves: int = 20000
+    time_budget: float | None = None  # seconds for the whole episode
+    figure: Path | None = None  # write intercept.plots.plot_episode here
+
+
+@dataclass(frozen=True)
+class EpisodeResult:
+    scene: str
+    planner: str
+    params: dict[str, Any]
+    caught: bool
+    moves: int
+    reason: str
+    ms_mean: float
+    ms_p95: float
+    ms_max: float
+    expansions_mean: float
+    peak_rss_mb: float
+
+
+@dataclass(frozen=True)
+class OracleTask:
+    scene: Scene
+    max_states: int
+    max_seconds: float
+
+
+@dataclass(frozen=True)
+class OracleSummary:
+    """The oracle's answer for a scene: ``optimum`` is None unless proven."""
+
+    scene: str
+    status: str
+    optimum: int | None
+    lower_bound: int
+    states: int
+    seconds: float
+    peak_rss_mb: float
+
+
+def _rss_mb() -> float:
+    with open("/proc/self/statm", encoding="ascii") as statm:
+        pages = int(statm.read().split()[1])
+    return pages * resource.getpagesize() / 2**20
+
+
+def _peak_rss_mb() -> float:
+    return resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024  # KiB on Linux
+
+
+def run_episode(task: EpisodeTask) -> EpisodeResult:
+    """Play the task's episode; with a time budget, stop once it is spent (reported as such)."""
+    world = task.scene.world()
+    baseline = _rss_mb()
+    planner = create_planner(task.planner, **task.params)
+    episode = Episode(world, planner, Minimax(), clock=make_clock(task.clock),
+                      max_moves=task.max_moves)
+    started = time.perf_counter()
+    reason = None
+    while not episode.finished:
+        episode.play_round()
+        spent = time.perf_counter() - started
+        if task.time_budget is not None and spent > task.time_budget and not episode.finished:
+            reason = f"gave up after {spent:.0f} s at move {episode.moves}"
+            break
+    stats = EpisodeStats.of(episode)
+    if task.figure is not None:
+        from intercept.plots import plot_episode
+
+        plot_episode(episode, task.figure)
+    return EpisodeResult(
+        scene=task.scene.name, planner=task.planner, params=dict(task.params),
+        caught=stats.caught, moves=stats.moves, reason=reason or stats.reason,
+        ms_mean=stats.ms_mean, ms_p95=stats.ms_p95, ms_max=stats.ms_max,
+        expansions_mean=stats.expansions_mean,
+        peak_rss_mb=max(0.0, _peak_rss_mb() - baseline),
+    )
+
+
+def run_oracle(task: OracleTask) -> OracleSummary:
+    """The exact optimum of the scene, within the task's state and time limits."""
+    from planners.grid import Grid
+    from planners.oracle import solve
+
+    solve(Grid.empty(3, 3), (0, 0), (2, 2))  # load the compiled kernels before timing
+    world = task.scene.world()
+    baseline = _rss_mb()
+    result = solve(world.grid, world.robot, world.target, task.max_states, task.max_seconds)
+    return OracleSummary(task.scene.name, result.status, result.optimal_moves, result.lower_bound,
+                         result.states, result.seconds, max(0.0, _peak_rss_mb() - baseline))
+
+
+def run_tasks(
+    function: Callable[[T], R],
+    tasks: Sequence[T],
+    workers: int,
+    on_done: Callable[[], None] | None = None,
+) -> list[R]:
+    """``function`` over ``tasks``, each in a fresh process, at most ``workers`` at a time."""
+    if workers < 1:
+        raise ValueError(f"--workers must be at least 1, got {workers}")
+    context = multiprocessing.get_context("spawn")
+    with ProcessPoolExecutor(workers, mp_context=context, max_tasks_per_child=1) as pool:
+        futures = [pool.submit(function, task) for task in tasks]
+        for future in futures:
+            future.add_done_callback(lambda _: on_done() if on_done is not None else None)
+        return [future.result() for future in futures]

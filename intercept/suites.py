@@ -1,0 +1,168 @@
+"""Benchmark scenes: the course's 11 (from SCENES.md), seeded random maps, Moving AI maps.
+
+A :class:`Scene` is small and picklable (a map path or a generated array, two starts), so worker
+processes load maps themselves. Nothing here prints.
+"""
+
+from __future__ import annotations
+
+import functools
+import re
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from planners.grid import Cell, Grid
+from planners.mapio import read_map
+from planners.world import World
+
+#: The shared data directory beside the repository (reference maps, never copied in).
+SHARED = Path(__file__).resolve().parents[1].parent / "shared"
+COURSE_MAPS = SHARED / "maps" / "ece276b"
+
+_SCENE_ROW = re.compile(
+    r"^\|\s*(?P<scene>\w+)\s*\|\s*(?P<map>\w+)\s*\|\s*\((?P<rx>\d+),\s*(?P<ry>\d+)\)\s*\|"
+    r"\s*\((?P<tx>\d+),\s*(?P<ty>\d+)\)\s*\|\s*(?P<paper>[^|]*?)\s*\|\s*$"
+)
+
+
+class SuiteError(ValueError):
+    """A suite that cannot be built; the message is one line for the user."""
+
+
+@dataclass(frozen=True)
+class Scene:
+    """One benchmark world. ``blocked`` holds a generated map; otherwise ``map_path`` is read."""
+
+    name: str
+    robot: Cell
+    target: Cell
+    map_path: Path | None = None
+    blocked: np.ndarray | None = None
+    paper_moves: int | None = None
+
+    def world(self) -> World:
+        if self.blocked is not None:
+            return World(Grid(self.blocked), self.robot, self.target)
+        assert self.map_path is not None
+        return World(_grid(self.map_path), self.robot, self.target)
+
+
+@functools.lru_cache(maxsize=2)
+def _grid(path: Path) -> Grid:
+    return Grid(read_map(path))
+
+
+def course_scenes(directory: Path | None = None, names: list[str] | None = None) -> list[Scene]:
+    """The scenes listed in SCENES.md of the course map directory, optionally only ``names``."""
+    directory = COURSE_MAPS if directory is None else directory
+    listing = directory / "SCENES.md"
+    if not listing.is_file():
+        raise SuiteError(f"no course maps at {directory} (SCENES.md missing); pass --maps DIR")
+    scenes = []
+    for line in listing.read_text(encoding="utf-8").splitlines():
+        row = _SCENE_ROW.match(line)
+        if row is None:
+            continue
+        paper = row["paper"]
+        scenes.append(Scene(
+            name=row["scene"],
+            robot=(int(row["rx"]), int(row["ry"])),
+            target=(int(row["tx"]), int(row["ty"])),
+            map_path=directory / f"{row['map']}.txt.gz",
+            paper_moves=int(paper) if paper.isdigit() else None,
+        ))
+    if not scenes:
+        raise SuiteError(f"{listing}: no scene rows found")
+    return select(scenes, names)
+
+
+def select(scenes: list[Scene], names: list[str] | None) -> list[Scene]:
+    """The scenes named (in the order given), or all of them."""
+    if not names:
+        return scenes
+    by_name = {scene.name: scene for scene in scenes}
+    unknown = [name for name in names if name not in by_name]
+    if unknown:
+        raise SuiteError(f"unknown scene {unknown[0]!r}; choose from {', '.join(by_name)}")
+    return [by_name[name] for name in names]
+
+
+def random_scenes(width: int, height: int, density: float, count: int, seed: int) -> list[Scene]:
+    """``count`` random maps (each cell blocked with probability ``density``), seeded, with
+    robot and target starts drawn from the same connected free region."""
+    if width < 2 or height < 2:
+        raise SuiteError(f"random maps need at least 2x2 cells, got {width}x{height}")
+    if not 0.0 <= density < 1.0:
+        raise SuiteError(f"density must be in [0, 1), got {density}")
+    if count < 1:
+        raise SuiteError(f"count must be at least 1, got {count}")
+    rng = np.random.default_rng(seed)
+    scenes = []
+    while len(scenes) < count:
+        blocked = rng.random((width, height)) < density
+        starts = start_pair(Grid(blocked), rng)
+        if starts is not None:
+            scenes.append(Scene(f"random{len(scenes)}", *starts, blocked=blocked))
+    return scenes
+
+
+def movingai_scenes(paths: list[Path], per_map: int, seed: int) -> list[Scene]:
+    """``per_map`` seeded start pairs on each Moving AI map, each pair in one connected region."""
+    if not paths:
+        raise SuiteError("the movingai suite needs map files: --maps FILE [FILE ...]")
+    rng = np.random.default_rng(seed)
+    scenes = []
+    for path in paths:
+        grid = _grid(path)
+        for number in range(per_map):
+            starts = start_pair(grid, rng)
+            if starts is None:
+                raise SuiteError(f"{path}: no free region with two cells")
+            scenes.append(Scene(f"{path.stem}-{number}", *starts, map_path=path))
+    return scenes
+
+
+def start_pair(grid: Grid, rng: np.random.Generator, tries: int = 20) -> tuple[Cell, Cell] | None:
+    """A random robot cell and a random other cell the robot can reach, or None."""
+    free = np.argwhere(~grid.blocked)
+    for _ in range(tries if len(free) >= 2 else 0):
+        robot = tuple(int(v) for v in free[rng.integers(len(free))])
+        region = np.argwhere(reachable(grid, robot))
+        if len(region) < 2:
+            continue
+        while True:
+            target = tuple(int(v) for v in region[rng.integers(len(region))])
+            if target != robot:
+                return robot, target  # type: ignore[return-value]
+    return None
+
+
+def reachable(grid: Grid, start: Cell) -> np.ndarray:
+    """Cells the robot can reach from ``start`` (its moves, corner rule included), [x, y]."""
+    free = ~grid.blocked
+    reach = np.zeros_like(free)
+    reach[start] = True
+    while True:
+        grown = reach.copy()
+        for dx in (-1, 0, 1):
+            for dy in (-1, 0, 1):
+                source = reach
+                if dx and dy and not grid.corner_cutting:
+                    source = reach & _shifted(free, -dx, 0) & _shifted(free, 0, -dy)
+                grown |= _shifted(source, dx, dy)
+        grown &= free
+        if (grown == reach).all():
+            return reach
+        reach = grown
+
+
+def _shifted(array: np.ndarray, dx: int, dy: int) -> np.ndarray:
+    """``array`` moved by (dx, dy): out[x + dx, y + dy] = array[x, y], False where nothing moves in."""
+    out = np.zeros_like(array)
+    width, height = array.shape
+    out[max(dx, 0):width + min(dx, 0), max(dy, 0):height + min(dy, 0)] = (
+        array[max(-dx, 0):width + min(-dx, 0), max(-dy, 0):height + min(-dy, 0)]
+    )
+    return out

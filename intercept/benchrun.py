@@ -20,7 +20,7 @@ from typing import Any, TypeVar
 from game.engine.episode import Episode, make_clock
 from game.engine.stats import EpisodeStats
 from intercept.suites import Scene
-from planners.registry import create_planner
+from planners.registry import create_planner, planner_class
 from planners.targets import Minimax
 
 T = TypeVar("T")
@@ -88,6 +88,7 @@ def _peak_rss_mb() -> float:
 def run_episode(task: EpisodeTask) -> EpisodeResult:
     """Play the task's episode; with a time budget, stop once it is spent (reported as such)."""
     world = task.scene.world()
+    planner_class(task.planner)  # import the planner's modules before the baseline
     baseline = _rss_mb()
     planner = create_planner(task.planner, **task.params)
     episode = Episode(world, planner, Minimax(), clock=make_clock(task.clock),
@@ -116,10 +117,9 @@ def run_episode(task: EpisodeTask) -> EpisodeResult:
 
 def run_oracle(task: OracleTask) -> OracleSummary:
     """The exact optimum of the scene, within the task's state and time limits."""
-    from planners.grid import Grid
-    from planners.oracle import solve
+    from planners.oracle import solve, warm_up
 
-    solve(Grid.empty(3, 3), (0, 0), (2, 2))  # load the compiled kernels before timing
+    warm_up()
     world = task.scene.world()
     baseline = _rss_mb()
     result = solve(world.grid, world.robot, world.target, task.max_states, task.max_seconds)

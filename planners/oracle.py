@@ -96,9 +96,22 @@ class _States:
         return self.robots.nbytes + self.targets.nbytes + self.table.nbytes
 
 
+_warmed_up = False
+
+
+def warm_up() -> None:
+    """Load the compiled kernels (from numba's disk cache, or compile them) by one small search
+    that grows the tables once, so that no timed search pays for it."""
+    global _warmed_up
+    if not _warmed_up:
+        _warmed_up = True
+        solve(Grid.empty(64, 64), (0, 0), (63, 63))
+
+
 def _kernel():
     from planners import oracle_kernel
 
+    warm_up()
     return oracle_kernel
 
 

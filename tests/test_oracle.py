@@ -3,12 +3,15 @@ catches the minimax target in exactly the number of moves it reports."""
 
 from __future__ import annotations
 
+import json
+
 import numpy as np
 import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 from game.engine.episode import Episode
+from intercept.cli import main
 from planners.grid import Cell, Grid, is_caught
 from planners.mapio import read_map
 from planners.oracle import GAVE_UP, OPTIMAL, UNCATCHABLE, OracleError, solve
@@ -132,3 +135,27 @@ def test_course_optimum(course_maps, scene: str, robot: Cell, target: Cell, opti
     result = solve(grid, robot, target)
     assert result.optimal_moves == optimum
     assert brute_force(grid, robot, target) == optimum
+
+
+def test_oracle_command_json(course_maps, capsys: pytest.CaptureFixture[str], tmp_path) -> None:
+    path_out = tmp_path / "path.txt"
+    argv = ["oracle", "--map", str(course_maps / "map0.txt.gz"), "--robot", "0,2",
+            "--target", "5,3", "--json", "--path-out", str(path_out)]
+    assert main(argv) == 0
+    report = json.loads(capsys.readouterr().out)
+    assert {"optimal_moves", "lower_bound", "upper_bound", "path", "seconds"} <= set(report)
+    assert report["optimal_moves"] == report["lower_bound"] == report["upper_bound"] == 4
+    assert len(report["path"]) == 5 and report["path"][0] == [0, 2]
+    assert path_out.read_text().splitlines() == [f"{x},{y}" for x, y in report["path"]]
+
+
+def test_oracle_command_that_gives_up_keeps_both_bounds(capsys: pytest.CaptureFixture[str],
+                                                        tmp_path) -> None:
+    scenario = tmp_path / "open.toml"
+    scenario.write_text('[map]\ninline = """\n' + ("." * 30 + "\n") * 30 + '"""\n'
+                        "[robot]\nstart = [0, 0]\n[target]\nstart = [29, 29]\n")
+    assert main(["oracle", "--scenario", str(scenario), "--max-states", "200", "--json"]) == 0
+    report = json.loads(capsys.readouterr().out)
+    exact = solve(Grid.empty(30, 30), (0, 0), (29, 29)).optimal_moves
+    assert report["optimal_moves"] is None and report["path"] == []
+    assert report["lower_bound"] <= exact <= report["upper_bound"]

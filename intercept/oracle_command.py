@@ -1,0 +1,91 @@
+"""``intercept oracle``: the exact fewest moves to catch the minimax target, and the path.
+
+When the search hits its limits it says so, with the proven lower bound and, as an upper bound,
+the moves the paper's planner (limited-astar) needs on the same world.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+from pathlib import Path
+
+from game.engine.episode import Episode
+from intercept.options import add_world_arguments, scenario_from_args
+from planners.grid import Cell
+from planners.mapio import write_atomically
+from planners.oracle import GAVE_UP, OracleResult, solve
+from planners.registry import create_planner
+from planners.targets import Minimax
+from planners.world import World
+
+UPPER_BOUND_PLANNER = "limited-astar"
+
+
+def add_arguments(parser: argparse.ArgumentParser) -> None:
+    add_world_arguments(parser, require_world=True)
+    parser.add_argument("--max-states", type=int, help="give up past this many joint states")
+    parser.add_argument("--max-seconds", type=float, help="give up after this many seconds")
+    parser.add_argument("--upper-bound-moves", type=int, default=20000, metavar="N",
+                        help=f"when giving up, play {UPPER_BOUND_PLANNER} for at most N moves "
+                        "for an upper bound (0: do not)")
+    parser.add_argument("--path-out", type=Path, metavar="FILE",
+                        help="write the optimal robot path, one 'x,y' line per cell")
+    parser.add_argument("--json", action="store_true", help="print one JSON object on stdout")
+
+
+def run(args: argparse.Namespace) -> int:
+    for name in ("max_states", "max_seconds"):
+        value = getattr(args, name)
+        if value is not None and value <= 0:
+            raise ValueError(f"--{name.replace('_', '-')} must be positive, got {value}")
+    world = scenario_from_args(args).world
+    result = solve(world.grid, world.robot, world.target, args.max_states, args.max_seconds)
+    upper = result.upper_bound
+    if result.status == GAVE_UP and args.upper_bound_moves > 0:
+        upper = episode_upper_bound(world, args.upper_bound_moves)
+    if args.path_out is not None:
+        text = "".join(f"{x},{y}\n" for x, y in result.robot_path)
+        write_atomically(args.path_out, text.encode("ascii"))
+    if args.json:
+        print(json.dumps({
+            "optimal_moves": result.optimal_moves,
+            "lower_bound": result.lower_bound,
+            "upper_bound": upper,
+            "path": [list(cell) for cell in result.robot_path],
+            "seconds": round(result.seconds, 4),
+            "status": result.status,
+            "states": result.states,
+        }))
+    else:
+        print(summary(result, upper))
+        if args.path_out is not None:
+            print(f"path written to {args.path_out}")
+    return 0
+
+
+def episode_upper_bound(world: World, max_moves: int) -> int | None:
+    """Moves the upper-bound planner takes to catch (None if it does not within max_moves)."""
+    episode = Episode(world, create_planner(UPPER_BOUND_PLANNER), Minimax(), max_moves=max_moves)
+    ending = episode.run()
+    return episode.moves if ending.caught else None
+
+
+def summary(result: OracleResult, upper: int | None) -> str:
+    searched = f"{result.states} joint states, {result.seconds:.2f} s"
+    if result.optimal_moves is not None:
+        return (f"optimal: {result.optimal_moves} moves ({searched})\n"
+                f"path: {_short_path(result.robot_path)}")
+    lines = [f"{result.status}: {result.reason} ({searched})",
+             f"lower bound: at least {result.lower_bound} moves"]
+    if result.status == GAVE_UP:
+        bound = "unknown" if upper is None else f"at most {upper} moves ({UPPER_BOUND_PLANNER})"
+        lines.append(f"upper bound: {bound}")
+    return "\n".join(lines)
+
+
+def _short_path(path: list[Cell], ends: int = 3) -> str:
+    shown = [f"({x}, {y})" for x, y in path]
+    if len(shown) > 2 * ends + 1:
+        shown = shown[:ends] + ["..."] + shown[-ends:]
+    return " -> ".join(shown) + f"  ({len(path) - 1} moves)"

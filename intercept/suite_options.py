@@ -1,0 +1,73 @@
+"""Command-line options of benchmark runs (the suite, episode limits, workers), shared by
+``bench`` and ``sweep``."""
+
+from __future__ import annotations
+
+import argparse
+from pathlib import Path
+
+from intercept.suites import Scene, SuiteError, course_scenes, movingai_scenes, random_scenes, select
+
+SUITES = ("course", "random", "movingai")
+
+
+def add_suite_arguments(parser: argparse.ArgumentParser) -> None:
+    suite = parser.add_argument_group("suite")
+    suite.add_argument("--suite", choices=SUITES, default="course",
+                       help="course: the 11 course scenes; random: seeded random maps; "
+                       "movingai: Moving AI .map files given with --maps")
+    suite.add_argument("--maps", type=Path, nargs="+", metavar="PATH",
+                       help="course: the map directory (default ../shared/maps/ece276b); "
+                       "movingai: the .map files")
+    suite.add_argument("--scenes", help="only these scenes, comma-separated (e.g. map0,map4)")
+    suite.add_argument("--size", default="16x16", metavar="WxH", help="random map size")
+    suite.add_argument("--density", type=float, default=0.2, help="random obstacle density")
+    suite.add_argument("--count", type=int, default=5,
+                       help="random: number of maps; movingai: start pairs per map")
+    suite.add_argument("--seed", type=int, default=0, help="seed of random maps and starts")
+
+
+def add_run_arguments(parser: argparse.ArgumentParser) -> None:
+    runs = parser.add_argument_group("episodes")
+    runs.add_argument("--clock", choices=("logical", "realtime"), default="logical",
+                      help="logical: one target move per robot move (default); realtime: "
+                      "one target move per started 2 s of planning")
+    runs.add_argument("--max-moves", type=int, default=20000, help="move limit per episode")
+    runs.add_argument("--time-budget", type=float, metavar="SECONDS",
+                      help="end an episode after this much time, reported as gave up")
+    runs.add_argument("--workers", type=int, default=1, help="episodes run in parallel")
+    runs.add_argument("--out", type=Path, metavar="DIR", help="write the results here")
+
+
+def check_positive(args: argparse.Namespace, *names: str) -> None:
+    """One-line errors for limits that must be positive when given."""
+    for name in names:
+        value = getattr(args, name)
+        if value is not None and value <= 0:
+            raise SuiteError(f"--{name.replace('_', '-')} must be positive, got {value}")
+
+
+def scenes_from_args(args: argparse.Namespace) -> list[Scene]:
+    names = [name.strip() for name in args.scenes.split(",")] if args.scenes else None
+    if args.suite == "course":
+        if args.maps is not None and len(args.maps) != 1:
+            raise SuiteError("the course suite takes one --maps DIR")
+        return course_scenes(args.maps[0] if args.maps else None, names)
+    if args.suite == "random":
+        width, height = parse_size(args.size)
+        return select(random_scenes(width, height, args.density, args.count, args.seed), names)
+    return select(movingai_scenes(args.maps or [], args.count, args.seed), names)
+
+
+def parse_size(text: str) -> tuple[int, int]:
+    """``"32"`` or ``"32x24"`` as (width, height)."""
+    parts = text.lower().split("x")
+    try:
+        sizes = [int(part) for part in parts]
+    except ValueError:
+        raise SuiteError(f"--size expects W or WxH, got {text!r}") from None
+    if len(sizes) == 1:
+        return sizes[0], sizes[0]
+    if len(sizes) == 2:
+        return sizes[0], sizes[1]
+    raise SuiteError(f"--size expects W or WxH, got {text!r}")

@@ -1,0 +1,113 @@
+"""The bench and the sweep: their tables, files and suites (no timing assertions)."""
+
+from __future__ import annotations
+
+import csv
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from intercept.benchreport import COLUMNS
+from intercept.benchrun import EpisodeTask, run_episode
+from intercept.cli import main
+from intercept.suites import Scene, SuiteError, course_scenes, random_scenes, reachable
+from planners.grid import Grid
+
+RANDOM = ["--suite", "random", "--size", "7x6", "--count", "2", "--seed", "3"]
+TIMING = {"ms/move mean", "ms/move p95", "ms/move max", "peak RSS delta MB"}
+
+
+def bench(tmp_path: Path, *options: str) -> list[dict[str, str]]:
+    assert main(["bench", *options, "--out", str(tmp_path)]) == 0
+    with open(tmp_path / "bench.csv", encoding="utf-8", newline="") as handle:
+        return list(csv.DictReader(handle))
+
+
+def test_random_suite_table(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    rows = bench(tmp_path, *RANDOM, "--planners", "greedy,limited-astar")
+    header = (tmp_path / "bench.csv").read_text(encoding="utf-8").splitlines()[0]
+    assert header.split(",") == [name for name, _ in COLUMNS]
+    assert [(r["scene"], r["planner"]) for r in rows] == [
+        ("random0", "greedy"), ("random0", "limited-astar"),
+        ("random1", "greedy"), ("random1", "limited-astar"),
+    ]
+    for row in rows:
+        assert row["optimum"].isdigit()
+        if row["caught"] == "yes":
+            assert int(row["moves"]) >= int(row["optimum"])
+            assert float(row["moves/optimum"]) == pytest.approx(
+                int(row["moves"]) / int(row["optimum"]), abs=0.01)
+    table = (tmp_path / "bench.md").read_text(encoding="utf-8").splitlines()
+    assert len(table) == 2 + 4
+    assert table[0].startswith("| scene | planner | caught | moves |")
+    assert capsys.readouterr().out.startswith(table[0])
+
+
+def test_workers_give_the_same_rows(tmp_path: Path) -> None:
+    options = [*RANDOM, "--planners", "greedy,limited-astar,rtaa"]
+    one = bench(tmp_path / "one", *options, "--workers", "1")
+    two = bench(tmp_path / "two", *options, "--workers", "2")
+    strip = [{k: v for k, v in row.items() if k not in TIMING} for row in one]
+    assert strip == [{k: v for k, v in row.items() if k not in TIMING} for row in two]
+
+
+def test_course_suite_columns(tmp_path: Path, course_maps: Path) -> None:
+    rows = bench(tmp_path, "--maps", str(course_maps), "--scenes", "map0,map4",
+                 "--planners", "limited-astar", "--figures")
+    by_scene = {row["scene"]: row for row in rows}
+    assert (by_scene["map0"]["paper moves"], by_scene["map0"]["optimum"]) == ("4", "4")
+    assert (by_scene["map4"]["paper moves"], by_scene["map4"]["optimum"]) == ("9", "8")
+    figures = sorted(p.name for p in (tmp_path / "figures").iterdir())
+    assert figures == ["map0-limited-astar.png", "map4-limited-astar.png"]
+
+
+def test_course_scenes_come_from_scenes_md(course_maps: Path) -> None:
+    scenes = course_scenes(course_maps)
+    assert len(scenes) == 11
+    assert scenes[0] == Scene("map0", (0, 2), (5, 3), course_maps / "map0.txt.gz", None, 4)
+    assert {s.name: s.paper_moves for s in scenes}["map7"] is None
+
+
+def test_sweep_writes_csv_and_png(tmp_path: Path) -> None:
+    assert main(["sweep", *RANDOM, "--param", "n", "--values", "5,50", "--out", str(tmp_path)]) == 0
+    with open(tmp_path / "sweep-n.csv", encoding="utf-8", newline="") as handle:
+        rows = list(csv.DictReader(handle))
+    assert [(r["scene"], r["value"]) for r in rows] == [
+        ("random0", "5"), ("random0", "50"), ("random1", "5"), ("random1", "50"),
+    ]
+    assert (tmp_path / "sweep-n.png").read_bytes().startswith(b"\x89PNG")
+
+
+def test_random_scenes_are_seeded_and_connected() -> None:
+    first, again = random_scenes(12, 9, 0.35, 3, seed=7), random_scenes(12, 9, 0.35, 3, seed=7)
+    assert [(s.robot, s.target) for s in first] == [(s.robot, s.target) for s in again]
+    for scene in first:
+        assert scene.blocked is not None and np.array_equal(
+            scene.blocked, again[first.index(scene)].blocked)
+        assert reachable(Grid(scene.blocked), scene.robot)[scene.target]
+    with pytest.raises(SuiteError, match="density"):
+        random_scenes(8, 8, 1.5, 1, seed=0)
+
+
+def test_reachable_follows_the_corner_rule() -> None:
+    blocked = np.array([[False, True], [True, False]])
+    assert reachable(Grid(blocked), (0, 0))[1, 1]
+    assert not reachable(Grid(blocked, corner_cutting=False), (0, 0))[1, 1]
+
+
+def test_time_budget_ends_an_episode_as_given_up() -> None:
+    # A wall splits the map: no robot ever catches, so only the budget ends the run early.
+    blocked = np.zeros((9, 9), dtype=bool)
+    blocked[4, :] = True
+    scene = Scene("wall", (0, 0), (8, 0), blocked=blocked)
+    result = run_episode(EpisodeTask(scene, "greedy", time_budget=0.05))
+    assert not result.caught and result.reason.startswith("gave up after")
+
+
+def test_bad_options_are_one_line_errors(capsys: pytest.CaptureFixture[str]) -> None:
+    assert main(["bench", *RANDOM, "--workers", "0"]) == 2
+    assert main(["bench", "--suite", "random", "--size", "x"]) == 2
+    assert main(["sweep", *RANDOM, "--param", "nope", "--out", "unused"]) == 2
+    errors = capsys.readouterr().err.strip().splitlines()
+    assert len(errors) == 3 and all(line.startswith("intercept ") for line in errors)

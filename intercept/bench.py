@@ -11,7 +11,6 @@ import argparse
 import sys
 from collections.abc import Callable, Iterator
 from contextlib import contextmanager
-from pathlib import Path
 
 from intercept.benchreport import Row, build_rows, csv_text, headers, markdown
 from intercept.benchrun import EpisodeTask, OracleTask, run_episode, run_oracle, run_tasks
@@ -75,7 +74,7 @@ def run(args: argparse.Namespace) -> int:
     else:
         print(markdown(rows), end="")
     if args.out is not None:
-        print(f"written to {args.out / 'bench.md'} and {args.out / 'bench.csv'}")
+        print(f"written to {args.out / 'bench.md'} and {args.out / 'bench.csv'}", file=sys.stderr)
     return 0
 
 

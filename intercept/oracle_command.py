@@ -24,7 +24,8 @@ UPPER_BOUND_PLANNER = "limited-astar"
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     add_world_arguments(parser, require_world=True)
-    parser.add_argument("--max-states", type=int, help="give up past this many joint states")
+    parser.add_argument("--max-states", type=int,
+                        help="give up past this many joint states (about 50 bytes each)")
     parser.add_argument("--max-seconds", type=float, help="give up after this many seconds")
     parser.add_argument("--upper-bound-moves", type=int, default=20000, metavar="N",
                         help=f"when giving up, play {UPPER_BOUND_PLANNER} for at most N moves "

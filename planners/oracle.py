@@ -13,6 +13,7 @@ import math
 import time
 from collections.abc import Generator
 from dataclasses import dataclass, field
+from types import ModuleType
 
 import numpy as np
 
@@ -55,7 +56,7 @@ class OracleResult:
 class _States:
     """The visited states in BFS order plus the hash table over them, grown on demand."""
 
-    def __init__(self, kernel, cells: int) -> None:
+    def __init__(self, kernel: ModuleType, cells: int) -> None:
         self.kernel = kernel
         self.cells = cells
         self.robots = np.empty(_FIRST_CAPACITY, np.int32)
@@ -108,7 +109,7 @@ def warm_up() -> None:
         solve(Grid.empty(64, 64), (0, 0), (63, 63))
 
 
-def _kernel():
+def _kernel() -> ModuleType:
     from planners import oracle_kernel
 
     warm_up()
@@ -161,7 +162,7 @@ def solve_steps(
     return ended(UNCATCHABLE, "every reachable joint state was visited without a catch")
 
 
-def _optimal(grid: Grid, kernel, free: np.ndarray, states: _States, bounds: list[int],
+def _optimal(grid: Grid, kernel: ModuleType, free: np.ndarray, states: _States, bounds: list[int],
              last: int, catch: int, started: float) -> OracleResult:
     """Rebuild the optimal trajectory backwards, level by level, ending with the catch."""
     stride, corners = grid.stride, grid.corner_cutting

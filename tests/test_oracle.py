@@ -4,6 +4,10 @@ catches the minimax target in exactly the number of moves it reports."""
 from __future__ import annotations
 
 import json
+import os
+import subprocess
+import sys
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -159,3 +163,17 @@ def test_oracle_command_that_gives_up_keeps_both_bounds(capsys: pytest.CaptureFi
     exact = solve(Grid.empty(30, 30), (0, 0), (29, 29)).optimal_moves
     assert report["optimal_moves"] is None and report["path"] == []
     assert report["lower_bound"] <= exact <= report["upper_bound"]
+
+
+def test_registering_the_oracle_loads_no_numba_and_no_ui() -> None:
+    code = (
+        "import sys\n"
+        "from planners.registry import create_planner, planner_names\n"
+        "assert 'oracle' in planner_names()\n"
+        "create_planner('oracle')\n"
+        "print(sorted(m for m in ('numba', 'pygame', 'textual', 'rich') if m in sys.modules))\n"
+    )
+    root = Path(__file__).resolve().parents[1]
+    done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                          cwd=root, env={**os.environ, "PYTHONPATH": str(root)}, check=True)
+    assert done.stdout.strip() == "[]"

@@ -22,6 +22,7 @@ from game.engine.stats import EpisodeStats
 from intercept.suites import Scene
 from planners.registry import create_planner, planner_class
 from planners.targets import Minimax
+from planners.world import WorldError
 
 T = TypeVar("T")
 R = TypeVar("R")
@@ -87,7 +88,11 @@ def _peak_rss_mb() -> float:
 
 def run_episode(task: EpisodeTask) -> EpisodeResult:
     """Play the task's episode; with a time budget, stop once it is spent (reported as such)."""
-    world = task.scene.world()
+    try:
+        world = task.scene.world()
+    except WorldError as error:  # a listed scene that cannot be played: a row that says so
+        return EpisodeResult(task.scene.name, task.planner, dict(task.params), False, 0,
+                             f"scene not playable: {error}", 0.0, 0.0, 0.0, 0.0, 0.0)
     planner_class(task.planner)  # import the planner's modules before the baseline
     baseline = _rss_mb()
     planner = create_planner(task.planner, **task.params)
@@ -120,7 +125,10 @@ def run_oracle(task: OracleTask) -> OracleSummary:
     from planners.oracle import solve, warm_up
 
     warm_up()
-    world = task.scene.world()
+    try:
+        world = task.scene.world()
+    except WorldError as error:
+        return OracleSummary(task.scene.name, f"scene not playable: {error}", None, 0, 0, 0.0, 0.0)
     baseline = _rss_mb()
     result = solve(world.grid, world.robot, world.target, task.max_states, task.max_seconds)
     return OracleSummary(task.scene.name, result.status, result.optimal_moves, result.lower_bound,

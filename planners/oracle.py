@@ -93,9 +93,6 @@ class _States:
             self._set_table(self.bits + 1)
             self.kernel.rehash(old, self.table, self.shift)
 
-    def nbytes(self) -> int:
-        return self.robots.nbytes + self.targets.nbytes + self.table.nbytes
-
 
 _warmed_up = False
 
@@ -127,7 +124,7 @@ def solve_steps(
     for who, cell in (("robot", robot), ("target", target)):
         if not grid.is_free(cell):
             raise OracleError(f"{who} cell {cell} is not a free cell of the map")
-    if grid.width + 2 > 46_000 or (grid.width + 2) * (grid.height + 2) >= 2**31:
+    if (grid.width + 2) * (grid.height + 2) >= 2**31:  # cells are stored as int32
         raise OracleError(f"map {grid.width}x{grid.height} is too large for the oracle")
     kernel = _kernel()
     started = time.perf_counter()

@@ -1,15 +1,14 @@
 """Running benchmark work: one episode or one oracle search per task, in worker processes.
 
 Every task runs in a fresh process (``max_tasks_per_child=1``), so a task's peak memory is the
-process's RSS high-water mark minus its RSS when the task started (after loading the map), and
-``--workers 1`` and ``--workers N`` run the same code the same way. Results come back in task
+process's RSS high-water mark during the task minus its RSS when the task started (after
+loading the map), and ``--workers 1`` and ``--workers N`` run the same code the same way. Results come back in task
 order whatever order they finish in. Nothing here prints.
 """
 
 from __future__ import annotations
 
 import multiprocessing
-import resource
 import time
 from collections.abc import Callable, Sequence
 from concurrent.futures import ProcessPoolExecutor
@@ -76,14 +75,26 @@ class OracleSummary:
     peak_rss_mb: float
 
 
-def _rss_mb() -> float:
-    with open("/proc/self/statm", encoding="ascii") as statm:
-        pages = int(statm.read().split()[1])
-    return pages * resource.getpagesize() / 2**20
+class _Memory:
+    """RSS above a baseline taken after setup: Linux's high-water mark (VmHWM) is reset at the
+    baseline, so transients of loading the map (parsing map1 peaks far above its final size)
+    do not count."""
 
+    def __init__(self) -> None:
+        with open("/proc/self/clear_refs", "w", encoding="ascii") as clear_refs:
+            clear_refs.write("5")  # 5: reset the peak RSS to the current RSS
+        self.baseline = self._status_mb("VmRSS")
 
-def _peak_rss_mb() -> float:
-    return resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024  # KiB on Linux
+    def peak_mb(self) -> float:
+        return max(0.0, self._status_mb("VmHWM") - self.baseline)
+
+    @staticmethod
+    def _status_mb(field_name: str) -> float:
+        with open("/proc/self/status", encoding="ascii") as status:
+            for line in status:
+                if line.startswith(field_name + ":"):
+                    return int(line.split()[1]) / 1024  # kB
+        raise OSError(f"/proc/self/status has no {field_name}")
 
 
 def run_episode(task: EpisodeTask) -> EpisodeResult:
@@ -94,7 +105,7 @@ def run_episode(task: EpisodeTask) -> EpisodeResult:
         return EpisodeResult(task.scene.name, task.planner, dict(task.params), False, 0,
                              f"scene not playable: {error}", 0.0, 0.0, 0.0, 0.0, 0.0)
     planner_class(task.planner)  # import the planner's modules before the baseline
-    baseline = _rss_mb()
+    memory = _Memory()
     planner = create_planner(task.planner, **task.params)
     episode = Episode(world, planner, Minimax(), clock=make_clock(task.clock),
                       max_moves=task.max_moves)
@@ -116,7 +127,7 @@ def run_episode(task: EpisodeTask) -> EpisodeResult:
         caught=stats.caught, moves=stats.moves, reason=reason or stats.reason,
         ms_mean=stats.ms_mean, ms_p95=stats.ms_p95, ms_max=stats.ms_max,
         expansions_mean=stats.expansions_mean,
-        peak_rss_mb=max(0.0, _peak_rss_mb() - baseline),
+        peak_rss_mb=memory.peak_mb(),
     )
 
 
@@ -129,10 +140,10 @@ def run_oracle(task: OracleTask) -> OracleSummary:
         world = task.scene.world()
     except WorldError as error:
         return OracleSummary(task.scene.name, f"scene not playable: {error}", None, 0, 0, 0.0, 0.0)
-    baseline = _rss_mb()
+    memory = _Memory()
     result = solve(world.grid, world.robot, world.target, task.max_states, task.max_seconds)
     return OracleSummary(task.scene.name, result.status, result.optimal_moves, result.lower_bound,
-                         result.states, result.seconds, max(0.0, _peak_rss_mb() - baseline))
+                         result.states, result.seconds, memory.peak_mb())
 
 
 def run_tasks(

@@ -93,10 +93,16 @@ def progress(total: int, enabled: bool) -> Iterator[Callable[[], None] | None]:
 
 
 def print_rich(rows: list[Row]) -> None:
+    from rich import box
     from rich.console import Console
     from rich.table import Table
 
-    table = Table(*headers())
+    table = Table(box=box.SIMPLE_HEAD)
+    for header in headers():
+        # Headers over two lines and unwrapped cells keep the 13 columns readable.
+        wraps = header == "ending"
+        table.add_column(header.replace(" ", "\n").replace("/", "\n/"), no_wrap=not wraps,
+                         min_width=24 if wraps else None)
     for row in rows:
         table.add_row(*row.cells())
     Console().print(table)

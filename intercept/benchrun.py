@@ -158,6 +158,7 @@ def run_tasks(
     context = multiprocessing.get_context("spawn")
     with ProcessPoolExecutor(workers, mp_context=context, max_tasks_per_child=1) as pool:
         futures = [pool.submit(function, task) for task in tasks]
-        for future in futures:
-            future.add_done_callback(lambda _: on_done() if on_done is not None else None)
+        if on_done is not None:
+            for future in futures:
+                future.add_done_callback(lambda _: on_done())
         return [future.result() for future in futures]

@@ -105,6 +105,14 @@ def test_limits_give_up_with_honest_bounds() -> None:
     assert limited.upper_bound is None
 
 
+def test_a_target_beyond_a_wall_is_proven_uncatchable() -> None:
+    blocked = np.zeros((7, 5), dtype=bool)
+    blocked[3, :] = True
+    result = solve(Grid(blocked), (0, 0), (6, 4))
+    assert result.status == UNCATCHABLE and result.optimal_moves is None
+    assert result.robot_path == []
+
+
 def test_the_planner_replans_when_the_target_leaves_the_minimax_line() -> None:
     grid = Grid.empty(12, 12)
     planner = create_planner("oracle")

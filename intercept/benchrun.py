@@ -1,0 +1,164 @@
+"""Running benchmark work: one episode or one oracle search per task, in worker processes.
+
+Every task runs in a fresh process (``max_tasks_per_child=1``), so a task's peak memory is the
+process's RSS high-water mark during the task minus its RSS when the task started (after
+loading the map), and ``--workers 1`` and ``--workers N`` run the same code the same way. Results come back in task
+order whatever order they finish in. Nothing here prints.
+"""
+
+from __future__ import annotations
+
+import multiprocessing
+import time
+from collections.abc import Callable, Sequence
+from concurrent.futures import ProcessPoolExecutor
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any, TypeVar
+
+from game.engine.episode import Episode, make_clock
+from game.engine.stats import EpisodeStats
+from intercept.suites import Scene
+from planners.registry import create_planner, planner_class
+from planners.targets import Minimax
+from planners.world import WorldError
+
+T = TypeVar("T")
+R = TypeVar("R")
+
+
+@dataclass(frozen=True)
+class EpisodeTask:
+    """One planner on one scene against the minimax target."""
+
+    scene: Scene
+    planner: str
+    params: dict[str, Any] = field(default_factory=dict)
+    clock: str = "logical"
+    max_moves: int = 20000
+    time_budget: float | None = None  # seconds for the whole episode
+    figure: Path | None = None  # write intercept.plots.plot_episode here
+
+
+@dataclass(frozen=True)
+class EpisodeResult:
+    scene: str
+    planner: str
+    params: dict[str, Any]
+    caught: bool
+    moves: int
+    reason: str
+    ms_mean: float
+    ms_p95: float
+    ms_max: float
+    expansions_mean: float
+    peak_rss_mb: float
+
+
+@dataclass(frozen=True)
+class OracleTask:
+    scene: Scene
+    max_states: int
+    max_seconds: float
+
+
+@dataclass(frozen=True)
+class OracleSummary:
+    """The oracle's answer for a scene: ``optimum`` is None unless proven."""
+
+    scene: str
+    status: str
+    optimum: int | None
+    lower_bound: int
+    states: int
+    seconds: float
+    peak_rss_mb: float
+
+
+class _Memory:
+    """RSS above a baseline taken after setup: Linux's high-water mark (VmHWM) is reset at the
+    baseline, so transients of loading the map (parsing map1 peaks far above its final size)
+    do not count."""
+
+    def __init__(self) -> None:
+        with open("/proc/self/clear_refs", "w", encoding="ascii") as clear_refs:
+            clear_refs.write("5")  # 5: reset the peak RSS to the current RSS
+        self.baseline = self._status_mb("VmRSS")
+
+    def peak_mb(self) -> float:
+        return max(0.0, self._status_mb("VmHWM") - self.baseline)
+
+    @staticmethod
+    def _status_mb(field_name: str) -> float:
+        with open("/proc/self/status", encoding="ascii") as status:
+            for line in status:
+                if line.startswith(field_name + ":"):
+                    return int(line.split()[1]) / 1024  # kB
+        raise OSError(f"/proc/self/status has no {field_name}")
+
+
+def run_episode(task: EpisodeTask) -> EpisodeResult:
+    """Play the task's episode; with a time budget, stop once it is spent (reported as such)."""
+    try:
+        world = task.scene.world()
+    except WorldError as error:  # a listed scene that cannot be played: a row that says so
+        return EpisodeResult(task.scene.name, task.planner, dict(task.params), False, 0,
+                             f"scene not playable: {error}", 0.0, 0.0, 0.0, 0.0, 0.0)
+    planner_class(task.planner)  # import the planner's modules before the baseline
+    memory = _Memory()
+    planner = create_planner(task.planner, **task.params)
+    episode = Episode(world, planner, Minimax(), clock=make_clock(task.clock),
+                      max_moves=task.max_moves)
+    started = time.perf_counter()
+    reason = None
+    while not episode.finished:
+        episode.play_round()
+        spent = time.perf_counter() - started
+        if task.time_budget is not None and spent > task.time_budget and not episode.finished:
+            reason = f"gave up after {spent:.0f} s at move {episode.moves}"
+            break
+    stats = EpisodeStats.of(episode)
+    if task.figure is not None:
+        from intercept.plots import plot_episode
+
+        plot_episode(episode, task.figure)
+    return EpisodeResult(
+        scene=task.scene.name, planner=task.planner, params=dict(task.params),
+        caught=stats.caught, moves=stats.moves, reason=reason or stats.reason,
+        ms_mean=stats.ms_mean, ms_p95=stats.ms_p95, ms_max=stats.ms_max,
+        expansions_mean=stats.expansions_mean,
+        peak_rss_mb=memory.peak_mb(),
+    )
+
+
+def run_oracle(task: OracleTask) -> OracleSummary:
+    """The exact optimum of the scene, within the task's state and time limits."""
+    from planners.oracle import solve, warm_up
+
+    warm_up()
+    try:
+        world = task.scene.world()
+    except WorldError as error:
+        return OracleSummary(task.scene.name, f"scene not playable: {error}", None, 0, 0, 0.0, 0.0)
+    memory = _Memory()
+    result = solve(world.grid, world.robot, world.target, task.max_states, task.max_seconds)
+    return OracleSummary(task.scene.name, result.status, result.optimal_moves, result.lower_bound,
+                         result.states, result.seconds, memory.peak_mb())
+
+
+def run_tasks(
+    function: Callable[[T], R],
+    tasks: Sequence[T],
+    workers: int,
+    on_done: Callable[[], None] | None = None,
+) -> list[R]:
+    """``function`` over ``tasks``, each in a fresh process, at most ``workers`` at a time."""
+    if workers < 1:
+        raise ValueError(f"--workers must be at least 1, got {workers}")
+    context = multiprocessing.get_context("spawn")
+    with ProcessPoolExecutor(workers, mp_context=context, max_tasks_per_child=1) as pool:
+        futures = [pool.submit(function, task) for task in tasks]
+        if on_done is not None:
+            for future in futures:
+                future.add_done_callback(lambda _: on_done())
+        return [future.result() for future in futures]

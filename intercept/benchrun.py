@@ -2,8 +2,8 @@
 
 Every task runs in a fresh process (``max_tasks_per_child=1``), so a task's peak memory is the
 process's RSS high-water mark during the task minus its RSS when the task started (after
-loading the map), and ``--workers 1`` and ``--workers N`` run the same code the same way. Results come back in task
-order whatever order they finish in. Nothing here prints.
+loading the map), and ``--workers 1`` and ``--workers N`` run the same code the same way.
+Results come back in task order whatever order they finish in. Nothing here prints.
 """
 
 from __future__ import annotations
@@ -19,7 +19,7 @@ from typing import Any, TypeVar
 from game.engine.episode import Episode, make_clock
 from game.engine.stats import EpisodeStats
 from intercept.suites import Scene
-from planners.registry import create_planner, planner_class
+from planners.registry import create_planner, warm_up
 from planners.targets import Minimax
 from planners.world import WorldError
 
@@ -104,7 +104,7 @@ def run_episode(task: EpisodeTask) -> EpisodeResult:
     except WorldError as error:  # a listed scene that cannot be played: a row that says so
         return EpisodeResult(task.scene.name, task.planner, dict(task.params), False, 0,
                              f"scene not playable: {error}", 0.0, 0.0, 0.0, 0.0, 0.0)
-    planner_class(task.planner)  # import the planner's modules before the baseline
+    warm_up(task.planner, **task.params)  # imports and compiled kernels before the baseline
     memory = _Memory()
     planner = create_planner(task.planner, **task.params)
     episode = Episode(world, planner, Minimax(), clock=make_clock(task.clock),

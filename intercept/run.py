@@ -11,6 +11,7 @@ from game.engine.episode import Episode, make_clock
 from game.engine.stats import EpisodeStats
 from intercept.options import add_world_arguments, build_planner, build_policy, scenario_from_args
 from intercept.progress import episode_progress
+from planners.registry import warm_up
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
@@ -30,6 +31,7 @@ def run(args: argparse.Namespace) -> int:
         scenario.clock = args.clock
     if args.max_moves is not None:
         scenario.max_moves = args.max_moves
+    warm_up(scenario.planner, **scenario.planner_params)  # not timed as the first move
     episode = Episode(
         scenario.world,
         build_planner(scenario),

@@ -6,7 +6,14 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
-from intercept.suites import Scene, SuiteError, course_scenes, movingai_scenes, random_scenes, select
+from intercept.suites import (
+    Scene,
+    SuiteError,
+    course_scenes,
+    movingai_scenes,
+    random_scenes,
+    select,
+)
 
 SUITES = ("course", "random", "movingai")
 

@@ -159,7 +159,8 @@ def reachable(grid: Grid, start: Cell) -> np.ndarray:
 
 
 def _shifted(array: np.ndarray, dx: int, dy: int) -> np.ndarray:
-    """``array`` moved by (dx, dy): out[x + dx, y + dy] = array[x, y], False where nothing moves in."""
+    """``array`` moved by (dx, dy): out[x + dx, y + dy] = array[x, y]; False where nothing
+    moves in."""
     out = np.zeros_like(array)
     width, height = array.shape
     out[max(dx, 0):width + min(dx, 0), max(dy, 0):height + min(dy, 0)] = (

@@ -240,6 +240,6 @@ class Oracle(Planner):
             raise OracleError(f"oracle: {result.reason}")
         if emit is not None:
             emit(PathPlanned(tuple(result.robot_path)))
-        self._trajectory = list(zip(result.robot_path, result.target_path))
+        self._trajectory = list(zip(result.robot_path, result.target_path, strict=True))
         self._step = 1
         return result.robot_path[1]

@@ -130,7 +130,8 @@ def expand_level(free: np.ndarray, stride: int, corner_cutting: bool, robots: np
         gap_x, gap_y = reply // stride - rx, reply % stride - ry
         if abs(gap_x) <= 2 and abs(gap_y) <= 2:
             for k in range(9):
-                if (steps >> k) & 1 and abs(gap_x - k // 3 + 1) <= 1 and abs(gap_y - k % 3 + 1) <= 1:
+                near = abs(gap_x - k // 3 + 1) <= 1 and abs(gap_y - k % 3 + 1) <= 1
+                if (steps >> k) & 1 and near:
                     return LEVEL_CAUGHT, i, count, robot + (k // 3 - 1) * stride + k % 3 - 1
         base = reply * cells + robot
         for k in range(9):

@@ -148,3 +148,17 @@ def create_planner(spec: str, **params: Any) -> Planner:
         return cls(**converted)
     except ValueError as error:
         raise PlannerError(f"planner {spec!r}: {error}") from error
+
+
+def warm_up(spec: str, **params: Any) -> None:
+    """Plan once with a throwaway planner on a tiny grid, so that one-off costs (imports,
+    compiling a kernel) are not timed as the first move of a measured episode. A planner that
+    fails here is left for the episode itself to report."""
+    from planners.grid import Grid
+
+    planner = create_planner(spec, **params)
+    try:
+        planner.reset(Grid.empty(3, 3), (0, 0), (2, 2))
+        planner.next_move((0, 0), (2, 2))
+    except Exception:  # plug-in code: the measured episode will end with its reason
+        return

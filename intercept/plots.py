@@ -10,7 +10,8 @@ from game.engine.episode import Episode
 from planners.mapio import MapError
 
 
-def _pyplot():
+def pyplot():
+    """matplotlib's pyplot on the Agg backend (files only: no window, works without a display)."""
     import matplotlib
 
     matplotlib.use("Agg")
@@ -22,7 +23,7 @@ def _pyplot():
 def plot_episode(episode: Episode, path: Path) -> None:
     """Left: the final map with robot and target. Right: both trails over the map (robot blue,
     target red, target start green). Drawn like the course: envmap.T with origin='lower'."""
-    plt = _pyplot()
+    plt = pyplot()
     grid = episode.world.grid
     robot, target = np.array(episode.trail("robot")), np.array(episode.trail("target"))
     figure, (left, right) = plt.subplots(1, 2, figsize=(12, 6))
@@ -42,10 +43,15 @@ def plot_episode(episode: Episode, path: Path) -> None:
     right.set_title("trails")
     for axes in (left, right):
         axes.legend(loc="best", fontsize=8, framealpha=0.8)
+    save_figure(figure, path)
+
+
+def save_figure(figure, path: Path) -> None:
+    """Write the figure as PNG and free it; an unwritable path is a one-line error."""
     figure.tight_layout()
     try:
         figure.savefig(path, dpi=110)
     except OSError as error:
         raise MapError(f"{path}: cannot write the plot: {error.strerror}") from None
     finally:
-        plt.close(figure)
+        pyplot().close(figure)

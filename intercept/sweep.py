@@ -11,13 +11,14 @@ from pathlib import Path
 
 from intercept.bench import progress
 from intercept.benchrun import EpisodeResult, EpisodeTask, run_episode, run_tasks
+from intercept.plots import pyplot, save_figure
 from intercept.suite_options import (
     add_run_arguments,
     add_suite_arguments,
     check_positive,
     scenes_from_args,
 )
-from planners.mapio import MapError, write_atomically
+from planners.mapio import write_atomically
 from planners.registry import convert_parameter, planner_class
 
 CSV_HEADER = ("scene", "planner", "parameter", "value", "caught", "moves", "ms/move mean",
@@ -70,12 +71,7 @@ def sweep_csv(results: list[EpisodeResult], param: str) -> str:
 def plot_sweep(results: list[EpisodeResult], planner: str, param: str, path: Path) -> None:
     """Left: moves to catch; right: mean ms per move; x: the parameter (log). Episodes that did
     not catch are drawn as crosses at the moves they played."""
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
-    figure, (left, right) = plt.subplots(1, 2, figsize=(12, 5))
+    figure, (left, right) = pyplot().subplots(1, 2, figsize=(12, 5))
     for scene in dict.fromkeys(r.scene for r in results):
         own = [r for r in results if r.scene == scene]
         xs = [r.params[param] for r in own]
@@ -92,10 +88,4 @@ def plot_sweep(results: list[EpisodeResult], planner: str, param: str, path: Pat
         axes.grid(True, which="both", alpha=0.3)
     left.legend(fontsize=8)
     figure.suptitle(f"{planner}: moves and time per move against {param} (minimax target)")
-    figure.tight_layout()
-    try:
-        figure.savefig(path, dpi=110)
-    except OSError as error:
-        raise MapError(f"{path}: cannot write the plot: {error.strerror}") from None
-    finally:
-        plt.close(figure)
+    save_figure(figure, path)

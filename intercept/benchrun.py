@@ -118,6 +118,7 @@ def run_episode(task: EpisodeTask) -> EpisodeResult:
             reason = f"gave up after {spent:.0f} s at move {episode.moves}"
             break
     stats = EpisodeStats.of(episode)
+    peak_mb = memory.peak_mb()  # before drawing: matplotlib is not the episode's memory
     if task.figure is not None:
         from intercept.plots import plot_episode
 
@@ -127,7 +128,7 @@ def run_episode(task: EpisodeTask) -> EpisodeResult:
         caught=stats.caught, moves=stats.moves, reason=reason or stats.reason,
         ms_mean=stats.ms_mean, ms_p95=stats.ms_p95, ms_max=stats.ms_max,
         expansions_mean=stats.expansions_mean,
-        peak_rss_mb=memory.peak_mb(),
+        peak_rss_mb=peak_mb,
     )
 
 

@@ -108,7 +108,7 @@ def run_episode(task: EpisodeTask) -> EpisodeResult:
     memory = _Memory()
     planner = create_planner(task.planner, **task.params)
     episode = Episode(world, planner, Minimax(), clock=make_clock(task.clock),
-                      max_moves=task.max_moves)
+                      max_moves=task.max_moves, rewindable=False)
     started = time.perf_counter()
     reason = None
     while not episode.finished:

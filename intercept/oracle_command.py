@@ -67,7 +67,8 @@ def run(args: argparse.Namespace) -> int:
 
 def episode_upper_bound(world: World, max_moves: int) -> int | None:
     """Moves the upper-bound planner takes to catch (None if it does not within max_moves)."""
-    episode = Episode(world, create_planner(UPPER_BOUND_PLANNER), Minimax(), max_moves=max_moves)
+    episode = Episode(world, create_planner(UPPER_BOUND_PLANNER), Minimax(), max_moves=max_moves,
+                      rewindable=False)
     ending = episode.run()
     return episode.moves if ending.caught else None
 

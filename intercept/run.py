@@ -39,6 +39,7 @@ def run(args: argparse.Namespace) -> int:
         clock=make_clock(scenario.clock),
         max_moves=scenario.max_moves,
         seed=scenario.seed,
+        rewindable=False,
     )
     with episode_progress(episode, enabled=not args.json and sys.stderr.isatty()) as on_round:
         episode.run(on_round)

@@ -135,3 +135,10 @@ def test_round_records_time_and_expansions():
     episode.run()
     assert all(r.seconds >= 0 and r.expansions > 0 for r in episode.rounds)
     assert not math.isnan(sum(r.seconds for r in episode.rounds))
+
+
+def test_headless_episodes_can_skip_snapshots():
+    episode = Episode(world(), create_planner("rtaa", n=5), Minimax(), rewindable=False)
+    assert episode.run().caught
+    with pytest.raises(RuntimeError, match="keeps no snapshots"):
+        episode.rewind()

@@ -124,7 +124,9 @@ class Episode:
     """A chase from ``world`` with a planner and a target policy.
 
     Drive it with :meth:`play_round` (one whole move), or :meth:`begin` / :meth:`commit` to step
-    the planner's search event by event, and :meth:`rewind` to go back.
+    the planner's search event by event, and :meth:`rewind` to go back. Headless runs that never
+    rewind pass ``rewindable=False`` and keep no snapshots (a learning planner's copies would
+    grow with its tables over 20000 moves).
     """
 
     world: World
@@ -134,6 +136,7 @@ class Episode:
     max_moves: int = MOVE_LIMIT
     seed: int = 0
     time_limit: float | None = None
+    rewindable: bool = True
     rounds: list[Round] = field(default_factory=list, init=False)
     ending: Ending | None = field(default=None, init=False)
 
@@ -173,7 +176,7 @@ class Episode:
         if self.finished:
             raise RuntimeError("the episode has ended")
         if self._pending is None:
-            self._before_round = self._snapshot()
+            self._before_round = self._snapshot() if self.rewindable else None
             try:
                 search = self.planner.search(self.robot, self.target, record=record)
                 self._pending = PendingMove(search)
@@ -217,8 +220,8 @@ class Episode:
 
     def _apply(self, move: Cell, seconds: float, expansions: int) -> Round:
         grid = self.world.grid
-        assert self._before_round is not None
-        self._snapshots.append(self._before_round)
+        if self._before_round is not None:
+            self._snapshots.append(self._before_round)
         movetime = self.clock.movetime(seconds)
         target = self.target
         for _ in range(movetime):
@@ -259,6 +262,8 @@ class Episode:
         it follows, learned h values) is rebuilt by replaying its calls from the last
         checkpoint, so it decides exactly as it did the first time.
         """
+        if not self.rewindable:
+            raise RuntimeError("this episode keeps no snapshots (rewindable=False)")
         keep = self.moves - 1 if moves is None else moves
         keep = max(0, min(keep, self.moves))
         if keep == self.moves and self._pending is None:

@@ -142,3 +142,24 @@ def test_headless_episodes_can_skip_snapshots():
     assert episode.run().caught
     with pytest.raises(RuntimeError, match="keeps no snapshots"):
         episode.rewind()
+
+
+class Endless(Planner):
+    """A test planner whose search never finishes."""
+
+    name = "endless"
+
+    def plan(self, robot: Cell, target: Cell, emit: Emit) -> SearchSteps:
+        while True:
+            yield
+
+
+@pytest.mark.parametrize("whole", [True, False])
+def test_a_time_limit_stops_a_search_that_never_ends(whole):
+    episode = Episode(world(), Endless(), Stationary(), time_limit=0.05)
+    pending = episode.begin(record=True)
+    while not pending.done:
+        pending.step(None if whole else 1000)
+    episode.commit()
+    assert episode.ending.reason == "planner went over the 0.05 s limit for one move"
+    assert episode.moves == 0

@@ -20,7 +20,7 @@ from textual.timer import Timer
 from textual.widgets import Footer, Header, Markdown
 
 from game.engine.editor import WorldEditor
-from game.engine.episode import Episode, Round, make_clock
+from game.engine.episode import UI_TIME_LIMIT, Episode, Round, make_clock
 from game.engine.overlay import Stepper
 from planners.protocol import Planner
 from planners.registry import convert_parameter, create_planner, planner_class
@@ -135,7 +135,7 @@ class InterceptApp(App[None]):
         policy = Steered() if self.mode == "evade" else self._policy
         episode = Episode(self.editor.world(), self._planner, policy,
                           clock=make_clock(scenario.clock), max_moves=scenario.max_moves,
-                          seed=scenario.seed)
+                          seed=scenario.seed, time_limit=UI_TIME_LIMIT)
         self.stepper = Stepper(episode)
         self.stepper.overlay = drawable_overlay()
         self._announced = None

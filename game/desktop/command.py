@@ -7,7 +7,8 @@ import os
 import sys
 from pathlib import Path
 
-from game.desktop.session import DEFAULT_TIME_LIMIT, Session
+from game.desktop.session import Session
+from game.engine.episode import UI_TIME_LIMIT
 from game.engine.scores import ScoreBook
 from intercept.options import add_world_arguments, build_planner, scenario_from_args
 
@@ -22,7 +23,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--mode", choices=MODES, default="watch", help="mode to open in")
     parser.add_argument("--scores", type=Path, metavar="FILE",
                         help="best-scores file (default $INTERCEPT_SCORES or the data directory)")
-    parser.add_argument("--time-limit", type=float, default=DEFAULT_TIME_LIMIT,
+    parser.add_argument("--time-limit", type=float, default=UI_TIME_LIMIT,
                         metavar="SECONDS",
                         help="end the episode when one planning call takes longer (%(default)s)")
 

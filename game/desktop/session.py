@@ -10,7 +10,7 @@ from collections.abc import Callable, Hashable
 from typing import Any
 
 from game.engine.editor import WorldEditor
-from game.engine.episode import Episode, make_clock
+from game.engine.episode import UI_TIME_LIMIT, Episode, make_clock
 from game.engine.scores import ScoreBook, map_key
 from planners.protocol import Planner
 from planners.registry import create_planner, planner_class, planner_names, planner_parameters
@@ -19,7 +19,6 @@ from planners.targets import TargetPolicy, create_policy
 from planners.world import World
 
 PlannerFactory = Callable[..., Planner]
-DEFAULT_TIME_LIMIT = 10.0  # seconds one planning call may take before the episode ends
 ORACLE = "oracle"
 
 
@@ -29,7 +28,7 @@ class Session:
         scenario: Scenario,
         scores: ScoreBook,
         make_planner: PlannerFactory = create_planner,
-        time_limit: float | None = DEFAULT_TIME_LIMIT,
+        time_limit: float | None = UI_TIME_LIMIT,
     ) -> None:
         self.editor = WorldEditor(scenario)
         self.scores = scores

@@ -24,6 +24,8 @@ from planners.world import World
 MOVE_LIMIT = 20000
 TARGET_PERIOD_SECONDS = 2.0
 CHECKPOINT_EVERY = 50
+TIME_CHECK_EVERY = 256  # expansions between two looks at the clock, with a time limit
+UI_TIME_LIMIT = 10.0  # seconds one planning call may take in the front ends
 
 
 class LogicalClock:
@@ -90,12 +92,19 @@ class _Snapshot:
 
 
 class PendingMove:
-    """A robot move being planned; the engine times each step of its search."""
+    """A robot move being planned; the engine times each step of its search.
 
-    def __init__(self, search: Search | None, error: str | None = None) -> None:
+    With a ``time_limit`` the search runs in chunks of expansions and stops with an error once
+    it has used more planning time than that, even in the middle of one ``step(None)``.
+    """
+
+    def __init__(
+        self, search: Search | None, error: str | None = None, time_limit: float | None = None
+    ) -> None:
         self.search = search
         self.seconds = 0.0
         self.error = error
+        self.time_limit = time_limit
 
     @property
     def done(self) -> bool:
@@ -107,8 +116,18 @@ class PendingMove:
 
     def step(self, expansions: int | None = 1) -> list[Event]:
         """Advance the planner's search; a planner exception ends the move with an error."""
-        if self.done or self.search is None:
-            return []
+        events: list[Event] = []
+        while not self.done and (expansions is None or expansions > 0):
+            chunk = TIME_CHECK_EVERY if expansions is None else min(expansions, TIME_CHECK_EVERY)
+            events += self._timed_step(chunk if self.time_limit is not None else expansions)
+            if expansions is not None:
+                expansions -= chunk
+            if self.time_limit is not None and self.seconds > self.time_limit and not self.done:
+                self.error = f"planner went over the {self.time_limit:g} s limit for one move"
+        return events
+
+    def _timed_step(self, expansions: int | None) -> list[Event]:
+        assert self.search is not None
         started = time.perf_counter()
         try:
             return self.search.step(expansions)
@@ -179,7 +198,7 @@ class Episode:
             self._before_round = self._snapshot() if self.rewindable else None
             try:
                 search = self.planner.search(self.robot, self.target, record=record)
-                self._pending = PendingMove(search)
+                self._pending = PendingMove(search, time_limit=self.time_limit)
             except Exception as error:  # plug-in code
                 self._pending = PendingMove(None, f"planner raised {type(error).__name__}: {error}")
         return self._pending

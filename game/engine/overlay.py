@@ -109,7 +109,7 @@ class Stepper:
         if self.episode.finished:
             return None
         pending = self.episode.begin(record=True)
-        if not self._queue and not pending.done:
+        while not self._queue and not pending.done:  # expansions may emit nothing
             self._queue.extend(pending.step(1))
         if self._queue:
             event = self._queue.popleft()

@@ -12,7 +12,7 @@ import multiprocessing
 import time
 from collections.abc import Callable, Sequence
 from concurrent.futures import ProcessPoolExecutor
-from dataclasses import dataclass, field
+from dataclasses import asdict, dataclass, field, replace
 from pathlib import Path
 from typing import Any, TypeVar
 
@@ -41,18 +41,18 @@ class EpisodeTask:
 
 
 @dataclass(frozen=True)
-class EpisodeResult:
+class EpisodeResult(EpisodeStats):
+    """An episode's figures with what was run and the memory it took."""
+
     scene: str
     planner: str
     params: dict[str, Any]
-    caught: bool
-    moves: int
-    reason: str
-    ms_mean: float
-    ms_p95: float
-    ms_max: float
-    expansions_mean: float
     peak_rss_mb: float
+
+    @classmethod
+    def of_task(cls, task: EpisodeTask, stats: EpisodeStats, peak_rss_mb: float) -> EpisodeResult:
+        return cls(**asdict(stats), scene=task.scene.name, planner=task.planner,
+                   params=dict(task.params), peak_rss_mb=peak_rss_mb)
 
 
 @dataclass(frozen=True)
@@ -102,8 +102,8 @@ def run_episode(task: EpisodeTask) -> EpisodeResult:
     try:
         world = task.scene.world()
     except WorldError as error:  # a listed scene that cannot be played: a row that says so
-        return EpisodeResult(task.scene.name, task.planner, dict(task.params), False, 0,
-                             f"scene not playable: {error}", 0.0, 0.0, 0.0, 0.0, 0.0)
+        unplayable = EpisodeStats(False, 0, f"scene not playable: {error}", 0.0, 0.0, 0.0, 0.0)
+        return EpisodeResult.of_task(task, unplayable, 0.0)
     warm_up(task.planner, **task.params)  # imports and compiled kernels before the baseline
     memory = _Memory()
     planner = create_planner(task.planner, **task.params)
@@ -123,13 +123,9 @@ def run_episode(task: EpisodeTask) -> EpisodeResult:
         from intercept.plots import plot_episode
 
         plot_episode(episode, task.figure)
-    return EpisodeResult(
-        scene=task.scene.name, planner=task.planner, params=dict(task.params),
-        caught=stats.caught, moves=stats.moves, reason=reason or stats.reason,
-        ms_mean=stats.ms_mean, ms_p95=stats.ms_p95, ms_max=stats.ms_max,
-        expansions_mean=stats.expansions_mean,
-        peak_rss_mb=peak_mb,
-    )
+    if reason is not None:
+        stats = replace(stats, reason=reason)
+    return EpisodeResult.of_task(task, stats, peak_mb)
 
 
 def run_oracle(task: OracleTask) -> OracleSummary:

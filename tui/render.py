@@ -7,7 +7,6 @@ Pixels carry a *paint* index: 0 for outside the map, ``layer + 1`` for a Layer c
 
 from __future__ import annotations
 
-from collections.abc import Sequence
 from dataclasses import dataclass
 from functools import lru_cache
 
@@ -17,8 +16,8 @@ from rich.style import Style
 from textual.strip import Strip
 
 from game.engine.layers import Layer, layer_codes_window
-from game.engine.overlay import SearchOverlay
-from planners.grid import Cell, Grid
+from game.engine.scene import Scene as BaseScene
+from planners.grid import Cell
 from tui.viewport import Viewport
 
 HALF_BLOCK = "▀"
@@ -63,15 +62,9 @@ def _segment(palette: str, upper: int, lower: int, length: int) -> Segment:
 
 
 @dataclass
-class Scene:
-    """What to draw: read-only references to the engine's state, never copies of it."""
+class Scene(BaseScene):
+    """What to draw, plus the edit cursor."""
 
-    grid: Grid
-    robot: Cell
-    target: Cell
-    overlay: SearchOverlay | None = None
-    robot_trail: Sequence[Cell] = ()
-    target_trail: Sequence[Cell] = ()
     cursor: Cell | None = None
 
 

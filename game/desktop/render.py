@@ -15,8 +15,8 @@ import pygame
 from game.desktop import palette
 from game.desktop.viewport import Rect, Viewport
 from game.engine.layers import Layer, Window, layer_codes_window
-from game.engine.overlay import SearchOverlay
 from game.engine.pyramid import ObstaclePyramid
+from game.engine.scene import Scene as BaseScene
 from planners.grid import Cell, Grid
 
 CROSS_ZOOM = 8.0  # from this many pixels per cell EXPANDED cells get the paper's x
@@ -25,17 +25,11 @@ MARKER_ZOOM = 6.0  # below this the robot and target get a marker bigger than th
 
 
 @dataclass
-class Scene:
+class Scene(BaseScene):
     """What one frame shows. ``version`` changes whenever the trails change (a mode passes its
     episode and move count), so the renderer converts trails and learned values to arrays once
     per change instead of once per frame."""
 
-    grid: Grid
-    robot: Cell
-    target: Cell
-    overlay: SearchOverlay | None = None
-    robot_trail: Sequence[Cell] = ()
-    target_trail: Sequence[Cell] = ()
     other_trail: Sequence[Cell] = ()  # the planner's route in a race
     version: Hashable = 0
 

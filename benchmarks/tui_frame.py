@@ -21,7 +21,6 @@ from planners.mapio import read_map
 from planners.registry import create_planner
 from planners.targets import create_policy
 from planners.world import World
-from tui.cell_sets import drawable_overlay
 from tui.render import Scene, render_scene
 from tui.viewport import Viewport
 
@@ -29,12 +28,10 @@ MAP7 = Path("/work/shared/maps/ece276b/map7.txt.gz")
 
 
 def stepper_on(grid: Grid, planner: str, **params: int) -> Stepper:
-    """A stepper as the app builds it (its overlay keeps arrays for drawing)."""
+    """A stepper as the app builds it."""
     episode = Episode(World(grid, (1, 1), (4998, 4998)), create_planner(planner, **params),
                       create_policy("minimax"))
-    stepper = Stepper(episode)
-    stepper.overlay = drawable_overlay()
-    return stepper
+    return Stepper(episode)
 
 
 def time_frames(stepper: Stepper, view: Viewport, repeats: int) -> list[float]:

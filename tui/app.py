@@ -26,7 +26,6 @@ from planners.protocol import Planner
 from planners.registry import convert_parameter, create_planner, planner_class
 from planners.scenario import Scenario
 from planners.targets import Steered, TargetPolicy, create_policy
-from tui.cell_sets import drawable_overlay
 from tui.commands import InterceptCommands
 from tui.grid_view import GridView
 from tui.panels import Legend, SettingsPanel, StatsPanel, planner_explanation
@@ -137,7 +136,6 @@ class InterceptApp(App[None]):
                           clock=make_clock(scenario.clock), max_moves=scenario.max_moves,
                           seed=scenario.seed, time_limit=UI_TIME_LIMIT)
         self.stepper = Stepper(episode)
-        self.stepper.overlay = drawable_overlay()
         self._announced = None
         self._budget = 0.0
 

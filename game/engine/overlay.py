@@ -10,6 +10,7 @@ from __future__ import annotations
 from collections import deque
 from dataclasses import dataclass, field
 
+from game.engine.cell_sets import CellSet
 from game.engine.episode import Episode, Round
 from planners.events import (
     Event,
@@ -28,9 +29,9 @@ from planners.grid import Cell
 class SearchOverlay:
     """The visible state of the current (or last) planning call."""
 
-    open: set[Cell] = field(default_factory=set)
-    expanded: set[Cell] = field(default_factory=set)
-    outer: set[Cell] = field(default_factory=set)
+    open: CellSet = field(default_factory=CellSet)
+    expanded: CellSet = field(default_factory=CellSet)
+    outer: CellSet = field(default_factory=CellSet)
     frontier: Cell | None = None
     path: tuple[Cell, ...] = ()
     g: dict[Cell, float] = field(default_factory=dict)

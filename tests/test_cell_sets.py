@@ -2,7 +2,7 @@ import numpy as np
 from hypothesis import given
 from hypothesis import strategies as st
 
-from tui.cell_sets import CellSet
+from game.engine.cell_sets import CellSet
 
 cells = st.tuples(st.integers(0, 20), st.integers(0, 20))
 operations = st.lists(st.tuples(st.sampled_from(["add", "discard", "clear", "read"]), cells),

@@ -1,5 +1,7 @@
 """Search sets that keep their cells as a numpy array too, so a frame of a huge search is cheap.
 
+The overlay keeps OPEN, EXPANDED and OUTER in these, so every renderer reads them as arrays.
+
 Converting a set of 100 000 (x, y) tuples to an array takes tens of milliseconds, every frame;
 the overlay's EXPANDED and OUTER sets only grow during a search, so an array kept beside them
 makes drawing them a slice. OPEN also loses cells; its array is rebuilt when read after a
@@ -14,7 +16,6 @@ from typing import Any
 
 import numpy as np
 
-from game.engine.overlay import SearchOverlay
 from planners.grid import Cell
 
 
@@ -81,10 +82,3 @@ class CellSet(MutableSet[Cell]):
 
 def _as_array(cells: list[Cell]) -> np.ndarray:
     return np.fromiter(chain.from_iterable(cells), dtype=np.int64).reshape(-1, 2)
-
-
-def drawable_overlay() -> SearchOverlay:
-    """An empty overlay whose OPEN, EXPANDED and OUTER sets are :class:`CellSet` s."""
-    # The fields are typed set[Cell]; the overlay only adds, discards, clears and iterates them.
-    fields: dict[str, Any] = {"open": CellSet(), "expanded": CellSet(), "outer": CellSet()}
-    return SearchOverlay(**fields)

@@ -163,3 +163,12 @@ def test_a_time_limit_stops_a_search_that_never_ends(whole):
     episode.commit()
     assert episode.ending.reason == "planner went over the 0.05 s limit for one move"
     assert episode.moves == 0
+
+
+@pytest.mark.parametrize("time_limit", [None, 60.0])
+def test_stepping_runs_exactly_the_expansions_asked_for(time_limit):
+    episode = Episode(world(), Endless(), Stationary(), time_limit=time_limit)
+    pending = episode.begin()
+    pending.step(1000)
+    pending.step(300)
+    assert pending.expansions == 1300 and not pending.done

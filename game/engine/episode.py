@@ -116,13 +116,15 @@ class PendingMove:
 
     def step(self, expansions: int | None = 1) -> list[Event]:
         """Advance the planner's search; a planner exception ends the move with an error."""
+        if self.time_limit is None:
+            return self._timed_step(expansions) if not self.done else []
         events: list[Event] = []
         while not self.done and (expansions is None or expansions > 0):
             chunk = TIME_CHECK_EVERY if expansions is None else min(expansions, TIME_CHECK_EVERY)
-            events += self._timed_step(chunk if self.time_limit is not None else expansions)
+            events += self._timed_step(chunk)
             if expansions is not None:
                 expansions -= chunk
-            if self.time_limit is not None and self.seconds > self.time_limit and not self.done:
+            if self.seconds > self.time_limit and not self.done:
                 self.error = f"planner went over the {self.time_limit:g} s limit for one move"
         return events
 

@@ -22,11 +22,11 @@ MAP7 = ROOT.parent / "shared" / "maps" / "ece276b" / "map7.txt.gz"
 
 def measure(planner_name: str, moves: int, seconds: float, queue) -> None:
     from game.engine.episode import Episode
-    from planners.grid import Grid
-    from planners.mapio import read_map
+    from planners.maps.files import read_map
+    from planners.maps.grid import Grid
+    from planners.maps.world import World
     from planners.registry import create_planner
     from planners.targets import Minimax
-    from planners.world import World
 
     started = time.perf_counter()
     grid = Grid(read_map(MAP7))

@@ -1,4 +1,4 @@
-"""Time to load the course maps with planners.mapio.read_map (best of --repeat runs), beside
+"""Time to load the course maps with planners.maps.files.read_map (best of --repeat runs), beside
 numpy.loadtxt for comparison. Usage: python benchmarks/map_load.py [--repeat 5] [--loadtxt]"""
 
 from __future__ import annotations
@@ -14,7 +14,7 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 COURSE = ROOT.parent / "shared" / "maps" / "ece276b"
 
-from planners.mapio import read_map  # noqa: E402
+from planners.maps.files import read_map  # noqa: E402
 
 
 def best_of(repeat: int, load) -> float:

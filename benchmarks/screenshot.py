@@ -20,10 +20,10 @@ from game.desktop.app import WINDOW_SIZE, App  # noqa: E402
 from game.desktop.modes.watch import WatchMode  # noqa: E402
 from game.desktop.session import Session  # noqa: E402
 from game.engine.scores import ScoreBook  # noqa: E402
-from planners.grid import Grid  # noqa: E402
-from planners.mapio import read_map  # noqa: E402
-from planners.scenario import Scenario  # noqa: E402
-from planners.world import World  # noqa: E402
+from planners.maps.files import read_map  # noqa: E402
+from planners.maps.grid import Grid  # noqa: E402
+from planners.maps.scenario import Scenario  # noqa: E402
+from planners.maps.world import World  # noqa: E402
 
 MAP3 = Path("/work/shared/maps/ece276b/map3.txt.gz")
 MOVES_BEFORE = 175  # whole moves first: long trails, and the target near enough to frame both

@@ -16,11 +16,11 @@ from pathlib import Path
 
 from game.engine.episode import Episode
 from game.engine.overlay import Stepper
-from planners.grid import Grid
-from planners.mapio import read_map
+from planners.maps.files import read_map
+from planners.maps.grid import Grid
+from planners.maps.world import World
 from planners.registry import create_planner
 from planners.targets import create_policy
-from planners.world import World
 from tui.render import Scene, render_scene
 from tui.viewport import Viewport
 

@@ -20,7 +20,7 @@ from intercept.suite_options import (
     check_positive,
     scenes_from_args,
 )
-from planners.mapio import write_atomically
+from planners.maps.atomic import write_atomically
 from planners.registry import planner_class
 
 DEFAULT_PLANNERS = "greedy,astar,limited-astar,rtaa,lrta"

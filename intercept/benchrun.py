@@ -19,9 +19,9 @@ from typing import Any, TypeVar
 from game.engine.episode import Episode, make_clock
 from game.engine.stats import EpisodeStats
 from intercept.suites import Scene
+from planners.maps.world import WorldError
 from planners.registry import create_planner, warm_up
 from planners.targets import Minimax
-from planners.world import WorldError
 
 T = TypeVar("T")
 R = TypeVar("R")

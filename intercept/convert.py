@@ -5,7 +5,7 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
-from planners.mapio import read_map, write_map
+from planners.maps.files import read_map, write_map
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:

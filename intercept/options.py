@@ -6,14 +6,15 @@ import argparse
 from pathlib import Path
 from typing import Any
 
-from planners.grid import Grid, parse_cell
-from planners.mapio import read_map
+from planners.errors import InterceptError
+from planners.maps.builtin import builtin_scenario
+from planners.maps.files import read_map
+from planners.maps.grid import Grid, parse_cell
+from planners.maps.scenario import Scenario, load_scenario
+from planners.maps.world import World
 from planners.protocol import Planner
 from planners.registry import create_planner
-from planners.scenario import Scenario, load_scenario
 from planners.targets import POLICIES, TargetPolicy, create_policy
-from planners.world import World
-from planners.worlds import builtin_scenario
 
 
 def add_world_arguments(parser: argparse.ArgumentParser, require_world: bool = False) -> None:
@@ -40,7 +41,7 @@ def add_world_arguments(parser: argparse.ArgumentParser, require_world: bool = F
     parser.set_defaults(require_world=require_world)
 
 
-class OptionError(ValueError):
+class OptionError(InterceptError):
     """Options that do not fit together; the message is one line for the user."""
 
 

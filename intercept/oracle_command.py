@@ -12,12 +12,12 @@ from pathlib import Path
 
 from game.engine.episode import Episode
 from intercept.options import add_world_arguments, scenario_from_args
-from planners.grid import Cell
-from planners.mapio import write_atomically
+from planners.maps.atomic import write_atomically
+from planners.maps.grid import Cell
+from planners.maps.world import World
 from planners.oracle import GAVE_UP, OracleResult, solve
 from planners.registry import create_planner
 from planners.targets import Minimax
-from planners.world import World
 
 UPPER_BOUND_PLANNER = "limited-astar"
 

@@ -7,7 +7,7 @@ from pathlib import Path
 import numpy as np
 
 from game.engine.episode import Episode
-from planners.mapio import MapError
+from planners.maps.files import MapError
 
 
 def pyplot():

@@ -13,9 +13,10 @@ from pathlib import Path
 
 import numpy as np
 
-from planners.grid import Cell, Grid
-from planners.mapio import read_map
-from planners.world import World
+from planners.errors import InterceptError
+from planners.maps.files import read_map
+from planners.maps.grid import Cell, Grid
+from planners.maps.world import World
 
 #: The shared data directory beside the repository (reference maps, never copied in).
 SHARED = Path(__file__).resolve().parents[1].parent / "shared"
@@ -27,7 +28,7 @@ _SCENE_ROW = re.compile(
 )
 
 
-class SuiteError(ValueError):
+class SuiteError(InterceptError):
     """A suite that cannot be built; the message is one line for the user."""
 
 

@@ -18,7 +18,7 @@ from intercept.suite_options import (
     check_positive,
     scenes_from_args,
 )
-from planners.mapio import write_atomically
+from planners.maps.atomic import write_atomically
 from planners.registry import convert_parameter, planner_class
 
 CSV_HEADER = ("scene", "planner", "parameter", "value", "caught", "moves", "ms/move mean",

@@ -7,9 +7,8 @@ from collections import deque
 from planners.astar_kernel import compiled_astar
 from planners.bounded_astar import bounded_astar, euclidean_to, zero_heuristic
 from planners.events import Emit
-from planners.grid import Cell, Grid
+from planners.maps.grid import Cell, Grid
 from planners.protocol import Planner, SearchSteps, immediate
-from planners.registry import register
 
 
 def _positive(name: str, value: float) -> None:
@@ -29,7 +28,6 @@ def unwatched_astar(grid: Grid, robot: Cell, target: Cell, weight: float) -> Sea
     return first_step(path, robot)
 
 
-@register
 class AStar(Planner):
     """A* to the target's current cell, replanned from scratch before every move.
     Hart, Nilsson & Raphael (1968); epsilon > 1 gives weighted A* (Pohl 1970)."""
@@ -42,8 +40,6 @@ class AStar(Planner):
         _positive("epsilon", epsilon)
         self.epsilon = float(epsilon)
 
-    def parameters(self) -> dict[str, float]:
-        return {"epsilon": self.epsilon}
 
     def plan(self, robot: Cell, target: Cell, emit: Emit) -> SearchSteps:
         assert self.grid is not None
@@ -56,7 +52,6 @@ class AStar(Planner):
         return first_step(tree.path, robot)
 
 
-@register
 class Dijkstra(Planner):
     """Dijkstra's uniform-cost search (1959) to the target, replanned every move:
     A* with h = 0, the baseline that shows what the heuristic saves."""
@@ -72,7 +67,6 @@ class Dijkstra(Planner):
         return first_step(tree.path, robot)
 
 
-@register
 class LimitedAStar(Planner):
     """The seed paper's planner: A* whose OPEN stops growing at n nodes (later children go to
     OUTER); the robot walks the path to the best goal or OUTER node, then replans."""
@@ -95,8 +89,6 @@ class LimitedAStar(Planner):
         self.goal_radius = goal_radius
         self._path: deque[Cell] = deque()
 
-    def parameters(self) -> dict[str, int | str]:
-        return {"n": self.n, "open_cap": self.open_cap, "goal_radius": self.goal_radius}
 
     def reset(self, grid: Grid, robot: Cell, target: Cell) -> None:
         super().reset(grid, robot, target)

@@ -13,7 +13,7 @@ import math
 
 import numpy as np
 
-from planners.grid import Cell, Grid
+from planners.maps.grid import Cell, Grid
 
 
 def _compile():

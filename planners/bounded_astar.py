@@ -32,7 +32,7 @@ from planners.events import (
     PathPlanned,
     SearchStarted,
 )
-from planners.grid import Cell, Grid
+from planners.maps.grid import Cell, Grid
 
 Heuristic = Callable[[int], float]
 

@@ -9,7 +9,7 @@ from __future__ import annotations
 from collections.abc import Callable
 from dataclasses import dataclass
 
-from planners.grid import Cell
+from planners.maps.grid import Cell
 
 
 @dataclass(frozen=True, slots=True)

@@ -3,12 +3,10 @@
 from __future__ import annotations
 
 from planners.events import Emit, FrontierChosen, NodeExpanded, NodeOpened, SearchStarted
-from planners.grid import Cell, euclidean
+from planners.maps.grid import Cell, euclidean
 from planners.protocol import Planner, SearchSteps
-from planners.registry import register
 
 
-@register
 class Greedy(Planner):
     """The course starter code's robot: step to the free 8-neighbour closest to the target in
     straight line (first such neighbour on ties), or stay if none is free."""

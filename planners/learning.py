@@ -21,9 +21,8 @@ from abc import abstractmethod
 from planners.astar import first_step
 from planners.bounded_astar import Heuristic, SearchTree, bounded_astar, euclidean_to
 from planners.events import Emit, HeuristicUpdated
-from planners.grid import Cell, Grid
+from planners.maps.grid import Cell, Grid
 from planners.protocol import Planner, SearchSteps
-from planners.registry import register
 
 
 class LearnedHeuristic:
@@ -70,8 +69,6 @@ class _LearningPlanner(Planner):
         self.n = int(n)
         self._learned = LearnedHeuristic()
 
-    def parameters(self) -> dict[str, int]:
-        return {"n": self.n}
 
     def reset(self, grid: Grid, robot: Cell, target: Cell) -> None:
         super().reset(grid, robot, target)
@@ -98,7 +95,6 @@ class _LearningPlanner(Planner):
         """The new h values of the expanded cells, by the planner's learning rule."""
 
 
-@register
 class RTAAStar(_LearningPlanner):
     """Real-Time Adaptive A* (Koenig & Likhachev, AAMAS 2006): after the lookahead every
     expanded cell s gets h(s) = f(s*) - g(s), s* the best frontier node."""
@@ -111,7 +107,6 @@ class RTAAStar(_LearningPlanner):
         return {s: f_best - tree.g[s] for s in tree.closed}
 
 
-@register
 class LSSLRTAStar(_LearningPlanner):
     """LSS-LRTA* (Koenig & Sun, JAAMAS 2009), LRTA* with an A* lookahead of n expansions:
     a Dijkstra pass from the frontier sets each expanded cell's h to its best route out."""

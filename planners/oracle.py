@@ -17,17 +17,17 @@ from types import ModuleType
 
 import numpy as np
 
+from planners.errors import InterceptError
 from planners.events import Emit, PathPlanned, SearchStarted
-from planners.grid import Cell, Grid
+from planners.maps.grid import Cell, Grid
 from planners.protocol import Planner, SearchSteps, immediate
-from planners.registry import register
 
 OPTIMAL, UNCATCHABLE, GAVE_UP = "optimal", "uncatchable", "gave up"
 _FIRST_CAPACITY = 1 << 12
 _FIRST_TABLE_BITS = 13
 
 
-class OracleError(ValueError):
+class OracleError(InterceptError):
     """The oracle cannot give a move: it gave up, or the target cannot be caught."""
 
 
@@ -199,7 +199,6 @@ def solve(
             return finished.value
 
 
-@register
 class Oracle(Planner):
     """The exact optimum against a known deterministic target: a breadth-first search over joint
     (robot cell, target cell) states against the course's minimax rule, then follow its path."""
@@ -218,8 +217,6 @@ class Oracle(Planner):
         self._trajectory: list[tuple[Cell, Cell]] = []
         self._step = 0
 
-    def parameters(self) -> dict[str, float]:
-        return {"max_states": self.max_states, "max_seconds": self.max_seconds}
 
     def reset(self, grid: Grid, robot: Cell, target: Cell) -> None:
         super().reset(grid, robot, target)

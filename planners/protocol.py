@@ -12,12 +12,13 @@ search abandoned half-way (the user restarted) leaves the planner as it was.
 
 from __future__ import annotations
 
+import inspect
 from abc import ABC, abstractmethod
 from collections.abc import Callable, Generator
 from typing import Any, ClassVar
 
 from planners.events import Emit, Event
-from planners.grid import Cell, Grid
+from planners.maps.grid import Cell, Grid
 
 SearchSteps = Generator[int | None, None, Cell]
 
@@ -100,8 +101,14 @@ class Planner(ABC):
         return self.search(robot, target).run()
 
     def parameters(self) -> dict[str, Any]:
-        """Current parameter values, for side panels and reports."""
-        return {}
+        """Current parameter values, for side panels and reports: the keyword arguments of the
+        constructor, read back from the attributes of the same names."""
+        names = [
+            p.name
+            for p in inspect.signature(type(self).__init__).parameters.values()
+            if p.name != "self" and p.default is not inspect.Parameter.empty
+        ]
+        return {name: getattr(self, name) for name in names if hasattr(self, name)}
 
     def learned_heuristic(self) -> dict[Cell, float]:
         """Learned h values (RTAA*, LRTA*), for the heat map; empty for other planners."""

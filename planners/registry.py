@@ -7,6 +7,7 @@ UI input) are converted with the type of the argument's default.
 
 from __future__ import annotations
 
+import importlib
 import importlib.util
 import inspect
 from dataclasses import dataclass
@@ -14,29 +15,27 @@ from importlib.metadata import entry_points
 from pathlib import Path
 from typing import Any
 
+from planners.errors import InterceptError
 from planners.protocol import Planner
 
 ENTRY_POINT_GROUP = "intercept.planners"
 
-_BUILTIN: dict[str, type[Planner]] = {}
 
-
-class PlannerError(ValueError):
+class PlannerError(InterceptError):
     """A planner name, file or parameter that cannot be used; the message says why."""
 
 
-def register(cls: type[Planner]) -> type[Planner]:
-    """Class decorator that makes a planner available under its ``name``."""
-    _BUILTIN[cls.name] = cls
-    return cls
-
-
-def _ensure_builtins() -> None:
-    # Importing the modules runs their @register decorators.
-    import planners.astar  # noqa: F401
-    import planners.greedy  # noqa: F401
-    import planners.learning  # noqa: F401
-    import planners.oracle  # noqa: F401
+# The built-in planners: name -> "module:Class". Classes are imported when first asked for,
+# so listing names costs nothing and the planners do not import the registry.
+BUILTIN: dict[str, str] = {
+    "astar": "planners.astar:AStar",
+    "dijkstra": "planners.astar:Dijkstra",
+    "greedy": "planners.greedy:Greedy",
+    "limited-astar": "planners.astar:LimitedAStar",
+    "lrta": "planners.learning:LSSLRTAStar",
+    "oracle": "planners.oracle:Oracle",
+    "rtaa": "planners.learning:RTAAStar",
+}
 
 
 def _plugins() -> dict[str, Any]:
@@ -45,16 +44,15 @@ def _plugins() -> dict[str, Any]:
 
 def planner_names() -> list[str]:
     """Every name :func:`planner_class` accepts (file paths aside): built-ins, then plug-ins,
-    each alphabetically (registration order depends on what was imported first)."""
-    _ensure_builtins()
-    return sorted(_BUILTIN) + sorted(set(_plugins()) - set(_BUILTIN))
+    each alphabetically."""
+    return sorted(BUILTIN) + sorted(set(_plugins()) - set(BUILTIN))
 
 
 def planner_class(spec: str) -> type[Planner]:
     """Resolve a registry name, an entry-point name or ``path/to/file.py:ClassName``."""
-    _ensure_builtins()
-    if spec in _BUILTIN:
-        return _BUILTIN[spec]
+    if spec in BUILTIN:
+        module_name, _, class_name = BUILTIN[spec].partition(":")
+        return getattr(importlib.import_module(module_name), class_name)
     plugins = _plugins()
     if spec in plugins:
         return _checked(plugins[spec].load(), spec)
@@ -89,7 +87,7 @@ def _checked(obj: Any, spec: str) -> type[Planner]:
         return obj
     if callable(obj):
         # A course-style function robotplanner(envmap, robotpos, targetpos).
-        from planners.compat import course_function_planner
+        from planners.from_course import course_function_planner
 
         return course_function_planner(obj, spec)
     raise PlannerError(f"{spec!r} is neither a Planner subclass nor a course planner function")
@@ -154,7 +152,7 @@ def warm_up(spec: str, **params: Any) -> None:
     """Plan once with a throwaway planner on a tiny grid, so that one-off costs (imports,
     compiling a kernel) are not timed as the first move of a measured episode. A planner that
     fails here is left for the episode itself to report."""
-    from planners.grid import Grid
+    from planners.maps.grid import Grid
 
     planner = create_planner(spec, **params)
     try:

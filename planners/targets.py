@@ -14,7 +14,7 @@ from typing import Any, ClassVar
 
 import numpy as np
 
-from planners.grid import ROBOT_STEPS, Cell, Grid
+from planners.maps.grid import ROBOT_STEPS, Cell, Grid
 
 
 class TargetPolicy(ABC):

@@ -7,8 +7,8 @@ from pathlib import Path
 
 import pytest
 
-from planners.grid import Grid
-from planners.mapio import read_map
+from planners.maps.files import read_map
+from planners.maps.grid import Grid
 
 os.environ.setdefault("SDL_VIDEODRIVER", "dummy")
 os.environ.setdefault("SDL_AUDIODRIVER", "dummy")

@@ -5,8 +5,8 @@ from __future__ import annotations
 import numpy as np
 from hypothesis import strategies as st
 
-from planners.grid import Grid
-from planners.world import World
+from planners.maps.grid import Grid
+from planners.maps.world import World
 
 
 @st.composite

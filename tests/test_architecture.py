@@ -10,7 +10,7 @@ ROOT = Path(__file__).resolve().parents[1]
 
 def test_the_core_and_the_engine_load_no_ui_library():
     code = (
-        "import sys, planners.registry, planners.mapio, planners.scenario, planners.compat\n"
+        "import sys, planners.registry, planners.maps.files, planners.maps.scenario, planners.to_course, planners.from_course\n"
         "import game.engine.episode, game.engine.overlay, game.engine.layers, game.engine.editor\n"
         "planners.registry.planner_names()\n"
         "loaded = sorted(m for m in ('pygame', 'textual', 'rich') if m in sys.modules)\n"

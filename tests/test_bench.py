@@ -12,7 +12,7 @@ from intercept.benchreport import COLUMNS
 from intercept.benchrun import EpisodeTask, run_episode
 from intercept.cli import main
 from intercept.suites import Scene, SuiteError, course_scenes, random_scenes, reachable
-from planners.grid import Grid
+from planners.maps.grid import Grid
 
 RANDOM = ["--suite", "random", "--size", "7x6", "--count", "2", "--seed", "3"]
 TIMING = {"ms/move mean", "ms/move p95", "ms/move max", "peak RSS delta MB"}

@@ -5,11 +5,11 @@ import pytest
 
 from game.engine.episode import Episode, LogicalClock, RealTimeClock
 from planners.events import Emit
-from planners.grid import Cell, Grid
+from planners.maps.grid import Cell, Grid
+from planners.maps.world import World, WorldError
 from planners.protocol import Planner, SearchSteps
 from planners.registry import create_planner
 from planners.targets import Minimax, RandomWalk, Scripted, Stationary
-from planners.world import World, WorldError
 
 
 class Scripted_Robot(Planner):

@@ -3,7 +3,7 @@ import math
 import numpy as np
 import pytest
 
-from planners.grid import Grid, chebyshev, is_caught, parse_cell, step_cost
+from planners.maps.grid import Grid, chebyshev, is_caught, parse_cell, step_cost
 
 
 def corridor() -> Grid:

@@ -6,8 +6,9 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 from hypothesis.extra.numpy import arrays
 
-from planners.mapio import MapError, parse_course, parse_movingai, read_map, write_map
-from planners.scenario import format_inline_map, parse_inline_map
+from planners.maps.atomic import SaveError
+from planners.maps.files import MapError, parse_course, parse_movingai, read_map, write_map
+from planners.maps.scenario import format_inline_map, parse_inline_map
 
 maps = arrays(bool, st.tuples(st.integers(1, 12), st.integers(1, 12)))
 
@@ -114,8 +115,8 @@ def test_a_failed_save_keeps_the_old_file(tmp_path, monkeypatch):
     def broken(*args, **kwargs):
         raise OSError(28, "No space left on device")
 
-    monkeypatch.setattr("planners.mapio.os.replace", broken)
-    with pytest.raises(MapError, match="No space left"):
+    monkeypatch.setattr("planners.maps.atomic.os.replace", broken)
+    with pytest.raises(SaveError, match="No space left"):
         write_map(np.ones((2, 2), dtype=bool), path)
     assert path.read_bytes() == before
     assert [p.name for p in tmp_path.iterdir()] == ["m.txt"]

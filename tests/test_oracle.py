@@ -16,12 +16,12 @@ from hypothesis import strategies as st
 
 from game.engine.episode import Episode
 from intercept.cli import main
-from planners.grid import Cell, Grid, is_caught
-from planners.mapio import read_map
+from planners.maps.files import read_map
+from planners.maps.grid import Cell, Grid, is_caught
+from planners.maps.world import World
 from planners.oracle import GAVE_UP, OPTIMAL, UNCATCHABLE, OracleError, solve
 from planners.registry import create_planner
 from planners.targets import Minimax, minimax_step
-from planners.world import World
 
 PLANNERS = ("greedy", "astar", "limited-astar", "rtaa", "lrta")
 

@@ -3,9 +3,9 @@
 import pytest
 
 from game.engine.episode import Episode
+from planners.maps.world import World
 from planners.registry import create_planner
 from planners.targets import Minimax
-from planners.world import World
 
 SCENES = {  # scene: (map, robot start, target start), from ../shared/maps/ece276b/SCENES.md
     "map0": ("map0", (0, 2), (5, 3)),

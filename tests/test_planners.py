@@ -13,10 +13,10 @@ from planners.events import (
     PathPlanned,
     SearchStarted,
 )
-from planners.grid import Grid
+from planners.maps.grid import Grid
+from planners.maps.world import World
 from planners.registry import create_planner, planner_names
 from planners.targets import RandomWalk, Stationary
-from planners.world import World
 from tests.strategies import worlds
 
 BUILTIN = ["greedy", "astar", "dijkstra", "limited-astar", "rtaa", "lrta"]

@@ -6,8 +6,8 @@ import pytest
 
 from game.engine.episode import Episode
 from intercept.options import build_planner, build_policy
-from planners.mapio import read_map
-from planners.scenario import load_scenario
+from planners.maps.files import read_map
+from planners.maps.scenario import load_scenario
 
 MAPS = Path(__file__).resolve().parents[1] / "maps"
 

@@ -3,10 +3,10 @@ from importlib.metadata import EntryPoint
 import pytest
 
 from game.engine.episode import Episode
-from planners.grid import Grid
+from planners.maps.grid import Grid
+from planners.maps.world import World
 from planners.registry import PlannerError, create_planner, planner_class, planner_names
 from planners.targets import Stationary
-from planners.world import World
 
 PLUGIN = '''
 from planners.protocol import Planner

@@ -1,8 +1,8 @@
 import pytest
 
 from intercept.cli import main
-from planners.scenario import Scenario, ScenarioError, load_scenario, save_scenario
-from planners.worlds import builtin_scenario
+from planners.maps.builtin import builtin_scenario
+from planners.maps.scenario import Scenario, ScenarioError, load_scenario, save_scenario
 
 GOOD = """
 [map]

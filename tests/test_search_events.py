@@ -1,7 +1,7 @@
 """A recorded search hands out every event exactly once, however it is stepped."""
 
+from planners.maps.builtin import builtin_scenario
 from planners.registry import create_planner
-from planners.worlds import builtin_scenario
 
 
 def _events(step_sizes):

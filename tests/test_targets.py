@@ -4,7 +4,7 @@ import numpy as np
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from planners.grid import Grid
+from planners.maps.grid import Grid
 from planners.targets import (
     Flee,
     Minimax,

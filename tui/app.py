@@ -22,9 +22,9 @@ from textual.widgets import Footer, Header, Markdown
 from game.engine.editor import WorldEditor
 from game.engine.episode import UI_TIME_LIMIT, Episode, Round, make_clock
 from game.engine.overlay import Stepper
+from planners.maps.scenario import Scenario
 from planners.protocol import Planner
 from planners.registry import convert_parameter, create_planner, planner_class
-from planners.scenario import Scenario
 from planners.targets import Steered, TargetPolicy, create_policy
 from tui.commands import InterceptCommands
 from tui.grid_view import GridView

@@ -13,7 +13,7 @@ from textual.message import Message
 from textual.strip import Strip
 from textual.widget import Widget
 
-from planners.grid import Cell
+from planners.maps.grid import Cell
 from tui.render import Scene, palette_for, render_scene
 from tui.viewport import ZOOMS, Viewport
 

@@ -17,7 +17,7 @@ from textual.strip import Strip
 
 from game.engine.layers import Layer, layer_codes_window
 from game.engine.scene import Scene as BaseScene
-from planners.grid import Cell
+from planners.maps.grid import Cell
 from tui.viewport import Viewport
 
 HALF_BLOCK = "▀"

@@ -10,7 +10,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from planners.grid import Cell
+from planners.maps.grid import Cell
 
 ZOOMS = (1, 2, 4, 8, 16, 32, 64, 128)
 

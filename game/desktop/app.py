@@ -26,7 +26,7 @@ from game.desktop.render import MapRenderer
 from game.desktop.session import Session
 from game.desktop.text import TextPainter
 from game.desktop.viewport import Rect, Viewport
-from planners.grid import Cell, Grid
+from planners.maps.grid import Cell, Grid
 
 WINDOW_SIZE = (1280, 800)
 PANEL_WIDTH = 340

@@ -7,7 +7,7 @@ from dataclasses import dataclass
 
 import pygame
 
-from planners.grid import Cell
+from planners.maps.grid import Cell
 
 CTRL = pygame.KMOD_CTRL | pygame.KMOD_META
 SHIFT = pygame.KMOD_SHIFT

@@ -17,7 +17,7 @@ from game.desktop.viewport import Rect, Viewport
 from game.engine.layers import Layer, Window, layer_codes_window
 from game.engine.pyramid import ObstaclePyramid
 from game.engine.scene import Scene as BaseScene
-from planners.grid import Cell, Grid
+from planners.maps.grid import Cell, Grid
 
 CROSS_ZOOM = 8.0  # from this many pixels per cell EXPANDED cells get the paper's x
 GRID_ZOOM = 14.0  # and from this many, thin grid lines

@@ -12,11 +12,11 @@ from typing import Any
 from game.engine.editor import WorldEditor
 from game.engine.episode import UI_TIME_LIMIT, Episode, make_clock
 from game.engine.scores import ScoreBook, map_key
+from planners.maps.scenario import Scenario
+from planners.maps.world import World
 from planners.protocol import Planner
 from planners.registry import create_planner, planner_class, planner_names, planner_parameters
-from planners.scenario import Scenario
 from planners.targets import TargetPolicy, create_policy
-from planners.world import World
 
 PlannerFactory = Callable[..., Planner]
 ORACLE = "oracle"

@@ -10,7 +10,7 @@ import math
 from dataclasses import dataclass
 
 from game.engine.layers import Window
-from planners.grid import Cell
+from planners.maps.grid import Cell
 
 MAX_ZOOM = 64.0  # pixels per cell
 

@@ -16,7 +16,7 @@ from typing import Any
 
 import numpy as np
 
-from planners.grid import Cell
+from planners.maps.grid import Cell
 
 
 class CellSet(MutableSet[Cell]):

@@ -13,11 +13,11 @@ from pathlib import Path
 
 import numpy as np
 
-from planners.generators import generate
-from planners.grid import Cell, Grid
-from planners.mapio import format_of, read_map, write_map
-from planners.scenario import Scenario, load_scenario, save_scenario
-from planners.world import World
+from planners.maps.files import format_of, read_map, write_map
+from planners.maps.generators import generate
+from planners.maps.grid import Cell, Grid
+from planners.maps.scenario import Scenario, load_scenario, save_scenario
+from planners.maps.world import World
 
 UNDO_LIMIT = 200
 

@@ -16,10 +16,10 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from planners.events import Event
-from planners.grid import Cell, is_caught
+from planners.maps.grid import Cell, is_caught
+from planners.maps.world import World
 from planners.protocol import Planner, Search
 from planners.targets import TargetPolicy
-from planners.world import World
 
 MOVE_LIMIT = 20000
 TARGET_PERIOD_SECONDS = 2.0

@@ -14,7 +14,7 @@ from itertools import chain
 import numpy as np
 
 from game.engine.overlay import SearchOverlay
-from planners.grid import Cell, Grid
+from planners.maps.grid import Cell, Grid
 
 
 class Layer(IntEnum):

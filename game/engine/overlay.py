@@ -22,7 +22,7 @@ from planners.events import (
     PathPlanned,
     SearchStarted,
 )
-from planners.grid import Cell
+from planners.maps.grid import Cell
 
 
 @dataclass

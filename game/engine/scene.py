@@ -6,7 +6,7 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 
 from game.engine.overlay import SearchOverlay
-from planners.grid import Cell, Grid
+from planners.maps.grid import Cell, Grid
 
 
 @dataclass

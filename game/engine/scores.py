@@ -14,7 +14,7 @@ from pathlib import Path
 
 import numpy as np
 
-from planners.mapio import write_atomically
+from planners.maps.atomic import write_atomically
 
 ENV_VAR = "INTERCEPT_SCORES"
 

@@ -2,9 +2,9 @@
 
 import pygame
 
-from planners.grid import Grid
-from planners.scenario import Scenario, parse_inline_map
-from planners.world import World
+from planners.maps.grid import Grid
+from planners.maps.scenario import Scenario, parse_inline_map
+from planners.maps.world import World
 
 
 class FakeClock:

@@ -4,8 +4,8 @@ import numpy as np
 
 from game.engine.layers import Layer, layer_codes, layer_codes_window
 from game.engine.overlay import SearchOverlay
-from planners.generators import random_obstacles
-from planners.grid import Grid
+from planners.maps.generators import random_obstacles
+from planners.maps.grid import Grid
 
 
 def _overlay() -> SearchOverlay:

@@ -7,7 +7,7 @@ from game.desktop.render import MapRenderer, Scene
 from game.desktop.viewport import Rect, Viewport
 from game.engine.layers import Layer
 from game.engine.overlay import SearchOverlay
-from planners.grid import Grid
+from planners.maps.grid import Grid
 
 COLOURS = palette.LAYER_COLOURS
 

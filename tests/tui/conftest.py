@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import pytest
 
-from planners.worlds import builtin_scenario
+from planners.maps.builtin import builtin_scenario
 from tui.app import InterceptApp
 
 

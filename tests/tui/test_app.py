@@ -8,8 +8,8 @@ import numpy as np
 from textual.pilot import Pilot
 from tui_helpers import error_messages, play
 
-from planners.scenario import Scenario
-from planners.worlds import builtin_scenario
+from planners.maps.builtin import builtin_scenario
+from planners.maps.scenario import Scenario
 from tui.app import InterceptApp
 from tui.grid_view import GridView
 from tui.render import PALETTES
@@ -250,8 +250,8 @@ def test_lesson_text_is_shown(tmp_path: Path) -> None:
 
 
 def test_large_map_zooms_out_and_stays_small_in_time() -> None:
-    from planners.grid import Grid
-    from planners.world import World
+    from planners.maps.grid import Grid
+    from planners.maps.world import World
 
     grid = Grid(np.zeros((3000, 2000), dtype=bool))
     app = InterceptApp(Scenario(World(grid, (1, 1), (2900, 1900)), planner_params={"n": 50}))

@@ -4,7 +4,7 @@ from hypothesis import strategies as st
 
 from game.engine.layers import Layer, layer_codes, layer_codes_window
 from game.engine.overlay import SearchOverlay
-from planners.grid import Grid
+from planners.maps.grid import Grid
 from tui.render import HALF_BLOCK, Scene, paint_colour, render_scene, view_paints
 from tui.viewport import Viewport
 

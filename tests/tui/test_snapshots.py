@@ -9,7 +9,7 @@ from __future__ import annotations
 from textual.pilot import Pilot
 from tui_helpers import SIZE
 
-from planners.worlds import builtin_scenario
+from planners.maps.builtin import builtin_scenario
 from tui.app import InterceptApp
 
 

@@ -3,7 +3,7 @@
 from game.engine.episode import Episode, Round
 from game.engine.overlay import Stepper
 from intercept.options import build_planner, build_policy
-from planners.worlds import builtin_scenario
+from planners.maps.builtin import builtin_scenario
 
 
 def fresh_stepper() -> Stepper:

@@ -14,7 +14,7 @@ from game.desktop.session import Session
 from game.desktop.viewport import Viewport
 from game.engine.episode import Episode
 from game.engine.overlay import Stepper
-from planners.grid import Cell
+from planners.maps.grid import Cell
 
 #: A panel line: its text and a style the panel turns into a colour.
 Line = tuple[str, str]

@@ -14,7 +14,7 @@ from game.desktop.modes.base import UI, Line, Mode
 from game.desktop.render import Scene
 from game.desktop.session import Session
 from game.engine.editor import WorldEditor
-from planners.grid import Cell
+from planners.maps.grid import Cell
 
 BRUSHES = (1, 2, 3, 5, 9, 15, 25, 51)
 DENSITY_STEP = 0.05

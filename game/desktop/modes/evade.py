@@ -7,7 +7,7 @@ import pygame
 from game.desktop.keys import TARGET_KEYS, Binding, direction_of
 from game.desktop.modes.base import EpisodeMode, Line
 from game.engine.episode import Episode
-from planners.grid import Cell
+from planners.maps.grid import Cell
 from planners.targets import Steered
 
 

@@ -13,7 +13,7 @@ from game.desktop.render import Scene
 from game.desktop.session import ORACLE
 from game.engine.episode import Episode
 from planners.events import Emit
-from planners.grid import Cell
+from planners.maps.grid import Cell
 from planners.protocol import Planner, SearchSteps, immediate
 from planners.registry import create_planner, planner_names
 from planners.targets import Minimax

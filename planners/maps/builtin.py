@@ -2,9 +2,9 @@
 
 from __future__ import annotations
 
-from planners.grid import Grid
-from planners.scenario import Scenario, parse_inline_map
-from planners.world import World
+from planners.maps.grid import Grid
+from planners.maps.scenario import Scenario, parse_inline_map
+from planners.maps.world import World
 
 # A 40 x 24 arena with walls, a room with two doors and a dead end: enough to make the
 # node-limited planner oscillate for small n and to show OUTER clearly.

@@ -1,11 +1,11 @@
 import numpy as np
 
 from game.engine.episode import Episode
-from planners.compat import course_planner
-from planners.grid import Grid
+from planners.maps.grid import Grid
+from planners.maps.world import World
 from planners.registry import create_planner, planner_class
 from planners.targets import Minimax, minimax_step
-from planners.world import World
+from planners.to_course import course_planner
 
 
 def course_loop(robotplanner, envmap, robotstart, targetstart, limit=500):

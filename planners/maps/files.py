@@ -10,17 +10,19 @@ from __future__ import annotations
 
 import gzip
 import os
-import tempfile
 import zlib
 from pathlib import Path
 
 import numpy as np
 
+from planners.errors import InterceptError
+from planners.maps.atomic import write_atomically
+
 GZIP_MAGIC = b"\x1f\x8b"
 FORMATS = ("course", "movingai", "png")
 
 
-class MapError(ValueError):
+class MapError(InterceptError):
     """A map that cannot be read or written; the message is one line for the user."""
 
 
@@ -65,22 +67,6 @@ def write_map(blocked: np.ndarray, path: str | os.PathLike[str]) -> None:
         text = encode_movingai(blocked) if kind == "movingai" else encode_course(blocked)
         data = gzip.compress(text, compresslevel=6, mtime=0) if path.suffix == ".gz" else text
     write_atomically(path, data)
-
-
-def write_atomically(path: Path, data: bytes) -> None:
-    """Write to a temporary file beside ``path``, then rename it over ``path``."""
-    directory = path.parent if str(path.parent) else Path(".")
-    try:
-        fd, temporary = tempfile.mkstemp(prefix=f".{path.name}.", dir=directory)
-    except OSError as error:
-        raise MapError(f"{path}: cannot write here: {error.strerror}") from None
-    try:
-        with os.fdopen(fd, "wb") as handle:
-            handle.write(data)
-        os.replace(temporary, path)
-    except OSError as error:
-        Path(temporary).unlink(missing_ok=True)
-        raise MapError(f"{path}: cannot write: {error.strerror}") from None
 
 
 def _read_bytes(path: Path) -> bytes:

@@ -4,10 +4,11 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from planners.grid import Cell, Grid
+from planners.errors import InterceptError
+from planners.maps.grid import Cell, Grid
 
 
-class WorldError(ValueError):
+class WorldError(InterceptError):
     """A start that cannot be used; the message is one line for the user."""
 
 

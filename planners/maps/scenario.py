@@ -31,14 +31,16 @@ from typing import Any
 import numpy as np
 import tomli_w
 
-from planners.grid import Grid
-from planners.mapio import MapError, read_map, write_atomically
-from planners.world import World, WorldError
+from planners.errors import InterceptError
+from planners.maps.atomic import write_atomically
+from planners.maps.files import MapError, read_map
+from planners.maps.grid import Grid
+from planners.maps.world import World, WorldError
 
 CLOCKS = ("logical", "realtime")
 
 
-class ScenarioError(ValueError):
+class ScenarioError(InterceptError):
     """A scenario file that cannot be used; the message is one line for the user."""
 
 

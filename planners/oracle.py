@@ -3,8 +3,8 @@
 The minimax target's next cell depends only on the (robot cell, target cell) pair before the
 robot's move, so the chase is a deterministic graph over joint states: a breadth-first search
 from the start pair finds the fewest moves after which the robot is within one cell of the
-target. The search runs level by level (compiled loops in planners.oracle_kernel); a search cut
-short by a state or time limit says so and keeps a proven lower bound, never a guess.
+target. The search (planners.joint_search) runs level by level; a search cut short by a state or
+time limit says so and keeps a proven lower bound, never a guess.
 """
 
 from __future__ import annotations
@@ -13,19 +13,15 @@ import math
 import time
 from collections.abc import Generator
 from dataclasses import dataclass, field
-from types import ModuleType
-
-import numpy as np
 
 from planners.errors import InterceptError
 from planners.events import Emit, PathPlanned, SearchStarted
+from planners.joint_search import GAVE_UP, OPTIMAL, UNCATCHABLE, JointSearch, warm_up
 from planners.maps.grid import Cell, Grid
 from planners.protocol import Planner, SearchSteps, immediate
 
-OPTIMAL, UNCATCHABLE, GAVE_UP = "optimal", "uncatchable", "gave up"
-_FIRST_CAPACITY = 1 << 12
-_FIRST_TABLE_BITS = 13
-
+__all__ = ["GAVE_UP", "OPTIMAL", "UNCATCHABLE", "Oracle", "OracleError", "OracleResult", "solve",
+           "solve_steps", "warm_up"]
 
 class OracleError(InterceptError):
     """The oracle cannot give a move: it gave up, or the target cannot be caught."""
@@ -53,66 +49,6 @@ class OracleResult:
         return self.lower_bound if self.status == OPTIMAL else None
 
 
-class _States:
-    """The visited states in BFS order plus the hash table over them, grown on demand."""
-
-    def __init__(self, kernel: ModuleType, cells: int) -> None:
-        self.kernel = kernel
-        self.cells = cells
-        self.robots = np.empty(_FIRST_CAPACITY, np.int32)
-        self.targets = np.empty(_FIRST_CAPACITY, np.int32)
-        self._set_table(_FIRST_TABLE_BITS)
-        self.count = 0
-
-    def _set_table(self, bits: int) -> None:
-        self.table = np.full(1 << bits, self.kernel.EMPTY, np.int64)
-        self.shift = np.uint64(64 - bits + 3)
-        self.bits = bits
-
-    def add_start(self, robot: int, target: int) -> None:
-        self.robots[0], self.targets[0] = robot, target
-        self.kernel.insert(self.table, self.shift, np.int64(target) * self.cells + robot)
-        self.count = 1
-
-    def room(self, max_states: int | None) -> int:
-        """How many states fit before the arrays or the table must grow (or the limit)."""
-        room = min(self.robots.size, self.table.size // 2)
-        return room if max_states is None else min(room, max_states)
-
-    def grow(self) -> None:
-        """Make room for one more expansion (MAX_SUCCESSORS new states)."""
-        need = self.count + self.kernel.MAX_SUCCESSORS
-        if need > self.robots.size:
-            size = 2 * self.robots.size
-            self.robots = np.concatenate([self.robots, np.empty(size - self.robots.size, np.int32)])
-            self.targets = np.concatenate(
-                [self.targets, np.empty(size - self.targets.size, np.int32)]
-            )
-        if need > self.table.size // 2:
-            old = self.table
-            self._set_table(self.bits + 1)
-            self.kernel.rehash(old, self.table, self.shift)
-
-
-_warmed_up = False
-
-
-def warm_up() -> None:
-    """Load the compiled kernels (from numba's disk cache, or compile them) by one small search
-    that grows the tables once, so that no timed search pays for it."""
-    global _warmed_up
-    if not _warmed_up:
-        _warmed_up = True
-        solve(Grid.empty(64, 64), (0, 0), (63, 63))
-
-
-def _kernel() -> ModuleType:
-    from planners import oracle_kernel
-
-    warm_up()
-    return oracle_kernel
-
-
 def solve_steps(
     grid: Grid,
     robot: Cell,
@@ -124,63 +60,32 @@ def solve_steps(
     for who, cell in (("robot", robot), ("target", target)):
         if not grid.is_free(cell):
             raise OracleError(f"{who} cell {cell} is not a free cell of the map")
-    if (grid.width + 2) * (grid.height + 2) >= 2**31:  # cells are stored as int32
-        raise OracleError(f"map {grid.width}x{grid.height} is too large for the oracle")
-    kernel = _kernel()
+    try:
+        search = JointSearch(grid, robot, target, "minimax", max_states)
+    except ValueError as error:
+        raise OracleError(str(error)) from None
+    warm_up()
     started = time.perf_counter()
-    free = np.frombuffer(grid.padded_free(), dtype=np.uint8).copy()
-    stride, corners = grid.stride, grid.corner_cutting
-    states = _States(kernel, free.size)
-    states.add_start(grid.index(robot), grid.index(target))
-    bounds = [0, 1]  # level k is states[bounds[k]:bounds[k + 1]]
-
-    def ended(status: str, reason: str) -> OracleResult:
-        return OracleResult(status, len(bounds) - 1, None, states.count,
-                            time.perf_counter() - started, reason)
-
-    while bounds[-2] < bounds[-1]:
-        index, stop = bounds[-2], bounds[-1]
-        while True:
-            status, index, states.count, catch = kernel.expand_level(
-                free, stride, corners, states.robots, states.targets, index, stop, states.count,
-                states.room(max_states), states.table, states.shift,
-            )
-            if status != kernel.LEVEL_FULL:
-                break
-            if max_states is not None and states.count + kernel.MAX_SUCCESSORS > max_states:
-                return ended(GAVE_UP, f"state limit of {max_states} reached")
-            states.grow()
-        if status == kernel.LEVEL_CAUGHT:
-            return _optimal(grid, kernel, free, states, bounds, index, catch, started)
-        bounds.append(states.count)
-        yield len(bounds) - 2
-        if max_seconds is not None and time.perf_counter() - started > max_seconds:
-            return ended(GAVE_UP, f"time limit of {max_seconds:g} s reached")
-    return ended(UNCATCHABLE, "every reachable joint state was visited without a catch")
-
-
-def _optimal(grid: Grid, kernel: ModuleType, free: np.ndarray, states: _States, bounds: list[int],
-             last: int, catch: int, started: float) -> OracleResult:
-    """Rebuild the optimal trajectory backwards, level by level, ending with the catch."""
-    stride, corners = grid.stride, grid.corner_cutting
-    robots, targets = states.robots, states.targets
-    depth = len(bounds) - 2
-    reply = int(kernel.reply_of(free, stride, np.int64(robots[last]), np.int64(targets[last])))
-    chain = [last]
-    for level in range(depth - 1, -1, -1):
-        current = chain[-1]
-        found = kernel.find_predecessor(
-            free, stride, corners, robots, targets, bounds[level], bounds[level + 1],
-            np.int64(robots[current]), np.int64(targets[current]),
-        )
-        assert found >= 0, "a visited state has a parent one level up"
-        chain.append(int(found))
-    chain.reverse()
-    robot_path = [grid.cell(int(robots[i])) for i in chain] + [grid.cell(int(catch))]
-    target_path = [grid.cell(int(targets[i])) for i in chain] + [grid.cell(reply)]
-    moves = depth + 1
-    return OracleResult(OPTIMAL, moves, moves, states.count, time.perf_counter() - started,
-                        f"caught after {moves} moves at best", robot_path, target_path)
+    while True:
+        search.advance(one_level=True)
+        seconds = time.perf_counter() - started
+        if search.status == OPTIMAL:
+            robot_path, target_path = search.trajectory()
+            moves = search.lower_bound
+            return OracleResult(OPTIMAL, moves, moves, search.count,
+                                time.perf_counter() - started,
+                                f"caught after {moves} moves at best", robot_path, target_path)
+        if search.status == UNCATCHABLE:
+            reason = "every reachable joint state was visited without a catch"
+            return OracleResult(UNCATCHABLE, search.lower_bound, None, search.count, seconds,
+                                reason)
+        if search.status == GAVE_UP:
+            return OracleResult(GAVE_UP, search.lower_bound, None, search.count, seconds,
+                                f"state limit of {max_states} reached")
+        yield search.depth
+        if max_seconds is not None and seconds > max_seconds:
+            return OracleResult(GAVE_UP, search.lower_bound, None, search.count, seconds,
+                                f"time limit of {max_seconds:g} s reached")
 
 
 def solve(

@@ -1,4 +1,5 @@
-"""The compiled inner loops of the oracle (planners.oracle): the only module that imports numba.
+"""The compiled inner loops of the joint-state search (planners.joint_search), behind the oracle
+and the interceptor.
 
 Cells are flat indices of the grid's padded layout (``Grid.padded_free``, a blocked border, so
 no bounds checks). A joint state is a (robot, target) pair of such indices, stored in two int32
@@ -6,8 +7,8 @@ arrays in breadth-first order, so each BFS level is a contiguous slice. The visi
 open-addressing hash table of int64 keys ``target * cells + robot`` (-1 = empty slot) with
 linear probing, kept at most half full.
 
-Kept apart from planners.oracle so that registering the planner does not load numba (half a
-second); the first solve compiles these functions once and caches them on disk.
+Kept apart so that registering the planners does not load numba (half a second); the first
+search compiles these functions once and caches them on disk.
 """
 
 from __future__ import annotations
@@ -20,6 +21,8 @@ EMPTY = -1
 LEVEL_DONE, LEVEL_CAUGHT, LEVEL_FULL = 0, 1, 2
 #: One state has at most 9 successors (8 moves and staying).
 MAX_SUCCESSORS = 9
+#: The target models the kernels can predict: the course's minimax rule, a target that stays.
+MINIMAX, STATIONARY = 0, 1
 
 _GOLDEN = np.uint64(0x9E3779B97F4A7C15)
 
@@ -106,10 +109,19 @@ def minimax_reply(free: np.ndarray, stride: int, robot: int, target: int, robot_
     return best
 
 
+@njit(cache=True, inline="always")
+def reply(free: np.ndarray, stride: int, model: int, robot: int, target: int,
+          robot_bits: int) -> int:
+    """The modelled target's next cell: MINIMAX (minimax_reply) or STATIONARY (stays)."""
+    if model == STATIONARY:
+        return target
+    return minimax_reply(free, stride, robot, target, robot_bits)
+
+
 @njit(cache=True)
-def expand_level(free: np.ndarray, stride: int, corner_cutting: bool, robots: np.ndarray,
-                 targets: np.ndarray, start: int, stop: int, count: int, room: int,
-                 table: np.ndarray, shift: np.uint64) -> tuple[int, int, int, int]:
+def expand_level(free: np.ndarray, stride: int, corner_cutting: bool, model: int,
+                 robots: np.ndarray, targets: np.ndarray, start: int, stop: int, count: int,
+                 room: int, table: np.ndarray, shift: np.uint64) -> tuple[int, int, int, int]:
     """Expand states[start:stop], appending unseen successors at states[count:].
 
     Returns (status, next index to expand, new count, catching robot cell):
@@ -125,28 +137,29 @@ def expand_level(free: np.ndarray, stride: int, corner_cutting: bool, robots: np
         robot = np.int64(robots[i])
         around = free_around(free, stride, robot)
         steps = legal_steps(around, corner_cutting)
-        reply = minimax_reply(free, stride, robot, np.int64(targets[i]), around)
+        answer = reply(free, stride, model, robot, np.int64(targets[i]), around)
         rx, ry = robot // stride, robot % stride
-        gap_x, gap_y = reply // stride - rx, reply % stride - ry
+        gap_x, gap_y = answer // stride - rx, answer % stride - ry
         if abs(gap_x) <= 2 and abs(gap_y) <= 2:
             for k in range(9):
                 near = abs(gap_x - k // 3 + 1) <= 1 and abs(gap_y - k % 3 + 1) <= 1
                 if (steps >> k) & 1 and near:
                     return LEVEL_CAUGHT, i, count, robot + (k // 3 - 1) * stride + k % 3 - 1
-        base = reply * cells + robot
+        base = answer * cells + robot
         for k in range(9):
             if (steps >> k) & 1:
                 offset = (k // 3 - 1) * stride + k % 3 - 1
                 if insert(table, shift, base + offset):
                     robots[count] = robot + offset
-                    targets[count] = reply
+                    targets[count] = answer
                     count += 1
     return LEVEL_DONE, stop, count, -1
 
 
 @njit(cache=True)
-def find_predecessor(free: np.ndarray, stride: int, corner_cutting: bool, robots: np.ndarray,
-                     targets: np.ndarray, start: int, stop: int, robot: int, target: int) -> int:
+def find_predecessor(free: np.ndarray, stride: int, corner_cutting: bool, model: int,
+                     robots: np.ndarray, targets: np.ndarray, start: int, stop: int, robot: int,
+                     target: int) -> int:
     """Index in states[start:stop] of a state with (robot, target) as a successor, or -1."""
     rx, ry = robot // stride, robot % stride
     for i in range(start, stop):
@@ -157,12 +170,12 @@ def find_predecessor(free: np.ndarray, stride: int, corner_cutting: bool, robots
         around = free_around(free, stride, source)
         if not (legal_steps(around, corner_cutting) >> (3 * (dx + 1) + dy + 1)) & 1:
             continue
-        if minimax_reply(free, stride, source, np.int64(targets[i]), around) == target:
+        if reply(free, stride, model, source, np.int64(targets[i]), around) == target:
             return i
     return -1
 
 
 @njit(cache=True)
-def reply_of(free: np.ndarray, stride: int, robot: int, target: int) -> int:
-    """minimax_reply for one state, for callers outside the kernels."""
-    return minimax_reply(free, stride, robot, target, free_around(free, stride, robot))
+def reply_of(free: np.ndarray, stride: int, model: int, robot: int, target: int) -> int:
+    """The modelled reply for one state, for callers outside the kernels."""
+    return reply(free, stride, model, robot, target, free_around(free, stride, robot))

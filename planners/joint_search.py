@@ -1,0 +1,170 @@
+"""Breadth-first search over joint (robot cell, target cell) states against a modelled target.
+
+A deterministic target's next cell depends only on the (robot, target) pair before the robot's
+move, so the chase is a graph over joint states: the first level at which the robot can move
+next to the target's reply gives the fewest moves to catch it. The search can be run a budget of
+states at a time (the interceptor spreads one over many moves) or level by level (the oracle);
+the loops are compiled (planners.oracle_kernel). Cells may be blocked at the root: the course
+lets the robot start on a wall, and its moves are checked where they land.
+"""
+
+from __future__ import annotations
+
+from types import ModuleType
+
+import numpy as np
+
+from planners.maps.grid import Cell, Grid
+
+SEARCHING, OPTIMAL, UNCATCHABLE, GAVE_UP = "searching", "optimal", "uncatchable", "gave up"
+#: Models the compiled search can predict, by target policy name.
+MODELS = ("minimax", "stationary")
+_FIRST_CAPACITY = 1 << 12
+_FIRST_TABLE_BITS = 13
+
+_warmed_up = False
+
+
+def warm_up() -> None:
+    """Load the compiled kernels (from numba's disk cache, or compile them) by one small search
+    that grows the tables once, so that no timed search pays for it."""
+    global _warmed_up
+    if not _warmed_up:
+        _warmed_up = True
+        JointSearch(Grid.empty(64, 64), (0, 0), (63, 63)).advance()
+
+
+def _kernels() -> ModuleType:
+    from planners import oracle_kernel
+
+    return oracle_kernel
+
+
+class JointSearch:
+    """One breadth-first search from a root state; :meth:`advance` continues it.
+
+    States are stored in BFS order (level k is ``robots[bounds[k]:bounds[k + 1]]``) beside an
+    open-addressing hash table over them, both grown on demand. ``status`` is SEARCHING until
+    the search proves the optimum, proves the target uncatchable, or passes ``max_states``.
+    """
+
+    def __init__(self, grid: Grid, robot: Cell, target: Cell, model: str = "minimax",
+                 max_states: int | None = None) -> None:
+        if model not in MODELS:
+            raise ValueError(f"the joint search models {' or '.join(MODELS)}, not {model!r}")
+        if (grid.width + 2) * (grid.height + 2) >= 2**31:  # cells are stored as int32
+            raise ValueError(f"map {grid.width}x{grid.height} is too large for a joint search")
+        self.k = _kernels()
+        self.grid = grid
+        self.root = (robot, target)
+        self.model = self.k.MINIMAX if model == "minimax" else self.k.STATIONARY
+        self.max_states = max_states
+        self.free = np.frombuffer(grid.padded_free(), dtype=np.uint8)
+        self.cells = self.free.size
+        self.robots = np.empty(_FIRST_CAPACITY, np.int32)
+        self.targets = np.empty(_FIRST_CAPACITY, np.int32)
+        self._set_table(_FIRST_TABLE_BITS)
+        self.robots[0], self.targets[0] = grid.index(robot), grid.index(target)
+        root_key = np.int64(grid.index(target)) * self.cells + grid.index(robot)
+        self.k.insert(self.table, self.shift, root_key)
+        self.count = 1
+        self.bounds = [0, 1]  # level k is states[bounds[k]:bounds[k + 1]]
+        self.index = 0  # next state to expand
+        self.status = SEARCHING
+        self._catch: tuple[int, int] | None = None  # (state index, robot cell) of the catch
+
+    @property
+    def depth(self) -> int:
+        """The level being expanded: no catch in fewer than ``depth + 1`` moves."""
+        return len(self.bounds) - 2
+
+    @property
+    def lower_bound(self) -> int:
+        """Proven fewest moves (the optimum once ``status`` is OPTIMAL)."""
+        return self.depth + 1
+
+    def level_start(self) -> int:
+        return self.bounds[-2]
+
+    def _set_table(self, bits: int) -> None:
+        self.table = np.full(1 << bits, self.k.EMPTY, np.int64)
+        self.shift = np.uint64(64 - bits + 3)
+        self.bits = bits
+
+    def _room(self, limit: int | None) -> int:
+        room = min(self.robots.size, self.table.size // 2)
+        for bound in (limit, self.max_states):
+            if bound is not None:
+                room = min(room, bound)
+        return room
+
+    def _grow(self) -> None:
+        """Make room for one more expansion (MAX_SUCCESSORS new states)."""
+        need = self.count + self.k.MAX_SUCCESSORS
+        if need > self.robots.size:
+            extra = self.robots.size
+            self.robots = np.concatenate([self.robots, np.empty(extra, np.int32)])
+            self.targets = np.concatenate([self.targets, np.empty(extra, np.int32)])
+        if need > self.table.size // 2:
+            old = self.table
+            self._set_table(self.bits + 1)
+            self.k.rehash(old, self.table, self.shift)
+
+    def advance(self, budget: int | None = None, one_level: bool = False) -> None:
+        """Visit up to ``budget`` more states (None: no limit), stopping early at the end of the
+        current level when ``one_level``, or when the search ends."""
+        limit = None if budget is None else self.count + budget
+        k = self.k
+        while self.status == SEARCHING:
+            status, self.index, self.count, catch = k.expand_level(
+                self.free, self.grid.stride, self.grid.corner_cutting, self.model, self.robots,
+                self.targets, self.index, self.bounds[-1], self.count, self._room(limit),
+                self.table, self.shift,
+            )
+            if status == k.LEVEL_CAUGHT:
+                self._catch = (self.index, int(catch))
+                self.status = OPTIMAL
+                return
+            if status == k.LEVEL_FULL:
+                if self.max_states is not None and self.count + k.MAX_SUCCESSORS > self.max_states:
+                    self.status = GAVE_UP
+                    return
+                if limit is not None and self.count + k.MAX_SUCCESSORS > limit:
+                    return
+                self._grow()
+                continue
+            self.bounds.append(self.count)
+            if self.count == self.bounds[-2]:
+                self.status = UNCATCHABLE
+                return
+            if one_level:
+                return
+
+    def new_robot_cells(self, since: int) -> list[Cell]:
+        """Robot cells of the states visited since state number ``since``, for events."""
+        return [self.grid.cell(int(i)) for i in self.robots[since:self.count]]
+
+    def trajectory(self) -> tuple[list[Cell], list[Cell]]:
+        """The optimal joint trajectory (root first, the catch last) once OPTIMAL.
+
+        Rebuilt backwards level by level: each state's parent is found by scanning the level
+        above, so nothing per state is stored for it."""
+        assert self.status == OPTIMAL and self._catch is not None
+        k, grid = self.k, self.grid
+        last, catch = self._catch
+        reply = int(k.reply_of(self.free, grid.stride, self.model, np.int64(self.robots[last]),
+                               np.int64(self.targets[last])))
+        chain = [last]
+        for level in range(self.depth - 1, -1, -1):
+            current = chain[-1]
+            found = k.find_predecessor(
+                self.free, grid.stride, grid.corner_cutting, self.model, self.robots,
+                self.targets, self.bounds[level], self.bounds[level + 1],
+                np.int64(self.robots[current]), np.int64(self.targets[current]),
+            )
+            assert found >= 0, "a visited state has a parent one level up"
+            chain.append(int(found))
+        chain.reverse()
+        robot_path = [grid.cell(int(self.robots[i])) for i in chain] + [grid.cell(catch)]
+        target_path = [grid.cell(int(self.targets[i])) for i in chain] + [grid.cell(reply)]
+        return robot_path, target_path

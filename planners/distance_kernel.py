@@ -1,0 +1,57 @@
+"""Compiled breadth-first distances over the robot's moves, for chase and the interceptor.
+
+Cells are flat indices of the grid's padded layout (``Grid.padded_free``: a blocked border, so no
+bounds checks). ``dist`` holds robot moves from the source (-1: not reached yet) and ``queue``
+the cells in the order they were reached, so a search can stop early, resume later, and be
+undone cheaply by resetting only the cells it reached. The robot's moves are symmetric (only
+the destination is checked, the same two orthogonal cells for a diagonal either way), so the
+distance from the target's cell to a robot cell is the robot's distance to the target's cell.
+
+Kept apart so that importing the planners does not load numba.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from numba import njit
+
+
+@njit(cache=True)
+def bfs(free: np.ndarray, stride: int, corner_cutting: bool, dist: np.ndarray,
+        queue: np.ndarray, head: int, tail: int, max_pops: int, wanted: np.ndarray,
+        remaining: int) -> tuple[int, int, int]:
+    """Continue the search: pop at most ``max_pops`` cells from queue[head:tail].
+
+    ``wanted`` marks cells (nonzero) whose distance the caller needs: the search stops as soon
+    as ``remaining`` of them have been reached. Returns (head, tail, remaining); the search is
+    complete when head == tail.
+    """
+    pops = 0
+    while head < tail and pops < max_pops and remaining > 0:
+        cell = queue[head]
+        head += 1
+        pops += 1
+        level = dist[cell] + 1
+        for dx in range(-1, 2):
+            for dy in range(-1, 2):
+                if dx == 0 and dy == 0:
+                    continue
+                child = cell + dx * stride + dy
+                if free[child] == 0 or dist[child] >= 0:
+                    continue
+                if not corner_cutting and dx != 0 and dy != 0:
+                    if free[cell + dx * stride] == 0 or free[cell + dy] == 0:
+                        continue
+                dist[child] = level
+                queue[tail] = child
+                tail += 1
+                if wanted[child]:
+                    remaining -= 1
+    return head, tail, remaining
+
+
+@njit(cache=True)
+def forget(dist: np.ndarray, queue: np.ndarray, tail: int) -> None:
+    """Mark the cells queue[:tail] unreached again."""
+    for i in range(tail):
+        dist[queue[i]] = -1

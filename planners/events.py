@@ -71,9 +71,26 @@ class HeuristicUpdated:
     h: float
 
 
+@dataclass(frozen=True, slots=True)
+class TargetPredicted:
+    """Where the planner's model of the target expects it to be, one cell per coming move
+    (its current cell first): what the interceptor plans against."""
+
+    cells: tuple[Cell, ...]
+
+
+@dataclass(frozen=True, slots=True)
+class InterceptionPlanned:
+    """The robot's cell at the planned catch, ``moves`` moves from now, if the target moves as
+    predicted."""
+
+    cell: Cell
+    moves: int
+
+
 Event = (
     SearchStarted | NodeOpened | NodeExpanded | OuterAdded | FrontierChosen | PathPlanned
-    | HeuristicUpdated
+    | HeuristicUpdated | TargetPredicted | InterceptionPlanned
 )
 
 #: Where a search sends its events; ``None`` means nobody listens and no event is built.

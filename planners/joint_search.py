@@ -35,6 +35,7 @@ def warm_up() -> None:
 
 
 def _kernels() -> ModuleType:
+    """The kernel module, imported on first use (never stored: planners are deep-copied)."""
     from planners import oracle_kernel
 
     return oracle_kernel
@@ -54,10 +55,9 @@ class JointSearch:
             raise ValueError(f"the joint search models {' or '.join(MODELS)}, not {model!r}")
         if (grid.width + 2) * (grid.height + 2) >= 2**31:  # cells are stored as int32
             raise ValueError(f"map {grid.width}x{grid.height} is too large for a joint search")
-        self.k = _kernels()
         self.grid = grid
         self.root = (robot, target)
-        self.model = self.k.MINIMAX if model == "minimax" else self.k.STATIONARY
+        self.model = _kernels().MINIMAX if model == "minimax" else _kernels().STATIONARY
         self.max_states = max_states
         self.free = np.frombuffer(grid.padded_free(), dtype=np.uint8)
         self.cells = self.free.size
@@ -66,7 +66,7 @@ class JointSearch:
         self._set_table(_FIRST_TABLE_BITS)
         self.robots[0], self.targets[0] = grid.index(robot), grid.index(target)
         root_key = np.int64(grid.index(target)) * self.cells + grid.index(robot)
-        self.k.insert(self.table, self.shift, root_key)
+        _kernels().insert(self.table, self.shift, root_key)
         self.count = 1
         self.bounds = [0, 1]  # level k is states[bounds[k]:bounds[k + 1]]
         self.index = 0  # next state to expand
@@ -87,7 +87,7 @@ class JointSearch:
         return self.bounds[-2]
 
     def _set_table(self, bits: int) -> None:
-        self.table = np.full(1 << bits, self.k.EMPTY, np.int64)
+        self.table = np.full(1 << bits, _kernels().EMPTY, np.int64)
         self.shift = np.uint64(64 - bits + 3)
         self.bits = bits
 
@@ -100,7 +100,7 @@ class JointSearch:
 
     def _grow(self) -> None:
         """Make room for one more expansion (MAX_SUCCESSORS new states)."""
-        need = self.count + self.k.MAX_SUCCESSORS
+        need = self.count + _kernels().MAX_SUCCESSORS
         if need > self.robots.size:
             extra = self.robots.size
             self.robots = np.concatenate([self.robots, np.empty(extra, np.int32)])
@@ -108,13 +108,13 @@ class JointSearch:
         if need > self.table.size // 2:
             old = self.table
             self._set_table(self.bits + 1)
-            self.k.rehash(old, self.table, self.shift)
+            _kernels().rehash(old, self.table, self.shift)
 
     def advance(self, budget: int | None = None, one_level: bool = False) -> None:
         """Visit up to ``budget`` more states (None: no limit), stopping early at the end of the
         current level when ``one_level``, or when the search ends."""
         limit = None if budget is None else self.count + budget
-        k = self.k
+        k = _kernels()
         while self.status == SEARCHING:
             status, self.index, self.count, catch = k.expand_level(
                 self.free, self.grid.stride, self.grid.corner_cutting, self.model, self.robots,
@@ -141,8 +141,10 @@ class JointSearch:
                 return
 
     def new_robot_cells(self, since: int) -> list[Cell]:
-        """Robot cells of the states visited since state number ``since``, for events."""
-        return [self.grid.cell(int(i)) for i in self.robots[since:self.count]]
+        """Robot cells of the states visited since state number ``since``, each once, in the
+        order first visited: what a front end shows of the search."""
+        cells, first = np.unique(self.robots[since:self.count], return_index=True)
+        return [self.grid.cell(int(cells[i])) for i in np.argsort(first, kind="stable")]
 
     def trajectory(self) -> tuple[list[Cell], list[Cell]]:
         """The optimal joint trajectory (root first, the catch last) once OPTIMAL.
@@ -150,7 +152,7 @@ class JointSearch:
         Rebuilt backwards level by level: each state's parent is found by scanning the level
         above, so nothing per state is stored for it."""
         assert self.status == OPTIMAL and self._catch is not None
-        k, grid = self.k, self.grid
+        k, grid = _kernels(), self.grid
         last, catch = self._catch
         reply = int(k.reply_of(self.free, grid.stride, self.model, np.int64(self.robots[last]),
                                np.int64(self.targets[last])))

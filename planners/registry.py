@@ -32,6 +32,7 @@ BUILTIN: dict[str, str] = {
     "chase": "planners.chase:Chase",
     "dijkstra": "planners.astar:Dijkstra",
     "greedy": "planners.greedy:Greedy",
+    "interceptor": "planners.interceptor:Interceptor",
     "limited-astar": "planners.astar:LimitedAStar",
     "lrta": "planners.learning:LSSLRTAStar",
     "oracle": "planners.oracle:Oracle",

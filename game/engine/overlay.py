@@ -16,11 +16,13 @@ from planners.events import (
     Event,
     FrontierChosen,
     HeuristicUpdated,
+    InterceptionPlanned,
     NodeExpanded,
     NodeOpened,
     OuterAdded,
     PathPlanned,
     SearchStarted,
+    TargetPredicted,
 )
 from planners.maps.grid import Cell
 
@@ -38,6 +40,11 @@ class SearchOverlay:
     h: dict[Cell, float] = field(default_factory=dict)
     learned: dict[Cell, float] = field(default_factory=dict)
     goal: Cell | None = None
+    #: The target's predicted cells (the interceptor's model), its current cell first.
+    predicted: tuple[Cell, ...] = ()
+    #: Where the robot plans to catch the target, and in how many moves.
+    interception: Cell | None = None
+    interception_moves: int | None = None
 
     def clear_search(self) -> None:
         """Forget the search but keep learned h values (they persist across moves)."""
@@ -49,6 +56,9 @@ class SearchOverlay:
         self.frontier = None
         self.path = ()
         self.goal = None
+        self.predicted = ()
+        self.interception = None
+        self.interception_moves = None
 
     def clear(self) -> None:
         self.clear_search()
@@ -75,6 +85,10 @@ class SearchOverlay:
                 self.path = cells
             case HeuristicUpdated(cell=cell, h=h):
                 self.learned[cell] = h
+            case TargetPredicted(cells=cells):
+                self.predicted = cells
+            case InterceptionPlanned(cell=cell, moves=moves):
+                self.interception, self.interception_moves = cell, moves
 
     def sizes(self) -> dict[str, int]:
         return {"open": len(self.open), "expanded": len(self.expanded), "outer": len(self.outer)}

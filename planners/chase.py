@@ -10,8 +10,15 @@ from __future__ import annotations
 
 from collections.abc import Callable
 
-from planners.distances import Reach, around
-from planners.events import Emit, FrontierChosen, NodeExpanded, NodeOpened, SearchStarted
+from planners.distances import Reach, around, warm_up
+from planners.events import (
+    Emit,
+    FrontierChosen,
+    NodeExpanded,
+    NodeOpened,
+    PathPlanned,
+    SearchStarted,
+)
 from planners.maps.grid import Cell, Grid, euclidean
 from planners.protocol import Planner, SearchSteps
 
@@ -41,22 +48,23 @@ class Chase(Planner):
 
     def reset(self, grid: Grid, robot: Cell, target: Cell) -> None:
         super().reset(grid, robot, target)
+        warm_up()
         self._reach = Reach(grid)
 
     def plan(self, robot: Cell, target: Cell, emit: Emit) -> SearchSteps:
         assert self.grid is not None
-        if emit is not None:
-            emit(SearchStarted(robot, target, None))
         reach = self._reach
         reach.start(target)
         reach.extend(wanted=around(robot))
-        yield reach.tail
+        if emit is not None:
+            emit(SearchStarted(robot, target, None))
+            for cell in reach.cells(0, reach.tail):
+                emit(NodeOpened(cell, float(reach.distance(cell) or 0), 0.0, None))
+            for cell in reach.cells(0, reach.head):
+                emit(NodeExpanded(cell, float(reach.distance(cell) or 0)))
+        yield reach.head
         move = chase_step(self.grid, robot, target, reach.distance)
         if emit is not None:
-            for cell in around(robot):
-                moves = reach.distance(cell)
-                if moves is not None and self.grid.is_legal_robot_move(robot, cell):
-                    emit(NodeOpened(cell, 0.0, float(moves), robot))
-            emit(NodeExpanded(robot, 0.0))
             emit(FrontierChosen(move, float(reach.distance(move) or 0)))
+            emit(PathPlanned((robot, move)))
         return move

@@ -23,6 +23,21 @@ def _kernel():
     return distance_kernel
 
 
+_warmed_up = False
+
+
+def warm_up() -> None:
+    """Load the compiled loops (numba's disk cache, or compile them) by one tiny search, so
+    that no timed move pays for it."""
+    global _warmed_up
+    if not _warmed_up:
+        _warmed_up = True
+        reach = Reach(Grid.empty(3, 3))
+        reach.start((0, 0))
+        reach.extend()
+        reach.start((0, 0))
+
+
 class Reach:
     """Distances from :attr:`source` (after :meth:`start`), extended by :meth:`extend`."""
 
@@ -64,6 +79,10 @@ class Reach:
         )
         self._wanted[missing] = 0
         return remaining == 0 if missing else self.complete
+
+    def cells(self, start: int, stop: int) -> list[Cell]:
+        """The cells reached in positions ``start`` to ``stop`` of the search order."""
+        return [self.grid.cell(int(i)) for i in self.queue[start:stop]]
 
     def distance(self, cell: Cell) -> int | None:
         """Robot moves from the source to ``cell``, None if not reached (yet)."""

@@ -14,8 +14,9 @@ fewest moves to catch it. Such a search can take millions of states, too many fo
   the robot follows its optimal trajectory; if not, it looks 2k moves ahead and tries again. As
   the catch comes nearer the searches get smaller, so the end of the chase is played exactly.
 - Each call checks that the target is where the model said. When it is not, the plan and the
-  pending search are dropped and planning starts again from the state seen (it re-roots), so a
-  wrong model costs searches but the robot still plays at least the chase.
+  pending search are dropped and planning starts again from the state seen (it re-roots). A
+  model that was wrong is not trusted again until it has predicted ``trust`` moves in a row;
+  until then the robot plays the chase, so a wrong model costs no more than chasing.
 
 Models the compiled search cannot predict (flee, random) are played with the chase alone; their
 predicted trajectory is still shown. The planner never reads the episode's target: it sees only
@@ -29,24 +30,46 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from planners import distances, joint_search
 from planners.events import (
     Emit,
+    FrontierChosen,
     InterceptionPlanned,
     NodeExpanded,
+    NodeOpened,
     PathPlanned,
     SearchStarted,
     TargetPredicted,
 )
-from planners.joint_search import MODELS, OPTIMAL, SEARCHING, JointSearch, warm_up
+from planners.joint_search import MODELS, OPTIMAL, SEARCHING, JointSearch
 from planners.maps.grid import Cell, Grid, is_caught
 from planners.protocol import Planner, SearchSteps
 from planners.target_field import TargetField
 from planners.targets import POLICIES, TargetPolicy, create_policy
 
-#: A cell of a field search costs about this fraction of a joint state's time.
+#: A joint state costs about as much time as this many cells of a distance field.
 _CELLS_PER_STATE = 6
+#: The longest look-ahead of a pending search, in moves.
+_MAX_AHEAD = 1 << 12
 #: The seed of the random stream a random model predicts with (predictions only).
 _MODEL_SEED = 0
+
+
+class _Progress:
+    """What one call did to a joint search: the states it reached and expanded."""
+
+    def __init__(self, search: JointSearch) -> None:
+        self.search = search
+        self.count, self.index = search.count, search.index
+
+    def expanded(self) -> int:
+        return self.search.index - self.index
+
+    def reached_cells(self) -> list[Cell]:
+        return self.search.robot_cells(self.count, self.search.count)
+
+    def expanded_cells(self) -> list[Cell]:
+        return self.search.robot_cells(self.index, self.search.index)
 
 
 @dataclass
@@ -78,21 +101,23 @@ class Interceptor(Planner):
     summary = "exact joint-state search against a model of the target, spread over the moves"
 
     def __init__(self, model: str = "minimax", budget: int = 3000,
-                 first_budget: int = 1_500_000, lookahead: int = 8,
+                 first_budget: int = 1_000_000, lookahead: int = 8,
                  max_states: int = 8_000_000, near: int = 40,
-                 rebuild_cells: int = 16384) -> None:
+                 rebuild_cells: int = 16384, trust: int = 16) -> None:
         """``model``: the target policy predicted. ``budget``: joint states searched per move;
         ``first_budget`` on the first call (less the cost of a distance field when the map
         needs one). ``lookahead``: moves ahead the first pending search is rooted (doubling
         while searches do not finish, up to ``max_states`` states each). ``near``: within this
         many moves of the target chase steps use exact distances; farther, a field rebuilt
-        ``rebuild_cells`` cells per move."""
+        ``rebuild_cells`` cells per move. ``trust``: after the target surprised it, the
+        planner only chases until the model has predicted this many moves in a row."""
         super().__init__()
         if model not in POLICIES:
             raise ValueError(f"model must be one of {', '.join(POLICIES)}, got {model!r}")
         for label, value in (("budget", budget), ("first_budget", first_budget),
                              ("lookahead", lookahead), ("max_states", max_states),
-                             ("near", near), ("rebuild_cells", rebuild_cells)):
+                             ("near", near), ("rebuild_cells", rebuild_cells),
+                             ("trust", trust)):
             if value <= 0:
                 raise ValueError(f"{label} must be positive, got {value}")
         self.model = model
@@ -102,6 +127,7 @@ class Interceptor(Planner):
         self.max_states = int(max_states)
         self.near = int(near)
         self.rebuild_cells = int(rebuild_cells)
+        self.trust = int(trust)
         self._searchable = model in MODELS
         self._policy: TargetPolicy = create_policy(model)
         self._chase: TargetField | None = None
@@ -110,18 +136,20 @@ class Interceptor(Planner):
         self._ahead = self.lookahead
         self._calls = 0
         self.surprises = 0  # times the target was not where the model said
+        self._streak = 0  # moves the model has predicted in a row
 
     def reset(self, grid: Grid, robot: Cell, target: Cell) -> None:
         super().reset(grid, robot, target)
+        distances.warm_up()
         if self._searchable:
-            warm_up()
+            joint_search.warm_up()
         self._chase = TargetField(grid, self.near, self.rebuild_cells)
         self._policy = create_policy(self.model)
         self._policy.reset(grid, target, robot)
         self._plan, self._pending = None, None
         self._ahead = self.lookahead
         self._calls = 0
-        self.surprises = 0
+        self.surprises = self._streak = 0
 
     # -- one call ---------------------------------------------------------------------------
 
@@ -130,33 +158,42 @@ class Interceptor(Planner):
         if emit is not None:
             emit(SearchStarted(robot, target, self.budget))
         state = (robot, target)
-        searched: list[tuple[JointSearch, int]] = []  # (search, states before this call)
-        plan = self._follow(state)
-        if plan is None:
-            plan = self._replan(state, searched, record=emit is not None)
+        searched: list[_Progress] = []
+        self._observe(state)
+        if self.surprises and self._streak < self.trust:
+            plan = self._plan = self._predicted_chase(robot, target, 1)
+        else:
+            plan = self._follow(state) or self._replan(state, searched, record=emit is not None)
         pending = self._pending
         if pending is not None and pending.status == SEARCHING and pending.root != state:
-            searched.append((pending, pending.count))
+            searched.append(_Progress(pending))
             pending.advance(self.budget)
-        visited = sum(search.count - before for search, before in searched)
-        visited += self._chase.refresh(robot, target) // _CELLS_PER_STATE
+        self._chase.refresh(robot, target)
         self._calls += 1
         if emit is not None:
             self._emit_plan(plan, emit, searched)
-        yield max(1, visited)
+        yield sum(progress.expanded() for progress in searched)
         plan.index += 1
         return plan.robots[plan.index]
 
-    def _follow(self, state: tuple[Cell, Cell]) -> _Plan | None:
-        """The current plan if the target is where it predicted (and the plan goes on); else
-        drop what was predicted (re-root)."""
+    def _observe(self, state: tuple[Cell, Cell]) -> None:
+        """Check the model's prediction of this state; on a surprise drop what was predicted
+        (the plan, the search rooted ahead) so that planning starts again from here."""
         plan = self._plan
         if plan is None:
-            return None
-        if plan.state != state:
-            self.surprises += 1
-            self._plan, self._pending = None, None
-            self._ahead = self.lookahead
+            return
+        if plan.state == state:
+            self._streak += 1
+            return
+        self.surprises += 1
+        self._streak = 0
+        self._plan, self._pending = None, None
+        self._ahead = self.lookahead
+
+    def _follow(self, state: tuple[Cell, Cell]) -> _Plan | None:
+        """The current plan if it goes on from here, or the pending search's if it is done."""
+        plan = self._plan
+        if plan is None:
             return None
         if not plan.at_end:
             return plan
@@ -165,35 +202,48 @@ class Interceptor(Planner):
             return self._adopt(pending)
         return None
 
-    def _replan(self, state: tuple[Cell, Cell], searched: list[tuple[JointSearch, int]],
+    def _replan(self, state: tuple[Cell, Cell], searched: list[_Progress],
                 record: bool) -> _Plan:
         """A plan from ``state``: an exact search if it finishes within this call's budget,
         else a predicted chase of the next moves with a search rooted where it leads."""
         assert self.grid is not None
         robot, target = state
+        pending = self._plan_end_search(state)
+        self._pending = None
         if self._searchable:
-            pending = self._pending
-            if pending is not None and pending.root == state and pending.status == SEARCHING:
-                search = pending  # arrived before it finished: give it this call's budget too
-                self._ahead = min(2 * self._ahead, 1 << 20)
-            else:
-                search = JointSearch(self.grid, robot, target, self.model, self.max_states)
-            searched.append((search, search.count))
+            if pending is not None:  # arrived before it finished: look further ahead next
+                self._ahead = min(2 * self._ahead, _MAX_AHEAD)
+            search = pending or self._search_from(robot, target)
+            searched.append(_Progress(search))
             search.advance(self._call_budget(robot, target))
             if search.status == OPTIMAL:
                 return self._adopt(search)
         # Unsearchable models play the chase whatever is predicted: predict only what is shown.
         ahead = self._ahead if self._searchable or record else 1
         plan = self._predicted_chase(robot, target, ahead)
-        self._plan, self._pending = plan, None
+        self._plan = plan
         if self._searchable:
             moves = len(plan.robots) - 1
             root = moves // 2 if plan.catches else moves
             if root >= 1:
                 del plan.robots[root + 1:], plan.targets[root + 1:]
-                self._pending = JointSearch(self.grid, plan.robots[root], plan.targets[root],
-                                            self.model, self.max_states)
+                self._pending = self._search_from(plan.robots[root], plan.targets[root])
         return plan
+
+    def _search_from(self, robot: Cell, target: Cell) -> JointSearch:
+        """A joint search that prefers the chase's move among equally fast ones: when the
+        model is wrong, the chase's move is the one that holds up (a random target does not
+        run from the robot)."""
+        assert self.grid is not None and self._chase is not None
+        preferred = self._chase.step(robot, target)
+        return JointSearch(self.grid, robot, target, self.model, self.max_states, preferred)
+
+    def _plan_end_search(self, state: tuple[Cell, Cell]) -> JointSearch | None:
+        """The search rooted where the robot now is, if one was started there and can go on."""
+        pending = self._pending
+        if pending is not None and pending.root == state and pending.status == SEARCHING:
+            return pending
+        return None
 
     def _call_budget(self, robot: Cell, target: Cell) -> int:
         """This call's joint states: the per-move budget, or on the first call the large one
@@ -229,15 +279,19 @@ class Interceptor(Planner):
 
     # -- events -----------------------------------------------------------------------------
 
-    def _emit_plan(self, plan: _Plan, emit: Emit,
-                   searched: list[tuple[JointSearch, int]]) -> None:
-        """The robot cells of the joint states visited this call (each once, in the order
-        visited), the predicted target, the path and the planned catch."""
+    def _emit_plan(self, plan: _Plan, emit: Emit, searched: list[_Progress]) -> None:
+        """The robot cells of the joint states reached and expanded this call (each once, in
+        search order), the predicted target, the path, and the planned catch."""
         assert emit is not None
-        for search, before in searched:
-            for cell in search.new_robot_cells(before):
-                emit(NodeExpanded(cell, float(search.depth)))
+        for progress in searched:
+            depth = float(progress.search.depth)
+            for cell in progress.reached_cells():
+                emit(NodeOpened(cell, depth, 0.0, None))
+            for cell in progress.expanded_cells():
+                emit(NodeExpanded(cell, depth))
         emit(TargetPredicted(tuple(plan.targets[plan.index:])))
         emit(PathPlanned(tuple(plan.robots[plan.index:])))
+        end = len(plan.robots) - 1 - plan.index
+        emit(FrontierChosen(plan.robots[-1], float(end)))
         if plan.catches:
-            emit(InterceptionPlanned(plan.robots[-1], len(plan.robots) - 1 - plan.index))
+            emit(InterceptionPlanned(plan.robots[-1], end))

@@ -14,11 +14,16 @@ from types import ModuleType
 
 import numpy as np
 
-from planners.maps.grid import Cell, Grid
+from planners.maps.grid import Cell, Grid, is_caught
 
 SEARCHING, OPTIMAL, UNCATCHABLE, GAVE_UP = "searching", "optimal", "uncatchable", "gave up"
 #: Models the compiled search can predict, by target policy name.
 MODELS = ("minimax", "stationary")
+#: Levels whose states put the children nearest the target first. The trajectory rebuilt is
+#: the first optimal one in search order, which its first moves decide: ordered, they lean
+#: towards the target as a chase does (what holds up when the model is wrong); later levels
+#: keep the kernel's faster order.
+ORDERED_LEVELS = 32
 _FIRST_CAPACITY = 1 << 12
 _FIRST_TABLE_BITS = 13
 
@@ -31,7 +36,9 @@ def warm_up() -> None:
     global _warmed_up
     if not _warmed_up:
         _warmed_up = True
-        JointSearch(Grid.empty(64, 64), (0, 0), (63, 63)).advance()
+        search = JointSearch(Grid.empty(64, 64), (0, 0), (63, 63))
+        search.advance()
+        search.trajectory()
 
 
 def _kernels() -> ModuleType:
@@ -50,7 +57,11 @@ class JointSearch:
     """
 
     def __init__(self, grid: Grid, robot: Cell, target: Cell, model: str = "minimax",
-                 max_states: int | None = None) -> None:
+                 max_states: int | None = None, preferred: Cell | None = None) -> None:
+        """``preferred``: a robot move from the root to put first. States descending from the
+        root's first successor come first in every level, and the trajectory is rebuilt from
+        the first catch found through the first parents, so the optimal trajectory begins with
+        the preferred move whenever some optimal trajectory does."""
         if model not in MODELS:
             raise ValueError(f"the joint search models {' or '.join(MODELS)}, not {model!r}")
         if (grid.width + 2) * (grid.height + 2) >= 2**31:  # cells are stored as int32
@@ -72,6 +83,34 @@ class JointSearch:
         self.index = 0  # next state to expand
         self.status = SEARCHING
         self._catch: tuple[int, int] | None = None  # (state index, robot cell) of the catch
+        if preferred is not None:
+            self._expand_root(preferred)
+
+    def _expand_root(self, preferred: Cell) -> None:
+        """Expand the root here rather than in the kernel, ``preferred`` move first."""
+        grid, k = self.grid, _kernels()
+        robot, target = self.root
+        reply = grid.cell(int(k.reply_of(self.free, grid.stride, self.model,
+                                          np.int64(grid.index(robot)),
+                                          np.int64(grid.index(target)))))
+        moves = [(robot[0] + dx, robot[1] + dy) for dx in (-1, 0, 1) for dy in (-1, 0, 1)]
+        moves = [m for m in moves if grid.is_legal_robot_move(robot, m)]
+        moves.sort(key=lambda m: m != preferred)  # stable: the kernel's order otherwise
+        for move in moves:
+            if is_caught(move, reply):
+                self._catch = (0, grid.index(move))
+                self.status = OPTIMAL
+                return
+        for move in moves:
+            key = np.int64(grid.index(reply)) * self.cells + grid.index(move)
+            if k.insert(self.table, self.shift, key):
+                self.robots[self.count] = grid.index(move)
+                self.targets[self.count] = grid.index(reply)
+                self.count += 1
+        self.bounds.append(self.count)
+        self.index = 1
+        if self.count == 1:
+            self.status = UNCATCHABLE
 
     @property
     def depth(self) -> int:
@@ -119,7 +158,7 @@ class JointSearch:
             status, self.index, self.count, catch = k.expand_level(
                 self.free, self.grid.stride, self.grid.corner_cutting, self.model, self.robots,
                 self.targets, self.index, self.bounds[-1], self.count, self._room(limit),
-                self.table, self.shift,
+                self.table, self.shift, self.depth < ORDERED_LEVELS,
             )
             if status == k.LEVEL_CAUGHT:
                 self._catch = (self.index, int(catch))
@@ -140,33 +179,37 @@ class JointSearch:
             if one_level:
                 return
 
-    def new_robot_cells(self, since: int) -> list[Cell]:
-        """Robot cells of the states visited since state number ``since``, each once, in the
-        order first visited: what a front end shows of the search."""
-        cells, first = np.unique(self.robots[since:self.count], return_index=True)
+    def robot_cells(self, start: int, stop: int) -> list[Cell]:
+        """Robot cells of the states numbered ``start`` to ``stop``, each once, in the order
+        first visited: what a front end shows of the search."""
+        cells, first = np.unique(self.robots[start:stop], return_index=True)
         return [self.grid.cell(int(cells[i])) for i in np.argsort(first, kind="stable")]
 
     def trajectory(self) -> tuple[list[Cell], list[Cell]]:
-        """The optimal joint trajectory (root first, the catch last) once OPTIMAL.
+        """The optimal joint trajectory (root first, the catch last) once OPTIMAL."""
+        assert self.status == OPTIMAL and self._catch is not None
+        last, catch = self._catch
+        reply = int(_kernels().reply_of(self.free, self.grid.stride, self.model,
+                                        np.int64(self.robots[last]), np.int64(self.targets[last])))
+        robots, targets = self.path_to(last, self.depth)
+        return robots + [self.grid.cell(catch)], targets + [self.grid.cell(reply)]
+
+    def path_to(self, index: int, level: int) -> tuple[list[Cell], list[Cell]]:
+        """A shortest joint trajectory from the root to state ``index`` of ``level``.
 
         Rebuilt backwards level by level: each state's parent is found by scanning the level
         above, so nothing per state is stored for it."""
-        assert self.status == OPTIMAL and self._catch is not None
         k, grid = _kernels(), self.grid
-        last, catch = self._catch
-        reply = int(k.reply_of(self.free, grid.stride, self.model, np.int64(self.robots[last]),
-                               np.int64(self.targets[last])))
-        chain = [last]
-        for level in range(self.depth - 1, -1, -1):
+        chain = [index]
+        for above in range(level - 1, -1, -1):
             current = chain[-1]
             found = k.find_predecessor(
                 self.free, grid.stride, grid.corner_cutting, self.model, self.robots,
-                self.targets, self.bounds[level], self.bounds[level + 1],
+                self.targets, self.bounds[above], self.bounds[above + 1],
                 np.int64(self.robots[current]), np.int64(self.targets[current]),
             )
             assert found >= 0, "a visited state has a parent one level up"
             chain.append(int(found))
         chain.reverse()
-        robot_path = [grid.cell(int(self.robots[i])) for i in chain] + [grid.cell(catch)]
-        target_path = [grid.cell(int(self.targets[i])) for i in chain] + [grid.cell(reply)]
-        return robot_path, target_path
+        return ([grid.cell(int(self.robots[i])) for i in chain],
+                [grid.cell(int(self.targets[i])) for i in chain])

@@ -26,6 +26,35 @@ MINIMAX, STATIONARY = 0, 1
 
 _GOLDEN = np.uint64(0x9E3779B97F4A7C15)
 
+#: Gaps from robot to target are sorted into directions on a 7 x 7 square around the robot.
+_REACH = 3
+
+
+def _child_order() -> np.ndarray:
+    """For each direction, the robot's 9 moves (bit numbers as in free_around) nearest first;
+    CHILD_ORDER adds a last row in bit order."""
+    table = np.empty(((2 * _REACH + 1) ** 2, 9), np.int64)
+    for cx in range(-_REACH, _REACH + 1):
+        for cy in range(-_REACH, _REACH + 1):
+            row = (cx + _REACH) * (2 * _REACH + 1) + cy + _REACH
+            table[row] = sorted(range(9), key=lambda k: (k // 3 - 1 - cx) ** 2
+                                + (k % 3 - 1 - cy) ** 2)
+    return table
+
+
+CHILD_ORDER = np.vstack([_child_order(), np.arange(9, dtype=np.int64)])
+_KERNEL_ORDER = CHILD_ORDER.shape[0] - 1  # the last row: bit order
+
+
+@njit(cache=True, inline="always")
+def _direction(gap_x: int, gap_y: int) -> int:
+    """The row of CHILD_ORDER for a gap: scaled into the square when it is larger."""
+    far = max(abs(gap_x), abs(gap_y))
+    if far > _REACH:
+        gap_x = int(round(_REACH * gap_x / far))
+        gap_y = int(round(_REACH * gap_y / far))
+    return (gap_x + _REACH) * (2 * _REACH + 1) + gap_y + _REACH
+
 
 @njit(cache=True, inline="always")
 def _slot(key: int, shift: np.uint64) -> int:
@@ -121,8 +150,13 @@ def reply(free: np.ndarray, stride: int, model: int, robot: int, target: int,
 @njit(cache=True)
 def expand_level(free: np.ndarray, stride: int, corner_cutting: bool, model: int,
                  robots: np.ndarray, targets: np.ndarray, start: int, stop: int, count: int,
-                 room: int, table: np.ndarray, shift: np.uint64) -> tuple[int, int, int, int]:
-    """Expand states[start:stop], appending unseen successors at states[count:].
+                 room: int, table: np.ndarray, shift: np.uint64,
+                 ordered: bool) -> tuple[int, int, int, int]:
+    """Expand states[start:stop], appending unseen successors at states[count:]: when
+    ``ordered``, each state's children nearest the target's reply first (straight line, then the
+    kernel's order), so that the first optimal trajectory found leans towards the target like a
+    chase; otherwise in the kernel's order, which keeps neighbouring cells together in memory
+    (about twice as fast on large levels).
 
     Returns (status, next index to expand, new count, catching robot cell):
     LEVEL_CAUGHT when the state at the returned index can catch by moving to that cell,
@@ -146,13 +180,16 @@ def expand_level(free: np.ndarray, stride: int, corner_cutting: bool, model: int
                 if (steps >> k) & 1 and near:
                     return LEVEL_CAUGHT, i, count, robot + (k // 3 - 1) * stride + k % 3 - 1
         base = answer * cells + robot
-        for k in range(9):
-            if (steps >> k) & 1:
-                offset = (k // 3 - 1) * stride + k % 3 - 1
-                if insert(table, shift, base + offset):
-                    robots[count] = robot + offset
-                    targets[count] = answer
-                    count += 1
+        order = CHILD_ORDER[_direction(gap_x, gap_y) if ordered else _KERNEL_ORDER]
+        for j in range(9):
+            k = order[j]
+            if not (steps >> k) & 1:
+                continue
+            offset = (k // 3 - 1) * stride + k % 3 - 1
+            if insert(table, shift, base + offset):
+                robots[count] = robot + offset
+                targets[count] = answer
+                count += 1
     return LEVEL_DONE, stop, count, -1
 
 

@@ -41,11 +41,15 @@ class TargetField:
             cap = (2 * self.near + 3) ** 2
             if local.extend(cap, around(robot)) or local.complete:
                 return chase_step(self.grid, robot, target, local.distance)
+        return chase_step(self.grid, robot, target, self.field(target).distance)
+
+    def field(self, target: Cell) -> Reach:
+        """The field in use, built from ``target`` if there is none yet."""
         if self._field is None:
             self._field = Reach(self.grid)
             self._field.start(target)
             self._field.extend()
-        return chase_step(self.grid, robot, target, self._field.distance)
+        return self._field
 
     def _field_distance(self, robot: Cell) -> int | None:
         if self._field is None:

@@ -19,7 +19,7 @@ from planners.registry import create_planner, planner_names
 from planners.targets import RandomWalk, Stationary
 from tests.strategies import worlds
 
-BUILTIN = ["greedy", "astar", "dijkstra", "limited-astar", "rtaa", "lrta"]
+BUILTIN = ["greedy", "astar", "dijkstra", "limited-astar", "rtaa", "lrta", "chase", "interceptor"]
 BUDGETED = {"limited-astar": 20, "rtaa": 20, "lrta": 20}
 
 
@@ -57,7 +57,9 @@ def test_stepping_gives_the_same_move_and_events_as_running(name, world):
     while not paced.done:
         paced_events += paced.step(1)
     assert paced.move == move and paced_events == events
-    assert paced.expansions == sum(isinstance(e, NodeExpanded) for e in events)
+    shown = sum(isinstance(e, NodeExpanded) for e in events)
+    # The interceptor counts joint states and shows their robot cells, each once.
+    assert paced.expansions == shown or (name == "interceptor" and paced.expansions >= shown)
 
 
 @pytest.mark.parametrize("name", sorted(BUDGETED))

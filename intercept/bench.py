@@ -12,7 +12,15 @@ import sys
 from collections.abc import Callable, Iterator
 from contextlib import contextmanager
 
-from intercept.benchreport import Row, build_rows, csv_text, headers, markdown
+from intercept.benchreport import (
+    Row,
+    build_rows,
+    csv_text,
+    headers,
+    markdown,
+    summaries,
+    summary_markdown,
+)
 from intercept.benchrun import EpisodeTask, OracleTask, run_episode, run_oracle, run_tasks
 from intercept.suite_options import (
     add_run_arguments,
@@ -64,15 +72,18 @@ def run(args: argparse.Namespace) -> int:
     with progress(len(tasks) + len(oracle_tasks), sys.stderr.isatty()) as advance:
         optima = run_tasks(run_oracle, oracle_tasks, args.workers, advance)
         results = run_tasks(run_episode, tasks, args.workers, advance)
-    rows = build_rows(scenes, results, {summary.scene: summary for summary in optima})
+    by_scene = {summary.scene: summary for summary in optima}
+    rows = build_rows(scenes, results, by_scene)
+    summary = "" if args.no_oracle else "\n" + summary_markdown(summaries(results, by_scene))
     if args.out is not None:
         args.out.mkdir(parents=True, exist_ok=True)
-        write_atomically(args.out / "bench.md", markdown(rows).encode("utf-8"))
+        write_atomically(args.out / "bench.md", (markdown(rows) + summary).encode("utf-8"))
         write_atomically(args.out / "bench.csv", csv_text(rows).encode("utf-8"))
     if sys.stdout.isatty():
         print_rich(rows)
+        print(summary, end="")
     else:
-        print(markdown(rows), end="")
+        print(markdown(rows) + summary, end="")
     if args.out is not None:
         print(f"written to {args.out / 'bench.md'} and {args.out / 'bench.csv'}", file=sys.stderr)
     return 0

@@ -80,6 +80,48 @@ def build_rows(
     return rows
 
 
+@dataclass(frozen=True)
+class Summary:
+    """One planner over a suite: how often it met the optimum and how far off it was at worst."""
+
+    planner: str
+    scenes: int  # scenes with a proven optimum
+    equal: int
+    worst_ratio: float | None  # None when it missed a catch or no scene had an optimum
+    not_caught: int
+
+    def line(self) -> str:
+        worst = "-" if self.worst_ratio is None else f"{self.worst_ratio:.3f}"
+        return (f"| {self.planner} | {self.scenes} | {self.equal} | {worst} "
+                f"| {self.not_caught} |")
+
+
+def summaries(results: list[EpisodeResult], optima: dict[str, OracleSummary]) -> list[Summary]:
+    """Per planner, in order of first appearance, over the scenes the oracle solved."""
+    by_planner: dict[str, list[tuple[EpisodeResult, int]]] = {}
+    for result in results:
+        oracle = optima.get(result.scene)
+        solved = by_planner.setdefault(result.planner, [])
+        if oracle is not None and oracle.optimum:
+            solved.append((result, oracle.optimum))
+    out = []
+    for planner, solved in by_planner.items():
+        missed = sum(not result.caught for result, _ in solved)
+        ratios = [result.moves / optimum for result, optimum in solved if result.caught]
+        out.append(Summary(
+            planner, len(solved), sum(result.moves == optimum for result, optimum in solved
+                                      if result.caught),
+            max(ratios) if ratios and not missed else None, missed,
+        ))
+    return out
+
+
+def summary_markdown(items: list[Summary]) -> str:
+    lines = ["| planner | scenes with an optimum | equal to the optimum | worst moves/optimum "
+             "| not caught |", "|---|---|---|---|---|"]
+    return "\n".join(lines + [item.line() for item in items]) + "\n"
+
+
 def headers() -> list[str]:
     return [header for header, _ in COLUMNS]
 

@@ -10,27 +10,32 @@ from intercept.suites import (
     Scene,
     SuiteError,
     course_scenes,
+    default_pair_maps,
     movingai_scenes,
+    pair_scenes,
     random_scenes,
     select,
 )
 
-SUITES = ("course", "random", "movingai")
+SUITES = ("course", "random", "movingai", "pairs")
 
 
 def add_suite_arguments(parser: argparse.ArgumentParser) -> None:
     suite = parser.add_argument_group("suite")
     suite.add_argument("--suite", choices=SUITES, default="course",
                        help="course: the 11 course scenes; random: seeded random maps; "
-                       "movingai: Moving AI .map files given with --maps")
+                       "movingai: Moving AI .map files given with --maps; pairs: random start "
+                       "pairs on map files (default: the course maps but map7 and the Moving AI "
+                       "maps in ../shared) and --count random maps")
     suite.add_argument("--maps", type=Path, nargs="+", metavar="PATH",
                        help="course: the map directory (default ../shared/maps/ece276b); "
-                       "movingai: the .map files")
+                       "movingai, pairs: the map files")
     suite.add_argument("--scenes", help="only these scenes, comma-separated (e.g. map0,map4)")
     suite.add_argument("--size", default="16x16", metavar="WxH", help="random map size")
     suite.add_argument("--density", type=float, default=0.2, help="random obstacle density")
     suite.add_argument("--count", type=int, default=5,
-                       help="random: number of maps; movingai: start pairs per map")
+                       help="random: number of maps; movingai, pairs: start pairs per map "
+                       "(pairs: also the number of random maps)")
     suite.add_argument("--seed", type=int, default=0, help="seed of random maps and starts")
 
 
@@ -63,6 +68,11 @@ def scenes_from_args(args: argparse.Namespace) -> list[Scene]:
     if args.suite == "random":
         width, height = parse_size(args.size)
         return select(random_scenes(width, height, args.density, args.count, args.seed), names)
+    if args.suite == "pairs":
+        maps = args.maps or default_pair_maps()
+        scenes = pair_scenes(maps, args.count, args.seed, args.count, parse_size(args.size),
+                             args.density)
+        return select(scenes, names)
     return select(movingai_scenes(args.maps or [], args.count, args.seed), names)
 
 

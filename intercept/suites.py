@@ -1,4 +1,5 @@
-"""Benchmark scenes: the course's 11 (from SCENES.md), seeded random maps, Moving AI maps.
+"""Benchmark scenes: the course's 11 (from SCENES.md), seeded random maps, Moving AI maps, and
+random start pairs on all of them.
 
 A :class:`Scene` is small and picklable (a map path or a generated array, two starts), so worker
 processes load maps themselves. Nothing here prints.
@@ -15,12 +16,16 @@ import numpy as np
 
 from planners.errors import InterceptError
 from planners.maps.files import read_map
-from planners.maps.grid import Cell, Grid
+from planners.maps.grid import Cell, Grid, chebyshev
 from planners.maps.world import World
 
 #: The shared data directory beside the repository (reference maps, never copied in).
 SHARED = Path(__file__).resolve().parents[1].parent / "shared"
 COURSE_MAPS = SHARED / "maps" / "ece276b"
+MOVINGAI_MAPS = SHARED / "maps" / "movingai"
+#: Course maps the pairs suite leaves out: the oracle cannot solve random pairs on the
+#: 5000 x 5000 map7, so they could not be compared with the optimum.
+TOO_LARGE_FOR_THE_ORACLE = ("map7",)
 
 _SCENE_ROW = re.compile(
     r"^\|\s*(?P<scene>\w+)\s*\|\s*(?P<map>\w+)\s*\|\s*\((?P<rx>\d+),\s*(?P<ry>\d+)\)\s*\|"
@@ -123,6 +128,43 @@ def movingai_scenes(paths: list[Path], per_map: int, seed: int) -> list[Scene]:
                 raise SuiteError(f"{path}: no free region with two cells")
             scenes.append(Scene(f"{path.stem}-{number}", *starts, map_path=path))
     return scenes
+
+
+def pair_scenes(paths: list[Path], per_map: int, seed: int, random_maps: int,
+                size: tuple[int, int], density: float) -> list[Scene]:
+    """Random start pairs, ``per_map`` on each map file, plus ``random_maps`` random maps: the
+    scenes nobody tuned a planner for. Pairs more than two cells apart (nearer ones are caught
+    by the first move whatever the planner). Each map draws from its own seeded stream, so
+    adding a map leaves the others' pairs as they were."""
+    scenes = []
+    for number, path in enumerate(paths):
+        grid = _grid(path)
+        rng = np.random.default_rng([seed, number])
+        while len(scenes) < (number + 1) * per_map:
+            starts = start_pair(grid, rng)
+            if starts is None:
+                raise SuiteError(f"{path}: no free region with two cells")
+            if chebyshev(*starts) > 2:
+                name = f"{_stem(path)}-{len(scenes) - number * per_map}"
+                scenes.append(Scene(name, *starts, map_path=path))
+    if random_maps:
+        width, height = size
+        scenes += random_scenes(width, height, density, random_maps, seed)
+    return scenes
+
+
+def default_pair_maps() -> list[Path]:
+    """The course maps (but map7) and the Moving AI maps in ../shared."""
+    course = sorted(p for p in COURSE_MAPS.glob("*.txt.gz")
+                    if _stem(p) not in TOO_LARGE_FOR_THE_ORACLE)
+    maps = course + sorted(MOVINGAI_MAPS.glob("*.map"))
+    if not maps:
+        raise SuiteError(f"no maps in {COURSE_MAPS} or {MOVINGAI_MAPS}; pass --maps FILE ...")
+    return maps
+
+
+def _stem(path: Path) -> str:
+    return path.name.split(".")[0]
 
 
 def start_pair(grid: Grid, rng: np.random.Generator, tries: int = 20) -> tuple[Cell, Cell] | None:

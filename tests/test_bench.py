@@ -11,8 +11,15 @@ import pytest
 from intercept.benchreport import COLUMNS
 from intercept.benchrun import EpisodeTask, run_episode
 from intercept.cli import main
-from intercept.suites import Scene, SuiteError, course_scenes, random_scenes, reachable
-from planners.maps.grid import Grid
+from intercept.suites import (
+    Scene,
+    SuiteError,
+    course_scenes,
+    pair_scenes,
+    random_scenes,
+    reachable,
+)
+from planners.maps.grid import Grid, chebyshev
 
 RANDOM = ["--suite", "random", "--size", "7x6", "--count", "2", "--seed", "3"]
 TIMING = {"ms/move mean", "ms/move p95", "ms/move max", "peak RSS delta MB"}
@@ -38,8 +45,12 @@ def test_random_suite_table(tmp_path: Path, capsys: pytest.CaptureFixture[str]) 
             assert int(row["moves"]) >= int(row["optimum"])
             assert float(row["moves/optimum"]) == pytest.approx(
                 int(row["moves"]) / int(row["optimum"]), abs=0.01)
-    table = (tmp_path / "bench.md").read_text(encoding="utf-8").splitlines()
+    table, summary = (tmp_path / "bench.md").read_text(encoding="utf-8").split("\n\n")
+    table = table.splitlines()
     assert len(table) == 2 + 4
+    assert summary.splitlines()[0].startswith("| planner | scenes with an optimum |")
+    assert [line.split(" | ")[0] for line in summary.splitlines()[2:]] == [
+        "| greedy", "| limited-astar"]
     assert table[0].startswith("| scene | planner | caught | moves |")
     assert capsys.readouterr().out.startswith(table[0])
 
@@ -120,3 +131,21 @@ def test_an_unplayable_scene_is_a_row_not_a_crash() -> None:
     result = run_episode(EpisodeTask(scene, "greedy"))
     assert not result.caught and result.moves == 0
     assert result.reason == "scene not playable: robot start (0, 0) is on an obstacle"
+
+
+def test_pairs_suite_draws_seeded_pairs_on_map_files_and_random_maps(
+        tmp_path: Path, movingai_maps: Path) -> None:
+    options = ["--suite", "pairs", "--maps", str(movingai_maps / "arena.map"), "--count", "2",
+               "--size", "12x12", "--seed", "4", "--planners", "chase,interceptor"]
+    rows = bench(tmp_path, *options)
+    assert sorted({r["scene"] for r in rows}) == ["arena-0", "arena-1", "random0", "random1"]
+    for row in rows:
+        assert row["caught"] == "yes" and int(row["moves"]) >= int(row["optimum"])
+    again = pair_scenes([movingai_maps / "arena.map"], 2, 4, 2, (12, 12), 0.2)
+    assert [(s.name, s.robot, s.target) for s in again[:2]] == [
+        (s.name, s.robot, s.target) for s in pair_scenes([movingai_maps / "arena.map"], 2, 4, 0,
+                                                         (12, 12), 0.2)]
+    assert all(chebyshev(s.robot, s.target) > 2 for s in again[:2])
+    summary = (tmp_path / "bench.md").read_text(encoding="utf-8").split("\n\n")[1]
+    interceptor = next(line for line in summary.splitlines() if line.startswith("| interceptor"))
+    assert interceptor.split(" | ")[1:3] == ["4", "4"]

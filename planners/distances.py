@@ -47,6 +47,10 @@ class Reach:
         self.dist = np.full(self.free.size, UNREACHED, np.int32)
         self.queue = np.empty(self.free.size, np.int32)
         self._wanted = np.zeros(self.free.size, np.uint8)
+        steps = grid.step_offsets()
+        self._offsets = np.array([step[0] for step in steps], np.int64)
+        self._side_a = np.array([step[2] for step in steps], np.int64)
+        self._side_b = np.array([step[3] for step in steps], np.int64)
         self.head = self.tail = 0
         self.source: Cell | None = None
 
@@ -74,8 +78,9 @@ class Reach:
         self._wanted[missing] = 1
         pops = _EVERYTHING if max_pops is None else max_pops
         self.head, self.tail, remaining = _kernel().bfs(
-            self.free, self.grid.stride, self.grid.corner_cutting, self.dist, self.queue,
-            self.head, self.tail, pops, self._wanted, len(missing) if missing else _EVERYTHING,
+            self.free, self._offsets, self._side_a, self._side_b, self.grid.corner_cutting,
+            self.dist, self.queue, self.head, self.tail, pops, self._wanted,
+            len(missing) if missing else -1,
         )
         self._wanted[missing] = 0
         return remaining == 0 if missing else self.complete

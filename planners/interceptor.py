@@ -42,7 +42,7 @@ from planners.events import (
     TargetPredicted,
 )
 from planners.joint_search import MODELS, OPTIMAL, SEARCHING, JointSearch
-from planners.maps.grid import Cell, Grid, is_caught
+from planners.maps.grid import Cell, Grid, chebyshev, is_caught
 from planners.protocol import Planner, SearchSteps
 from planners.target_field import TargetField
 from planners.targets import POLICIES, TargetPolicy, create_policy
@@ -100,9 +100,9 @@ class Interceptor(Planner):
     name = "interceptor"
     summary = "exact joint-state search against a model of the target, spread over the moves"
 
-    def __init__(self, model: str = "minimax", budget: int = 3000,
+    def __init__(self, model: str = "minimax", budget: int = 1500,
                  first_budget: int = 1_000_000, lookahead: int = 8,
-                 max_states: int = 8_000_000, near: int = 40,
+                 max_states: int = 8_000_000, near: int = 16,
                  rebuild_cells: int = 16384, trust: int = 16) -> None:
         """``model``: the target policy predicted. ``budget``: joint states searched per move;
         ``first_budget`` on the first call (less the cost of a distance field when the map
@@ -220,11 +220,10 @@ class Interceptor(Planner):
                 return self._adopt(search)
         # Unsearchable models play the chase whatever is predicted: predict only what is shown.
         ahead = self._ahead if self._searchable or record else 1
-        plan = self._predicted_chase(robot, target, ahead)
+        plan = self._predicted_chase(robot, target, ahead, to_root=self._searchable)
         self._plan = plan
         if self._searchable:
-            moves = len(plan.robots) - 1
-            root = moves // 2 if plan.catches else moves
+            root = len(plan.robots) - (2 if plan.catches else 1)
             if root >= 1:
                 del plan.robots[root + 1:], plan.targets[root + 1:]
                 self._pending = self._search_from(plan.robots[root], plan.targets[root])
@@ -261,20 +260,28 @@ class Interceptor(Planner):
         self._ahead = self.lookahead
         return self._plan
 
-    def _predicted_chase(self, robot: Cell, target: Cell, moves: int) -> _Plan:
-        """The chase's next ``moves`` moves (fewer if it catches) against the model."""
+    def _predicted_chase(self, robot: Cell, target: Cell, moves: int,
+                         to_root: bool = False) -> _Plan:
+        """The chase's next ``moves`` moves against the model, fewer if it catches or, with
+        ``to_root``, once it reaches a state a search could finish from in time.
+
+        A search of d levels visits about (2d + 1)^2 states (the robot's cells within d moves
+        of a cornered target), with d at least the Chebyshev distance between robot and target;
+        a search rooted k moves ahead gets k budgets."""
         assert self.grid is not None and self._chase is not None
         robots, targets = [robot], [target]
         rng = np.random.default_rng(_MODEL_SEED)
         policy = self._policy
-        for _ in range(moves):
-            if is_caught(robot, target) and len(robots) > 1:
-                break
+        for k in range(1, moves + 1):
             step = self._chase.step(robot, target)
             target = policy.next_cell(self.grid, target, robot, rng)
             robot = step
             robots.append(robot)
             targets.append(target)
+            if is_caught(robot, target):
+                break
+            if to_root and (2 * chebyshev(robot, target) + 1) ** 2 <= k * self.budget:
+                break
         return _Plan(robots, targets)
 
     # -- events -----------------------------------------------------------------------------

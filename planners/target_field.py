@@ -5,7 +5,8 @@ and target: 0.1 s a move on the 5000 x 5000 course map. So far from the target t
 a *field*, the distances from a cell the target held recently (its error is at most the
 distance the target has moved since). The field is rebuilt from the target's current cell a
 bounded number of cells per move, and only once the target has moved away from the field's root
-by more than a small share of the distance to the robot. Within ``near`` moves of the target the
+by more than a small share of the distance to the robot; a field goes only as far as the robot
+(the robot comes nearer the target, so it stays inside). Within ``near`` cells of the target the
 step uses exact distances from a local search, exactly as :class:`planners.chase.Chase` does.
 """
 
@@ -13,7 +14,7 @@ from __future__ import annotations
 
 from planners.chase import chase_step
 from planners.distances import Reach, around
-from planners.maps.grid import Cell, Grid
+from planners.maps.grid import Cell, Grid, chebyshev
 
 #: Rebuild once the target is farther from the field's root than 1 / STALE of the robot's
 #: distance to that root.
@@ -21,7 +22,11 @@ STALE = 16
 
 
 class TargetField:
-    """Distances to the target for chase steps, exact near it, from a reused field far away."""
+    """Distances to the target for chase steps, exact near it, from a reused field far away.
+
+    A field is a breadth-first search from the target's cell that went at least as far as the
+    robot; it stays in use while the robot's neighbours have distances in it.
+    """
 
     def __init__(self, grid: Grid, near: int, rebuild_pops: int) -> None:
         self.grid = grid
@@ -34,48 +39,43 @@ class TargetField:
 
     def step(self, robot: Cell, target: Cell) -> Cell:
         """The chase's move for the robot at ``robot`` with the target at ``target``."""
-        far = self._field_distance(robot)
-        if far is None or far <= self.near:
+        if chebyshev(robot, target) <= self.near:
             local = self._local
             local.start(target)
-            cap = (2 * self.near + 3) ** 2
-            if local.extend(cap, around(robot)) or local.complete:
+            if local.extend((2 * self.near + 3) ** 2, around(robot)) or local.complete:
                 return chase_step(self.grid, robot, target, local.distance)
-        return chase_step(self.grid, robot, target, self.field(target).distance)
+        return chase_step(self.grid, robot, target, self.field(robot, target).distance)
 
-    def field(self, target: Cell) -> Reach:
-        """The field in use, built from ``target`` if there is none yet."""
+    def field(self, robot: Cell, target: Cell) -> Reach:
+        """The field in use, searched from ``target`` out to ``robot`` if it does not reach the
+        robot yet."""
         if self._field is None:
             self._field = Reach(self.grid)
+        if self._field.source is None or self._field_distance(robot) is None:
             self._field.start(target)
-            self._field.extend()
+            self._field.extend(wanted=around(robot))
         return self._field
 
     def _field_distance(self, robot: Cell) -> int | None:
-        if self._field is None:
-            return None
+        assert self._field is not None
         distances = [d for d in map(self._field.distance, around(robot)) if d is not None]
         return min(distances) if distances else None
 
-    def refresh(self, robot: Cell, target: Cell) -> int:
-        """Spend one move's share on rebuilding the field; returns the cells searched."""
+    def refresh(self, robot: Cell, target: Cell) -> None:
+        """Spend one move's share on rebuilding the field, if it has gone stale."""
         field = self._field
-        if field is None:
-            return 0
+        if field is None or field.source is None:
+            return
         if not self._next_busy:
             moved = field.distance(target)
             robot_far = self._field_distance(robot)
-            if moved is None or robot_far is None or moved * STALE <= robot_far:
-                return 0
+            if moved is not None and robot_far is not None and moved * STALE <= robot_far:
+                return
             if self._next is None:
                 self._next = Reach(self.grid)
             self._next.start(target)
             self._next_busy = True
         assert self._next is not None
-        before = self._next.tail
-        self._next.extend(self.rebuild_pops)
-        searched = self._next.tail - before
-        if self._next.complete:
+        if self._next.extend(self.rebuild_pops, around(robot)) or self._next.complete:
             self._field, self._next = self._next, field
             self._next_busy = False
-        return searched

@@ -1,7 +1,9 @@
 """Compiled breadth-first distances over the robot's moves, for chase and the interceptor.
 
 Cells are flat indices of the grid's padded layout (``Grid.padded_free``: a blocked border, so no
-bounds checks). ``dist`` holds robot moves from the source (-1: not reached yet) and ``queue``
+bounds checks). ``dist`` holds one more than the robot moves from the source (0: not reached
+yet, so a new array is all zeros: the system maps its pages only as they are touched, which
+keeps a search over a small part of a 5000 x 5000 map cheap) and ``queue``
 the cells in the order they were reached, so a search can stop early, resume later, and be
 undone cheaply by resetting only the cells it reached. The robot's moves are symmetric (only
 the destination is checked, the same two orthogonal cells for a diagonal either way), so the
@@ -37,7 +39,7 @@ def bfs(free: np.ndarray, offsets: np.ndarray, side_a: np.ndarray, side_b: np.nd
         level = dist[cell] + 1
         for k in range(8):
             child = cell + offsets[k]
-            if free[child] == 0 or dist[child] >= 0:
+            if free[child] == 0 or dist[child] != 0:
                 continue
             if not corner_cutting and side_a[k] != 0:
                 if free[cell + side_a[k]] == 0 or free[cell + side_b[k]] == 0:
@@ -54,4 +56,4 @@ def bfs(free: np.ndarray, offsets: np.ndarray, side_a: np.ndarray, side_b: np.nd
 def forget(dist: np.ndarray, queue: np.ndarray, tail: int) -> None:
     """Mark the cells queue[:tail] unreached again."""
     for i in range(tail):
-        dist[queue[i]] = -1
+        dist[queue[i]] = 0

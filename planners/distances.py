@@ -13,7 +13,7 @@ import numpy as np
 
 from planners.maps.grid import ROBOT_STEPS, Cell, Grid
 
-UNREACHED = -1
+UNREACHED = 0  # dist holds moves + 1 (see planners.distance_kernel)
 _EVERYTHING = np.iinfo(np.int64).max
 
 
@@ -44,7 +44,7 @@ class Reach:
     def __init__(self, grid: Grid) -> None:
         self.grid = grid
         self.free = np.frombuffer(grid.padded_free(), dtype=np.uint8)
-        self.dist = np.full(self.free.size, UNREACHED, np.int32)
+        self.dist = np.zeros(self.free.size, np.int32)
         self.queue = np.empty(self.free.size, np.int32)
         self._wanted = np.zeros(self.free.size, np.uint8)
         steps = grid.step_offsets()
@@ -63,7 +63,7 @@ class Reach:
         """Forget the last search and start one from ``source`` (which may be blocked)."""
         _kernel().forget(self.dist, self.queue, self.tail)
         index = self.grid.index(source)
-        self.dist[index] = 0
+        self.dist[index] = 1
         self.queue[0] = index
         self.head, self.tail = 0, 1
         self.source = source
@@ -94,7 +94,7 @@ class Reach:
         if not self.grid.in_bounds(cell):
             return None
         value = int(self.dist[self.grid.index(cell)])
-        return None if value == UNREACHED else value
+        return None if value == UNREACHED else value - 1
 
 
 def around(cell: Cell) -> list[Cell]:

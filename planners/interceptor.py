@@ -31,6 +31,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from planners import distances, joint_search
+from planners.chase import chase_step
 from planners.events import (
     Emit,
     FrontierChosen,
@@ -49,8 +50,11 @@ from planners.targets import POLICIES, TargetPolicy, create_policy
 
 #: A joint state costs about as much time as this many cells of a distance field.
 _CELLS_PER_STATE = 6
+#: Cells of the first distance field built per call: a whole 5000 x 5000 map takes over a
+#: second, so on the largest maps the first moves are straight-line steps while it is built.
+_FIELD_CELLS_PER_CALL = 4_000_000
 #: The longest look-ahead of a pending search, in moves.
-_MAX_AHEAD = 1 << 12
+_MAX_AHEAD = 1 << 10
 #: The seed of the random stream a random model predicts with (predictions only).
 _MODEL_SEED = 0
 
@@ -102,7 +106,7 @@ class Interceptor(Planner):
 
     def __init__(self, model: str = "minimax", budget: int = 1500,
                  first_budget: int = 1_000_000, lookahead: int = 8,
-                 max_states: int = 8_000_000, near: int = 16,
+                 max_states: int = 2_000_000, near: int = 16,
                  rebuild_cells: int = 16384, trust: int = 16) -> None:
         """``model``: the target policy predicted. ``budget``: joint states searched per move;
         ``first_budget`` on the first call (less the cost of a distance field when the map
@@ -160,7 +164,9 @@ class Interceptor(Planner):
         state = (robot, target)
         searched: list[_Progress] = []
         self._observe(state)
-        if self.surprises and self._streak < self.trust:
+        if not self._chase.prepare(robot, target, _FIELD_CELLS_PER_CALL):
+            plan = self._plan = self._greedy(robot, target)
+        elif self.surprises and self._streak < self.trust:
             plan = self._plan = self._predicted_chase(robot, target, 1)
         else:
             plan = self._follow(state) or self._replan(state, searched, record=emit is not None)
@@ -259,6 +265,13 @@ class Interceptor(Planner):
         self._pending = None
         self._ahead = self.lookahead
         return self._plan
+
+    def _greedy(self, robot: Cell, target: Cell) -> _Plan:
+        """The straight-line step (the course baseline's), while the first field is built."""
+        assert self.grid is not None
+        step = chase_step(self.grid, robot, target, lambda cell: 0)
+        rng = np.random.default_rng(_MODEL_SEED)
+        return _Plan([robot, step], [target, self._policy.next_cell(self.grid, target, robot, rng)])
 
     def _predicted_chase(self, robot: Cell, target: Cell, moves: int,
                          to_root: bool = False) -> _Plan:

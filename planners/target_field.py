@@ -46,6 +46,20 @@ class TargetField:
                 return chase_step(self.grid, robot, target, local.distance)
         return chase_step(self.grid, robot, target, self.field(robot, target).distance)
 
+    def prepare(self, robot: Cell, target: Cell, max_cells: int) -> bool:
+        """Build the first field at most ``max_cells`` cells at a time (a whole 5000 x 5000
+        map takes over a second); True once chase steps from ``robot`` can be computed."""
+        if chebyshev(robot, target) <= self.near:
+            return True
+        if self._field is None:
+            self._field = Reach(self.grid)
+        field = self._field
+        if field.source is None:
+            field.start(target)
+        elif self._field_distance(robot) is not None or field.complete:
+            return True
+        return field.extend(max_cells, around(robot)) or field.complete
+
     def field(self, robot: Cell, target: Cell) -> Reach:
         """The field in use, searched from ``target`` out to ``robot`` if it does not reach the
         robot yet."""
@@ -67,9 +81,11 @@ class TargetField:
         if field is None or field.source is None:
             return
         if not self._next_busy:
-            moved = field.distance(target)
             robot_far = self._field_distance(robot)
-            if moved is not None and robot_far is not None and moved * STALE <= robot_far:
+            if robot_far is None:  # still being built (prepare), or left behind (step rebuilds)
+                return
+            moved = field.distance(target)
+            if moved is not None and moved * STALE <= robot_far:
                 return
             if self._next is None:
                 self._next = Reach(self.grid)

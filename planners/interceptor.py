@@ -104,10 +104,10 @@ class Interceptor(Planner):
     name = "interceptor"
     summary = "exact joint-state search against a model of the target, spread over the moves"
 
-    def __init__(self, model: str = "minimax", budget: int = 1500,
-                 first_budget: int = 1_000_000, lookahead: int = 8,
+    def __init__(self, model: str = "minimax", budget: int = 1000,
+                 first_budget: int = 750_000, lookahead: int = 8,
                  max_states: int = 2_000_000, near: int = 16,
-                 rebuild_cells: int = 16384, trust: int = 16) -> None:
+                 rebuild_cells: int = 8192, trust: int = 16) -> None:
         """``model``: the target policy predicted. ``budget``: joint states searched per move;
         ``first_budget`` on the first call (less the cost of a distance field when the map
         needs one). ``lookahead``: moves ahead the first pending search is rooted (doubling
@@ -174,7 +174,8 @@ class Interceptor(Planner):
         if pending is not None and pending.status == SEARCHING and pending.root != state:
             searched.append(_Progress(pending))
             pending.advance(self.budget)
-        self._chase.refresh(robot, target)
+        if not plan.catches:  # an exact plan to the catch needs no chase steps
+            self._chase.refresh(robot, target)
         self._calls += 1
         if emit is not None:
             self._emit_plan(plan, emit, searched)

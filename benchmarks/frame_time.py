@@ -22,9 +22,10 @@ os.environ.setdefault("PYGAME_HIDE_SUPPORT_PROMPT", "1")
 import pygame  # noqa: E402
 
 from game.desktop.app import WINDOW_SIZE, App  # noqa: E402
-from game.desktop.modes.watch import SPEEDS, WatchMode  # noqa: E402
-from game.desktop.session import Session  # noqa: E402
+from game.desktop.modes.watch import WatchMode  # noqa: E402
+from game.engine.playback import SPEEDS, Speed  # noqa: E402
 from game.engine.scores import ScoreBook  # noqa: E402
+from game.engine.session import Session  # noqa: E402
 from planners.maps.files import read_map  # noqa: E402
 from planners.maps.grid import Grid  # noqa: E402
 from planners.maps.scenario import Scenario  # noqa: E402
@@ -64,8 +65,7 @@ def main() -> None:
     parser.add_argument("--robot", default="1,1")  # the scene table says 0,0: on the border wall
     parser.add_argument("--target", default="4998,4998")
     parser.add_argument("--planner", default="limited-astar")
-    parser.add_argument("--speed", type=int, default=SPEEDS.index(5000),
-                        help=f"index into {SPEEDS} events/s")
+    parser.add_argument("--speed", type=float, default=5000, help="search events per second")
     parser.add_argument("--frames", type=int, default=120)
     args = parser.parse_args()
 
@@ -82,10 +82,10 @@ def main() -> None:
     app = App(session, screen)
     watch = app.mode
     assert isinstance(watch, WatchMode)
-    watch.speed = args.speed
-    watch.playing = True
+    watch.playback.speed = SPEEDS.index(Speed(args.speed, "event"))
+    watch.playback.toggle_play()
     print(f"window {WINDOW_SIZE[0]}x{WINDOW_SIZE[1]}, planner {args.planner}, "
-          f"{SPEEDS[args.speed]} search events/s, {args.frames} frames per view")
+          f"{args.speed:g} search events/s, {args.frames} frames per view")
     views = {
         "whole map (zoomed out)": lambda: app.view.fit(),
         "zoomed in, 16 px per cell": lambda: (setattr(app.view, "zoom", 16.0),
@@ -98,7 +98,7 @@ def main() -> None:
         app.draw()
         print(f"{name}: first frames {(time.perf_counter() - started) * 1000:.0f} ms")
         measured = measure(app, args.frames)
-        sizes = watch.stepper.overlay.sizes()
+        sizes = watch.playback.overlay.sizes()
         print(f"  block step {app.view.window()[4]}, after {watch.episode.moves} moves, "
               f"OPEN {sizes['open']} EXPANDED {sizes['expanded']} OUTER {sizes['outer']}")
         for label, samples in measured.items():

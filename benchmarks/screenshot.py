@@ -18,8 +18,8 @@ import pygame  # noqa: E402
 
 from game.desktop.app import WINDOW_SIZE, App  # noqa: E402
 from game.desktop.modes.watch import WatchMode  # noqa: E402
-from game.desktop.session import Session  # noqa: E402
 from game.engine.scores import ScoreBook  # noqa: E402
+from game.engine.session import Session  # noqa: E402
 from planners.maps.files import read_map  # noqa: E402
 from planners.maps.grid import Grid  # noqa: E402
 from planners.maps.scenario import Scenario  # noqa: E402
@@ -42,7 +42,7 @@ def main() -> None:
     assert isinstance(watch, WatchMode)
     for _ in range(MOVES_BEFORE):
         watch.action_step_move()
-    overlay = watch.stepper.overlay
+    overlay = watch.playback.overlay
     while len(overlay.outer) < OUTER_SHOWN or not overlay.open:
         watch.action_step_event()
     robot, target = watch.episode.robot, watch.episode.target

@@ -15,7 +15,7 @@ import time
 from pathlib import Path
 
 from game.engine.episode import Episode
-from game.engine.overlay import Stepper
+from game.engine.playback import Stepper
 from planners.maps.files import read_map
 from planners.maps.grid import Grid
 from planners.maps.world import World

@@ -19,6 +19,7 @@ from typing import Any, TypeVar
 from game.engine.episode import Episode, make_clock
 from game.engine.stats import EpisodeStats
 from intercept.suites import Scene
+from planners.course_rules import MOVE_LIMIT
 from planners.maps.world import WorldError
 from planners.registry import create_planner, warm_up
 from planners.targets import Minimax
@@ -35,7 +36,7 @@ class EpisodeTask:
     planner: str
     params: dict[str, Any] = field(default_factory=dict)
     clock: str = "logical"
-    max_moves: int = 20000
+    max_moves: int = MOVE_LIMIT
     time_budget: float | None = None  # seconds for the whole episode
     figure: Path | None = None  # write intercept.plots.plot_episode here
 

@@ -12,10 +12,10 @@ import sys
 
 #: name -> (module, one-line help). Loading is lazy so ``intercept run`` never imports pygame.
 COMMANDS: dict[str, tuple[str, str]] = {
-    "play": ("game.desktop.command", "open the desktop game (the default with no command)"),
+    "play": ("intercept.play", "open the desktop game (the default with no command)"),
     "run": ("intercept.run", "play one episode without a window and report the result"),
-    "tui": ("tui.command", "open the terminal app"),
-    "serve": ("tui.serve", "serve the terminal app in a browser on localhost"),
+    "tui": ("intercept.tui_command", "open the terminal app"),
+    "serve": ("intercept.serve", "serve the terminal app in a browser on localhost"),
     "oracle": ("intercept.oracle_command", "the exact fewest moves to catch the minimax target"),
     "bench": ("intercept.bench", "run planners on a suite of scenes and tabulate the results"),
     "sweep": ("intercept.sweep", "moves and time per move against one planner parameter"),

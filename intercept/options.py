@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import argparse
+from dataclasses import replace
 from pathlib import Path
 from typing import Any
 
@@ -12,9 +13,7 @@ from planners.maps.files import read_map
 from planners.maps.grid import Grid, parse_cell
 from planners.maps.scenario import Scenario, load_scenario
 from planners.maps.world import World
-from planners.protocol import Planner
-from planners.registry import create_planner
-from planners.targets import POLICIES, TargetPolicy, create_policy
+from planners.targets import POLICIES
 
 
 def add_world_arguments(parser: argparse.ArgumentParser, require_world: bool = False) -> None:
@@ -59,14 +58,15 @@ def scenario_from_args(args: argparse.Namespace) -> Scenario:
     else:
         scenario = builtin_scenario()
     if args.map is None and (args.robot or args.target):
-        scenario.world = scenario.world.moved(args.robot, args.target)
+        scenario = replace(scenario, world=scenario.world.moved(args.robot, args.target))
     if args.planner is not None and args.planner != scenario.planner:
-        scenario.planner, scenario.planner_params = args.planner, {}
-    scenario.planner_params.update(_planner_params(args))
+        scenario = scenario.with_planner(args.planner)
+    scenario = scenario.with_planner(scenario.planner,
+                                     {**scenario.planner_params, **_planner_params(args)})
     if args.target_policy is not None:
-        scenario.target_policy, scenario.policy_params = args.target_policy, {}
+        scenario = replace(scenario, target_policy=args.target_policy, policy_params={})
     if args.seed is not None:
-        scenario.seed = args.seed
+        scenario = replace(scenario, seed=args.seed)
     return scenario
 
 
@@ -83,10 +83,3 @@ def _planner_params(args: argparse.Namespace) -> dict[str, Any]:
         params[key.strip()] = value.strip()
     return params
 
-
-def build_planner(scenario: Scenario) -> Planner:
-    return create_planner(scenario.planner, **scenario.planner_params)
-
-
-def build_policy(scenario: Scenario) -> TargetPolicy:
-    return create_policy(scenario.target_policy, **scenario.policy_params)

@@ -12,6 +12,7 @@ from pathlib import Path
 
 from game.engine.episode import Episode
 from intercept.options import add_world_arguments, scenario_from_args
+from planners.course_rules import MOVE_LIMIT
 from planners.maps.atomic import write_atomically
 from planners.maps.grid import Cell
 from planners.maps.world import World
@@ -27,7 +28,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--max-states", type=int,
                         help="give up past this many joint states (about 50 bytes each)")
     parser.add_argument("--max-seconds", type=float, help="give up after this many seconds")
-    parser.add_argument("--upper-bound-moves", type=int, default=20000, metavar="N",
+    parser.add_argument("--upper-bound-moves", type=int, default=MOVE_LIMIT, metavar="N",
                         help=f"when giving up, play {UPPER_BOUND_PLANNER} for at most N moves "
                         "for an upper bound (0: do not)")
     parser.add_argument("--path-out", type=Path, metavar="FILE",

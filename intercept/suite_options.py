@@ -14,6 +14,7 @@ from intercept.suites import (
     random_scenes,
     select,
 )
+from planners.course_rules import MOVE_LIMIT
 
 SUITES = ("course", "random", "movingai")
 
@@ -39,7 +40,8 @@ def add_run_arguments(parser: argparse.ArgumentParser) -> None:
     runs.add_argument("--clock", choices=("logical", "realtime"), default="logical",
                       help="logical: one target move per robot move (default); realtime: "
                       "one target move per started 2 s of planning")
-    runs.add_argument("--max-moves", type=int, default=20000, help="move limit per episode")
+    runs.add_argument("--max-moves", type=int, default=MOVE_LIMIT,
+                      help="move limit per episode (%(default)s)")
     runs.add_argument("--time-budget", type=float, metavar="SECONDS",
                       help="end an episode after this much time, reported as gave up")
     runs.add_argument("--workers", type=int, default=1, help="episodes run in parallel")

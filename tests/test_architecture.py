@@ -5,16 +5,31 @@ import subprocess
 import sys
 from pathlib import Path
 
+import pytest
+
 ROOT = Path(__file__).resolve().parents[1]
 
 
-def test_the_core_and_the_engine_load_no_ui_library():
+@pytest.mark.parametrize(
+    ("modules", "forbidden"),
+    [
+        # The core and the engine load no UI library.
+        ("planners.registry, planners.maps.files, planners.maps.scenario, planners.to_course, "
+         "planners.from_course, game.engine.episode, game.engine.overlay, game.engine.layers, "
+         "game.engine.editor, game.engine.session, game.engine.playback, game.engine.scores",
+         ("pygame", "textual", "rich")),
+        # The terminal app never loads pygame or the desktop game.
+        ("tui.app", ("pygame", "game.desktop")),
+        # The pure parts of the desktop front end load without pygame, so they test alone.
+        ("game.desktop.viewport", ("pygame",)),
+    ],
+)
+def test_importing_loads_nothing_forbidden(modules: str, forbidden: tuple[str, ...]) -> None:
     code = (
-        "import sys, planners.registry, planners.maps.files, planners.maps.scenario, planners.to_course, planners.from_course\n"
-        "import game.engine.episode, game.engine.overlay, game.engine.layers, game.engine.editor\n"
-        "planners.registry.planner_names()\n"
-        "loaded = sorted(m for m in ('pygame', 'textual', 'rich') if m in sys.modules)\n"
-        "print(','.join(loaded))\n"
+        f"import sys, {modules}\n"
+        "import planners.registry; planners.registry.planner_names()\n"
+        f"bad = sorted(m for m in sys.modules if m.startswith({forbidden!r}))\n"
+        "print(','.join(bad))\n"
     )
     result = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
                             cwd=ROOT, check=True)
@@ -22,6 +37,7 @@ def test_the_core_and_the_engine_load_no_ui_library():
 
 
 def imports_of(package: str) -> set[tuple[str, str]]:
+    """(file, imported module) for every import statement under ``package``."""
     found = set()
     for path in (ROOT / package).rglob("*.py"):
         for node in ast.walk(ast.parse(path.read_text())):
@@ -32,18 +48,39 @@ def imports_of(package: str) -> set[tuple[str, str]]:
     return found
 
 
+def top(module: str) -> str:
+    return module.split(".")[0]
+
+
 def test_planners_import_no_front_end():
     bad = {(f, m) for f, m in imports_of("planners")
-           if m.split(".")[0] in ("game", "tui", "intercept", "pygame", "textual", "rich")}
+           if top(m) in ("game", "tui", "intercept", "pygame", "textual", "rich")}
     assert not bad
 
 
+def test_imports_go_one_way_in_planners():
+    """The registry finds the planners by name; planners never import the registry (only the
+    course-function adapter built on top of it does)."""
+    assert not {(f, m) for f, m in imports_of("planners")
+                if m == "planners.registry" and f != "planners/to_course.py"}
+    registry = {m for f, m in imports_of("planners") if f == "planners/registry.py"}
+    assert registry <= {"__future__", "importlib", "importlib.util", "inspect", "dataclasses",
+                        "importlib.metadata", "pathlib", "typing", "planners.errors",
+                        "planners.protocol", "planners.from_course", "planners.maps.grid"}
+
+
 def test_game_and_tui_never_import_each_other():
-    assert not {(f, m) for f, m in imports_of("game") if m.split(".")[0] == "tui"}
+    assert not {(f, m) for f, m in imports_of("game") if top(m) == "tui"}
     assert not {(f, m) for f, m in imports_of("tui")
-                if m.startswith("game.desktop") or m.split(".")[0] == "pygame"}
+                if m.startswith("game.desktop") or top(m) == "pygame"}
+
+
+def test_the_command_line_is_the_only_top_layer():
+    """game/ and tui/ never import intercept/ and parse no command line."""
+    for package in ("game", "tui"):
+        assert not {(f, m) for f, m in imports_of(package) if top(m) in ("intercept", "argparse")}
 
 
 def test_engine_modules_import_no_pygame():
     engine = {(f, m) for f, m in imports_of("game") if f.startswith("game/engine")}
-    assert not {(f, m) for f, m in engine if m.split(".")[0] == "pygame"}
+    assert not {(f, m) for f, m in engine if top(m) == "pygame"}

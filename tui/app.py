@@ -1,13 +1,13 @@
 """The Intercept terminal app: watch a planner chase the target, edit the world, or evade.
 
-The app owns the engine objects (a :class:`WorldEditor` for the world, an :class:`Episode`
-paced by a :class:`Stepper`) and turns keys, clicks and timer ticks into calls on them; widgets
-only draw what they are handed. Errors from user input or plug-in planners become notifications.
+The engine's :class:`Session` owns what is played (the edited world, the planner and target
+chosen) and a :class:`Playback` paces its episode; the app turns keys, clicks and timer ticks
+into calls on them, and widgets only draw what they are handed. Errors from user input or
+plug-in planners become notifications.
 """
 
 from __future__ import annotations
 
-from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
@@ -20,42 +20,18 @@ from textual.timer import Timer
 from textual.widgets import Footer, Header, Markdown
 
 from game.engine.editor import WorldEditor
-from game.engine.episode import UI_TIME_LIMIT, Episode, Round, make_clock
-from game.engine.overlay import Stepper
+from game.engine.episode import Episode
+from game.engine.playback import Playback
+from game.engine.session import Session
 from planners.maps.scenario import Scenario
-from planners.protocol import Planner
-from planners.registry import convert_parameter, create_planner, planner_class
-from planners.targets import Steered, TargetPolicy, create_policy
-from tui.commands import InterceptCommands
+from planners.targets import Steered
 from tui.grid_view import GridView
+from tui.palette_commands import InterceptCommands
 from tui.panels import Legend, SettingsPanel, StatsPanel, planner_explanation
 from tui.render import Scene
 from tui.screens import ConfirmQuitScreen, HelpScreen, PathScreen
 
 TICKS_PER_SECOND = 20
-#: A tick shows at most this many search events, so a huge search spreads over many ticks and
-#: the app keeps answering keys while it runs.
-EVENTS_PER_TICK = 20000
-
-
-@dataclass(frozen=True)
-class Speed:
-    """How fast play runs: so many search events, or whole moves, per second."""
-
-    rate: float
-    unit: str  # "event" or "move"
-
-    @property
-    def label(self) -> str:
-        return f"{self.rate:g} {self.unit}s/s"
-
-
-SPEEDS = (
-    Speed(2, "event"), Speed(10, "event"), Speed(50, "event"), Speed(250, "event"),
-    Speed(1000, "event"), Speed(5000, "event"), Speed(2, "move"), Speed(10, "move"),
-    Speed(20, "move"), Speed(100, "move"),
-)
-DEFAULT_SPEED = 4
 
 WATCH_ACTIONS = {"play", "step_event", "step_move", "back", "slower", "faster", "restart"}
 EDIT_ACTIONS = {"toggle_wall", "place_robot", "place_target", "generate", "clear", "undo", "redo"}
@@ -106,38 +82,38 @@ class InterceptApp(App[None]):
 
     def __init__(self, scenario: Scenario, lesson: str | None = None) -> None:
         super().__init__()
-        self.editor = WorldEditor(scenario)
+        self.session = Session(scenario)
+        self.session.planner()  # a bad planner or parameter fails here, before the app runs
         self.lesson = lesson
-        self.speed_index = DEFAULT_SPEED
         self.cursor = scenario.world.robot
         self._stroke_obstacle: bool | None = None
-        self._budget = 0.0
         self._generated = 0
         self._timer: Timer | None = None
-        self._planner = create_planner(scenario.planner, **scenario.planner_params)
-        self._policy = create_policy(scenario.target_policy, **scenario.policy_params)
         self._new_episode()
 
-    # -- building the episode ------------------------------------------------------------
+    # -- the episode ---------------------------------------------------------------------
+
+    @property
+    def editor(self) -> WorldEditor:
+        return self.session.editor
 
     @property
     def scenario(self) -> Scenario:
-        return self.editor.scenario
+        return self.session.scenario
 
     @property
     def episode(self) -> Episode:
-        return self.stepper.episode
+        return self.playback.episode
 
     def _new_episode(self) -> None:
-        """A fresh episode on the edited world with the current planner and policy."""
-        scenario = self.scenario
-        policy = Steered() if self.mode == "evade" else self._policy
-        episode = Episode(self.editor.world(), self._planner, policy,
-                          clock=make_clock(scenario.clock), max_moves=scenario.max_moves,
-                          seed=scenario.seed, time_limit=UI_TIME_LIMIT)
-        self.stepper = Stepper(episode)
+        """A fresh episode on the edited world with the current planner and policy, at the
+        speed chosen so far."""
+        speed = self.playback.speed if hasattr(self, "playback") else None
+        policy = Steered() if self.mode == "evade" else None
+        self.playback = Playback(self.session.episode(policy=policy))
+        if speed is not None:
+            self.playback.speed = speed
         self._announced = None
-        self._budget = 0.0
 
     def compose(self) -> ComposeResult:
         yield Header()
@@ -145,8 +121,8 @@ class InterceptApp(App[None]):
             yield GridView(id="grid")
             with VerticalScroll(id="sidebar"):
                 yield StatsPanel(id="stats")
-                yield SettingsPanel(self.scenario.planner, self.scenario.planner_params,
-                                    self.scenario.target_policy)
+                yield SettingsPanel(self.session.planner_name, self.session.planner_params,
+                                    self.session.target_policy)
                 yield Legend(id="legend")
             with VerticalScroll(id="narration"):
                 yield Markdown(self._narration_text(), id="narration-text")
@@ -159,7 +135,9 @@ class InterceptApp(App[None]):
         self._refresh_view()
 
     def _narration_text(self) -> str:
-        return self.lesson if self.lesson is not None else planner_explanation(type(self._planner))
+        if self.lesson is not None:
+            return self.lesson
+        return planner_explanation(type(self.episode.planner))
 
     # -- drawing -------------------------------------------------------------------------
 
@@ -168,17 +146,20 @@ class InterceptApp(App[None]):
         if self.mode == "edit":  # the world being edited: its starts, no search
             world = episode.world
             return Scene(world.grid, world.robot, world.target, cursor=self.cursor)
-        return Scene(episode.world.grid, episode.robot, episode.target, self.stepper.overlay,
+        return Scene(episode.world.grid, episode.robot, episode.target, self.playback.overlay,
                      episode.trail("robot"), episode.trail("target"))
 
     def _refresh_view(self) -> None:
         self.query_one(GridView).show(self._scene())
-        self.query_one(StatsPanel).show(self.stepper, self.mode, SPEEDS[self.speed_index].label)
+        self.query_one(StatsPanel).show(self.playback.stepper, self.mode, self._speed_text())
         self.sub_title = self._title()
         self._announce_if_ended()
 
+    def _speed_text(self) -> str:
+        return self.playback.speed_label + (" (playing)" if self.playing else "")
+
     def _title(self, readout: str = "") -> str:
-        return f"{self.scenario.planner} vs {self.episode.policy.name} ({self.mode}){readout}"
+        return f"{self.session.planner_name} vs {self.episode.policy.name} ({self.mode}){readout}"
 
     def _announce_if_ended(self) -> None:
         """Tell the user once how the episode ended (a planner error included) and stop."""
@@ -210,6 +191,10 @@ class InterceptApp(App[None]):
         self._refresh_view()
 
     def watch_playing(self, playing: bool) -> None:
+        """The timer runs while playing; pausing here (a mode change, an ending) pauses the
+        playback too."""
+        if not playing:
+            self.playback.playing = False
         if self._timer is None:
             return
         if playing:
@@ -259,58 +244,40 @@ class InterceptApp(App[None]):
         if self.episode.finished:
             self.notify("The episode has ended: r restarts, b goes back.", severity="warning")
             return
-        self.playing = not self.playing
+        self.playback.toggle_play()
+        self.playing = self.playback.playing
 
     def _tick(self) -> None:
-        speed = SPEEDS[self.speed_index]
-        self._budget += speed.rate / TICKS_PER_SECOND
-        count = int(self._budget)
-        self._budget -= count
-        if count == 0:
-            return
-        if speed.unit == "event":
-            self.stepper.step_events(min(count, EVENTS_PER_TICK))
-        else:
-            self._play_moves(count)
-        self._refresh_view()
+        if self.playback.advance(1 / TICKS_PER_SECOND):
+            self._refresh_view()
+        self.playing = self.playback.playing
 
-    def _play_moves(self, moves: int) -> None:
-        """Up to ``moves`` whole moves, each search shown, within one tick's event budget."""
-        for _ in range(EVENTS_PER_TICK):
-            result = self.stepper.step_event()
-            if result is None:  # the episode has ended
-                return
-            if isinstance(result, Round):
-                moves -= 1
-                if moves == 0:
-                    return
+    def _after_key(self) -> None:
+        self.playing = self.playback.playing
+        self._refresh_view()
 
     def action_step_event(self) -> None:
-        self.playing = False
-        self.stepper.step_event()
-        self._refresh_view()
+        self.playback.step_event()
+        self._after_key()
 
     def action_step_move(self) -> None:
-        self.playing = False
-        self.stepper.step_move()
-        self._refresh_view()
+        self.playback.step_move()
+        self._after_key()
 
     def action_back(self) -> None:
-        self.playing = False
-        self.stepper.back()
-        self._refresh_view()
+        self.playback.back()
+        self._after_key()
 
     def action_restart(self) -> None:
-        self.playing = False
-        self.stepper.restart()
-        self._refresh_view()
+        self.playback.restart()
+        self._after_key()
 
     def action_slower(self) -> None:
-        self.speed_index = max(0, self.speed_index - 1)
+        self.playback.slower()
         self._refresh_view()
 
     def action_faster(self) -> None:
-        self.speed_index = min(len(SPEEDS) - 1, self.speed_index + 1)
+        self.playback.faster()
         self._refresh_view()
 
     def action_arrow(self, dx: int, dy: int) -> None:
@@ -326,7 +293,7 @@ class InterceptApp(App[None]):
             assert isinstance(policy, Steered)
             policy.press((dx, dy))
             if not self.playing:
-                self.stepper.step_move()
+                self.playback.step_move()
                 self._refresh_view()
         else:
             grid.action_pan(dx, dy)
@@ -341,32 +308,23 @@ class InterceptApp(App[None]):
             self.notify(str(error), title="Settings not applied", severity="error")
 
     def _apply_settings(self, name: str, params: dict[str, Any], policy_name: str) -> None:
-        """Build the new planner and policy first, so a bad value changes nothing."""
-        cls = planner_class(name)
-        converted = {key: convert_parameter(cls, key, value) for key, value in params.items()}
-        planner = create_planner(name, **converted)
-        scenario = self.scenario
-        if policy_name == "keyboard":  # evade mode: the chosen policy waits for its return
-            policy = self._policy
-        else:  # the scenario's own policy keeps its settings (a scripted path)
-            policy_params = scenario.policy_params if policy_name == scenario.target_policy else {}
-            policy = create_policy(policy_name, **policy_params)
-            scenario.target_policy, scenario.policy_params = policy_name, policy_params
-        scenario.planner, scenario.planner_params = name, converted
-        self._use(planner, policy)
+        """The session builds the new planner and policy first, so a bad value changes nothing.
+        The keyboard policy means evade mode; the chosen policy waits for its return."""
+        policy = None if policy_name == "keyboard" else policy_name
+        self.session.choose(planner=name, params=params, policy=policy)
         if policy_name == "keyboard":
             self.mode = "evade"
         elif self.mode == "evade":
             self.mode = "watch"
+        self._use_session_choice()
 
     def _show_settings(self) -> None:
         """Bring the settings panel in line with choices made elsewhere (a file, evade mode)."""
-        policy = "keyboard" if self.mode == "evade" else self.scenario.target_policy
+        policy = "keyboard" if self.mode == "evade" else self.session.target_policy
         self.run_worker(self.query_one(SettingsPanel).show(
-            self.scenario.planner, self.scenario.planner_params, policy))
+            self.session.planner_name, self.session.planner_params, policy))
 
-    def _use(self, planner: Planner, policy: TargetPolicy) -> None:
-        self._planner, self._policy = planner, policy
+    def _use_session_choice(self) -> None:
         self._new_episode()
         if self.lesson is None:
             self.query_one("#narration-text", Markdown).update(self._narration_text())
@@ -376,6 +334,7 @@ class InterceptApp(App[None]):
 
     def _edited(self) -> None:
         """The world changed: start a fresh episode on it."""
+        self.session.world_edited()
         self._new_episode()
         self._refresh_view()
 
@@ -447,14 +406,14 @@ class InterceptApp(App[None]):
         if event.cell is None:
             self.sub_title = self._title()
             return
-        values = self.stepper.overlay.values_at(event.cell)
+        values = self.playback.overlay.values_at(event.cell)
         readout = "" if values is None else "  g={:.1f} h={:.1f} f={:.1f}".format(*values)
         self.sub_title = self._title(f"  {event.cell}{readout}")
 
     # -- files ---------------------------------------------------------------------------
 
     def _default_path(self) -> str:
-        recent = self.editor.recent[0] if self.editor.recent else self.scenario.map_path
+        recent = self.editor.recent[0] if self.editor.recent else self.editor.map_path
         return str(recent) if recent is not None else "map.txt"
 
     def action_save(self) -> None:
@@ -469,7 +428,7 @@ class InterceptApp(App[None]):
         if path is None:
             return
         try:
-            self.editor.save(path)
+            self.session.save(path)
         except (ValueError, OSError) as error:
             self.notify(str(error), title="Not saved", severity="error")
             return
@@ -478,19 +437,21 @@ class InterceptApp(App[None]):
     def load_from(self, path: str | None) -> None:
         if path is None:
             return
+        before = self.session.scenario
         try:
-            self.editor.load(path)
+            self.session.load(path)
+            self.session.planner()
+            self.session.policy()
         except (ValueError, OSError) as error:
-            self.notify(str(error), title="Not loaded", severity="error")
-            return
-        try:
-            planner = create_planner(self.scenario.planner, **self.scenario.planner_params)
-            policy = create_policy(self.scenario.target_policy, **self.scenario.policy_params)
-        except ValueError as error:
-            self.notify(f"{error}; keeping the current planner and target", severity="error")
-            planner, policy = self._planner, self._policy
+            if self.session.scenario.world is not before.world:  # the world came, the planner not
+                self.session.choose(before.planner, before.planner_params,
+                                    before.target_policy, before.policy_params)
+                self.notify(f"{error}; keeping the current planner and target", severity="error")
+            else:
+                self.notify(str(error), title="Not loaded", severity="error")
+                return
         self.cursor = self.editor.robot
-        self._use(planner, policy)
+        self._use_session_choice()
         self._show_settings()
         self.notify(f"Loaded {Path(path).name}")
 

@@ -17,7 +17,7 @@ from textual.message import Message
 from textual.widgets import Input, Label, Select, Static
 
 from game.engine.layers import LEGEND, Layer
-from game.engine.overlay import Stepper
+from game.engine.playback import Stepper
 from planners.protocol import Planner
 from planners.registry import planner_class, planner_names, planner_parameters
 from planners.targets import POLICIES

@@ -23,9 +23,9 @@ from game.desktop.overlays import HelpSection, draw_confirm, draw_help, draw_pro
 from game.desktop.panel import Panel, draw_status
 from game.desktop.prompt import Prompt
 from game.desktop.render import MapRenderer
-from game.desktop.session import Session
 from game.desktop.text import TextPainter
 from game.desktop.viewport import Rect, Viewport
+from game.engine.session import Session
 from planners.maps.grid import Cell, Grid
 
 WINDOW_SIZE = (1280, 800)

@@ -8,7 +8,7 @@ world, and saves are atomic.
 from __future__ import annotations
 
 from collections.abc import Iterable
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 
 import numpy as np
@@ -31,14 +31,16 @@ class _State:
 
 @dataclass
 class WorldEditor:
-    """A mutable copy of a scenario's world."""
+    """A mutable copy of a world: its obstacles and starts. What is played on it (planner,
+    target, clock) belongs to the :class:`~game.engine.session.Session`."""
 
-    scenario: Scenario
+    initial: World
+    map_path: Path | None = None  # the map file the world came from, if any
     dirty: bool = False
     recent: list[Path] = field(default_factory=list)
 
     def __post_init__(self) -> None:
-        world = self.scenario.world
+        world = self.initial
         self.blocked = world.grid.blocked.copy()
         self.corner_cutting = world.grid.corner_cutting
         self.robot, self.target = world.robot, world.target
@@ -55,10 +57,6 @@ class WorldEditor:
     def world(self) -> World:
         """The edited world as an immutable value for an episode."""
         return World(Grid(self.blocked, self.corner_cutting), self.robot, self.target)
-
-    def current_scenario(self) -> Scenario:
-        self.scenario.world = self.world()
-        return self.scenario
 
     def in_bounds(self, cell: Cell) -> bool:
         return 0 <= cell[0] < self.shape[0] and 0 <= cell[1] < self.shape[1]
@@ -172,45 +170,42 @@ class WorldEditor:
         path = path.resolve()
         self.recent = [path] + [p for p in self.recent if p != path][:9]
 
-    def save(self, path: str | Path) -> None:
-        """Save a map (by its extension) or a scenario (``.toml``, map inline unless it has a
-        file); atomic, so a failure leaves the old file."""
+    def save(self, path: str | Path, scenario: Scenario) -> None:
+        """Save the map (by its extension) or, for ``.toml``, ``scenario`` on the edited world
+        with the map inline; atomic, so a failure leaves the old file."""
         path = Path(path)
         if path.suffix.lower() == ".toml":
-            save_scenario(self.current_scenario(), path, inline=True)
+            save_scenario(replace(scenario, world=self.world()), path, inline=True)
         else:
             write_map(self.blocked, path)
         self.dirty = False
         self._note_recent(path)
 
-    def load(self, path: str | Path) -> None:
-        """Load a scenario (``.toml``) or a map; on any error the current world is kept.
+    def load(self, path: str | Path) -> Scenario | None:
+        """Load a scenario (``.toml``, returned so its planner and target can be taken too) or
+        a map (None); on any error the current world is kept.
 
         A bare map keeps the current starts where they are free, else moves them to the first
         free cells.
         """
         path = Path(path)
+        scenario = None
         if path.suffix.lower() == ".toml":
             scenario = load_scenario(path)
+            world, map_path = scenario.world, scenario.map_path
         else:
             format_of(path)  # a clear error for an unknown extension before reading
             blocked = read_map(path)
             robot, target = self._starts_for(blocked)
-            scenario = Scenario(
-                world=World(Grid(blocked, self.corner_cutting), robot, target),
-                planner=self.scenario.planner,
-                planner_params=self.scenario.planner_params,
-                target_policy=self.scenario.target_policy,
-                map_path=path,
-            )
+            world, map_path = World(Grid(blocked, self.corner_cutting), robot, target), path
         self._remember()
-        self.scenario = scenario
-        world = scenario.world
+        self.map_path = map_path
         self.blocked = world.grid.blocked.copy()
         self.corner_cutting = world.grid.corner_cutting
         self.robot, self.target = world.robot, world.target
         self.dirty = False
         self._note_recent(path)
+        return scenario
 
     def _starts_for(self, blocked: np.ndarray) -> tuple[Cell, Cell]:
         free = np.argwhere(~blocked)

@@ -15,14 +15,13 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from planners.course_rules import MOVE_LIMIT, TARGET_PERIOD_SECONDS
 from planners.events import Event
 from planners.maps.grid import Cell, is_caught
 from planners.maps.world import World
 from planners.protocol import Planner, Search
 from planners.targets import TargetPolicy
 
-MOVE_LIMIT = 20000
-TARGET_PERIOD_SECONDS = 2.0
 CHECKPOINT_EVERY = 50
 TIME_CHECK_EVERY = 256  # expansions between two looks at the clock, with a time limit
 UI_TIME_LIMIT = 10.0  # seconds one planning call may take in the front ends
@@ -147,7 +146,7 @@ class Episode:
     Drive it with :meth:`play_round` (one whole move), or :meth:`begin` / :meth:`commit` to step
     the planner's search event by event, and :meth:`rewind` to go back. Headless runs that never
     rewind pass ``rewindable=False`` and keep no snapshots (a learning planner's copies would
-    grow with its tables over 20000 moves).
+    grow with its tables over MOVE_LIMIT moves).
     """
 
     world: World

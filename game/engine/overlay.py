@@ -1,17 +1,14 @@
-"""What the front ends draw of a search, folded from its events, and the pacing of a UI.
+"""What the front ends draw of a search, folded from its events.
 
 :class:`SearchOverlay` is the single place events turn into sets of cells; pygame, Textual, the
-PNG export and the plain-text renderer all read it. :class:`Stepper` drives an episode at a UI's
-pace: one search event, one whole move, back one move.
+PNG export and the plain-text renderer all read it.
 """
 
 from __future__ import annotations
 
-from collections import deque
 from dataclasses import dataclass, field
 
 from game.engine.cell_sets import CellSet
-from game.engine.episode import Episode, Round
 from planners.events import (
     Event,
     FrontierChosen,
@@ -86,73 +83,3 @@ class SearchOverlay:
         g = self.g[cell]
         h = self.learned.get(cell, self.h.get(cell, 0.0))
         return (g, h, g + h)
-
-
-class Stepper:
-    """Paces an episode for a UI and keeps its overlay in step with it.
-
-    ``step_event`` reveals one search event (pulling one expansion's events at a time from the
-    planner); when the search is finished and everything is shown, the next call plays the move.
-    """
-
-    def __init__(self, episode: Episode) -> None:
-        self.episode = episode
-        self.overlay = SearchOverlay()
-        self._queue: deque[Event] = deque()
-        self.last_round: Round | None = None
-
-    @property
-    def finished(self) -> bool:
-        return self.episode.finished
-
-    def step_event(self) -> Event | Round | None:
-        """Show the next search event, or play the move once the search is fully shown."""
-        if self.episode.finished:
-            return None
-        pending = self.episode.begin(record=True)
-        while not self._queue and not pending.done:  # expansions may emit nothing
-            self._queue.extend(pending.step(1))
-        if self._queue:
-            event = self._queue.popleft()
-            self.overlay.apply(event)
-            return event
-        return self._commit()
-
-    def step_move(self) -> Round | None:
-        """Finish the current search (showing all of it) and play the move."""
-        if self.episode.finished:
-            return None
-        pending = self.episode.begin(record=True)
-        self._queue.extend(pending.step(None))
-        while self._queue:
-            self.overlay.apply(self._queue.popleft())
-        return self._commit()
-
-    def step_events(self, count: int) -> Round | None:
-        """Show up to ``count`` events (stops at a played move); returns that move if any."""
-        for _ in range(count):
-            result = self.step_event()
-            if result is None or isinstance(result, Round):
-                return result
-        return None
-
-    def _commit(self) -> Round | None:
-        played = self.episode.commit()
-        self.last_round = played
-        return played
-
-    def back(self) -> None:
-        """Back one move (or to the start of the move being planned)."""
-        planning = self.episode.pending is not None
-        self.episode.rewind(self.episode.moves if planning else None)
-        self._reset_view()
-
-    def restart(self) -> None:
-        self.episode.restart()
-        self._reset_view()
-
-    def _reset_view(self) -> None:
-        self._queue.clear()
-        self.overlay.clear()
-        self.overlay.learned.update(self.episode.planner.learned_heuristic())
-        self.last_round = self.episode.rounds[-1] if self.episode.rounds else None

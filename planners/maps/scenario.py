@@ -14,7 +14,7 @@
     [episode]
     clock = "logical"
     seed = 0
-    max_moves = 20000
+    max_moves = 20000              # the course's move limit
 
 An inline map is drawn as it looks on screen: one line per row from the top (largest y) down,
 ``#`` for an obstacle and ``.`` for a free cell.
@@ -24,13 +24,14 @@ from __future__ import annotations
 
 import os
 import tomllib
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 import tomli_w
 
+from planners.course_rules import MOVE_LIMIT
 from planners.errors import InterceptError
 from planners.maps.atomic import write_atomically
 from planners.maps.files import MapError, read_map
@@ -44,8 +45,11 @@ class ScenarioError(InterceptError):
     """A scenario file that cannot be used; the message is one line for the user."""
 
 
-@dataclass
+@dataclass(frozen=True)
 class Scenario:
+    """Everything an episode is built from. A value: change it with ``dataclasses.replace``
+    (or :meth:`with_planner`), never in place, so whoever holds one sees it stay as it was."""
+
     world: World
     planner: str = "limited-astar"
     planner_params: dict[str, Any] = field(default_factory=dict)
@@ -53,8 +57,17 @@ class Scenario:
     policy_params: dict[str, Any] = field(default_factory=dict)
     clock: str = "logical"
     seed: int = 0
-    max_moves: int = 20000
+    max_moves: int = MOVE_LIMIT
     map_path: Path | None = None  # where the map came from, if a file
+
+    def __post_init__(self) -> None:
+        # Own copies of the parameter tables: a caller's dict changed later changes nothing here.
+        object.__setattr__(self, "planner_params", dict(self.planner_params))
+        object.__setattr__(self, "policy_params", dict(self.policy_params))
+
+    def with_planner(self, name: str, params: dict[str, Any] | None = None) -> Scenario:
+        """Another planner; its parameters start from ``params`` (none: its defaults)."""
+        return replace(self, planner=name, planner_params=dict(params or {}))
 
 
 def parse_inline_map(text: str, source: str = "<inline map>") -> np.ndarray:
@@ -139,7 +152,7 @@ def scenario_from_dict(data: dict[str, Any], path: Path) -> Scenario:
         policy_params=target,
         clock=clock,
         seed=int(episode.get("seed", 0)),
-        max_moves=int(episode.get("max_moves", 20000)),
+        max_moves=int(episode.get("max_moves", MOVE_LIMIT)),
         map_path=map_path,
     )
 

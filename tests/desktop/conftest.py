@@ -12,8 +12,8 @@ import pygame  # noqa: E402
 import pytest  # noqa: E402
 
 from game.desktop.app import App  # noqa: E402
-from game.desktop.session import Session  # noqa: E402
 from game.engine.scores import ScoreBook  # noqa: E402
+from game.engine.session import Session  # noqa: E402
 from planners.maps.builtin import builtin_scenario  # noqa: E402
 from planners.maps.scenario import Scenario  # noqa: E402
 from tests.desktop.helpers import FakeClock  # noqa: E402

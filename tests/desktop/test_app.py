@@ -5,8 +5,8 @@ import argparse
 import imageio.v3 as iio
 import pygame
 
-from game.desktop import command
 from intercept import cli
+from intercept import play as command
 from tests.desktop.helpers import key, type_text
 
 

@@ -43,9 +43,12 @@ def test_evade_chases_with_the_planner_chosen_in_watch(make_app):
     assert app.mode.episode.planner.name == "greedy"
 
 
-def test_a_planner_that_cannot_be_built_is_reported_and_the_mode_kept(make_app):
-    app = make_app(mode=1)
-    app.session.planner_params["n"] = "many"
+def test_a_planner_that_cannot_be_built_is_reported_and_the_mode_kept(make_app, tmp_path):
+    scenario = tmp_path / "bad.toml"
+    scenario.write_text('[map]\ninline = """\n....\n....\n"""\n[robot]\nstart = [0, 0]\n'
+                        '[target]\nstart = [3, 1]\n[planner]\nname = "limited-astar"\nn = "many"\n')
+    app = make_app(mode=0)
+    app.mode.load(str(scenario))  # the file loads; its planner cannot be built
     app.handle(key(pygame.K_F3))
     assert app.toast[1] and "'n'" in app.toast[0]
     app.handle(key(pygame.K_UP))

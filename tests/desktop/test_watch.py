@@ -18,7 +18,7 @@ def test_right_shows_one_event_and_n_plays_one_move(make_app):
     app, watch = _watch(make_app)
     app.handle(key(pygame.K_RIGHT))
     app.handle(key(pygame.K_RIGHT))
-    overlay = watch.stepper.overlay
+    overlay = watch.playback.overlay
     assert overlay.goal == watch.episode.target  # SearchStarted, then the start node opened
     assert len(overlay.open) == 1 and watch.episode.moves == 0
     app.handle(key(pygame.K_n))
@@ -49,7 +49,7 @@ def test_space_plays_frames_until_paused_and_speed_changes(make_app):
     app.run(frames=10)
     assert watch.episode.moves == moves
     app.handle(key(pygame.K_UP))
-    assert watch.speed == 9
+    assert watch.playback.speed_label == "1000 events/s"
     assert any(text.startswith("Speed: 1000 events/s") for text, _ in watch.panel())
 
 
@@ -74,14 +74,14 @@ def test_switching_planner_and_n_rebuilds_the_episode(make_app):
     assert watch.episode.planner.name == "rtaa"
     for _ in range(4):
         app.handle(key(pygame.K_n))
-    assert watch.stepper.overlay.learned  # the heat map has something to show
+    assert watch.playback.overlay.learned  # the heat map has something to show
     app.frame(16)
 
 
 def test_values_under_the_mouse_are_shown(make_app):
     app, watch = _watch(make_app)
     app.handle(key(pygame.K_n))
-    cell = next(iter(watch.stepper.overlay.expanded))
+    cell = next(iter(watch.playback.overlay.expanded))
     app.handle(pygame.event.Event(pygame.MOUSEMOTION, pos=app.view.cell_centre(cell), rel=(0, 0),
                                   buttons=(0, 0, 0)))
     _, lines = app.hover(watch.episode.world.grid)

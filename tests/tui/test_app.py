@@ -8,6 +8,7 @@ import numpy as np
 from textual.pilot import Pilot
 from tui_helpers import error_messages, play
 
+from game.engine.playback import SPEEDS, Speed
 from planners.maps.builtin import builtin_scenario
 from planners.maps.scenario import Scenario
 from tui.app import InterceptApp
@@ -30,7 +31,7 @@ def test_move_key_plays_one_move(app: InterceptApp) -> None:
         await pilot.press("m")
         assert app.episode.moves == 1
         assert app.episode.robot != start
-        assert app.stepper.overlay.expanded  # the search was shown
+        assert app.playback.overlay.expanded  # the search was shown
 
     play(app, script)
 
@@ -40,7 +41,7 @@ def test_event_key_reveals_the_search_one_event_at_a_time(app: InterceptApp) -> 
         await pilot.press("s", "s", "s")
         assert app.episode.moves == 0
         assert app.episode.pending is not None
-        shown = app.stepper.overlay
+        shown = app.playback.overlay
         assert len(shown.open) + len(shown.expanded) > 0
 
     play(app, script)
@@ -60,7 +61,9 @@ def test_back_restores_the_previous_move(app: InterceptApp) -> None:
 
 def test_play_runs_on_the_timer_and_space_pauses(app: InterceptApp) -> None:
     async def script(pilot: Pilot) -> None:
-        await pilot.press("right_square_bracket", "right_square_bracket", "right_square_bracket")
+        app.playback.speed = SPEEDS.index(Speed(10, "move")) - 1
+        await pilot.press("right_square_bracket")  # one faster: 10 moves a second
+        assert app.playback.speed_label == "10 moves/s"
         await pilot.press("space")
         assert app.playing
         await pilot.pause(0.3)
@@ -173,8 +176,7 @@ def test_planner_exception_ends_the_episode_with_the_reason(tmp_path: Path) -> N
         "        raise RuntimeError('no plan today')\n"
         "        yield\n"
     )
-    scenario = builtin_scenario()
-    scenario.planner, scenario.planner_params = f"{plugin}:Boom", {}
+    scenario = builtin_scenario().with_planner(f"{plugin}:Boom")
     app = InterceptApp(scenario)
     async def script(pilot: Pilot) -> None:
         await pilot.press("m")
@@ -339,7 +341,7 @@ def test_hovering_a_searched_cell_shows_its_g_h_f(app: InterceptApp) -> None:
         await pilot.press("m")
         view = app.query_one(GridView)
         # The mouse points at a character; the readout is for its upper cell.
-        cell = next(c for c in sorted(app.stepper.overlay.g)
+        cell = next(c for c in sorted(app.playback.overlay.g)
                     if view.viewport.cell_at(*grid_position(app, c)) == c)
         await pilot.hover(GridView, offset=grid_position(app, cell))
         await pilot.pause()

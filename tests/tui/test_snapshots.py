@@ -21,7 +21,7 @@ def test_mid_search(snap_compare) -> None:
     app = InterceptApp(builtin_scenario())
 
     async def half_way(pilot: Pilot) -> None:
-        app.stepper.step_events(740)  # the first search, past its node limit: OUTER shows
+        app.playback.stepper.step_events(740)  # the first search, past its node limit: OUTER shows
         app._refresh_view()
         await pilot.pause()
 
@@ -33,7 +33,7 @@ def test_caught_screen(snap_compare) -> None:
 
     async def chase(pilot: Pilot) -> None:
         while not app.episode.finished:
-            app.stepper.step_move()
+            app.playback.stepper.step_move()
         await pilot.press("m")  # the key after the end changes nothing
 
     assert snap_compare(app, terminal_size=SIZE, run_before=chase)

@@ -10,10 +10,10 @@ import pygame
 
 from game.desktop.keys import Binding, dispatch
 from game.desktop.render import Scene
-from game.desktop.session import Session
 from game.desktop.viewport import Viewport
 from game.engine.episode import Episode
-from game.engine.overlay import Stepper
+from game.engine.playback import Playback
+from game.engine.session import Session
 from planners.maps.grid import Cell
 
 #: A panel line: its text and a style the panel turns into a colour.
@@ -78,19 +78,19 @@ class EpisodeMode(Mode):
         super().__init__(session, ui)
         self._setup: Hashable = None
         self._reported = False
-        self.stepper = self._new_stepper()
+        self.playback = self._new_playback()
 
     @abstractmethod
     def new_episode(self) -> Episode: ...
 
-    def _new_stepper(self) -> Stepper:
+    def _new_playback(self) -> Playback:
         self._setup = self.session.setup()
         self._reported = False
-        return Stepper(self.new_episode())
+        return Playback(self.new_episode())
 
     @property
     def episode(self) -> Episode:
-        return self.stepper.episode
+        return self.playback.episode
 
     def activate(self) -> None:
         if self._setup != self.session.setup():  # the world or the planner changed meanwhile
@@ -100,7 +100,7 @@ class EpisodeMode(Mode):
         """A fresh episode from the current world and planner; a planner that cannot be built
         (a bad parameter in a loaded scenario) is reported and the old episode kept."""
         try:
-            self.stepper = self._new_stepper()
+            self.playback = self._new_playback()
         except ValueError as error:
             self.ui.notify(str(error), error=True)
             return
@@ -119,17 +119,17 @@ class EpisodeMode(Mode):
         self.ui.notify(ending.reason, error=not ending.caught)
 
     def action_restart(self) -> None:
-        self.stepper.restart()
+        self.playback.restart()
         self._reported = False
         self.changed()
 
     def values_at(self, cell: Cell) -> tuple[float, float, float] | None:
-        return self.stepper.overlay.values_at(cell)
+        return self.playback.overlay.values_at(cell)
 
     def scene(self) -> Scene:
         episode = self.episode
         return Scene(
-            episode.world.grid, episode.robot, episode.target, self.stepper.overlay,
+            episode.world.grid, episode.robot, episode.target, self.playback.overlay,
             episode.trail("robot"), episode.trail("target"),
             version=(id(episode), episode.moves, episode.robot, episode.target),
         )

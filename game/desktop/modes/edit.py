@@ -12,8 +12,8 @@ import pygame
 from game.desktop.keys import Binding
 from game.desktop.modes.base import UI, Line, Mode
 from game.desktop.render import Scene
-from game.desktop.session import Session
 from game.engine.editor import WorldEditor
+from game.engine.session import Session
 from planners.maps.grid import Cell
 
 BRUSHES = (1, 2, 3, 5, 9, 15, 25, 51)
@@ -156,15 +156,14 @@ class EditMode(Mode):
         self.edited(f"{kind}: {detail}seed {self.seed}")
 
     def action_save(self) -> None:
-        path = self.editor.scenario.map_path
+        path = self.editor.map_path
         default = str(self.editor.recent[0]) if self.editor.recent else (path.name if path else "")
         self.ui.prompt(f"Save as ({SAVE_FORMATS})", default, self.save,
                        [str(p) for p in self.editor.recent])
 
     def save(self, path: str) -> None:
-        self.session.synced_scenario()
         try:
-            self.editor.save(path.strip())
+            self.session.save(path.strip())
         except (ValueError, OSError) as error:
             self.ui.notify(str(error), error=True)
             return
@@ -175,12 +174,10 @@ class EditMode(Mode):
 
     def load(self, path: str) -> None:
         try:
-            self.editor.load(path.strip())
+            self.session.load(path.strip())
         except (ValueError, OSError) as error:  # the current world stays
             self.ui.notify(str(error), error=True)
             return
-        if path.strip().lower().endswith(".toml"):
-            self.session.adopt_loaded_scenario()
         self.edited(f"loaded {path.strip()}")
 
     def action_resize(self) -> None:

@@ -39,7 +39,7 @@ class EvadeMode(EpisodeMode):
         assert isinstance(policy, Steered)
         if direction is not None:
             policy.press(direction)
-        self.stepper.step_move()
+        self.playback.step_move()
         self.changed()
 
     def action_wait(self) -> None:

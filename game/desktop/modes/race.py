@@ -10,13 +10,14 @@ import pygame
 from game.desktop.keys import ROBOT_KEYS, Binding, direction_of
 from game.desktop.modes.base import EpisodeMode, Line
 from game.desktop.render import Scene
-from game.desktop.session import ORACLE
 from game.engine.episode import Episode
 from planners.events import Emit
 from planners.maps.grid import Cell
 from planners.protocol import Planner, SearchSteps, immediate
 from planners.registry import create_planner, planner_names
 from planners.targets import Minimax
+
+ORACLE = "oracle"  # the optimum shown beside the player's result
 
 COMPARE_MOVE_FACTOR = 10  # the planner gets this many times the player's moves to catch
 
@@ -83,7 +84,7 @@ class RaceMode(EpisodeMode):
         player = episode.planner
         assert isinstance(player, HumanRobot)
         player.direction = direction
-        self.stepper.step_move()
+        self.playback.step_move()
         self.changed()
 
     def action_restart(self) -> None:

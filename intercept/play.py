@@ -7,10 +7,10 @@ import os
 import sys
 from pathlib import Path
 
-from game.desktop.session import Session
 from game.engine.episode import UI_TIME_LIMIT
 from game.engine.scores import ScoreBook
-from intercept.options import add_world_arguments, build_planner, scenario_from_args
+from game.engine.session import Session, build_planner
+from intercept.options import add_world_arguments, scenario_from_args
 
 MODES = ("edit", "watch", "evade", "race")
 #: SDL drivers that draw nowhere. SDL falls back to "offscreen" when it finds no display; only

@@ -9,8 +9,8 @@ from pathlib import Path
 import pytest
 
 from intercept.cli import build_parser
-from tui.command import read_lesson
-from tui.serve import build_server, server_command
+from intercept.serve import build_server, server_command
+from intercept.tui_command import read_lesson
 
 
 def test_serve_defaults_to_localhost_port_8000() -> None:

@@ -14,14 +14,14 @@ from typing import Any
 
 from textual_serve.server import Server
 
-from tui import command
+from intercept import tui_command
 
 DEFAULT_HOST = "127.0.0.1"
 DEFAULT_PORT = 8000
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
-    command.add_arguments(parser)
+    tui_command.add_arguments(parser)
     parser.add_argument("--host", default=DEFAULT_HOST, help="address to listen on (127.0.0.1)")
     parser.add_argument("--port", type=int, default=DEFAULT_PORT, help="port to listen on (8000)")
 
@@ -38,7 +38,7 @@ def _as_text(value: Any) -> str:
 def tui_arguments(args: argparse.Namespace) -> list[str]:
     """The ``intercept tui`` options that reproduce ``args`` (defaults left out)."""
     parser = argparse.ArgumentParser()
-    command.add_arguments(parser)
+    tui_command.add_arguments(parser)
     argv: list[str] = []
     for action in parser._actions:
         if not action.option_strings or action.dest == "help":

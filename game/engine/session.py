@@ -1,0 +1,216 @@
+"""The one owner of what is being played: a scenario turned into a planner, a target policy and
+an episode.
+
+Both front ends, ``intercept run``, ``bench`` and ``oracle`` build their episodes here, so the
+rules of that step (which clock, which move limit, which seed, which time limit) live in one
+place. A :class:`Session` adds what an interactive front end needs on top: the world being
+edited, the planner chosen so far (with the parameters set for each planner, kept when the
+user switches away and back) and the best scores. No pygame, no Textual.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Hashable
+from dataclasses import replace
+from pathlib import Path
+from typing import Any
+
+from game.engine.editor import WorldEditor
+from game.engine.episode import UI_TIME_LIMIT, Episode, make_clock
+from game.engine.scores import ScoreBook, map_key
+from planners.maps.scenario import Scenario
+from planners.maps.world import World
+from planners.protocol import Planner
+from planners.registry import (
+    convert_parameter,
+    create_planner,
+    planner_class,
+    planner_names,
+    planner_parameters,
+)
+from planners.targets import TargetPolicy, create_policy
+
+PlannerFactory = Callable[..., Planner]
+#: Planners a user does not switch to by cycling (the oracle is a yardstick, not a chaser).
+NOT_CYCLED = ("oracle",)
+
+
+def build_planner(scenario: Scenario, make_planner: PlannerFactory = create_planner) -> Planner:
+    """The scenario's planner; a bad name or parameter raises PlannerError."""
+    return make_planner(scenario.planner, **scenario.planner_params)
+
+
+def build_policy(scenario: Scenario) -> TargetPolicy:
+    """The scenario's target policy; a bad name or parameter raises ValueError."""
+    return create_policy(scenario.target_policy, **scenario.policy_params)
+
+
+def build_episode(
+    scenario: Scenario,
+    *,
+    planner: Planner | None = None,
+    policy: TargetPolicy | None = None,
+    rewindable: bool = True,
+    time_limit: float | None = None,
+) -> Episode:
+    """An episode of the scenario by the course protocol: its world, clock, move limit and
+    seed. Headless runs pass ``rewindable=False`` (no snapshots for a UI to rewind to)."""
+    return Episode(
+        scenario.world,
+        planner if planner is not None else build_planner(scenario),
+        policy if policy is not None else build_policy(scenario),
+        clock=make_clock(scenario.clock),
+        max_moves=scenario.max_moves,
+        seed=scenario.seed,
+        rewindable=rewindable,
+        time_limit=time_limit,
+    )
+
+
+class Session:
+    """A front end's scenario: the world under edit plus the planner and target chosen.
+
+    The world has a version that goes up with every edit, so a mode notices a changed world the
+    next time it looks and restarts its episode from it.
+    """
+
+    def __init__(
+        self,
+        scenario: Scenario,
+        scores: ScoreBook | None = None,
+        make_planner: PlannerFactory = create_planner,
+        time_limit: float | None = UI_TIME_LIMIT,
+    ) -> None:
+        self.editor = WorldEditor(scenario.world, scenario.map_path)
+        self.scores = scores
+        self.make_planner = make_planner
+        self.time_limit = time_limit
+        self._chosen = scenario  # its world is the editor's starting point, not kept in step
+        self._params_by_planner: dict[str, dict[str, Any]] = {
+            scenario.planner: dict(scenario.planner_params)
+        }
+        self.world_version = 0
+        self._world: World | None = None
+
+    # -- the scenario as a value -------------------------------------------------------------
+
+    @property
+    def scenario(self) -> Scenario:
+        """What is played now: the chosen planner and target on the edited world."""
+        return replace(self._chosen, world=self.world(), map_path=self.editor.map_path)
+
+    @property
+    def planner_name(self) -> str:
+        return self._chosen.planner
+
+    @property
+    def planner_params(self) -> dict[str, Any]:
+        return dict(self._chosen.planner_params)
+
+    @property
+    def target_policy(self) -> str:
+        return self._chosen.target_policy
+
+    def setup(self) -> Hashable:
+        """What an episode is built from; when it changes, the front ends restart theirs."""
+        chosen = self._chosen
+        return (self.world_version, chosen.planner, repr(sorted(chosen.planner_params.items())),
+                chosen.target_policy, repr(sorted(chosen.policy_params.items())))
+
+    # -- the world ---------------------------------------------------------------------------
+
+    def world_edited(self) -> None:
+        """Call after any change to the editor's world."""
+        self.world_version += 1
+        self._world = None
+
+    def world(self) -> World:
+        """The edited world as a value (built once per version: big grids are costly to copy)."""
+        if self._world is None:
+            self._world = self.editor.world()
+        return self._world
+
+    def load(self, path: str | Path) -> None:
+        """Load a map (the planner stays) or a scenario (its planner and target are taken)."""
+        loaded = self.editor.load(path)
+        if loaded is not None:
+            self._chosen = loaded
+            self._params_by_planner[loaded.planner] = dict(loaded.planner_params)
+        self.world_edited()
+
+    def save(self, path: str | Path) -> None:
+        """Save the map, or the whole scenario for ``.toml``."""
+        self.editor.save(path, self.scenario)
+
+    @property
+    def map_name(self) -> str:
+        path = self.editor.map_path
+        return path.name if path is not None else "built-in"
+
+    def score_key(self) -> str:
+        return map_key(self.map_name, self.editor.blocked)
+
+    # -- choosing the planner and the target ---------------------------------------------------
+
+    def choose(
+        self,
+        planner: str | None = None,
+        params: dict[str, Any] | None = None,
+        policy: str | None = None,
+        policy_params: dict[str, Any] | None = None,
+    ) -> None:
+        """Change the planner, its parameters or the target policy. Everything is built once
+        first, so a bad name or value raises (PlannerError, ValueError) and changes nothing.
+
+        A planner chosen again gets back the parameters it had (``params`` updates them)."""
+        name = planner if planner is not None else self._chosen.planner
+        remembered = self._params_by_planner.get(name, {})
+        cls = planner_class(name)
+        merged = {**remembered, **(params or {})}
+        converted = {key: convert_parameter(cls, key, value) for key, value in merged.items()}
+        policy_name = policy if policy is not None else self._chosen.target_policy
+        if policy_params is None:  # the scenario's own policy keeps its settings (a script)
+            same = policy_name == self._chosen.target_policy
+            policy_params = self._chosen.policy_params if same else {}
+        candidate = replace(self._chosen, planner=name, planner_params=converted,
+                            target_policy=policy_name, policy_params=policy_params)
+        build_planner(candidate, self.make_planner)
+        build_policy(candidate)
+        self._chosen = candidate
+        self._params_by_planner[name] = converted
+
+    def choices(self) -> list[str]:
+        """Planners a user can cycle through."""
+        return [name for name in planner_names() if name not in NOT_CYCLED]
+
+    def next_planner(self, step: int = 1) -> None:
+        names = self.choices()
+        index = names.index(self.planner_name) if self.planner_name in names else -1
+        self.choose(planner=names[(index + step) % len(names)])
+
+    def node_limit(self) -> int | None:
+        """The planner's n, if it has one."""
+        defaults = {p.name: p.default for p in planner_parameters(planner_class(self.planner_name))}
+        if "n" not in defaults:
+            return None
+        return int(self._chosen.planner_params.get("n", defaults["n"]))
+
+    def set_node_limit(self, n: int) -> None:
+        self.choose(params={"n": max(1, n)})
+
+    # -- episodes ----------------------------------------------------------------------------
+
+    def planner(self) -> Planner:
+        return build_planner(self._chosen, self.make_planner)
+
+    def policy(self) -> TargetPolicy:
+        return build_policy(self._chosen)
+
+    def episode(self, planner: Planner | None = None, policy: TargetPolicy | None = None,
+                max_moves: int | None = None) -> Episode:
+        """A fresh episode on the edited world (the planner and target chosen, unless given)."""
+        scenario = self.scenario
+        if max_moves is not None:
+            scenario = replace(scenario, max_moves=max_moves)
+        return build_episode(scenario, planner=planner or self.planner(),
+                             policy=policy or self.policy(), time_limit=self.time_limit)

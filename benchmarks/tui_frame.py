@@ -21,7 +21,7 @@ from planners.maps.grid import Grid
 from planners.maps.world import World
 from planners.registry import create_planner
 from planners.targets import create_policy
-from tui.render import Scene, render_scene
+from tui.render import TerminalScene, render_scene
 from tui.viewport import Viewport
 
 MAP7 = Path("/work/shared/maps/ece276b/map7.txt.gz")
@@ -40,7 +40,7 @@ def time_frames(stepper: Stepper, view: Viewport, repeats: int) -> list[float]:
     times = []
     for _ in range(repeats):
         stepper.step_events(50)
-        scene = Scene(episode.world.grid, episode.robot, episode.target, stepper.overlay,
+        scene = TerminalScene(episode.world.grid, episode.robot, episode.target, stepper.overlay,
                       episode.trail("robot"), episode.trail("target"))
         started = time.perf_counter()
         render_scene(scene, view)

@@ -14,6 +14,7 @@ from contextlib import contextmanager
 
 from intercept.benchreport import Row, build_rows, csv_text, headers, markdown
 from intercept.benchrun import EpisodeTask, OracleTask, run_episode, run_oracle, run_tasks
+from intercept.options import OptionError
 from intercept.suite_options import (
     add_run_arguments,
     add_suite_arguments,
@@ -42,7 +43,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 
 def run(args: argparse.Namespace) -> int:
     if args.figures and args.out is None:
-        raise ValueError("--figures needs --out DIR")
+        raise OptionError("--figures needs --out DIR")
     check_positive(args, "max_moves", "oracle_states", "oracle_seconds", "time_budget")
     planners = [name.strip() for name in args.planners.split(",") if name.strip()]
     for name in planners:

@@ -7,7 +7,7 @@ import io
 from dataclasses import dataclass
 
 from intercept.benchrun import EpisodeResult, OracleSummary
-from intercept.suites import Scene
+from intercept.suites import BenchScene
 
 #: (CSV / Markdown header, Row attribute)
 COLUMNS: tuple[tuple[str, str], ...] = (
@@ -50,7 +50,7 @@ class Row:
 
 
 def build_rows(
-    scenes: list[Scene],
+    scenes: list[BenchScene],
     results: list[EpisodeResult],
     optima: dict[str, OracleSummary],
 ) -> list[Row]:

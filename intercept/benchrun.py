@@ -16,13 +16,14 @@ from dataclasses import asdict, dataclass, field, replace
 from pathlib import Path
 from typing import Any, TypeVar
 
-from game.engine.episode import Episode, make_clock
+from game.engine.session import build_episode
 from game.engine.stats import EpisodeStats
-from intercept.suites import Scene
+from intercept.options import OptionError
+from intercept.suites import BenchScene
 from planners.course_rules import MOVE_LIMIT
+from planners.maps.scenario import Scenario
 from planners.maps.world import WorldError
-from planners.registry import create_planner, warm_up
-from planners.targets import Minimax
+from planners.registry import warm_up
 
 T = TypeVar("T")
 R = TypeVar("R")
@@ -32,7 +33,7 @@ R = TypeVar("R")
 class EpisodeTask:
     """One planner on one scene against the minimax target."""
 
-    scene: Scene
+    scene: BenchScene
     planner: str
     params: dict[str, Any] = field(default_factory=dict)
     clock: str = "logical"
@@ -58,7 +59,7 @@ class EpisodeResult(EpisodeStats):
 
 @dataclass(frozen=True)
 class OracleTask:
-    scene: Scene
+    scene: BenchScene
     max_states: int
     max_seconds: float
 
@@ -107,9 +108,9 @@ def run_episode(task: EpisodeTask) -> EpisodeResult:
         return EpisodeResult.of_task(task, unplayable, 0.0)
     warm_up(task.planner, **task.params)  # imports and compiled kernels before the baseline
     memory = _Memory()
-    planner = create_planner(task.planner, **task.params)
-    episode = Episode(world, planner, Minimax(), clock=make_clock(task.clock),
-                      max_moves=task.max_moves, rewindable=False)
+    scenario = Scenario(world, task.planner, task.params, clock=task.clock,
+                        max_moves=task.max_moves)
+    episode = build_episode(scenario, rewindable=False)
     started = time.perf_counter()
     reason = None
     while not episode.finished:
@@ -152,7 +153,7 @@ def run_tasks(
 ) -> list[R]:
     """``function`` over ``tasks``, each in a fresh process, at most ``workers`` at a time."""
     if workers < 1:
-        raise ValueError(f"--workers must be at least 1, got {workers}")
+        raise OptionError(f"--workers must be at least 1, got {workers}")
     context = multiprocessing.get_context("spawn")
     with ProcessPoolExecutor(workers, mp_context=context, max_tasks_per_child=1) as pool:
         futures = [pool.submit(function, task) for task in tasks]

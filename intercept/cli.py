@@ -1,7 +1,9 @@
 """``intercept``: one entry point, one module per subcommand, each imported only when used.
 
 A subcommand module defines ``add_arguments(parser)`` and ``run(args) -> int``. Errors the user
-can fix (a bad map, an unknown planner, a start on an obstacle) print one line and exit 2.
+can fix (a bad map, an unknown planner, a start on an obstacle: the project's InterceptError, and
+OSError) print one line and exit 2; ``--debug`` shows their traceback too. Any other exception is
+a bug in Intercept and keeps its traceback.
 """
 
 from __future__ import annotations
@@ -9,6 +11,8 @@ from __future__ import annotations
 import argparse
 import importlib
 import sys
+
+from planners.errors import InterceptError
 
 #: name -> (module, one-line help). Loading is lazy so ``intercept run`` never imports pygame.
 COMMANDS: dict[str, tuple[str, str]] = {
@@ -23,7 +27,7 @@ COMMANDS: dict[str, tuple[str, str]] = {
     "convert": ("intercept.convert", "convert a map between formats"),
 }
 
-USER_ERRORS = (ValueError, OSError)
+USER_ERRORS = (InterceptError, OSError)
 
 
 def build_parser(command: str) -> argparse.ArgumentParser:
@@ -31,6 +35,8 @@ def build_parser(command: str) -> argparse.ArgumentParser:
     module = importlib.import_module(module_name)
     parser = argparse.ArgumentParser(prog=f"intercept {command}", description=help_text)
     module.add_arguments(parser)
+    parser.add_argument("--debug", action="store_true",
+                        help="show tracebacks: of an error, and of a planner that raised")
     parser.set_defaults(handler=module.run)
     return parser
 
@@ -61,5 +67,7 @@ def main(argv: list[str] | None = None) -> int:
         print("intercept: interrupted", file=sys.stderr)
         return 130
     except USER_ERRORS as error:
+        if args.debug:
+            raise
         print(f"intercept {command}: error: {error}", file=sys.stderr)
         return 2

@@ -10,15 +10,13 @@ import argparse
 import json
 from pathlib import Path
 
-from game.engine.episode import Episode
-from intercept.options import add_world_arguments, scenario_from_args
+from game.engine.session import build_episode
+from intercept.options import OptionError, add_world_arguments, scenario_from_args
 from planners.course_rules import MOVE_LIMIT
 from planners.maps.atomic import write_atomically
 from planners.maps.grid import Cell
-from planners.maps.world import World
+from planners.maps.scenario import Scenario
 from planners.oracle import GAVE_UP, OracleResult, solve
-from planners.registry import create_planner
-from planners.targets import Minimax
 
 UPPER_BOUND_PLANNER = "limited-astar"
 
@@ -40,12 +38,13 @@ def run(args: argparse.Namespace) -> int:
     for name in ("max_states", "max_seconds"):
         value = getattr(args, name)
         if value is not None and value <= 0:
-            raise ValueError(f"--{name.replace('_', '-')} must be positive, got {value}")
-    world = scenario_from_args(args).world
+            raise OptionError(f"--{name.replace('_', '-')} must be positive, got {value}")
+    scenario = scenario_from_args(args)
+    world = scenario.world
     result = solve(world.grid, world.robot, world.target, args.max_states, args.max_seconds)
     upper = result.upper_bound
     if result.status == GAVE_UP and args.upper_bound_moves > 0:
-        upper = episode_upper_bound(world, args.upper_bound_moves)
+        upper = episode_upper_bound(scenario, args.upper_bound_moves)
     if args.path_out is not None:
         text = "".join(f"{x},{y}\n" for x, y in result.robot_path)
         write_atomically(args.path_out, text.encode("ascii"))
@@ -66,10 +65,11 @@ def run(args: argparse.Namespace) -> int:
     return 0
 
 
-def episode_upper_bound(world: World, max_moves: int) -> int | None:
-    """Moves the upper-bound planner takes to catch (None if it does not within max_moves)."""
-    episode = Episode(world, create_planner(UPPER_BOUND_PLANNER), Minimax(), max_moves=max_moves,
-                      rewindable=False)
+def episode_upper_bound(scenario: Scenario, max_moves: int) -> int | None:
+    """Moves the upper-bound planner takes against the minimax target on the scenario's world,
+    by the logical clock (None if it does not catch within max_moves)."""
+    bound = Scenario(scenario.world, UPPER_BOUND_PLANNER, max_moves=max_moves)
+    episode = build_episode(bound, rewindable=False)
     ending = episode.run()
     return episode.moves if ending.caught else None
 

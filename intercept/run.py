@@ -39,6 +39,8 @@ def run(args: argparse.Namespace) -> int:
     with episode_progress(episode, enabled=not args.json and sys.stderr.isatty()) as on_round:
         episode.run(on_round)
     stats = EpisodeStats.of(episode)
+    if args.debug and episode.ending is not None and episode.ending.traceback:
+        print(episode.ending.traceback, file=sys.stderr, end="")
     if args.plot is not None:
         from intercept.plots import plot_episode
 

@@ -15,6 +15,7 @@ from typing import Any
 from textual_serve.server import Server
 
 from intercept import tui_command
+from intercept.options import OptionError
 
 DEFAULT_HOST = "127.0.0.1"
 DEFAULT_PORT = 8000
@@ -68,7 +69,7 @@ def build_server(args: argparse.Namespace) -> Server:
 
 def run(args: argparse.Namespace) -> int:
     if args.lesson is not None and not Path(args.lesson).is_file():
-        raise ValueError(f"lesson file {args.lesson} does not exist")
+        raise OptionError(f"lesson file {args.lesson} does not exist")
     print(f"Serving Intercept on http://{args.host}:{args.port} (Ctrl+C stops)")
     build_server(args).serve()
     return 0

@@ -7,7 +7,7 @@ import argparse
 from pathlib import Path
 
 from intercept.suites import (
-    Scene,
+    BenchScene,
     SuiteError,
     course_scenes,
     movingai_scenes,
@@ -56,7 +56,7 @@ def check_positive(args: argparse.Namespace, *names: str) -> None:
             raise SuiteError(f"--{name.replace('_', '-')} must be positive, got {value}")
 
 
-def scenes_from_args(args: argparse.Namespace) -> list[Scene]:
+def scenes_from_args(args: argparse.Namespace) -> list[BenchScene]:
     names = [name.strip() for name in args.scenes.split(",")] if args.scenes else None
     if args.suite == "course":
         if args.maps is not None and len(args.maps) != 1:

@@ -1,7 +1,7 @@
 """Benchmark scenes: the course's 11 (from SCENES.md), seeded random maps, Moving AI maps.
 
-A :class:`Scene` is small and picklable (a map path or a generated array, two starts), so worker
-processes load maps themselves. Nothing here prints.
+A :class:`BenchScene` is small and picklable (a map path or a generated array, two starts), so
+worker processes load maps themselves. Nothing here prints.
 """
 
 from __future__ import annotations
@@ -33,7 +33,7 @@ class SuiteError(InterceptError):
 
 
 @dataclass(frozen=True)
-class Scene:
+class BenchScene:
     """One benchmark world. ``blocked`` holds a generated map; otherwise ``map_path`` is read."""
 
     name: str
@@ -55,7 +55,9 @@ def _grid(path: Path) -> Grid:
     return Grid(read_map(path))
 
 
-def course_scenes(directory: Path | None = None, names: list[str] | None = None) -> list[Scene]:
+def course_scenes(
+    directory: Path | None = None, names: list[str] | None = None
+) -> list[BenchScene]:
     """The scenes listed in SCENES.md of the course map directory, optionally only ``names``."""
     directory = COURSE_MAPS if directory is None else directory
     listing = directory / "SCENES.md"
@@ -67,7 +69,7 @@ def course_scenes(directory: Path | None = None, names: list[str] | None = None)
         if row is None:
             continue
         paper = row["paper"]
-        scenes.append(Scene(
+        scenes.append(BenchScene(
             name=row["scene"],
             robot=(int(row["rx"]), int(row["ry"])),
             target=(int(row["tx"]), int(row["ty"])),
@@ -79,7 +81,7 @@ def course_scenes(directory: Path | None = None, names: list[str] | None = None)
     return select(scenes, names)
 
 
-def select(scenes: list[Scene], names: list[str] | None) -> list[Scene]:
+def select(scenes: list[BenchScene], names: list[str] | None) -> list[BenchScene]:
     """The scenes named (in the order given), or all of them."""
     if not names:
         return scenes
@@ -90,7 +92,9 @@ def select(scenes: list[Scene], names: list[str] | None) -> list[Scene]:
     return [by_name[name] for name in names]
 
 
-def random_scenes(width: int, height: int, density: float, count: int, seed: int) -> list[Scene]:
+def random_scenes(
+    width: int, height: int, density: float, count: int, seed: int
+) -> list[BenchScene]:
     """``count`` random maps (each cell blocked with probability ``density``), seeded, with
     robot and target starts drawn from the same connected free region."""
     if width < 2 or height < 2:
@@ -105,11 +109,11 @@ def random_scenes(width: int, height: int, density: float, count: int, seed: int
         blocked = rng.random((width, height)) < density
         starts = start_pair(Grid(blocked), rng)
         if starts is not None:
-            scenes.append(Scene(f"random{len(scenes)}", *starts, blocked=blocked))
+            scenes.append(BenchScene(f"random{len(scenes)}", *starts, blocked=blocked))
     return scenes
 
 
-def movingai_scenes(paths: list[Path], per_map: int, seed: int) -> list[Scene]:
+def movingai_scenes(paths: list[Path], per_map: int, seed: int) -> list[BenchScene]:
     """``per_map`` seeded start pairs on each Moving AI map, each pair in one connected region."""
     if not paths:
         raise SuiteError("the movingai suite needs map files: --maps FILE [FILE ...]")
@@ -121,7 +125,7 @@ def movingai_scenes(paths: list[Path], per_map: int, seed: int) -> list[Scene]:
             starts = start_pair(grid, rng)
             if starts is None:
                 raise SuiteError(f"{path}: no free region with two cells")
-            scenes.append(Scene(f"{path.stem}-{number}", *starts, map_path=path))
+            scenes.append(BenchScene(f"{path.stem}-{number}", *starts, map_path=path))
     return scenes
 
 

@@ -11,6 +11,7 @@ from pathlib import Path
 
 from intercept.bench import progress
 from intercept.benchrun import EpisodeResult, EpisodeTask, run_episode, run_tasks
+from intercept.options import OptionError
 from intercept.plots import pyplot, save_figure
 from intercept.suite_options import (
     add_run_arguments,
@@ -37,7 +38,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 def run(args: argparse.Namespace) -> int:
     check_positive(args, "max_moves", "time_budget")
     if args.out is None:
-        raise ValueError("sweep needs --out DIR for its CSV and plot")
+        raise OptionError("sweep needs --out DIR for its CSV and plot")
     cls = planner_class(args.planner)
     values = [convert_parameter(cls, args.param, text) for text in args.values.split(",")]
     scenes = scenes_from_args(args)

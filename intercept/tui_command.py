@@ -5,7 +5,7 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
-from intercept.options import add_world_arguments, scenario_from_args
+from intercept.options import OptionError, add_world_arguments, scenario_from_args
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
@@ -20,7 +20,7 @@ def read_lesson(path: Path | None) -> str | None:
     try:
         return path.read_text(encoding="utf-8")
     except (OSError, UnicodeDecodeError) as error:
-        raise ValueError(f"cannot read lesson {path}: {error}") from None
+        raise OptionError(f"cannot read lesson {path}: {error}") from None
 
 
 def run(args: argparse.Namespace) -> int:

@@ -14,6 +14,7 @@ from typing import Any, ClassVar
 
 import numpy as np
 
+from planners.errors import InterceptError
 from planners.maps.grid import ROBOT_STEPS, Cell, Grid
 
 
@@ -170,8 +171,15 @@ POLICIES: dict[str, Callable[..., TargetPolicy]] = {
 }
 
 
+class PolicyError(InterceptError):
+    """A target policy name or setting that cannot be used; the message says why."""
+
+
 def create_policy(name: str, **params: Any) -> TargetPolicy:
-    """A target policy by name; raises ValueError naming the choices."""
+    """A target policy by name; raises PolicyError naming the choices or the bad setting."""
     if name not in POLICIES:
-        raise ValueError(f"unknown target policy {name!r}; choose one of {', '.join(POLICIES)}")
-    return POLICIES[name](**params)
+        raise PolicyError(f"unknown target policy {name!r}; choose one of {', '.join(POLICIES)}")
+    try:
+        return POLICIES[name](**params)
+    except (TypeError, ValueError) as error:
+        raise PolicyError(f"target policy {name!r}: {error}") from None

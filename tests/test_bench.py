@@ -11,7 +11,7 @@ import pytest
 from intercept.benchreport import COLUMNS
 from intercept.benchrun import EpisodeTask, run_episode
 from intercept.cli import main
-from intercept.suites import Scene, SuiteError, course_scenes, random_scenes, reachable
+from intercept.suites import BenchScene, SuiteError, course_scenes, random_scenes, reachable
 from planners.maps.grid import Grid
 
 RANDOM = ["--suite", "random", "--size", "7x6", "--count", "2", "--seed", "3"]
@@ -65,7 +65,7 @@ def test_course_suite_columns(tmp_path: Path, course_maps: Path) -> None:
 def test_course_scenes_come_from_scenes_md(course_maps: Path) -> None:
     scenes = course_scenes(course_maps)
     assert len(scenes) == 11
-    assert scenes[0] == Scene("map0", (0, 2), (5, 3), course_maps / "map0.txt.gz", None, 4)
+    assert scenes[0] == BenchScene("map0", (0, 2), (5, 3), course_maps / "map0.txt.gz", None, 4)
     assert {s.name: s.paper_moves for s in scenes}["map7"] is None
 
 
@@ -100,7 +100,7 @@ def test_time_budget_ends_an_episode_as_given_up() -> None:
     # A wall splits the map: no robot ever catches, so only the budget ends the run early.
     blocked = np.zeros((9, 9), dtype=bool)
     blocked[4, :] = True
-    scene = Scene("wall", (0, 0), (8, 0), blocked=blocked)
+    scene = BenchScene("wall", (0, 0), (8, 0), blocked=blocked)
     result = run_episode(EpisodeTask(scene, "greedy", time_budget=0.05))
     assert not result.caught and result.reason.startswith("gave up after")
 
@@ -116,7 +116,7 @@ def test_bad_options_are_one_line_errors(capsys: pytest.CaptureFixture[str]) -> 
 def test_an_unplayable_scene_is_a_row_not_a_crash() -> None:
     blocked = np.zeros((5, 5), dtype=bool)
     blocked[0, 0] = True
-    scene = Scene("walled", (0, 0), (4, 4), blocked=blocked)
+    scene = BenchScene("walled", (0, 0), (4, 4), blocked=blocked)
     result = run_episode(EpisodeTask(scene, "greedy"))
     assert not result.caught and result.moves == 0
     assert result.reason == "scene not playable: robot start (0, 0) is on an obstacle"

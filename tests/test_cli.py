@@ -55,3 +55,30 @@ def test_course_scene_by_the_cli(course_maps, capsys):
     assert main(["run", "--map", str(course_maps / "map4.txt.gz"), "--robot", "0,0",
                  "--target", "5,6", "--json"]) == 0
     assert json.loads(capsys.readouterr().out)["moves"] == 9
+
+
+def test_a_bug_keeps_its_traceback_and_debug_shows_a_planners(tmp_path):
+    """Only the project's own errors are one line; a failing planner's traceback needs --debug."""
+    plugin = tmp_path / "broken.py"
+    plugin.write_text("from planners.protocol import Planner\n"
+                      "class Broken(Planner):\n"
+                      "    def plan(self, robot, target, emit):\n"
+                      "        yield\n"
+                      "        return 1 / 0\n")
+    args = [sys.executable, "-m", "intercept", "run", "--map", str(write_map(tmp_path)),
+            "--robot", "0,2", "--target", "5,3", "--planner", f"{plugin}:Broken"]
+    quiet = subprocess.run(args, cwd=tmp_path, capture_output=True, text=True,
+                           env={"PYTHONPATH": str(ROOT)})
+    assert "ZeroDivisionError" in quiet.stdout and "Traceback" not in quiet.stderr
+    loud = subprocess.run([*args, "--debug"], cwd=tmp_path, capture_output=True, text=True,
+                          env={"PYTHONPATH": str(ROOT)})
+    assert "Traceback" in loud.stderr and "return 1 / 0" in loud.stderr
+
+
+def test_an_internal_error_is_not_dressed_up_as_bad_input(monkeypatch, tmp_path):
+    def bug(args):
+        raise KeyError("a bug in Intercept")
+
+    monkeypatch.setattr("intercept.run.run", bug)
+    with pytest.raises(KeyError):
+        main(["run", "--map", str(write_map(tmp_path)), "--robot", "0,2", "--target", "5,3"])

@@ -62,6 +62,16 @@ def test_a_planner_exception_ends_the_episode_with_its_reason():
     episode = Episode(world(), Scripted_Robot([(1, 0)], fail_at=2), Stationary())
     ending = episode.run()
     assert ending.reason == "planner raised RuntimeError: planner broke" and episode.moves == 1
+    assert "Traceback" in ending.traceback and "in plan" in ending.traceback  # for --debug
+
+
+def test_an_episode_that_ends_on_its_first_move_can_be_restarted():
+    episode = Episode(world(), Scripted_Robot([(1, 0)], fail_at=1), Stationary())
+    assert not episode.run().caught and episode.moves == 0
+    episode.restart()
+    assert episode.ending is None
+    episode.planner.fail_at = None  # the restarted planner was reset: it plans from scratch
+    assert episode.play_round() is not None and episode.moves == 1
 
 
 def test_move_limit():

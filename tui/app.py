@@ -28,7 +28,7 @@ from planners.targets import Steered
 from tui.grid_view import GridView
 from tui.palette_commands import InterceptCommands
 from tui.panels import Legend, SettingsPanel, StatsPanel, planner_explanation
-from tui.render import Scene
+from tui.render import TerminalScene
 from tui.screens import ConfirmQuitScreen, HelpScreen, PathScreen
 
 TICKS_PER_SECOND = 20
@@ -141,13 +141,13 @@ class InterceptApp(App[None]):
 
     # -- drawing -------------------------------------------------------------------------
 
-    def _scene(self) -> Scene:
+    def _scene(self) -> TerminalScene:
         episode = self.episode
         if self.mode == "edit":  # the world being edited: its starts, no search
             world = episode.world
-            return Scene(world.grid, world.robot, world.target, cursor=self.cursor)
-        return Scene(episode.world.grid, episode.robot, episode.target, self.playback.overlay,
-                     episode.trail("robot"), episode.trail("target"))
+            return TerminalScene(world.grid, world.robot, world.target, cursor=self.cursor)
+        return TerminalScene(episode.world.grid, episode.robot, episode.target,
+                             self.playback.overlay, episode.trail("robot"), episode.trail("target"))
 
     def _refresh_view(self) -> None:
         self.query_one(GridView).show(self._scene())

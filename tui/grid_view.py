@@ -1,8 +1,9 @@
 """The grid widget: a viewport over the world, drawn with the Line API from numpy arrays.
 
-It keeps only view state (origin, zoom, following) and the Strips of the last frame; the world it
-draws arrives as a :class:`~tui.render.Scene` through :meth:`GridView.show`. Mouse presses and
-drags on cells go up as messages; what they mean (painting, nothing) is the app's business.
+It keeps only view state (origin, zoom, following) and the Strips of the last frame; the world
+it draws arrives as a :class:`~tui.render.TerminalScene` through :meth:`GridView.show`. Mouse
+presses and drags on cells go up as messages; what they mean (painting, nothing) is the app's
+business.
 """
 
 from __future__ import annotations
@@ -14,7 +15,7 @@ from textual.strip import Strip
 from textual.widget import Widget
 
 from planners.maps.grid import Cell
-from tui.render import Scene, palette_for, render_scene
+from tui.render import TerminalScene, palette_for, render_scene
 from tui.viewport import ZOOMS, Viewport
 
 PAN_STEP = 4
@@ -62,14 +63,14 @@ class GridView(Widget, can_focus=True):
         super().__init__(id=id)
         self.viewport = Viewport()
         self.following = True
-        self.scene: Scene | None = None
+        self.scene: TerminalScene | None = None
         self._strips: list[Strip] | None = None
         self._painting = False
         self._pan_from: tuple[int, int] | None = None
 
     # -- drawing ---------------------------------------------------------------------------
 
-    def show(self, scene: Scene) -> None:
+    def show(self, scene: TerminalScene) -> None:
         """Draw a new scene (follows the robot if following)."""
         first = self.scene is None
         self.scene = scene

@@ -16,7 +16,8 @@ from textual.containers import Vertical
 from textual.message import Message
 from textual.widgets import Input, Label, Select, Static
 
-from game.engine.layers import LEGEND, Layer
+from game.engine.layers import Layer
+from game.engine.palette import palette as project_palette
 from game.engine.playback import Stepper
 from planners.protocol import Planner
 from planners.registry import planner_class, planner_names, planner_parameters
@@ -165,10 +166,11 @@ class StatsPanel(Static):
 
 
 def legend_text(palette: str) -> Text:
+    """The legend of the project's palette, topmost layer first."""
     text = Text()
-    for layer in reversed(Layer):
+    for layer, line in reversed(project_palette().legend()):
         text.append("██", style=paint_colour(palette, layer + 1))
-        text.append(f" {LEGEND[layer]}\n")
+        text.append(f" {line}\n")
     text.rstrip()
     return text
 
@@ -190,6 +192,7 @@ def planner_explanation(planner: type[Planner]) -> str:
         return text.replace("*", r"\*")
 
     doc = plain(inspect.cleandoc(planner.__doc__ or ""))
+    word = {layer: look.word for layer, look in project_palette().looks.items()}
     params = ", ".join(f"`{p.name}` = {p.default}" for p in planner_parameters(planner))
     return "\n\n".join(part for part in (
         f"# {planner.name}",
@@ -197,9 +200,11 @@ def planner_explanation(planner: type[Planner]) -> str:
         doc,
         f"Parameters: {params}." if params else "",
         "## Reading the picture",
-        "Before every move the robot searches towards the target. Green cells are **OPEN** "
-        "(generated, waiting to be expanded), blue cells are **EXPANDED**, purple cells are "
-        "**OUTER** (generated after the node limit was reached). The orange cell is the chosen "
-        "frontier node and the yellow line the path the robot will follow. Press `s` to reveal "
-        "one search event, `m` for a whole move, `b` to go back.",
+        "Before every move the robot searches towards the target. "
+        f"{word[Layer.OPEN].capitalize()} cells are **OPEN** (generated, waiting to be "
+        f"expanded), {word[Layer.EXPANDED]} cells are "
+        f"**EXPANDED**, {word[Layer.OUTER]} cells are **OUTER** (generated after the node limit "
+        f"was reached). The {word[Layer.FRONTIER]} cell is the chosen frontier node and the "
+        f"{word[Layer.PATH]} line the path the robot will follow. Press `s` to reveal one search "
+        "event, `m` for a whole move, `b` to go back.",
     ) if part)

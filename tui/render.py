@@ -16,7 +16,9 @@ from rich.style import Style
 from textual.strip import Strip
 
 from game.engine.layers import Layer, layer_codes_window
-from game.engine.scene import Scene as BaseScene
+from game.engine.palette import Theme
+from game.engine.palette import palette as project_palette
+from game.engine.scene import Scene
 from planners.maps.grid import Cell
 from tui.viewport import Viewport
 
@@ -24,20 +26,15 @@ HALF_BLOCK = "▀"
 VOID = 0
 CURSOR = len(Layer) + 1
 
-#: Colours per Layer, for dark and light themes; "void" is outside the map.
+def _hex_colours(theme: Theme) -> dict[str, str]:
+    colours = {layer.name: theme.hex(rgb) for layer, rgb in theme.layers.items()}
+    return colours | {mark: theme.hex(rgb) for mark, rgb in theme.marks.items()}
+
+
+#: Colours per Layer name (and mark: "void" is outside the map) for the dark and light themes,
+#: from the project's one palette.
 PALETTES: dict[str, dict[str, str]] = {
-    "dark": {
-        "void": "#101418", "FREE": "#2b3038", "OBSTACLE": "#c8ccd4", "OPEN": "#2f7d4f",
-        "OUTER": "#8a5a9e", "EXPANDED": "#3d6fa8", "TARGET_TRAIL": "#8a4b36",
-        "ROBOT_TRAIL": "#2f8a8a", "PATH": "#e8c547", "FRONTIER": "#ff8c1a",
-        "TARGET": "#ff3b3b", "ROBOT": "#33d6ff", "cursor": "#ff00ff",
-    },
-    "light": {
-        "void": "#d0d4da", "FREE": "#f6f6f2", "OBSTACLE": "#30343c", "OPEN": "#8fd6a0",
-        "OUTER": "#c9a3dc", "EXPANDED": "#8db7e6", "TARGET_TRAIL": "#e0a890",
-        "ROBOT_TRAIL": "#8fd0d0", "PATH": "#d4a514", "FRONTIER": "#e06c00",
-        "TARGET": "#d81b1b", "ROBOT": "#0077b6", "cursor": "#c000c0",
-    },
+    name: _hex_colours(theme) for name, theme in project_palette().themes.items()
 }
 
 
@@ -62,13 +59,13 @@ def _segment(palette: str, upper: int, lower: int, length: int) -> Segment:
 
 
 @dataclass
-class Scene(BaseScene):
+class TerminalScene(Scene):
     """What to draw, plus the edit cursor."""
 
     cursor: Cell | None = None
 
 
-def view_paints(scene: Scene, view: Viewport) -> np.ndarray:
+def view_paints(scene: TerminalScene, view: Viewport) -> np.ndarray:
     """Paint indices of every pixel, indexed [col, pixel row] with pixel row 0 at the bottom."""
     paints = np.zeros((view.cols, view.pixel_rows), dtype=np.uint8)
     z = view.zoom
@@ -110,6 +107,6 @@ def paints_to_strips(paints: np.ndarray, palette: str) -> list[Strip]:
     return strips
 
 
-def render_scene(scene: Scene, view: Viewport, palette: str = "dark") -> list[Strip]:
+def render_scene(scene: TerminalScene, view: Viewport, palette: str = "dark") -> list[Strip]:
     return paints_to_strips(view_paints(scene, view), palette)
 

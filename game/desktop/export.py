@@ -12,7 +12,7 @@ import imageio.v3 as iio
 import numpy as np
 import pygame
 
-from game.desktop.render import MapRenderer, Scene
+from game.desktop.render import MapRenderer, WindowScene
 from game.desktop.viewport import Rect, Viewport
 from game.engine.episode import Episode
 
@@ -38,7 +38,7 @@ def episode_frames(episode: Episode, max_frames: int = GIF_FRAMES) -> Iterator[n
     every = max(1, math.ceil(len(robots) / max_frames))
     moves = sorted(set(range(0, len(robots), every)) | {len(robots) - 1})
     for number in moves:
-        scene = Scene(grid, robots[number], targets[number], robot_trail=robots[:number + 1],
+        scene = WindowScene(grid, robots[number], targets[number], robot_trail=robots[:number + 1],
                       target_trail=targets[:number + 1], version=number)
         renderer.draw(canvas, view, scene)
         yield pygame.surfarray.array3d(canvas).transpose(1, 0, 2)

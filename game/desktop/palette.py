@@ -1,7 +1,7 @@
 """Colours of the desktop view: one per :class:`Layer`, a heat scale, and the chrome.
 
 The map is drawn by looking codes up in :data:`LOOKUP`, so the legend, the tests and the
-renderer read the same table.
+renderer read the same table, made from the project's one palette.
 """
 
 from __future__ import annotations
@@ -9,29 +9,18 @@ from __future__ import annotations
 import numpy as np
 
 from game.engine.layers import Layer
+from game.engine.palette import palette
 
 Colour = tuple[int, int, int]
 
-LAYER_COLOURS: dict[Layer, Colour] = {
-    Layer.FREE: (246, 246, 240),
-    Layer.OBSTACLE: (48, 52, 62),
-    Layer.OPEN: (132, 214, 132),
-    Layer.OUTER: (250, 166, 52),
-    Layer.EXPANDED: (160, 196, 242),
-    Layer.TARGET_TRAIL: (246, 176, 196),
-    Layer.ROBOT_TRAIL: (186, 160, 232),
-    Layer.PATH: (250, 224, 56),
-    Layer.FRONTIER: (222, 36, 200),
-    Layer.TARGET: (214, 30, 40),
-    Layer.ROBOT: (24, 88, 222),
-}
+#: The map's colours come from the project's palette (assets/palette.toml); the window's own
+#: chrome (panel, text) is set here.
+THEME = palette().themes["light"]
+LAYER_COLOURS: dict[Layer, Colour] = THEME.layers
 
 HEAT_LEVELS = 32
 HEAT_BASE = len(Layer)  # codes from here up are free cells tinted by a learned h value
-HEAT_LOW: Colour = (220, 244, 242)
-HEAT_HIGH: Colour = (0, 118, 128)
-
-CROSS = (34, 70, 150)  # the x over EXPANDED cells
+CROSS = THEME.marks["cross"]  # the x over EXPANDED cells
 GRID_LINE = (222, 222, 214)
 RACE_TRAIL = (24, 150, 60)  # the planner's route beside the player's in a race
 BACKGROUND = (28, 30, 36)
@@ -43,17 +32,11 @@ WARNING = (250, 120, 100)
 SHADE = (10, 12, 16, 238)
 
 
-def heat_colours() -> np.ndarray:
-    """HEAT_LEVELS colours from low to high learned h."""
-    t = np.linspace(0.0, 1.0, HEAT_LEVELS)[:, None]
-    return np.rint(np.array(HEAT_LOW) * (1 - t) + np.array(HEAT_HIGH) * t).astype(np.uint8)
-
-
 def _lookup() -> np.ndarray:
     table = np.zeros((256, 3), dtype=np.uint8)
     for layer, colour in LAYER_COLOURS.items():
         table[layer] = colour
-    table[HEAT_BASE:HEAT_BASE + HEAT_LEVELS] = heat_colours()
+    table[HEAT_BASE:HEAT_BASE + HEAT_LEVELS] = THEME.heat(HEAT_LEVELS)
     return table
 
 

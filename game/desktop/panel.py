@@ -11,7 +11,8 @@ from game.desktop import palette
 from game.desktop.modes.base import Line
 from game.desktop.text import TextPainter
 from game.desktop.viewport import Rect
-from game.engine.layers import LEGEND, Layer
+from game.engine.layers import Layer
+from game.engine.palette import palette as project_palette
 
 PADDING = 10
 SWATCH = 12
@@ -48,14 +49,15 @@ class Panel:
     def legend(self, surface: pygame.Surface, rect: Rect) -> None:
         """A swatch for every colour the map uses, at the bottom of the panel."""
         step = self.text.line_height
-        rows = len(LEGEND) + 3
+        legend = project_palette().legend()
+        rows = len(legend) + 3
         x = rect.left + PADDING
         y = rect.top + rect.height - PADDING - rows * step - step
         self.text.draw(surface, "Legend", palette.ACCENT, x, y)
         y += step
-        for layer in Layer:
+        for layer, line in legend:
             self._swatch(surface, x, y, palette.LAYER_COLOURS[layer])
-            self.text.draw(surface, LEGEND[layer], palette.TEXT, x + SWATCH + 8, y)
+            self.text.draw(surface, line, palette.TEXT, x + SWATCH + 8, y)
             y += step
         self._swatch(surface, x, y, palette.LAYER_COLOURS[Layer.EXPANDED])
         low, high = 2, SWATCH - 3
@@ -63,11 +65,11 @@ class Panel:
         pygame.draw.line(surface, palette.CROSS, (x + low, y + high), (x + high, y + low), 2)
         self.text.draw(surface, "x: expanded (when zoomed in)", palette.TEXT, x + SWATCH + 8, y)
         y += step
-        heat = palette.heat_colours()
+        heat = palette.THEME.heat(palette.HEAT_LEVELS)
         for i in range(SWATCH):
             colour = tuple(int(c) for c in heat[i * (len(heat) - 1) // (SWATCH - 1)])
             pygame.draw.line(surface, colour, (x + i, y), (x + i, y + SWATCH - 1))
-        self.text.draw(surface, "learned h, low to high (rtaa, lrta)", palette.TEXT,
+        self.text.draw(surface, "learned h, low to high (rtaa, lrta; purple)", palette.TEXT,
                        x + SWATCH + 8, y)
         y += step
         pygame.draw.line(surface, palette.RACE_TRAIL, (x, y + SWATCH // 2),

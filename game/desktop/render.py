@@ -16,7 +16,7 @@ from game.desktop import palette
 from game.desktop.viewport import Rect, Viewport
 from game.engine.layers import Layer, Window, layer_codes_window
 from game.engine.pyramid import ObstaclePyramid
-from game.engine.scene import Scene as BaseScene
+from game.engine.scene import Scene
 from planners.maps.grid import Cell, Grid
 
 CROSS_ZOOM = 8.0  # from this many pixels per cell EXPANDED cells get the paper's x
@@ -25,7 +25,7 @@ MARKER_ZOOM = 6.0  # below this the robot and target get a marker bigger than th
 
 
 @dataclass
-class Scene(BaseScene):
+class WindowScene(Scene):
     """What one frame shows. ``version`` changes whenever the trails change (a mode passes its
     episode and move count), so the renderer converts trails and learned values to arrays once
     per change instead of once per frame."""
@@ -76,7 +76,7 @@ class MapRenderer:
         pygame.surfarray.blit_array(self._image, codes[:, ::-1])
         return self._image
 
-    def _prepared(self, scene: Scene) -> _Arrays:
+    def _prepared(self, scene: WindowScene) -> _Arrays:
         learned = scene.overlay.learned if scene.overlay is not None else {}
         key = (scene.version, len(learned))
         if self._arrays.key != key:
@@ -92,7 +92,7 @@ class MapRenderer:
             )
         return self._arrays
 
-    def codes(self, scene: Scene, window: Window) -> np.ndarray:
+    def codes(self, scene: WindowScene, window: Window) -> np.ndarray:
         """Layer codes of the window with learned h tinting the free cells."""
         arrays = self._prepared(scene)
         codes = layer_codes_window(
@@ -108,7 +108,7 @@ class MapRenderer:
             codes[sx[free], sy[free]] = palette.HEAT_BASE + arrays.learned_levels[inside][free]
         return codes
 
-    def draw(self, target: pygame.Surface, view: Viewport, scene: Scene) -> None:
+    def draw(self, target: pygame.Surface, view: Viewport, scene: WindowScene) -> None:
         area = pygame.Rect(view.screen.as_tuple())
         target.fill(palette.BACKGROUND, area)
         window = view.window()

@@ -13,6 +13,7 @@ from pathlib import Path
 
 import numpy as np
 
+from planners.errors import InterceptError
 from planners.maps.files import format_of, read_map, write_map
 from planners.maps.generators import generate
 from planners.maps.grid import Cell, Grid
@@ -146,7 +147,7 @@ class WorldEditor:
     def resize(self, width: int, height: int) -> None:
         """Crop or extend (with free cells) to width x height; starts are pulled inside."""
         if width < 2 or height < 2:
-            raise ValueError(f"a map needs at least 2x2 cells, got {width}x{height}")
+            raise InterceptError(f"a map needs at least 2x2 cells, got {width}x{height}")
         self._remember()
         resized = np.zeros((width, height), dtype=bool)
         w, h = min(width, self.shape[0]), min(height, self.shape[1])
@@ -210,7 +211,7 @@ class WorldEditor:
     def _starts_for(self, blocked: np.ndarray) -> tuple[Cell, Cell]:
         free = np.argwhere(~blocked)
         if len(free) < 2:
-            raise ValueError("the map has fewer than two free cells: nowhere to put the starts")
+            raise InterceptError("the map has fewer than two free cells: nowhere to put the starts")
         options = [tuple(int(v) for v in c) for c in free[:2]]
         keep = [
             c for c in (self.robot, self.target)

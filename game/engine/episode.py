@@ -10,12 +10,14 @@ from __future__ import annotations
 import copy
 import math
 import time
+import traceback
 from collections.abc import Callable
 from dataclasses import dataclass, field
 
 import numpy as np
 
 from planners.course_rules import MOVE_LIMIT, TARGET_PERIOD_SECONDS
+from planners.errors import InterceptError
 from planners.events import Event
 from planners.maps.grid import Cell, is_caught
 from planners.maps.world import World
@@ -56,7 +58,7 @@ def make_clock(name: str) -> Clock:
         return LogicalClock()
     if name == "realtime":
         return RealTimeClock()
-    raise ValueError(f"unknown clock {name!r}; choose logical or realtime")
+    raise InterceptError(f"unknown clock {name!r}; choose logical or realtime")
 
 
 @dataclass(frozen=True)
@@ -75,10 +77,17 @@ class Round:
 
 @dataclass(frozen=True)
 class Ending:
-    """Why the episode stopped. ``caught`` is the only success."""
+    """Why the episode stopped. ``caught`` is the only success. When the planner raised,
+    ``traceback`` keeps where (shown by ``--debug``), so a student can find the bug."""
 
     caught: bool
     reason: str
+    traceback: str | None = None
+
+
+def _planner_fault(error: Exception) -> tuple[str, str]:
+    """The one-line reason and the traceback of an exception raised by planner code."""
+    return f"planner raised {type(error).__name__}: {error}", traceback.format_exc()
 
 
 @dataclass
@@ -103,6 +112,7 @@ class PendingMove:
         self.search = search
         self.seconds = 0.0
         self.error = error
+        self.traceback: str | None = None
         self.time_limit = time_limit
 
     @property
@@ -133,7 +143,7 @@ class PendingMove:
         try:
             return self.search.step(expansions)
         except Exception as error:  # the planner is plug-in code: report, never crash
-            self.error = f"planner raised {type(error).__name__}: {error}"
+            self.error, self.traceback = _planner_fault(error)
             return []
         finally:
             self.seconds += time.perf_counter() - started
@@ -201,7 +211,8 @@ class Episode:
                 search = self.planner.search(self.robot, self.target, record=record)
                 self._pending = PendingMove(search, time_limit=self.time_limit)
             except Exception as error:  # plug-in code
-                self._pending = PendingMove(None, f"planner raised {type(error).__name__}: {error}")
+                self._pending = PendingMove(None)
+                self._pending.error, self._pending.traceback = _planner_fault(error)
         return self._pending
 
     def commit(self) -> Round | None:
@@ -210,7 +221,7 @@ class Episode:
         pending.step(None)
         self._pending = None
         if pending.error is not None:
-            self.ending = Ending(False, pending.error)
+            self.ending = Ending(False, pending.error, pending.traceback)
             return None
         assert pending.search is not None and pending.search.move is not None
         move = _as_cell(pending.search.move)
@@ -271,7 +282,7 @@ class Episode:
         try:
             self.planner.reset(self.world.grid, self.robot, self.target)
         except Exception as error:  # plug-in code
-            self.ending = Ending(False, f"planner raised {type(error).__name__}: {error}")
+            self.ending = Ending(False, *_planner_fault(error))
 
     # -- rewinding ------------------------------------------------------------------------
 
@@ -286,17 +297,19 @@ class Episode:
             raise RuntimeError("this episode keeps no snapshots (rewindable=False)")
         keep = self.moves - 1 if moves is None else moves
         keep = max(0, min(keep, self.moves))
-        if keep == self.moves and self._pending is None:
+        if keep == self.moves and self._pending is None and self.ending is None:
             return
         self._pending = None
-        if keep < self.moves:
+        self.ending = None
+        if keep == 0 and not self.rounds:  # ended before its first move: start afresh
+            self._reset_planner()
+        elif keep < self.moves:
             snapshot = self._snapshots[keep]
             self.policy = copy.deepcopy(snapshot.policy)
             self._rng = copy.deepcopy(snapshot.rng)
             self._restore_planner(keep)
             del self.rounds[keep:]
             del self._snapshots[keep:]
-        self.ending = None
         self.robot = self.rounds[-1].robot_after if self.rounds else self.world.robot
         self.target = self.rounds[-1].target_after if self.rounds else self.world.target
 

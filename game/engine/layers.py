@@ -1,8 +1,8 @@
 """The picture of a world as one small integer per cell, shared by every renderer.
 
-Each renderer (pygame surfaces, Textual half blocks, PNG export, the plain-text view used in
-tests and docs) maps these codes to its own colours or characters, so all of them agree on what
-is drawn on top of what.
+Each renderer (pygame surfaces, Textual half blocks, PNG and GIF export) maps these codes to its
+colours from the one palette (:mod:`game.engine.palette`), so all of them agree on what is drawn
+on top of what.
 """
 
 from __future__ import annotations
@@ -31,36 +31,6 @@ class Layer(IntEnum):
     FRONTIER = 8
     TARGET = 9
     ROBOT = 10
-
-
-#: One character per layer for the plain-text view.
-TEXT_SYMBOLS = {
-    Layer.FREE: ".",
-    Layer.OBSTACLE: "#",
-    Layer.OPEN: "o",
-    Layer.OUTER: "u",
-    Layer.EXPANDED: "x",
-    Layer.TARGET_TRAIL: "-",
-    Layer.ROBOT_TRAIL: "+",
-    Layer.PATH: "*",
-    Layer.FRONTIER: "F",
-    Layer.TARGET: "T",
-    Layer.ROBOT: "R",
-}
-
-LEGEND = {
-    Layer.FREE: "free",
-    Layer.OBSTACLE: "obstacle",
-    Layer.OPEN: "OPEN (generated, waiting)",
-    Layer.OUTER: "OUTER (beyond the node limit)",
-    Layer.EXPANDED: "EXPANDED",
-    Layer.TARGET_TRAIL: "target trail",
-    Layer.ROBOT_TRAIL: "robot trail",
-    Layer.PATH: "planned path",
-    Layer.FRONTIER: "chosen frontier node",
-    Layer.TARGET: "target",
-    Layer.ROBOT: "robot",
-}
 
 
 #: A rectangle of cells ``x0 <= x < x1, y0 <= y < y1`` sampled every ``step`` cells.
@@ -155,9 +125,3 @@ def layer_codes(
     """A uint8 array indexed [x, y] with the topmost :class:`Layer` of every cell."""
     window = (0, 0, grid.width, grid.height, 1)
     return layer_codes_window(grid, robot, target, window, overlay, robot_trail, target_trail)
-
-
-def render_text(codes: np.ndarray) -> str:
-    """The codes as text, one line per y from the top (largest y) down, x to the right."""
-    lookup = np.array([TEXT_SYMBOLS[layer] for layer in Layer])
-    return "\n".join("".join(row) for row in lookup[codes.T[::-1]])

@@ -8,13 +8,15 @@ from __future__ import annotations
 
 import numpy as np
 
+from planners.errors import InterceptError
+
 GENERATORS = ("random", "maze", "rooms")
 
 
 def random_obstacles(width: int, height: int, density: float, seed: int = 0) -> np.ndarray:
     """Each cell is an obstacle with probability ``density``."""
     if not 0.0 <= density <= 1.0:
-        raise ValueError(f"density must be between 0 and 1, got {density}")
+        raise InterceptError(f"density must be between 0 and 1, got {density}")
     return np.random.default_rng(seed).random((width, height)) < density
 
 
@@ -76,11 +78,11 @@ def _doors(length: int, room: int, rng: np.random.Generator) -> list[int]:
 def generate(kind: str, width: int, height: int, seed: int = 0, density: float = 0.2) -> np.ndarray:
     """One of :data:`GENERATORS` by name."""
     if width < 2 or height < 2:
-        raise ValueError(f"a map needs at least 2x2 cells, got {width}x{height}")
+        raise InterceptError(f"a map needs at least 2x2 cells, got {width}x{height}")
     if kind == "random":
         return random_obstacles(width, height, density, seed)
     if kind == "maze":
         return maze(width, height, seed)
     if kind == "rooms":
         return rooms(width, height, seed)
-    raise ValueError(f"unknown generator {kind!r}; choose one of {', '.join(GENERATORS)}")
+    raise InterceptError(f"unknown generator {kind!r}; choose one of {', '.join(GENERATORS)}")

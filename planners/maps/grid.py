@@ -11,6 +11,8 @@ from collections.abc import Iterator
 
 import numpy as np
 
+from planners.errors import InterceptError
+
 Cell = tuple[int, int]
 
 SQRT2 = math.sqrt(2.0)
@@ -56,7 +58,7 @@ class Grid:
     def __init__(self, blocked: np.ndarray, corner_cutting: bool = True) -> None:
         array = np.array(blocked, dtype=bool, order="C")  # a copy, x-major in memory
         if array.ndim != 2 or array.shape[0] == 0 or array.shape[1] == 0:
-            raise ValueError(f"a grid needs a non-empty 2-D array, got shape {array.shape}")
+            raise InterceptError(f"a grid needs a non-empty 2-D array, got shape {array.shape}")
         array.setflags(write=False)
         self.blocked = array
         self.corner_cutting = corner_cutting

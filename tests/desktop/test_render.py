@@ -3,7 +3,7 @@
 import pygame
 
 from game.desktop import palette
-from game.desktop.render import MapRenderer, Scene
+from game.desktop.render import MapRenderer, WindowScene
 from game.desktop.viewport import Rect, Viewport
 from game.engine.layers import Layer
 from game.engine.overlay import SearchOverlay
@@ -12,7 +12,7 @@ from planners.maps.grid import Grid
 COLOURS = palette.LAYER_COLOURS
 
 
-def _scene() -> Scene:
+def _scene() -> WindowScene:
     blocked = Grid.empty(10, 10).blocked.copy()
     blocked[5, 0:6] = True
     overlay = SearchOverlay()
@@ -21,11 +21,11 @@ def _scene() -> Scene:
     overlay.outer = {(1, 8)}
     overlay.path = ((0, 0), (1, 1), (2, 2), (3, 3))
     overlay.frontier = (3, 3)
-    return Scene(Grid(blocked), robot=(0, 0), target=(9, 9), overlay=overlay,
+    return WindowScene(Grid(blocked), robot=(0, 0), target=(9, 9), overlay=overlay,
                  robot_trail=[(0, 1)], target_trail=[(9, 8)])
 
 
-def _draw(scene: Scene, zoom_rect: Rect) -> tuple[pygame.Surface, Viewport]:
+def _draw(scene: WindowScene, zoom_rect: Rect) -> tuple[pygame.Surface, Viewport]:
     surface = pygame.Surface((zoom_rect.width, zoom_rect.height))
     view = Viewport(scene.grid.shape, zoom_rect)
     MapRenderer().draw(surface, view, scene)
@@ -66,7 +66,7 @@ def test_learned_values_tint_free_cells_only():
     assert scene.overlay is not None
     scene.overlay.learned = {(7, 7): 1.0, (8, 7): 9.0, (5, 2): 5.0}
     surface, view = _draw(scene, Rect(0, 0, 60, 60))
-    heat = palette.heat_colours()
+    heat = palette.THEME.heat(palette.HEAT_LEVELS)
     assert _at(surface, view, (7, 7)) == tuple(heat[0])
     assert _at(surface, view, (8, 7)) == tuple(heat[-1])
     assert _at(surface, view, (5, 2)) == COLOURS[Layer.OBSTACLE]
@@ -74,7 +74,7 @@ def test_learned_values_tint_free_cells_only():
 
 def test_a_zoomed_out_big_map_still_shows_robot_and_target():
     grid = Grid.empty(2000, 2000)
-    scene = Scene(grid, robot=(10, 10), target=(1990, 1990))
+    scene = WindowScene(grid, robot=(10, 10), target=(1990, 1990))
     surface, view = _draw(scene, Rect(0, 0, 400, 400))  # 0.2 px per cell
     assert _at(surface, view, (10, 10)) == COLOURS[Layer.ROBOT]
     assert _at(surface, view, (1990, 1990)) == COLOURS[Layer.TARGET]
@@ -83,7 +83,7 @@ def test_a_zoomed_out_big_map_still_shows_robot_and_target():
 def test_zoomed_out_thin_walls_stay_visible_once_the_grid_settles():
     blocked = Grid.empty(400, 400).blocked.copy()
     blocked[:, 201] = True  # one cell thick: sampling every 4th row would miss it
-    scene = Scene(Grid(blocked), robot=(10, 10), target=(390, 390))
+    scene = WindowScene(Grid(blocked), robot=(10, 10), target=(390, 390))
     surface = pygame.Surface((100, 100))
     view = Viewport(scene.grid.shape, Rect(0, 0, 100, 100))
     renderer = MapRenderer()

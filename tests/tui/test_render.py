@@ -5,7 +5,7 @@ from hypothesis import strategies as st
 from game.engine.layers import Layer, layer_codes, layer_codes_window
 from game.engine.overlay import SearchOverlay
 from planners.maps.grid import Grid
-from tui.render import HALF_BLOCK, Scene, paint_colour, render_scene, view_paints
+from tui.render import HALF_BLOCK, TerminalScene, paint_colour, render_scene, view_paints
 from tui.viewport import Viewport
 
 
@@ -43,7 +43,7 @@ def test_upper_half_is_the_larger_y() -> None:
     blocked = np.zeros((2, 2), dtype=bool)
     blocked[0, 1] = True  # above the robot
     grid = Grid(blocked)
-    [strip] = render_scene(Scene(grid, (0, 0), (1, 0)), Viewport(cols=1, rows=1))
+    [strip] = render_scene(TerminalScene(grid, (0, 0), (1, 0)), Viewport(cols=1, rows=1))
     [segment] = list(strip)
     assert segment.text == HALF_BLOCK
     assert segment.style.color.name == paint_colour("dark", Layer.OBSTACLE + 1)
@@ -53,8 +53,8 @@ def test_upper_half_is_the_larger_y() -> None:
 def test_outside_the_map_is_void_and_runs_share_segments() -> None:
     grid = Grid(np.zeros((4, 4), dtype=bool))
     view = Viewport(cols=8, rows=2, origin=(-2, 0))
-    paints = view_paints(Scene(grid, (3, 3), (0, 3)), view)
+    paints = view_paints(TerminalScene(grid, (3, 3), (0, 3)), view)
     assert (paints[:2] == 0).all() and (paints[6:] == 0).all()
-    strips = render_scene(Scene(grid, (3, 3), (0, 3)), view)
+    strips = render_scene(TerminalScene(grid, (3, 3), (0, 3)), view)
     assert len(strips) == 2 and all(s.cell_length == 8 for s in strips)
     assert len(list(strips[1])) == 3  # void, free map, void

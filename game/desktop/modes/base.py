@@ -9,7 +9,7 @@ from typing import ClassVar, Protocol
 import pygame
 
 from game.desktop.keys import Binding, dispatch
-from game.desktop.render import Scene
+from game.desktop.render import WindowScene
 from game.desktop.viewport import Viewport
 from game.engine.episode import Episode
 from game.engine.playback import Playback
@@ -64,7 +64,7 @@ class Mode(ABC):
         return None
 
     @abstractmethod
-    def scene(self) -> Scene: ...
+    def scene(self) -> WindowScene: ...
 
     @abstractmethod
     def panel(self) -> list[Line]: ...
@@ -126,9 +126,9 @@ class EpisodeMode(Mode):
     def values_at(self, cell: Cell) -> tuple[float, float, float] | None:
         return self.playback.overlay.values_at(cell)
 
-    def scene(self) -> Scene:
+    def scene(self) -> WindowScene:
         episode = self.episode
-        return Scene(
+        return WindowScene(
             episode.world.grid, episode.robot, episode.target, self.playback.overlay,
             episode.trail("robot"), episode.trail("target"),
             version=(id(episode), episode.moves, episode.robot, episode.target),

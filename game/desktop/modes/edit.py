@@ -11,7 +11,7 @@ import pygame
 
 from game.desktop.keys import Binding
 from game.desktop.modes.base import UI, Line, Mode
-from game.desktop.render import Scene
+from game.desktop.render import WindowScene
 from game.engine.editor import WorldEditor
 from game.engine.session import Session
 from planners.maps.grid import Cell
@@ -202,13 +202,13 @@ class EditMode(Mode):
         xs, ys = [c[0] for c in cells], [c[1] for c in cells]
         return (min(xs), min(ys)), (max(xs), max(ys))
 
-    def scene(self) -> Scene:
+    def scene(self) -> WindowScene:
         world = self.session.world()
         robot, target = world.robot, world.target
         cell = self.last_cell
         if self.drag in ("robot", "target") and cell is not None and world.grid.is_free(cell):
             robot, target = (cell, target) if self.drag == "robot" else (robot, cell)
-        return Scene(world.grid, robot, target, version=self.session.world_version)
+        return WindowScene(world.grid, robot, target, version=self.session.world_version)
 
     def panel(self) -> list[Line]:
         editor = self.editor

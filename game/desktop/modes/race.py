@@ -9,7 +9,7 @@ import pygame
 
 from game.desktop.keys import ROBOT_KEYS, Binding, direction_of
 from game.desktop.modes.base import EpisodeMode, Line
-from game.desktop.render import Scene
+from game.desktop.render import WindowScene
 from game.engine.episode import Episode
 from planners.events import Emit
 from planners.maps.grid import Cell
@@ -104,7 +104,7 @@ class RaceMode(EpisodeMode):
             except Exception as error:  # another engineer's code: report, keep the window
                 self.ui.notify(f"oracle failed: {type(error).__name__}: {error}", error=True)
 
-    def scene(self) -> Scene:
+    def scene(self) -> WindowScene:
         scene = super().scene()
         scene.overlay = None
         if self.results:

@@ -1,0 +1,43 @@
+"""One palette for both front ends and the lessons (assets/palette.toml)."""
+
+import pytest
+
+from game.engine.layers import Layer
+from game.engine.palette import THEMES, palette, parse_palette
+
+
+def test_every_layer_has_a_colour_in_both_themes_and_they_differ():
+    for name in THEMES:
+        colours = list(palette().themes[name].layers.values())
+        assert len(colours) == len(Layer) == len(set(colours))
+
+
+def test_lessons_can_name_each_search_colour_by_one_word():
+    looks = palette().looks
+    words = [looks[layer].word for layer in (Layer.OPEN, Layer.OUTER, Layer.EXPANDED,
+                                             Layer.PATH, Layer.FRONTIER, Layer.ROBOT,
+                                             Layer.TARGET)]
+    assert len(set(words)) == len(words)
+    assert looks[Layer.OPEN].word == "green" and looks[Layer.OUTER].word == "orange"
+
+
+def test_the_legend_is_generated_from_the_palette():
+    rows = palette().legend()
+    assert [layer for layer, _ in rows] == list(Layer)
+    assert any(line.startswith("OUTER") and "orange" in line for _, line in rows)
+
+
+def test_both_front_ends_draw_with_the_palette():
+    from game.desktop import palette as desktop
+    from tui.render import PALETTES
+
+    for layer in Layer:
+        assert desktop.LAYER_COLOURS[layer] == palette().themes["light"].layers[layer]
+        dark = palette().themes["dark"]
+        assert PALETTES["dark"][layer.name] == dark.hex(dark.layers[layer])
+
+
+def test_a_palette_missing_a_layer_is_refused():
+    with pytest.raises(ValueError, match="lacks"):
+        parse_palette('[layers.FREE]\nlegend = "free"\nword = "x"\nlight = "#000000"\n'
+                      'dark = "#ffffff"\n[marks]\n')

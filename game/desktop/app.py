@@ -1,4 +1,4 @@
-"""The window and its main loop: routes input to the overlays, the global keys and the active
+"""The window and its main loop: routes input to the dialogs, the global keys and the active
 mode, advances the mode by the clock's elapsed time, and draws map, panel and status bar.
 
 The clock is injected (anything with ``tick(fps) -> milliseconds``) so tests run a fixed number
@@ -19,7 +19,7 @@ from game.desktop.modes.edit import EditMode
 from game.desktop.modes.evade import EvadeMode
 from game.desktop.modes.race import RaceMode
 from game.desktop.modes.watch import WatchMode
-from game.desktop.overlays import HelpSection, draw_confirm, draw_help, draw_prompt
+from game.desktop.dialogs import HelpSection, draw_confirm, draw_help, draw_prompt
 from game.desktop.panel import Panel, draw_status
 from game.desktop.prompt import Prompt
 from game.desktop.render import MapRenderer

@@ -1,4 +1,4 @@
-"""Things drawn over the whole window: the help, the quit confirmation, the text prompt."""
+"""Dialogs drawn over the whole window: the help, the quit confirmation, the text prompt."""
 
 from __future__ import annotations
 

@@ -13,13 +13,13 @@ from typing import Protocol
 import pygame
 
 from game.desktop import export, palette
+from game.desktop.dialogs import HelpSection, draw_confirm, draw_help, draw_prompt
 from game.desktop.keys import Binding, dispatch
 from game.desktop.modes.base import EpisodeMode, Line, Mode
 from game.desktop.modes.edit import EditMode
 from game.desktop.modes.evade import EvadeMode
 from game.desktop.modes.race import RaceMode
 from game.desktop.modes.watch import WatchMode
-from game.desktop.dialogs import HelpSection, draw_confirm, draw_help, draw_prompt
 from game.desktop.panel import Panel, draw_status
 from game.desktop.prompt import Prompt
 from game.desktop.render import MapRenderer

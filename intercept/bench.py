@@ -22,6 +22,7 @@ from intercept.benchreport import (
     summary_markdown,
 )
 from intercept.benchrun import EpisodeTask, OracleTask, run_episode, run_oracle, run_tasks
+from intercept.options import OptionError
 from intercept.suite_options import (
     add_run_arguments,
     add_suite_arguments,
@@ -50,7 +51,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 
 def run(args: argparse.Namespace) -> int:
     if args.figures and args.out is None:
-        raise ValueError("--figures needs --out DIR")
+        raise OptionError("--figures needs --out DIR")
     check_positive(args, "max_moves", "oracle_states", "oracle_seconds", "time_budget")
     planners = [name.strip() for name in args.planners.split(",") if name.strip()]
     for name in planners:

@@ -7,7 +7,7 @@ import argparse
 from pathlib import Path
 
 from intercept.suites import (
-    Scene,
+    BenchScene,
     SuiteError,
     course_scenes,
     default_pair_maps,
@@ -16,6 +16,7 @@ from intercept.suites import (
     random_scenes,
     select,
 )
+from planners.course_rules import MOVE_LIMIT
 
 SUITES = ("course", "random", "movingai", "pairs")
 
@@ -44,7 +45,8 @@ def add_run_arguments(parser: argparse.ArgumentParser) -> None:
     runs.add_argument("--clock", choices=("logical", "realtime"), default="logical",
                       help="logical: one target move per robot move (default); realtime: "
                       "one target move per started 2 s of planning")
-    runs.add_argument("--max-moves", type=int, default=20000, help="move limit per episode")
+    runs.add_argument("--max-moves", type=int, default=MOVE_LIMIT,
+                      help="move limit per episode (%(default)s)")
     runs.add_argument("--time-budget", type=float, metavar="SECONDS",
                       help="end an episode after this much time, reported as gave up")
     runs.add_argument("--workers", type=int, default=1, help="episodes run in parallel")
@@ -59,7 +61,7 @@ def check_positive(args: argparse.Namespace, *names: str) -> None:
             raise SuiteError(f"--{name.replace('_', '-')} must be positive, got {value}")
 
 
-def scenes_from_args(args: argparse.Namespace) -> list[Scene]:
+def scenes_from_args(args: argparse.Namespace) -> list[BenchScene]:
     names = [name.strip() for name in args.scenes.split(",")] if args.scenes else None
     if args.suite == "course":
         if args.maps is not None and len(args.maps) != 1:

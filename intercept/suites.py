@@ -1,8 +1,8 @@
 """Benchmark scenes: the course's 11 (from SCENES.md), seeded random maps, Moving AI maps, and
 random start pairs on all of them.
 
-A :class:`Scene` is small and picklable (a map path or a generated array, two starts), so worker
-processes load maps themselves. Nothing here prints.
+A :class:`BenchScene` is small and picklable (a map path or a generated array, two starts), so
+worker processes load maps themselves. Nothing here prints.
 """
 
 from __future__ import annotations
@@ -38,7 +38,7 @@ class SuiteError(InterceptError):
 
 
 @dataclass(frozen=True)
-class Scene:
+class BenchScene:
     """One benchmark world. ``blocked`` holds a generated map; otherwise ``map_path`` is read."""
 
     name: str
@@ -60,7 +60,9 @@ def _grid(path: Path) -> Grid:
     return Grid(read_map(path))
 
 
-def course_scenes(directory: Path | None = None, names: list[str] | None = None) -> list[Scene]:
+def course_scenes(
+    directory: Path | None = None, names: list[str] | None = None
+) -> list[BenchScene]:
     """The scenes listed in SCENES.md of the course map directory, optionally only ``names``."""
     directory = COURSE_MAPS if directory is None else directory
     listing = directory / "SCENES.md"
@@ -72,7 +74,7 @@ def course_scenes(directory: Path | None = None, names: list[str] | None = None)
         if row is None:
             continue
         paper = row["paper"]
-        scenes.append(Scene(
+        scenes.append(BenchScene(
             name=row["scene"],
             robot=(int(row["rx"]), int(row["ry"])),
             target=(int(row["tx"]), int(row["ty"])),
@@ -84,7 +86,7 @@ def course_scenes(directory: Path | None = None, names: list[str] | None = None)
     return select(scenes, names)
 
 
-def select(scenes: list[Scene], names: list[str] | None) -> list[Scene]:
+def select(scenes: list[BenchScene], names: list[str] | None) -> list[BenchScene]:
     """The scenes named (in the order given), or all of them."""
     if not names:
         return scenes
@@ -95,7 +97,9 @@ def select(scenes: list[Scene], names: list[str] | None) -> list[Scene]:
     return [by_name[name] for name in names]
 
 
-def random_scenes(width: int, height: int, density: float, count: int, seed: int) -> list[Scene]:
+def random_scenes(
+    width: int, height: int, density: float, count: int, seed: int
+) -> list[BenchScene]:
     """``count`` random maps (each cell blocked with probability ``density``), seeded, with
     robot and target starts drawn from the same connected free region."""
     if width < 2 or height < 2:
@@ -110,11 +114,11 @@ def random_scenes(width: int, height: int, density: float, count: int, seed: int
         blocked = rng.random((width, height)) < density
         starts = start_pair(Grid(blocked), rng)
         if starts is not None:
-            scenes.append(Scene(f"random{len(scenes)}", *starts, blocked=blocked))
+            scenes.append(BenchScene(f"random{len(scenes)}", *starts, blocked=blocked))
     return scenes
 
 
-def movingai_scenes(paths: list[Path], per_map: int, seed: int) -> list[Scene]:
+def movingai_scenes(paths: list[Path], per_map: int, seed: int) -> list[BenchScene]:
     """``per_map`` seeded start pairs on each Moving AI map, each pair in one connected region."""
     if not paths:
         raise SuiteError("the movingai suite needs map files: --maps FILE [FILE ...]")
@@ -126,12 +130,12 @@ def movingai_scenes(paths: list[Path], per_map: int, seed: int) -> list[Scene]:
             starts = start_pair(grid, rng)
             if starts is None:
                 raise SuiteError(f"{path}: no free region with two cells")
-            scenes.append(Scene(f"{path.stem}-{number}", *starts, map_path=path))
+            scenes.append(BenchScene(f"{path.stem}-{number}", *starts, map_path=path))
     return scenes
 
 
 def pair_scenes(paths: list[Path], per_map: int, seed: int, random_maps: int,
-                size: tuple[int, int], density: float) -> list[Scene]:
+                size: tuple[int, int], density: float) -> list[BenchScene]:
     """Random start pairs, ``per_map`` on each map file, plus ``random_maps`` random maps: the
     scenes nobody tuned a planner for. Pairs more than two cells apart (nearer ones are caught
     by the first move whatever the planner). Each map draws from its own seeded stream, so
@@ -146,7 +150,7 @@ def pair_scenes(paths: list[Path], per_map: int, seed: int, random_maps: int,
                 raise SuiteError(f"{path}: no free region with two cells")
             if chebyshev(*starts) > 2:
                 name = f"{_stem(path)}-{len(scenes) - number * per_map}"
-                scenes.append(Scene(name, *starts, map_path=path))
+                scenes.append(BenchScene(name, *starts, map_path=path))
     if random_maps:
         width, height = size
         scenes += random_scenes(width, height, density, random_maps, seed)

@@ -11,9 +11,9 @@ import pygame
 
 from game.desktop.keys import Binding
 from game.desktop.modes.base import UI, Line, Mode
-from game.desktop.render import Scene
-from game.desktop.session import Session
+from game.desktop.render import WindowScene
 from game.engine.editor import WorldEditor
+from game.engine.session import Session
 from planners.maps.grid import Cell
 
 BRUSHES = (1, 2, 3, 5, 9, 15, 25, 51)
@@ -156,15 +156,14 @@ class EditMode(Mode):
         self.edited(f"{kind}: {detail}seed {self.seed}")
 
     def action_save(self) -> None:
-        path = self.editor.scenario.map_path
+        path = self.editor.map_path
         default = str(self.editor.recent[0]) if self.editor.recent else (path.name if path else "")
         self.ui.prompt(f"Save as ({SAVE_FORMATS})", default, self.save,
                        [str(p) for p in self.editor.recent])
 
     def save(self, path: str) -> None:
-        self.session.synced_scenario()
         try:
-            self.editor.save(path.strip())
+            self.session.save(path.strip())
         except (ValueError, OSError) as error:
             self.ui.notify(str(error), error=True)
             return
@@ -175,12 +174,10 @@ class EditMode(Mode):
 
     def load(self, path: str) -> None:
         try:
-            self.editor.load(path.strip())
+            self.session.load(path.strip())
         except (ValueError, OSError) as error:  # the current world stays
             self.ui.notify(str(error), error=True)
             return
-        if path.strip().lower().endswith(".toml"):
-            self.session.adopt_loaded_scenario()
         self.edited(f"loaded {path.strip()}")
 
     def action_resize(self) -> None:
@@ -205,13 +202,13 @@ class EditMode(Mode):
         xs, ys = [c[0] for c in cells], [c[1] for c in cells]
         return (min(xs), min(ys)), (max(xs), max(ys))
 
-    def scene(self) -> Scene:
+    def scene(self) -> WindowScene:
         world = self.session.world()
         robot, target = world.robot, world.target
         cell = self.last_cell
         if self.drag in ("robot", "target") and cell is not None and world.grid.is_free(cell):
             robot, target = (cell, target) if self.drag == "robot" else (robot, cell)
-        return Scene(world.grid, robot, target, version=self.session.world_version)
+        return WindowScene(world.grid, robot, target, version=self.session.world_version)
 
     def panel(self) -> list[Line]:
         editor = self.editor

@@ -105,16 +105,20 @@ class Interceptor(Planner):
     summary = "exact joint-state search against a model of the target, spread over the moves"
 
     def __init__(self, model: str = "minimax", budget: int = 1000,
-                 first_budget: int = 750_000, lookahead: int = 8,
+                 first_budget: int = 1_500_000, first_seconds: float = 0.6,
+                 lookahead: int = 8,
                  max_states: int = 2_000_000, near: int = 16,
                  rebuild_cells: int = 8192, trust: int = 16) -> None:
         """``model``: the target policy predicted. ``budget``: joint states searched per move;
         ``first_budget`` on the first call (less the cost of a distance field when the map
-        needs one). ``lookahead``: moves ahead the first pending search is rooted (doubling
-        while searches do not finish, up to ``max_states`` states each). ``near``: within this
-        many moves of the target chase steps use exact distances; farther, a field rebuilt
-        ``rebuild_cells`` cells per move. ``trust``: after the target surprised it, the
-        planner only chases until the model has predicted this many moves in a row."""
+        needs one), and no more than this machine searches in ``first_seconds`` (measured at
+        reset, outside the timed moves, so that a loaded machine still moves within the
+        course's 2 s; 0: no such cap). ``lookahead``: moves ahead the first pending search
+        is rooted (doubling while searches do not finish, up to ``max_states`` states each).
+        ``near``: within this many cells of the target chase steps use exact distances;
+        farther, a field rebuilt ``rebuild_cells`` cells per move. ``trust``: after the target
+        surprised it, the planner only chases until the model has predicted this many moves in
+        a row."""
         super().__init__()
         if model not in POLICIES:
             raise ValueError(f"model must be one of {', '.join(POLICIES)}, got {model!r}")
@@ -127,6 +131,10 @@ class Interceptor(Planner):
         self.model = model
         self.budget = int(budget)
         self.first_budget = int(first_budget)
+        if first_seconds < 0:
+            raise ValueError(f"first_seconds must not be negative, got {first_seconds}")
+        self.first_seconds = float(first_seconds)
+        self._first_states = self.first_budget
         self.lookahead = int(lookahead)
         self.max_states = int(max_states)
         self.near = int(near)
@@ -147,6 +155,10 @@ class Interceptor(Planner):
         distances.warm_up()
         if self._searchable:
             joint_search.warm_up()
+            self._first_states = self.first_budget
+            if self.first_seconds > 0:
+                rate = joint_search.states_per_second()
+                self._first_states = min(self.first_budget, int(rate * self.first_seconds))
         self._chase = TargetField(grid, self.near, self.rebuild_cells)
         self._policy = create_policy(self.model)
         self._policy.reset(grid, target, robot)
@@ -258,7 +270,7 @@ class Interceptor(Planner):
             return self.budget
         free_cells = int(self.grid.width * self.grid.height - self.grid.blocked.sum())
         field_cost = free_cells // _CELLS_PER_STATE if free_cells > (2 * self.near + 3) ** 2 else 0
-        return max(self.budget, self.first_budget - field_cost)
+        return max(self.budget, self._first_states - field_cost)
 
     def _adopt(self, search: JointSearch) -> _Plan:
         robots, targets = search.trajectory()

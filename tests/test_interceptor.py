@@ -15,6 +15,7 @@ from planners.maps.grid import Grid, is_caught
 from planners.maps.world import World
 from planners.oracle import solve
 from planners.registry import create_planner
+from planners.target_field import TargetField
 from planners.targets import Flee, Minimax, RandomWalk, Stationary, TargetPolicy
 from tests.strategies import worlds
 
@@ -173,3 +174,20 @@ def test_parameters_are_read_back():
     assert planner.parameters()["budget"] == 500 and planner.parameters()["model"] == "flee"
     with pytest.raises(Exception, match="model"):
         create_planner("interceptor", model="psychic")
+
+
+def test_far_from_the_target_the_reused_field_steps_as_the_chase_does():
+    [scene] = random_scenes(90, 90, 0.2, 1, seed=21)
+    grid, target = scene.world().grid, scene.world().target
+    field = TargetField(grid, near=4, rebuild_pops=500)
+    chase = create_planner("chase")
+    chase.reset(grid, scene.robot, target)
+    robot = scene.robot
+    for _ in range(60):
+        if is_caught(robot, target):
+            break
+        assert field.prepare(robot, target, 1000) or field.prepare(robot, target, 10**9)
+        move = field.step(robot, target)
+        assert move == chase.next_move(robot, target)
+        field.refresh(robot, target)
+        robot = move

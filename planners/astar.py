@@ -5,7 +5,15 @@ from __future__ import annotations
 from collections import deque
 
 from planners.astar_kernel import compiled_astar
-from planners.bounded_astar import bounded_astar, euclidean_to, zero_heuristic
+from planners.bounded_astar import (
+    GOAL_TESTS,
+    TIES,
+    OpenLimit,
+    bounded_astar,
+    check_choice,
+    euclidean_to,
+    zero_heuristic,
+)
 from planners.events import Emit
 from planners.maps.grid import Cell, Grid
 from planners.protocol import Planner, SearchSteps, immediate
@@ -68,27 +76,39 @@ class Dijkstra(Planner):
 
 
 class LimitedAStar(Planner):
-    """The seed paper's planner: A* whose OPEN stops growing at n nodes (later children go to
-    OUTER); the robot walks the path to the best goal or OUTER node, then replans."""
+    """The seed paper's planner: A* whose OPEN stops growing once its length reaches n (OPEN is
+    then drained and later children go to OUTER); the robot walks the path to the node that
+    reached the target or to the best OUTER node, then replans. The defaults are the reading of
+    ../shared/benchmark/paper-planner.md that reproduces the paper's figures; the other values
+    are the other readings, kept so a lesson can compare them."""
 
     name = "limited-astar"
     summary = "the paper's node-limited A*: OPEN capped at n, head for the best OUTER node"
 
-    def __init__(self, n: int = 300, open_cap: str = "inserted", goal_radius: int = 0) -> None:
-        """``open_cap``: "inserted" (the paper: at most n nodes ever enter OPEN, so at most n
-        expansions) or "size" (OPEN's current size held at n; expands more). ``goal_radius``:
-        0 plans to the target's cell, 1 to any cell within capture distance of it."""
+    def __init__(
+        self,
+        n: int = 300,
+        open_limit_counts: str = "heap-entries",
+        goal_test: str = "capture-distance",
+        ties: str = "deeper-first",
+    ) -> None:
+        """``open_limit_counts``: what the length of OPEN that reaches n counts: "heap-entries"
+        (priority-queue entries, stale ones included), "distinct-nodes" or "insertions" (every
+        entry ever put into OPEN, so about n expansions per call). ``goal_test``: the search
+        ends when the node taken from OPEN is within "capture-distance" of the target or is the
+        "target-cell", or when a child is generated on the target's cell ("target-generated",
+        the pseudocode's literal test). ``ties`` in f: "deeper-first" (larger g, then first in
+        first out) or "fifo"."""
         super().__init__()
         _positive("n", n)
-        if open_cap not in ("inserted", "size"):
-            raise ValueError(f"open_cap must be 'inserted' or 'size', got {open_cap!r}")
-        if goal_radius not in (0, 1):
-            raise ValueError(f"goal_radius must be 0 or 1, got {goal_radius}")
+        check_choice("goal_test", goal_test, GOAL_TESTS)
+        check_choice("ties", ties, TIES)
         self.n = int(n)
-        self.open_cap = open_cap
-        self.goal_radius = goal_radius
+        self.open_limit_counts = open_limit_counts
+        self.goal_test = goal_test
+        self.ties = ties
+        self._limit = OpenLimit(self.n, open_limit_counts)
         self._path: deque[Cell] = deque()
-
 
     def reset(self, grid: Grid, robot: Cell, target: Cell) -> None:
         super().reset(grid, robot, target)
@@ -105,9 +125,10 @@ class LimitedAStar(Planner):
             target,
             heuristic,
             emit,
-            open_limit=self.n,
-            open_cap=self.open_cap,
-            goal_radius=self.goal_radius,
+            open_limit=self._limit,
+            goal_test=self.goal_test,
+            ties=self.ties,
+            no_frontier="stay",
         )
         self._path = deque(tree.path[1:])
         return self._path.popleft() if self._path else robot

@@ -2,16 +2,23 @@
 
 Two budgets exist because the literature uses two:
 
-* ``open_limit`` is the paper's: OPEN stops growing once n nodes have entered it; children
-  generated after that go to OUTER instead, and the search runs until OPEN is empty (so it
-  expands at most n nodes). The robot then heads for the OUTER node with the least f.
-  With ``open_cap="size"`` OPEN's *current* size is held at n instead, a looser reading of
-  the paper that keeps expanding past n nodes (kept as an option to compare the two).
+* ``open_limit`` is the paper's (:class:`OpenLimit`): a flag Full is set, once and for good,
+  when "the length of OPEN" reaches n at the top of a loop iteration; from then on OPEN is only
+  drained (every node in it is still expanded) and every child with a better g goes to OUTER.
+  The robot then heads for the OUTER node with the least f. What "the length of OPEN" counts is
+  the one detail the paper leaves open that moves its figures (``OpenLimit.counts``).
 * ``expansion_limit`` is RTAA*'s and LSS-LRTA*'s: stop after n expansions; the frontier is what
   is left in OPEN.
 
-Ties in f are broken by insertion order (first in, first out), so runs are reproducible.
-Closed nodes are never reopened (the Euclidean heuristic is consistent for these costs).
+``ties`` orders nodes of equal f: ``"fifo"`` (first in, first out) or ``"deeper-first"`` (the
+larger g first, then first in, first out: the reading that reproduces the paper's figures).
+``goal_test`` says when the search has reached the target: ``"target-cell"`` (the node removed
+from OPEN is the target's cell), ``"capture-distance"`` (it is within capture distance of it,
+max(|dx|, |dy|) <= 1) or ``"target-generated"`` (the paper's pseudocode taken literally: a child
+generated on the target's cell goes to OUTER and ends the search). An entry removed from OPEN
+whose node is already expanded is skipped; otherwise the node is expanded with its current g.
+Closed nodes are never reopened (the Euclidean heuristic is consistent for these costs). The
+start is expanded even when it is blocked (the course's map7 starts the robot on a wall).
 The search works on the grid's padded flat layout; cells appear only in events and results.
 """
 
@@ -28,6 +35,7 @@ from planners.events import (
     FrontierChosen,
     NodeExpanded,
     NodeOpened,
+    OpenFull,
     OuterAdded,
     PathPlanned,
     SearchStarted,
@@ -80,6 +88,37 @@ def backtrack(tree_parent: dict[int, int], start: int, node: int) -> list[int]:
     return path
 
 
+TIES = ("fifo", "deeper-first")
+GOAL_TESTS = ("target-cell", "capture-distance", "target-generated")
+OPEN_COUNTS = ("heap-entries", "distinct-nodes", "insertions")
+NO_FRONTIER = ("closest", "stay")
+
+
+def check_choice(name: str, value: str, choices: tuple[str, ...]) -> None:
+    """A one-line error naming the choices, for options given as text."""
+    if value not in choices:
+        raise ValueError(f"{name} must be one of {', '.join(choices)}; got {value!r}")
+
+
+@dataclass(frozen=True)
+class OpenLimit:
+    """The paper's cap: Full becomes true once the length of OPEN reaches ``n``.
+
+    ``counts`` is what that length counts: ``"heap-entries"`` (entries of the priority queue,
+    including those made stale by a later, better g: the reading that reproduces the paper),
+    ``"distinct-nodes"`` (nodes waiting in OPEN, each once) or ``"insertions"`` (entries ever
+    put into OPEN, so a call expands about n nodes at most).
+    """
+
+    n: int
+    counts: str = "heap-entries"
+
+    def __post_init__(self) -> None:
+        if self.n <= 0:
+            raise ValueError(f"n must be positive, got {self.n}")
+        check_choice("open_limit_counts", self.counts, OPEN_COUNTS)
+
+
 def bounded_astar(
     grid: Grid,
     start_cell: Cell,
@@ -88,53 +127,75 @@ def bounded_astar(
     emit: Emit,
     *,
     weight: float = 1.0,
-    open_limit: int | None = None,
-    open_cap: str = "inserted",
-    goal_radius: int = 0,
+    open_limit: OpenLimit | None = None,
     expansion_limit: int | None = None,
+    goal_test: str = "target-cell",
+    ties: str = "fifo",
+    no_frontier: str = "closest",
 ) -> Generator[None, None, SearchTree]:
     """A* from the robot to the target; yields after each expansion, returns the tree.
 
-    The search ends when it pops the goal, or with ``goal_radius`` = 1 any cell within capture
-    distance of it (Chebyshev distance at most 1).
+    ``no_frontier`` says where to head when there is nothing left to head for (everything
+    reachable was expanded and the target was not reached): ``"closest"``, the expanded cell
+    closest to the target in straight line, or ``"stay"`` (the paper).
     """
-    if open_cap not in ("inserted", "size"):
-        raise ValueError(f"open_cap must be 'inserted' or 'size', got {open_cap!r}")
+    check_choice("goal_test", goal_test, GOAL_TESTS)
+    check_choice("ties", ties, TIES)
+    check_choice("no_frontier", no_frontier, NO_FRONTIER)
     free = grid.padded_free()
     steps = grid.step_offsets()
     check_corners = not grid.corner_cutting
     start, goal = grid.index(start_cell), grid.index(goal_cell)
     tie = count()
+    deeper_first = ties == "deeper-first"
     g: dict[int, float] = {start: 0.0}
     parent: dict[int, int] = {}
     h_cache: dict[int, float] = {start: heuristic(start)}
     closed: set[int] = set()
     expanded: list[int] = []
-    open_heap: list[tuple[float, int, int]] = [(weight * h_cache[start], next(tie), start)]
-    outer_heap: list[tuple[float, int, int]] = []
-    in_outer: set[int] = set()
-    opened = {start}
+    # Entries (f, -g or 0, insertion number, node): the second field is the tie rule.
+    open_heap: list[tuple[float, float, int, int]] = [
+        (weight * h_cache[start], 0.0, next(tie), start)
+    ]
+    outer_heap: list[tuple[float, float, int, int]] = []
+    waiting = {start}  # nodes with an entry in OPEN, not yet expanded
+    insertions = 1
+    full = False
     stride = grid.stride
     goal_x, goal_y = divmod(goal, stride)
-    reached = False
+    radius = 1 if goal_test == "capture-distance" else 0
+    test_removed = goal_test != "target-generated"
+    reached: int | None = None
 
     if emit is not None:
-        emit(SearchStarted(start_cell, goal_cell, open_limit or expansion_limit))
+        emit(SearchStarted(start_cell, goal_cell, open_limit.n if open_limit else expansion_limit))
         emit(NodeOpened(start_cell, 0.0, h_cache[start], None))
 
-    while open_heap:
-        f, order, node = heapq.heappop(open_heap)
-        if node in closed or f > g[node] + weight * h_cache[node]:
-            continue  # a stale heap entry
+    while open_heap and reached is None:
+        if open_limit is not None and not full:
+            length = (
+                len(open_heap) if open_limit.counts == "heap-entries"
+                else len(waiting) if open_limit.counts == "distinct-nodes"
+                else insertions
+            )
+            if length >= open_limit.n:
+                full = True
+                if emit is not None:
+                    emit(OpenFull(length, len(expanded)))
+        entry = heapq.heappop(open_heap)
+        node = entry[3]
+        if node in closed:
+            continue  # a stale entry: the node was expanded from a better one
         node_x, node_y = divmod(node, stride)
-        if max(abs(node_x - goal_x), abs(node_y - goal_y)) <= goal_radius:
-            reached = True
-            heapq.heappush(open_heap, (f, order, node))  # back, in its place
+        if test_removed and max(abs(node_x - goal_x), abs(node_y - goal_y)) <= radius:
+            reached = node
+            heapq.heappush(open_heap, entry)  # back, in its place: it is on the frontier
             break
         if expansion_limit is not None and len(expanded) >= expansion_limit:
-            heapq.heappush(open_heap, (f, order, node))  # back, in its place
+            heapq.heappush(open_heap, entry)  # back, in its place
             break
         closed.add(node)
+        waiting.discard(node)
         expanded.append(node)
         g_node = g[node]
         if emit is not None:
@@ -154,33 +215,33 @@ def bounded_astar(
             if h_child is None:
                 h_child = h_cache[child] = heuristic(child)
             f_child = g_child + weight * h_child
-            if child in in_outer or (
-                child not in opened
-                and open_limit is not None
-                and (len(opened) if open_cap == "inserted" else len(opened) - len(expanded))
-                >= open_limit
-            ):
-                in_outer.add(child)
-                heapq.heappush(outer_heap, (f_child, next(tie), child))
+            entry = (f_child, -g_child if deeper_first else 0.0, next(tie), child)
+            if full or (not test_removed and child == goal):
+                heapq.heappush(outer_heap, entry)
                 if emit is not None:
                     emit(OuterAdded(grid.cell(child), g_child, f_child))
+                if not test_removed and child == goal:
+                    reached = child
+                    break
             else:
-                opened.add(child)
-                heapq.heappush(open_heap, (f_child, next(tie), child))
+                heapq.heappush(open_heap, entry)
+                waiting.add(child)
+                insertions += 1
                 if emit is not None:
                     emit(NodeOpened(grid.cell(child), g_child, h_child, grid.cell(node)))
         yield
 
-    frontier_heap = open_heap if open_limit is None or reached else outer_heap
-    chosen, chosen_f = _best_frontier(frontier_heap, g, h_cache, closed, weight)
+    frontier_heap = open_heap if open_limit is None else outer_heap
+    chosen = reached if reached is not None else _best_frontier(frontier_heap, closed)
     if chosen is None:
-        # Nothing left to head for (the target cannot be reached): go to the expanded cell
-        # closest to the target in straight line.
         straight = euclidean_to(grid, goal_cell)
-        chosen = min(expanded or [start], key=lambda n: (straight(n), n))
-        chosen_f = g[chosen] + weight * h_cache[chosen]
-    frontier = sorted({n for _, _, n in frontier_heap if n not in closed})
-    tree = SearchTree(grid, start, g, parent, expanded, frontier, chosen, chosen_f, reached)
+        chosen = start if no_frontier == "stay" else min(
+            expanded or [start], key=lambda n: (straight(n), n)
+        )
+    chosen_f = g[chosen] + weight * h_cache[chosen]
+    frontier = sorted({entry[3] for entry in frontier_heap if entry[3] not in closed})
+    tree = SearchTree(grid, start, g, parent, expanded, frontier, chosen, chosen_f,
+                      reached is not None)
     tree.path = [grid.cell(n) for n in backtrack(parent, start, chosen)]
     if emit is not None:
         emit(FrontierChosen(grid.cell(chosen), chosen_f))
@@ -188,15 +249,10 @@ def bounded_astar(
     return tree
 
 
-def _best_frontier(
-    heap: list[tuple[float, int, int]],
-    g: dict[int, float],
-    h: dict[int, float],
-    closed: set[int],
-    weight: float,
-) -> tuple[int | None, float]:
-    """The frontier node with the least current f, skipping stale entries."""
-    for f, _, node in sorted(heap):
-        if node not in closed and f <= g[node] + weight * h[node]:
-            return node, f
-    return None, math.inf
+def _best_frontier(heap: list[tuple[float, float, int, int]], closed: set[int]) -> int | None:
+    """The frontier node first in the heap's order, skipping expanded nodes. Its first entry
+    carries its current g: a later, better g made an entry that comes earlier."""
+    for entry in sorted(heap):
+        if entry[3] not in closed:
+            return entry[3]
+    return None

@@ -49,6 +49,16 @@ class OuterAdded:
 
 
 @dataclass(frozen=True, slots=True)
+class OpenFull:
+    """The paper's flag Full became true: OPEN's length reached n (``length``, what the planner
+    counts) after ``expanded`` expansions; from now on OPEN only drains and children go to
+    OUTER."""
+
+    length: int
+    expanded: int
+
+
+@dataclass(frozen=True, slots=True)
 class FrontierChosen:
     """The node the robot heads for: the goal if reached, else the best frontier node."""
 
@@ -72,8 +82,8 @@ class HeuristicUpdated:
 
 
 Event = (
-    SearchStarted | NodeOpened | NodeExpanded | OuterAdded | FrontierChosen | PathPlanned
-    | HeuristicUpdated
+    SearchStarted | NodeOpened | NodeExpanded | OuterAdded | OpenFull | FrontierChosen
+    | PathPlanned | HeuristicUpdated
 )
 
 #: Where a search sends its events; ``None`` means nobody listens and no event is built.

@@ -9,6 +9,7 @@ from planners.events import (
     FrontierChosen,
     NodeExpanded,
     NodeOpened,
+    OpenFull,
     OuterAdded,
     PathPlanned,
     SearchStarted,
@@ -60,15 +61,32 @@ def test_stepping_gives_the_same_move_and_events_as_running(name, world):
     assert paced.expansions == sum(isinstance(e, NodeExpanded) for e in events)
 
 
-@pytest.mark.parametrize("name", sorted(BUDGETED))
+@pytest.mark.parametrize("name", ["rtaa", "lrta"])
 @settings(max_examples=25, deadline=None)
 @given(world=worlds(max_side=12, max_density=0.2))
-def test_budget_is_respected(name, world):
+def test_the_expansion_budget_is_respected(name, world):
     planner = make(name)
     planner.reset(world.grid, world.robot, world.target)
     search = planner.search(world.robot, world.target, record=True)
     search.run()
     assert search.expansions <= BUDGETED[name]
+
+
+@settings(max_examples=25, deadline=None)
+@given(world=worlds(max_side=12, max_density=0.2))
+def test_open_stops_growing_once_full(world):
+    planner = make("limited-astar")
+    planner.reset(world.grid, world.robot, world.target)
+    search = planner.search(world.robot, world.target, record=True)
+    search.run()
+    events = search.take_events()
+    full = [i for i, e in enumerate(events) if isinstance(e, OpenFull)]
+    assert len(full) <= 1
+    if full:
+        assert events[full[0]].length >= BUDGETED["limited-astar"]
+        assert not any(isinstance(e, NodeOpened) for e in events[full[0]:])
+    else:
+        assert not any(isinstance(e, OuterAdded) for e in events)
 
 
 @pytest.mark.parametrize("name", BUILTIN)
@@ -91,16 +109,19 @@ def test_events_tell_a_consistent_story(name):
     assert chosen
 
 
-def test_limited_astar_puts_children_past_n_in_outer_and_heads_for_the_best():
+def test_limited_astar_drains_open_once_full_and_heads_for_the_best_outer_node():
     grid = Grid.empty(30, 30)
     planner = create_planner("limited-astar", n=10)
     planner.reset(grid, (0, 0), (29, 29))
     search = planner.search((0, 0), (29, 29), record=True)
     search.run()
     events = search.take_events()
-    opened = [e for e in events if isinstance(e, NodeOpened)]
-    outer = [e for e in events if isinstance(e, OuterAdded)]
-    assert len({e.cell for e in opened}) == 10 and outer  # OPEN stopped growing at n
+    full = next(i for i, e in enumerate(events) if isinstance(e, OpenFull))
+    opened = {e.cell for e in events if isinstance(e, NodeOpened)}
+    expanded = {e.cell for e in events if isinstance(e, NodeExpanded)}
+    outer = [e for e in events[full:] if isinstance(e, OuterAdded) and e.cell not in expanded]
+    assert expanded == opened  # OPEN was drained: every node that entered it was expanded
+    assert len(expanded) > 10 and outer
     chosen = next(e for e in events if isinstance(e, FrontierChosen))
     assert chosen.f == pytest.approx(min(e.f for e in outer))
 

@@ -18,6 +18,7 @@ from planners.events import (
     HeuristicUpdated,
     NodeExpanded,
     NodeOpened,
+    OpenFull,
     OuterAdded,
     PathPlanned,
     SearchStarted,
@@ -38,6 +39,8 @@ class SearchOverlay:
     h: dict[Cell, float] = field(default_factory=dict)
     learned: dict[Cell, float] = field(default_factory=dict)
     goal: Cell | None = None
+    #: Expansions done when the paper's OPEN became full (None: not full, or no such cap).
+    full_after: int | None = None
 
     def clear_search(self) -> None:
         """Forget the search but keep learned h values (they persist across moves)."""
@@ -49,6 +52,7 @@ class SearchOverlay:
         self.frontier = None
         self.path = ()
         self.goal = None
+        self.full_after = None
 
     def clear(self) -> None:
         self.clear_search()
@@ -69,6 +73,8 @@ class SearchOverlay:
             case OuterAdded(cell=cell, g=g, f=f):
                 self.outer.add(cell)
                 self.g[cell], self.h[cell] = g, f - g
+            case OpenFull(expanded=expanded):
+                self.full_after = expanded
             case FrontierChosen(cell=cell):
                 self.frontier = cell
             case PathPlanned(cells=cells):

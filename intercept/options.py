@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import argparse
+import sys
 from pathlib import Path
 from typing import Any
 
@@ -67,6 +68,8 @@ def scenario_from_args(args: argparse.Namespace) -> Scenario:
         scenario.target_policy, scenario.policy_params = args.target_policy, {}
     if args.seed is not None:
         scenario.seed = args.seed
+    for notice in scenario.world.notices:
+        print(f"intercept: notice: {notice}", file=sys.stderr)
     return scenario
 
 

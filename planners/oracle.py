@@ -121,9 +121,10 @@ def solve_steps(
     max_seconds: float | None = None,
 ) -> Generator[int, None, OracleResult]:
     """The search as a generator: yields the depth after each BFS level, returns the result."""
-    for who, cell in (("robot", robot), ("target", target)):
-        if not grid.is_free(cell):
-            raise OracleError(f"{who} cell {cell} is not a free cell of the map")
+    if not grid.in_bounds(robot):
+        raise OracleError(f"robot cell {robot} is outside the map")
+    if not grid.is_free(target):  # the robot may start on a wall (map7); its moves are checked
+        raise OracleError(f"target cell {target} is not a free cell of the map")
     if (grid.width + 2) * (grid.height + 2) >= 2**31:  # cells are stored as int32
         raise OracleError(f"map {grid.width}x{grid.height} is too large for the oracle")
     kernel = _kernel()

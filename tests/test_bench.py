@@ -115,8 +115,9 @@ def test_bad_options_are_one_line_errors(capsys: pytest.CaptureFixture[str]) -> 
 
 def test_an_unplayable_scene_is_a_row_not_a_crash() -> None:
     blocked = np.zeros((5, 5), dtype=bool)
-    blocked[0, 0] = True
+    blocked[4, 4] = True
     scene = Scene("walled", (0, 0), (4, 4), blocked=blocked)
     result = run_episode(EpisodeTask(scene, "greedy"))
     assert not result.caught and result.moves == 0
-    assert result.reason == "scene not playable: robot start (0, 0) is on an obstacle"
+    assert result.reason == ("scene not playable: target start (4, 4) is on an obstacle "
+                             "(only the robot may start on one)")

@@ -36,7 +36,7 @@ def test_run_plot_writes_a_png(tmp_path, capsys):
     ("args", "message"),
     [
         (["--map", "absent.txt", "--robot", "0,0", "--target", "1,1"], "absent.txt: no such file"),
-        (["--map", "{map}", "--robot", "2,2", "--target", "1,1"], "robot start (2, 2) is on an obstacle"),
+        (["--map", "{map}", "--robot", "0,0", "--target", "2,2"], "target start (2, 2) is on an obstacle"),
         (["--map", "{map}", "--robot", "0,0", "--target", "9,9"], "outside the 6x4 map"),
         (["--map", "{map}", "--robot", "0,0", "--target", "1,1", "--planner", "nope"], "unknown planner"),
         (["--map", "{map}", "--robot", "0,0"], "--map needs --robot X,Y and --target X,Y"),

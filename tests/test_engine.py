@@ -126,6 +126,9 @@ def test_world_rejects_bad_starts():
         World(grid, (5, 0), (1, 1))
     with pytest.raises(WorldError, match=r"target start \(0, 1\) is on an obstacle"):
         World(grid, (0, 0), (0, 1))
+    on_wall = World(grid, (0, 1), (1, 1))  # the course never checks starts (its map7)
+    assert on_wall.robot_on_obstacle and "(0, 1) is on an obstacle" in on_wall.notices[0]
+    assert World(grid, (0, 0), (1, 1)).notices == ()
     with pytest.raises(WorldError, match="both start on"):
         World(grid, (1, 1), (1, 1))
 

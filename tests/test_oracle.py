@@ -131,11 +131,15 @@ def test_the_planner_reports_a_search_that_gave_up() -> None:
     assert not ending.caught and "state limit of 50" in ending.reason
 
 
-def test_starts_on_obstacles_are_rejected() -> None:
+def test_a_target_on_an_obstacle_is_rejected_and_a_robot_on_one_is_solved() -> None:
     blocked = np.zeros((4, 4), dtype=bool)
     blocked[2, 2] = True
     with pytest.raises(OracleError, match="not a free cell"):
-        solve(Grid(blocked), (2, 2), (0, 0))
+        solve(Grid(blocked), (0, 0), (2, 2))
+    result = solve(Grid(blocked), (2, 2), (0, 0))
+    assert result.status == OPTIMAL and result.optimal_moves is not None
+    episode = Episode(World(Grid(blocked), (2, 2), (0, 0)), create_planner("oracle"), Minimax())
+    assert episode.run().caught and episode.moves == result.optimal_moves
 
 
 @pytest.mark.parametrize(

@@ -49,6 +49,13 @@ def test_a_scenario_can_point_at_a_map_file(tmp_path):
     assert load_scenario(tmp_path / "s.toml").world.grid.shape == (3, 2)
 
 
+def test_a_robot_start_on_an_obstacle_loads_with_a_notice(tmp_path):
+    path = tmp_path / "s.toml"
+    path.write_text("[map]\ninline = '#..'\n[robot]\nstart = [0, 0]\n[target]\nstart = [2, 0]\n")
+    world = load_scenario(path).world
+    assert world.robot_on_obstacle and len(world.notices) == 1
+
+
 @pytest.mark.parametrize(
     ("text", "message"),
     [

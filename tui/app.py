@@ -157,6 +157,8 @@ class InterceptApp(App[None]):
         self.query_one("#narration").display = self.lesson is not None
         self.query_one(GridView).focus()
         self._refresh_view()
+        for notice in self.scenario.world.notices:
+            self.notify(notice, title="Intercept")
 
     def _narration_text(self) -> str:
         return self.lesson if self.lesson is not None else planner_explanation(type(self._planner))
@@ -492,7 +494,7 @@ class InterceptApp(App[None]):
         self.cursor = self.editor.robot
         self._use(planner, policy)
         self._show_settings()
-        self.notify(f"Loaded {Path(path).name}")
+        self.notify("; ".join((f"Loaded {Path(path).name}", *self.scenario.world.notices)))
 
     # -- quitting ------------------------------------------------------------------------
 

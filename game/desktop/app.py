@@ -96,6 +96,8 @@ class App:
         self.mouse = (0, 0)
         self.panning = False
         self._screenshot_to: str | None = None
+        for notice in session.editor.scenario.world.notices:
+            self.notify(notice)
 
     @property
     def mode(self) -> Mode:

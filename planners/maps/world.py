@@ -1,4 +1,11 @@
-"""A world: the grid with the robot's and the target's starting cells, checked for sense."""
+"""A world: the grid with the robot's and the target's starting cells, checked for sense.
+
+The course checks only where a move goes, never a start, and its map7 starts the robot at
+(0, 0) on the map's border wall: a world accepts a robot start on an obstacle and says so in
+``notices`` (the robot's first move must land on a free cell; the engine checks that). A target
+start on an obstacle stays an error: the target's rule is defined for a target that moves
+between free cells, no course scene has one, and a target inside a wall is a slip in the scene.
+"""
 
 from __future__ import annotations
 
@@ -26,10 +33,24 @@ class World:
                 raise WorldError(
                     f"{who} start {cell} is outside the {self.grid.width}x{self.grid.height} map"
                 )
-            if not self.grid.is_free(cell):
-                raise WorldError(f"{who} start {cell} is on an obstacle")
+        if not self.grid.is_free(self.target):
+            raise WorldError(
+                f"target start {self.target} is on an obstacle (only the robot may start on one)"
+            )
         if self.robot == self.target:
             raise WorldError(f"robot and target both start on {self.robot}")
+
+    @property
+    def robot_on_obstacle(self) -> bool:
+        return not self.grid.is_free(self.robot)
+
+    @property
+    def notices(self) -> tuple[str, ...]:
+        """One-line remarks a front end shows where the world is loaded."""
+        if self.robot_on_obstacle:
+            return (f"robot start {self.robot} is on an obstacle, as the course allows: "
+                    "its first move must land on a free cell",)
+        return ()
 
     def moved(self, robot: Cell | None = None, target: Cell | None = None) -> World:
         """The same grid with other starts (checked again)."""

@@ -152,3 +152,17 @@ def test_a_bad_world_fails_before_a_window_opens(capsys):
     assert cli.main(["play", "--map", "missing.txt", "--robot", "0,0", "--target", "1,1"]) == 2
     assert "missing.txt: no such file" in capsys.readouterr().err
     assert not pygame.display.get_init()
+
+
+def test_a_robot_start_on_a_wall_is_a_notice_not_an_error(make_app):
+    import numpy as np
+
+    from planners.maps.grid import Grid
+    from planners.maps.scenario import Scenario
+    from planners.maps.world import World
+
+    blocked = np.zeros((8, 8), dtype=bool)
+    blocked[0, 0] = True
+    app = make_app(Scenario(world=World(Grid(blocked), (0, 0), (7, 7))))
+    assert app.toast is not None and "is on an obstacle" in app.toast[0]
+    assert app.run(frames=3) == 0

@@ -366,3 +366,20 @@ def test_loading_a_scenario_shows_its_planner_and_target(app: InterceptApp, tmp_
         assert app.query_one("#param-epsilon").value == "2.0"
 
     play(app, script)
+
+
+def test_a_robot_start_on_a_wall_is_a_notice_not_an_error() -> None:
+    from planners.maps.grid import Grid
+    from planners.maps.world import World
+
+    blocked = np.zeros((8, 8), dtype=bool)
+    blocked[0, 0] = True
+    app = InterceptApp(Scenario(world=World(Grid(blocked), (0, 0), (7, 7))))
+
+    async def script(pilot: Pilot) -> None:
+        messages = [n.message for n in app._notifications]
+        assert any("is on an obstacle" in m for m in messages) and not error_messages(app)
+        await pilot.press("m")
+        assert app.episode.moves == 1 and app.episode.world.grid.is_free(app.episode.robot)
+
+    play(app, script)

@@ -181,7 +181,7 @@ class EditMode(Mode):
             return
         if path.strip().lower().endswith(".toml"):
             self.session.adopt_loaded_scenario()
-        self.edited(f"loaded {path.strip()}")
+        self.edited("; ".join((f"loaded {path.strip()}", *self.editor.scenario.world.notices)))
 
     def action_resize(self) -> None:
         width, height = self.editor.shape

@@ -132,12 +132,15 @@ def bounded_astar(
     goal_test: str = "target-cell",
     ties: str = "fifo",
     no_frontier: str = "closest",
+    goal_box: tuple[Cell, Cell] | None = None,
 ) -> Generator[None, None, SearchTree]:
     """A* from the robot to the target; yields after each expansion, returns the tree.
 
     ``no_frontier`` says where to head when there is nothing left to head for (everything
     reachable was expanded and the target was not reached): ``"closest"``, the expanded cell
-    closest to the target in straight line, or ``"stay"`` (the paper).
+    closest to the target in straight line, or ``"stay"`` (the paper). ``goal_box`` (lowest
+    and highest corner cells) replaces the goal test on removal by "the node is in this box",
+    for a search that may end anywhere in a region (the de-sized planner's next block).
     """
     check_choice("goal_test", goal_test, GOAL_TESTS)
     check_choice("ties", ties, TIES)
@@ -162,8 +165,11 @@ def bounded_astar(
     insertions = 1
     full = False
     stride = grid.stride
-    goal_x, goal_y = divmod(goal, stride)
     radius = 1 if goal_test == "capture-distance" else 0
+    if goal_box is None:
+        goal_box = ((goal_cell[0] - radius, goal_cell[1] - radius),
+                    (goal_cell[0] + radius, goal_cell[1] + radius))
+    (low_x, low_y), (high_x, high_y) = ((x + 1, y + 1) for x, y in goal_box)  # padded
     test_removed = goal_test != "target-generated"
     reached: int | None = None
 
@@ -187,7 +193,7 @@ def bounded_astar(
         if node in closed:
             continue  # a stale entry: the node was expanded from a better one
         node_x, node_y = divmod(node, stride)
-        if test_removed and max(abs(node_x - goal_x), abs(node_y - goal_y)) <= radius:
+        if test_removed and low_x <= node_x <= high_x and low_y <= node_y <= high_y:
             reached = node
             heapq.heappush(open_heap, entry)  # back, in its place: it is on the frontier
             break

@@ -9,6 +9,8 @@ from __future__ import annotations
 from collections.abc import Callable
 from dataclasses import dataclass
 
+import numpy as np
+
 from planners.maps.grid import Cell
 
 
@@ -73,6 +75,28 @@ class PathPlanned:
     cells: tuple[Cell, ...]
 
 
+@dataclass(frozen=True, slots=True, eq=False)
+class CoarseMap:
+    """The de-sized planner's small map: cell (x, y) of ``blocked`` stands for the ``block`` x
+    ``block`` cells from (x * block, y * block). The same array every call (not a copy)."""
+
+    block: int
+    blocked: np.ndarray
+
+    def __eq__(self, other: object) -> bool:
+        return (isinstance(other, CoarseMap) and self.block == other.block
+                and np.array_equal(self.blocked, other.blocked))
+
+    __hash__ = object.__hash__
+
+
+@dataclass(frozen=True, slots=True)
+class CoarsePath:
+    """The de-sized planner's path on its small map, in small-map cells, from the robot's block."""
+
+    cells: tuple[Cell, ...]
+
+
 @dataclass(frozen=True, slots=True)
 class HeuristicUpdated:
     """A learning planner (RTAA*, LRTA*) raised the h value it keeps for ``cell``."""
@@ -83,7 +107,7 @@ class HeuristicUpdated:
 
 Event = (
     SearchStarted | NodeOpened | NodeExpanded | OuterAdded | OpenFull | FrontierChosen
-    | PathPlanned | HeuristicUpdated
+    | PathPlanned | HeuristicUpdated | CoarseMap | CoarsePath
 )
 
 #: Where a search sends its events; ``None`` means nobody listens and no event is built.

@@ -29,6 +29,7 @@ class PlannerError(InterceptError):
 # so listing names costs nothing and the planners do not import the registry.
 BUILTIN: dict[str, str] = {
     "astar": "planners.astar:AStar",
+    "desized": "planners.desized:Desized",
     "dijkstra": "planners.astar:Dijkstra",
     "greedy": "planners.greedy:Greedy",
     "limited-astar": "planners.astar:LimitedAStar",

@@ -10,9 +10,13 @@ from __future__ import annotations
 from collections import deque
 from dataclasses import dataclass, field
 
+import numpy as np
+
 from game.engine.cell_sets import CellSet
 from game.engine.episode import Episode, Round
 from planners.events import (
+    CoarseMap,
+    CoarsePath,
     Event,
     FrontierChosen,
     HeuristicUpdated,
@@ -41,6 +45,11 @@ class SearchOverlay:
     goal: Cell | None = None
     #: Expansions done when the paper's OPEN became full (None: not full, or no such cap).
     full_after: int | None = None
+    #: The de-sized planner's small map (one cell per ``coarse_block`` x ``coarse_block``
+    #: cells) and its path there, in small-map cells.
+    coarse_block: int = 0
+    coarse_blocked: np.ndarray | None = None
+    coarse_path: tuple[Cell, ...] = ()
 
     def clear_search(self) -> None:
         """Forget the search but keep learned h values (they persist across moves)."""
@@ -53,6 +62,7 @@ class SearchOverlay:
         self.path = ()
         self.goal = None
         self.full_after = None
+        self.coarse_block, self.coarse_blocked, self.coarse_path = 0, None, ()
 
     def clear(self) -> None:
         self.clear_search()
@@ -81,6 +91,10 @@ class SearchOverlay:
                 self.path = cells
             case HeuristicUpdated(cell=cell, h=h):
                 self.learned[cell] = h
+            case CoarseMap(block=block, blocked=blocked):
+                self.coarse_block, self.coarse_blocked = block, blocked
+            case CoarsePath(cells=cells):
+                self.coarse_path = cells
 
     def sizes(self) -> dict[str, int]:
         return {"open": len(self.open), "expanded": len(self.expanded), "outer": len(self.outer)}

@@ -79,6 +79,23 @@ def test_sweep_writes_csv_and_png(tmp_path: Path) -> None:
     assert (tmp_path / "sweep-n.png").read_bytes().startswith(b"\x89PNG")
 
 
+def test_sweep_compares_planners_with_other_parameters_held(tmp_path: Path) -> None:
+    assert main(["sweep", *RANDOM, "--scenes", "random0", "--planner", "desized",
+                 "--param", "m", "--values", "2,3", "--set", "inner=rtaa",
+                 "--set", "blocked=passable", "--out", str(tmp_path)]) == 0
+    with open(tmp_path / "sweep-m.csv", encoding="utf-8", newline="") as handle:
+        rows = list(csv.DictReader(handle))
+    assert [(r["planner"], r["fixed"], r["value"]) for r in rows] == [
+        ("desized", "inner=rtaa blocked=passable", "2"),
+        ("desized", "inner=rtaa blocked=passable", "3"),
+    ]
+    assert main(["sweep", *RANDOM, "--planner", "limited-astar,rtaa", "--values", "5",
+                 "--out", str(tmp_path)]) == 0
+    with open(tmp_path / "sweep-n.csv", encoding="utf-8", newline="") as handle:
+        assert [r["planner"] for r in csv.DictReader(handle)] == [
+            "limited-astar", "rtaa", "limited-astar", "rtaa"]
+
+
 def test_random_scenes_are_seeded_and_connected() -> None:
     first, again = random_scenes(12, 9, 0.35, 3, seed=7), random_scenes(12, 9, 0.35, 3, seed=7)
     assert [(s.robot, s.target) for s in first] == [(s.robot, s.target) for s in again]

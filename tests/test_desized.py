@@ -67,3 +67,17 @@ def test_its_parameters_are_checked():
         create_planner("desized", inner="desized")
     assert create_planner("desized", m="4").parameters() == {
         "m": 4, "inner": "astar", "blocked": "any"}
+
+
+def test_both_front_ends_get_the_small_map_and_its_path_as_layer_codes():
+    from game.engine.layers import Layer, layer_codes
+
+    blocked = np.zeros((20, 12), dtype=bool)
+    blocked[9, 0:9] = True  # blocks (2, 0), (2, 1) of 4 x 4 are blocked on the small map
+    world = World(Grid(blocked), (1, 1), (18, 2))
+    stepper = Stepper(Episode(world, create_planner("desized", m=4), Stationary()))
+    stepper.step_move()
+    episode = stepper.episode
+    codes = layer_codes(world.grid, episode.robot, episode.target, stepper.overlay)
+    assert codes[8, 1] == Layer.COARSE_BLOCKED and codes[9, 1] == Layer.OBSTACLE
+    assert (codes == Layer.COARSE_PATH).any()

@@ -30,13 +30,15 @@ PALETTES: dict[str, dict[str, str]] = {
         "void": "#101418", "FREE": "#2b3038", "OBSTACLE": "#c8ccd4", "OPEN": "#2f7d4f",
         "OUTER": "#8a5a9e", "EXPANDED": "#3d6fa8", "TARGET_TRAIL": "#8a4b36",
         "ROBOT_TRAIL": "#2f8a8a", "PATH": "#e8c547", "FRONTIER": "#ff8c1a",
-        "TARGET": "#ff3b3b", "ROBOT": "#33d6ff", "cursor": "#ff00ff",
+        "TARGET": "#ff3b3b", "ROBOT": "#33d6ff", "COARSE_BLOCKED": "#4a4640",
+        "COARSE_PATH": "#5c5430", "cursor": "#ff00ff",
     },
     "light": {
         "void": "#d0d4da", "FREE": "#f6f6f2", "OBSTACLE": "#30343c", "OPEN": "#8fd6a0",
         "OUTER": "#c9a3dc", "EXPANDED": "#8db7e6", "TARGET_TRAIL": "#e0a890",
         "ROBOT_TRAIL": "#8fd0d0", "PATH": "#d4a514", "FRONTIER": "#e06c00",
-        "TARGET": "#d81b1b", "ROBOT": "#0077b6", "cursor": "#c000c0",
+        "TARGET": "#d81b1b", "ROBOT": "#0077b6", "COARSE_BLOCKED": "#ddd8cc",
+        "COARSE_PATH": "#fcf0ba", "cursor": "#c000c0",
     },
 }
 

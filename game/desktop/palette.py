@@ -24,6 +24,8 @@ LAYER_COLOURS: dict[Layer, Colour] = {
     Layer.FRONTIER: (222, 36, 200),
     Layer.TARGET: (214, 30, 40),
     Layer.ROBOT: (24, 88, 222),
+    Layer.COARSE_BLOCKED: (222, 216, 204),
+    Layer.COARSE_PATH: (252, 240, 186),
 }
 
 HEAT_LEVELS = 32

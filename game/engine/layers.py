@@ -18,7 +18,8 @@ from planners.maps.grid import Cell, Grid
 
 
 class Layer(IntEnum):
-    """Cell codes, later ones drawn over earlier ones."""
+    """Cell codes, later ones drawn over earlier ones (the de-sized map's two, added last,
+    tint free cells only: they lie under everything but the map)."""
 
     FREE = 0
     OBSTACLE = 1
@@ -31,6 +32,8 @@ class Layer(IntEnum):
     FRONTIER = 8
     TARGET = 9
     ROBOT = 10
+    COARSE_BLOCKED = 11
+    COARSE_PATH = 12
 
 
 #: One character per layer for the plain-text view.
@@ -46,6 +49,8 @@ TEXT_SYMBOLS = {
     Layer.FRONTIER: "F",
     Layer.TARGET: "T",
     Layer.ROBOT: "R",
+    Layer.COARSE_BLOCKED: ":",
+    Layer.COARSE_PATH: "=",
 }
 
 LEGEND = {
@@ -60,6 +65,8 @@ LEGEND = {
     Layer.FRONTIER: "chosen frontier node",
     Layer.TARGET: "target",
     Layer.ROBOT: "robot",
+    Layer.COARSE_BLOCKED: "blocked block (de-sized map)",
+    Layer.COARSE_PATH: "path on the de-sized map",
 }
 
 
@@ -86,6 +93,21 @@ def _paint(codes: np.ndarray, cells: CellSource, layer: Layer, window: Window) -
     xs, ys = array[:, 0], array[:, 1]
     inside = (xs >= x0) & (xs < x1) & (ys >= y0) & (ys < y1)
     codes[(xs[inside] - x0) // step, (ys[inside] - y0) // step] = layer
+
+
+def _paint_blocks(codes: np.ndarray, overlay: SearchOverlay, window: Window) -> None:
+    """Tint the free cells of the de-sized map's blocked blocks and of its path's blocks."""
+    assert overlay.coarse_blocked is not None
+    x0, y0, x1, y1, step = window
+    block = overlay.coarse_block
+    xs = np.arange(x0, x1, step) // block  # the block of each code's first cell
+    ys = np.arange(y0, y1, step) // block
+    free = codes == Layer.FREE
+    codes[overlay.coarse_blocked[np.ix_(xs, ys)] & free] = Layer.COARSE_BLOCKED
+    if overlay.coarse_path:
+        path = np.zeros(overlay.coarse_blocked.shape, dtype=bool)
+        path[tuple(np.array(overlay.coarse_path).T)] = True
+        codes[path[np.ix_(xs, ys)] & free] = Layer.COARSE_PATH
 
 
 def pool_window(blocked: np.ndarray, step: int) -> np.ndarray:
@@ -129,6 +151,8 @@ def layer_codes_window(
     else:
         obstacles = pool_window(grid.blocked[x0:x1, y0:y1], step)
     codes = obstacles.astype(np.uint8)  # FREE = 0, OBSTACLE = 1
+    if overlay is not None and overlay.coarse_blocked is not None:
+        _paint_blocks(codes, overlay, window)
     if overlay is not None:
         _paint(codes, overlay.open, Layer.OPEN, window)
         _paint(codes, overlay.outer, Layer.OUTER, window)

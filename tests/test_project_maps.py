@@ -23,7 +23,7 @@ def test_shipped_scenarios_load_and_play(path):
 
 
 def test_the_maze_makes_the_papers_planner_oscillate_but_not_rtaa():
-    scenario = load_scenario(MAPS / "maze41.toml")  # n = 100
+    scenario = load_scenario(MAPS / "maze41.toml")  # n = 10
     stuck = Episode(scenario.world, build_planner(scenario), build_policy(scenario), max_moves=2000)
     assert not stuck.run().caught
     scenario.planner = "rtaa"

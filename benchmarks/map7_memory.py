@@ -1,8 +1,8 @@
 """Peak memory and time with each planner on the 5000 x 5000 course map (map7).
 
 Each planner runs in its own process for at most --moves moves or --seconds seconds (whichever
-comes first); the figure is the process's peak resident memory. The course scene puts the robot
-at (0, 0), which is on map7's border wall, so the robot starts at (1, 1) here.
+comes first); the figure is the process's peak resident memory. The robot starts at (1, 1), as
+when the README's figures were measured (the scene's own (0, 0), on map7's border wall, plays too).
 Usage: python benchmarks/map7_memory.py [--planners greedy,astar,...] [--moves 20] [--seconds 120]
 """
 

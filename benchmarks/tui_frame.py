@@ -4,7 +4,8 @@ Not a test: run ``PYTHONPATH=. python benchmarks/tui_frame.py [MAP]``. It times 
 widget uses (scene + viewport -> paint indices -> Strips) for a 200x60 view of map7 (5000x5000)
 at zoom 1 following the robot, zoomed out by 8, and zoomed out to the whole map; once with the
 paper's planner (n = 300) and once in the middle of a plain A* search with a large EXPANDED set.
-The robot starts at (1, 1): the scene table's (0, 0) is on map7's border wall.
+The robot starts at (1, 1), as when the README's figures were measured (the scene table's
+(0, 0), on map7's border wall, plays too).
 """
 
 from __future__ import annotations

@@ -40,8 +40,9 @@ def add_run_arguments(parser: argparse.ArgumentParser) -> None:
                       help="logical: one target move per robot move (default); realtime: "
                       "one target move per started 2 s of planning")
     runs.add_argument("--max-moves", type=int, default=20000, help="move limit per episode")
-    runs.add_argument("--time-budget", type=float, metavar="SECONDS",
-                      help="end an episode after this much time, reported as gave up")
+    runs.add_argument("--time-budget", type=float, default=600.0, metavar="SECONDS",
+                      help="end an episode after this much time, reported as gave up "
+                      "(default 600: A* on map7 takes about a minute per move)")
     runs.add_argument("--workers", type=int, default=1, help="episodes run in parallel")
     runs.add_argument("--out", type=Path, metavar="DIR", help="write the results here")
 

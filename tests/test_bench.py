@@ -62,6 +62,13 @@ def test_course_suite_columns(tmp_path: Path, course_maps: Path) -> None:
     assert figures == ["map0-limited-astar.png", "map4-limited-astar.png"]
 
 
+def test_map7_plays_from_its_wall_start_for_every_planner_it_can_afford(course_maps: Path) -> None:
+    scene = course_scenes(course_maps, ["map7"])[0]
+    for planner in ("greedy", "limited-astar", "rtaa", "desized"):
+        result = run_episode(EpisodeTask(scene, planner, max_moves=2, time_budget=600))
+        assert (result.moves, result.reason) == (2, "move limit of 2 reached")
+
+
 def test_course_scenes_come_from_scenes_md(course_maps: Path) -> None:
     scenes = course_scenes(course_maps)
     assert len(scenes) == 11

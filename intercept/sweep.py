@@ -99,7 +99,8 @@ def plot_sweep(results: list[EpisodeResult], param: str, path: Path,
                fixed: dict[str, str]) -> None:
     """One row per planner. Left: moves to catch; right: mean ms per move; x: the parameter
     (log). Episodes that did not catch are drawn as crosses at the moves they played; the
-    moves axes are shared, so the planners compare at a glance."""
+    moves axes are shared, so the planners compare at a glance. One legend, beside the top
+    row, so that no line hides behind it."""
     planners = list(dict.fromkeys(r.planner for r in results))
     figure, axes = pyplot().subplots(len(planners), 2, figsize=(12, 4.5 * len(planners)),
                                      sharex=True, sharey="col", squeeze=False)
@@ -120,7 +121,7 @@ def plot_sweep(results: list[EpisodeResult], param: str, path: Path,
             side.set_ylabel(label)
             side.set_title(planner, fontsize=10)
             side.grid(True, which="both", alpha=0.3)
-        left.legend(fontsize=8)
+    axes[0][1].legend(fontsize=8, loc="upper left", bbox_to_anchor=(1.02, 1.0))
     held = "".join(f", {k} = {v}" for k, v in fixed.items())
     figure.suptitle(f"moves and time per move against {param}{held} (minimax target)")
     save_figure(figure, path)

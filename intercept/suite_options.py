@@ -7,13 +7,14 @@ import argparse
 from pathlib import Path
 
 from intercept.suites import (
-    Scene,
+    BenchScene,
     SuiteError,
     course_scenes,
     movingai_scenes,
     random_scenes,
     select,
 )
+from planners.course_rules import MOVE_LIMIT
 
 SUITES = ("course", "random", "movingai")
 
@@ -39,7 +40,8 @@ def add_run_arguments(parser: argparse.ArgumentParser) -> None:
     runs.add_argument("--clock", choices=("logical", "realtime"), default="logical",
                       help="logical: one target move per robot move (default); realtime: "
                       "one target move per started 2 s of planning")
-    runs.add_argument("--max-moves", type=int, default=20000, help="move limit per episode")
+    runs.add_argument("--max-moves", type=int, default=MOVE_LIMIT,
+                      help="move limit per episode (%(default)s)")
     runs.add_argument("--time-budget", type=float, default=600.0, metavar="SECONDS",
                       help="end an episode after this much time, reported as gave up "
                       "(default 600: A* on map7 takes about a minute per move)")
@@ -55,7 +57,7 @@ def check_positive(args: argparse.Namespace, *names: str) -> None:
             raise SuiteError(f"--{name.replace('_', '-')} must be positive, got {value}")
 
 
-def scenes_from_args(args: argparse.Namespace) -> list[Scene]:
+def scenes_from_args(args: argparse.Namespace) -> list[BenchScene]:
     names = [name.strip() for name in args.scenes.split(",")] if args.scenes else None
     if args.suite == "course":
         if args.maps is not None and len(args.maps) != 1:

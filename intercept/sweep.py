@@ -14,6 +14,7 @@ from pathlib import Path
 
 from intercept.bench import progress
 from intercept.benchrun import EpisodeResult, EpisodeTask, run_episode, run_tasks
+from intercept.options import OptionError
 from intercept.plots import pyplot, save_figure
 from intercept.suite_options import (
     add_run_arguments,
@@ -45,7 +46,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 def run(args: argparse.Namespace) -> int:
     check_positive(args, "max_moves", "time_budget")
     if args.out is None:
-        raise ValueError("sweep needs --out DIR for its CSV and plot")
+        raise OptionError("sweep needs --out DIR for its CSV and plot")
     planners = [name.strip() for name in args.planner.split(",") if name.strip()]
     fixed = fixed_parameters(args.set)
     runs = []
@@ -77,7 +78,7 @@ def fixed_parameters(items: list[str]) -> dict[str, str]:
     for item in items:
         key, sep, value = item.partition("=")
         if not sep or not key.strip():
-            raise ValueError(f"--set expects KEY=VALUE, got {item!r}")
+            raise OptionError(f"--set expects KEY=VALUE, got {item!r}")
         fixed[key.strip()] = value.strip()
     return fixed
 

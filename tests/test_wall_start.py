@@ -7,7 +7,7 @@ import pytest
 from game.engine.episode import Episode
 from intercept.benchrun import EpisodeTask, run_episode
 from intercept.cli import main
-from intercept.suites import Scene
+from intercept.suites import BenchScene
 from planners.maps.grid import Grid
 from planners.maps.world import World
 from planners.registry import create_planner
@@ -41,16 +41,15 @@ def test_the_cli_runs_a_wall_start_with_a_one_line_notice(tmp_path, capsys):
 
 
 def test_the_bench_plays_a_wall_start():
-    result = run_episode(EpisodeTask(Scene("walled", (0, 0), (9, 9), blocked=walled()),
+    result = run_episode(EpisodeTask(BenchScene("walled", (0, 0), (9, 9), blocked=walled()),
                                      "limited-astar"))
     assert result.caught and result.moves > 0
 
 
 def test_editors_still_refuse_a_start_on_a_wall_placed_by_hand():
     from game.engine.editor import WorldEditor
-    from planners.maps.scenario import Scenario
 
-    editor = WorldEditor(Scenario(world=World(Grid(walled()), (0, 0), (9, 9))))
+    editor = WorldEditor(World(Grid(walled()), (0, 0), (9, 9)))
     assert editor.world().robot_on_obstacle  # a loaded wall start is kept as it is
     assert not editor.place("robot", (0, 5)) and not editor.place("target", (11, 11))
     assert editor.place("robot", (1, 1)) and not editor.world().notices

@@ -11,6 +11,7 @@ search; ``intercept sweep --planner desized --param m`` measures how much longer
 
 from __future__ import annotations
 
+import copy
 import math
 from collections import deque
 from collections.abc import Callable, Generator
@@ -33,7 +34,7 @@ from planners.maps.coarse import BLOCK_RULES, block_of, coarse_blocked
 from planners.maps.grid import Cell, Grid, chebyshev
 from planners.protocol import Planner, SearchSteps, immediate
 
-CoarseStep = Generator[int | None, None, tuple[Cell, tuple[Cell, ...]]]
+CoarseStep = Generator[int | None, None, tuple[Cell, tuple[Cell, ...], Planner]]
 LocalPath = Generator[int | None, None, tuple[list[Cell], bool]]
 
 
@@ -92,30 +93,34 @@ class Desized(Planner):
                 emit(CoarsePath(self._coarse_path))
             if following:
                 return (yield from immediate(self._walk.popleft()))
-            next_block, coarse_path = self._step[1], self._coarse_path
+            next_block, coarse_path, inner = self._step[1], self._coarse_path, self._inner
         else:
-            next_block, coarse_path = yield from self._coarse_step(here, there, emit)
+            next_block, coarse_path, inner = yield from self._coarse_step(here, there, emit)
         # Where the small map leads nowhere (the inner planner stays), head for the target.
         box = self._block_cells(next_block) if next_block != here else _around(target, 1)
         walk, arrives = yield from self._local_path(robot, box, emit)
         # Ask the inner planner again next move when this step cannot be walked.
         self._step = (here, next_block) if arrives and next_block != here else None
-        self._coarse_path = coarse_path
+        self._coarse_path, self._inner = coarse_path, inner
         return self._take(walk, robot)
 
     def _coarse_step(self, here: Cell, there: Cell, emit: Emit) -> CoarseStep:
-        """The inner planner's next block, and its small path when it made one."""
+        """The inner planner's next block, its small path when it made one, and the inner
+        planner after planning: a copy, so that this planner changes only after its last
+        yield (the local search still yields after this one)."""
+        assert self._coarse is not None
+        inner = copy.deepcopy(self._inner, {id(self._coarse): self._coarse})
         paths: list[tuple[Cell, ...]] = []
 
         def keep_path(event: Event) -> None:
             if isinstance(event, PathPlanned):
                 paths.append(event.cells)
 
-        next_block = yield from self._inner.plan(here, there, None if emit is None else keep_path)
+        next_block = yield from inner.plan(here, there, None if emit is None else keep_path)
         coarse_path = paths[-1] if paths else (here, next_block)
         if emit is not None:
             emit(CoarsePath(coarse_path))
-        return next_block, coarse_path
+        return next_block, coarse_path, inner
 
     def _block_cells(self, block: Cell) -> tuple[Cell, Cell]:
         assert self.grid is not None

@@ -37,6 +37,9 @@ from planners.protocol import Planner, SearchSteps, immediate
 CoarseStep = Generator[int | None, None, tuple[Cell, tuple[Cell, ...], Planner]]
 LocalPath = Generator[int | None, None, tuple[list[Cell], bool]]
 
+#: How many blocks away from the robot's the local search looks at most.
+MAX_REACH = 4
+
 
 class Desized(Planner):
     """An inner planner on a de-sized map, followed with a local search on the real one."""
@@ -132,8 +135,9 @@ class Desized(Planner):
     def _local_path(self, robot: Cell, box: tuple[Cell, Cell], emit: Emit) -> LocalPath:
         """A* on the real cells of the blocks around the robot into ``box``: first the 3 x 3
         blocks, then twice as far each time the box cannot be reached within them (a block the
-        small map calls free may be entered only from another side). Returns the path and
-        whether it gets there."""
+        small map calls free may be entered only from another side), up to ``MAX_REACH``
+        blocks away, so that one move never searches the whole big map. Returns the path and
+        whether it gets there (if not, the path leads to the searched cell nearest the box)."""
         assert self.grid is not None
         m, grid = self.m, self.grid
         bx, by = block_of(robot, m)
@@ -152,7 +156,7 @@ class Desized(Planner):
                 shown, goal_box=(low, high),
             )
             whole_map = (x0, y0, x1, y1) == (0, 0, grid.width, grid.height)
-            if tree.reached_goal or whole_map:
+            if tree.reached_goal or whole_map or reach >= MAX_REACH:
                 return [(x + x0, y + y0) for x, y in tree.path], tree.reached_goal
             reach *= 2
 

@@ -58,5 +58,5 @@ def test_entry_point_plugins_are_listed_and_loaded(tmp_path, monkeypatch):
 
 
 def test_unknown_names_list_the_choices():
-    with pytest.raises(PlannerError, match="unknown planner 'nope'; choose one of astar, dijkstra, greedy"):
+    with pytest.raises(PlannerError, match="unknown planner 'nope'; choose one of astar, desized, dijkstra, greedy"):
         planner_class("nope")

@@ -48,8 +48,27 @@ def planner_names() -> list[str]:
     return sorted(BUILTIN) + sorted(set(_plugins()) - set(BUILTIN))
 
 
+def is_builtin(spec: str) -> bool:
+    """Whether ``spec`` names one of this project's own planners (trusted, run in-process)."""
+    return spec in BUILTIN
+
+
+def code_file(spec: str) -> Path | None:
+    """The Python file ``spec`` would run (``path/to/file.py:Class``), or None for a name.
+
+    Callers use it to ask before running code that a scenario file, not the user, named.
+    """
+    if spec in BUILTIN or ".py:" not in spec:
+        return None
+    return Path(spec.rpartition(":")[0])
+
+
 def planner_class(spec: str) -> type[Planner]:
-    """Resolve a registry name, an entry-point name or ``path/to/file.py:ClassName``."""
+    """Resolve a registry name, an entry-point name or ``path/to/file.py:ClassName``.
+
+    A file is imported once per process (and again only when it changes), so asking for the
+    same planner several times does not run the student's module several times.
+    """
     if spec in BUILTIN:
         module_name, _, class_name = BUILTIN[spec].partition(":")
         return getattr(importlib.import_module(module_name), class_name)
@@ -64,18 +83,30 @@ def planner_class(spec: str) -> type[Planner]:
     )
 
 
+# (resolved path, class name, mtime_ns, size) -> the class loaded from it
+_FILE_CLASSES: dict[tuple[str, str, int, int], type[Planner]] = {}
+
+
 def _load_from_file(spec: str) -> type[Planner]:
     path_text, _, class_name = spec.rpartition(":")
     path = Path(path_text)
     if not path.is_file():
         raise PlannerError(f"planner file {path} does not exist")
+    status = path.stat()
+    key = (str(path.resolve()), class_name, status.st_mtime_ns, status.st_size)
+    if key not in _FILE_CLASSES:
+        _FILE_CLASSES[key] = _import_class(path, class_name, spec)
+    return _FILE_CLASSES[key]
+
+
+def _import_class(path: Path, class_name: str, spec: str) -> type[Planner]:
     module_spec = importlib.util.spec_from_file_location(f"intercept_plugin_{path.stem}", path)
     if module_spec is None or module_spec.loader is None:
         raise PlannerError(f"cannot import planner file {path}")
     module = importlib.util.module_from_spec(module_spec)
     try:
         module_spec.loader.exec_module(module)
-    except Exception as error:  # the user's file: report, never crash
+    except (Exception, SystemExit) as error:  # the user's file: report, never crash or exit
         raise PlannerError(f"{path}: {type(error).__name__}: {error}") from error
     if not hasattr(module, class_name):
         raise PlannerError(f"{path} has no {class_name!r}")
@@ -84,6 +115,9 @@ def _load_from_file(spec: str) -> type[Planner]:
 
 def _checked(obj: Any, spec: str) -> type[Planner]:
     if inspect.isclass(obj) and issubclass(obj, Planner):
+        if inspect.isabstract(obj):
+            missing = ", ".join(sorted(obj.__abstractmethods__))
+            raise PlannerError(f"{spec!r} is abstract: it does not implement {missing}")
         return obj
     if callable(obj):
         # A course-style function robotplanner(envmap, robotpos, targetpos).
@@ -146,6 +180,9 @@ def create_planner(spec: str, **params: Any) -> Planner:
         return cls(**converted)
     except ValueError as error:
         raise PlannerError(f"planner {spec!r}: {error}") from error
+    except Exception as error:  # plug-in code: any fault in its constructor is reported
+        raise PlannerError(f"planner {spec!r} could not be built: "
+                           f"{type(error).__name__}: {error}") from error
 
 
 def warm_up(spec: str, **params: Any) -> None:

@@ -36,6 +36,8 @@ from planners.maps.atomic import write_atomically
 from planners.maps.files import MapError, read_map
 from planners.maps.grid import Grid
 from planners.maps.world import World, WorldError
+from planners.registry import code_file
+from planners.targets import create_policy
 
 CLOCKS = ("logical", "realtime")
 
@@ -78,6 +80,61 @@ def format_inline_map(blocked: np.ndarray) -> str:
     return "\n".join("".join("#" if b else "." for b in row) for row in picture) + "\n"
 
 
+class CodeNotAllowed(ScenarioError):
+    """The scenario names a planner file, and running it was not allowed.
+
+    ``code`` is the file (resolved against the scenario's folder), so a front end can ask the
+    user about exactly that file and load again with ``allow_code=True``.
+    """
+
+    def __init__(self, source: str, code: Path) -> None:
+        super().__init__(
+            f"{source}: [planner] name runs the Python file {code}; "
+            "allow it only if you trust the file (--allow-code)"
+        )
+        self.code = code
+
+
+_TABLES = {
+    "map": {"path", "inline", "corner_cutting"},
+    "robot": {"start"},
+    "target": None,  # start, policy and the policy's own parameters
+    "planner": None,  # name and the planner's own parameters
+    "episode": {"clock", "seed", "max_moves"},
+}
+
+
+def _table(data: dict[str, Any], key: str, source: str, required: bool) -> dict[str, Any]:
+    value = data.get(key)
+    if value is None and not required:
+        return {}
+    if not isinstance(value, dict):
+        raise ScenarioError(f"{source}: [{key}] must be a table" + (
+            "" if key in data else " (it is missing)"))
+    known = _TABLES[key]
+    if known is not None and set(value) - known:
+        unknown = sorted(set(value) - known)[0]
+        raise ScenarioError(f"{source}: [{key}] has no key {unknown!r} "
+                            f"(it takes: {', '.join(sorted(known))})")
+    return value
+
+
+def _typed(table: dict[str, Any], table_name: str, key: str, kind: type, default: Any,
+           source: str) -> Any:
+    """``table[key]`` if it has exactly the type ``kind`` (no bool for int, no int for bool)."""
+    value = table.get(key, default)
+    ok = isinstance(value, kind) and not (kind is int and isinstance(value, bool))
+    if kind is float:
+        ok = isinstance(value, int | float) and not isinstance(value, bool)
+    if not ok:
+        raise ScenarioError(
+            f"{source}: [{table_name}] {key} must be {_KIND_NAMES[kind]}, got {value!r}")
+    return value
+
+
+_KIND_NAMES = {bool: "true or false", int: "a whole number", str: "text", float: "a number"}
+
+
 def _cell(table: dict[str, Any], key: str, source: str) -> tuple[int, int]:
     value = table.get("start")
     if (
@@ -89,59 +146,104 @@ def _cell(table: dict[str, Any], key: str, source: str) -> tuple[int, int]:
     return (value[0], value[1])
 
 
-def load_scenario(path: str | os.PathLike[str]) -> Scenario:
+def load_scenario(path: str | os.PathLike[str], allow_code: bool = False) -> Scenario:
+    """Read a scenario file. A planner given as ``file.py:Class`` resolves against the
+    scenario's folder and raises :class:`CodeNotAllowed` unless ``allow_code``: opening a
+    scenario must never run code its author chose without the user saying so."""
     path = Path(path)
+    if path.exists() and not path.is_file():
+        raise ScenarioError(f"{path}: not a regular file")
     try:
         data = tomllib.loads(path.read_text(encoding="utf-8"))
     except FileNotFoundError:
         raise ScenarioError(f"{path}: no such file") from None
     except (OSError, UnicodeDecodeError) as error:
-        raise ScenarioError(f"{path}: cannot read: {error}") from None
+        reason = error.strerror if isinstance(error, OSError) else "not UTF-8 text"
+        raise ScenarioError(f"{path}: cannot read: {reason}") from None
     except tomllib.TOMLDecodeError as error:
         raise ScenarioError(f"{path}: not valid TOML: {error}") from None
-    return scenario_from_dict(data, path)
+    return scenario_from_dict(data, path, allow_code)
 
 
-def scenario_from_dict(data: dict[str, Any], path: Path) -> Scenario:
+def scenario_from_dict(data: dict[str, Any], path: Path, allow_code: bool = False) -> Scenario:
     source = str(path)
-    map_table = data.get("map")
-    if not isinstance(map_table, dict):
+    unknown = sorted(set(data) - set(_TABLES))
+    if unknown:
+        raise ScenarioError(f"{source}: unknown table [{unknown[0]}] "
+                            f"(a scenario has {', '.join(f'[{t}]' for t in _TABLES)})")
+    if not isinstance(data.get("map"), dict):
         raise ScenarioError(f"{source}: needs a [map] table with path or inline")
+    map_table = _table(data, "map", source, required=True)
     map_path = None
     if "inline" in map_table:
-        blocked = parse_inline_map(str(map_table["inline"]), f"{source} [map] inline")
+        inline = _typed(map_table, "map", "inline", str, "", source)
+        blocked = parse_inline_map(inline, f"{source} [map] inline")
     elif "path" in map_table:
-        map_path = (path.parent / str(map_table["path"])).resolve()
+        map_path = (path.parent / _typed(map_table, "map", "path", str, "", source)).resolve()
         blocked = read_map(map_path)
     else:
         raise ScenarioError(f"{source}: [map] needs path or inline")
-    grid = Grid(blocked, corner_cutting=bool(map_table.get("corner_cutting", True)))
+    corner_cutting = _typed(map_table, "map", "corner_cutting", bool, True, source)
+    try:
+        grid = Grid(blocked, corner_cutting=corner_cutting)
+    except ValueError as error:
+        raise ScenarioError(f"{source}: [map] {error}") from None
     for key in ("robot", "target"):
         if not isinstance(data.get(key), dict):
             raise ScenarioError(f"{source}: needs a [{key}] table with start = [x, y]")
+    robot_table = _table(data, "robot", source, required=True)
     try:
-        robot = _cell(data["robot"], "robot", source)
+        robot = _cell(robot_table, "robot", source)
         world = World(grid, robot, _cell(data["target"], "target", source))
     except WorldError as error:
         raise ScenarioError(f"{source}: {error}") from None
     target = dict(data["target"])
     target.pop("start")
-    planner = dict(data.get("planner", {}))
-    episode = data.get("episode", {})
-    clock = str(episode.get("clock", "logical"))
+    policy = _typed(target, "target", "policy", str, "minimax", source)
+    target.pop("policy", None)
+    _check_policy(policy, target, source)
+    planner = dict(_table(data, "planner", source, required=False))
+    name = _typed(planner, "planner", "name", str, "limited-astar", source)
+    planner.pop("name", None)
+    name = _planner_spec(name, path, allow_code, source)
+    episode = _table(data, "episode", source, required=False)
+    clock = _typed(episode, "episode", "clock", str, "logical", source)
     if clock not in CLOCKS:
         raise ScenarioError(f"{source}: [episode] clock must be logical or realtime, got {clock!r}")
+    max_moves = _typed(episode, "episode", "max_moves", int, 20000, source)
+    if max_moves < 1:
+        raise ScenarioError(f"{source}: [episode] max_moves must be at least 1, got {max_moves}")
     return Scenario(
         world=world,
-        planner=str(planner.pop("name", "limited-astar")),
+        planner=name,
         planner_params=planner,
-        target_policy=str(target.pop("policy", "minimax")),
+        target_policy=policy,
         policy_params=target,
         clock=clock,
-        seed=int(episode.get("seed", 0)),
-        max_moves=int(episode.get("max_moves", 20000)),
+        seed=_typed(episode, "episode", "seed", int, 0, source),
+        max_moves=max_moves,
         map_path=map_path,
     )
+
+
+def _check_policy(name: str, params: dict[str, Any], source: str) -> None:
+    """Build the target policy once, so a bad name or parameter is reported with the file."""
+    try:
+        create_policy(name, **params)
+    except (TypeError, ValueError) as error:
+        raise ScenarioError(f"{source}: [target] {error}") from None
+
+
+def _planner_spec(name: str, path: Path, allow_code: bool, source: str) -> str:
+    """A registry name unchanged; a file spec resolved against the scenario's folder, and
+    refused unless running code was allowed."""
+    code = code_file(name)
+    if code is None:
+        return name
+    code = (path.parent / code).resolve()
+    if not allow_code:
+        raise CodeNotAllowed(source, code)
+    return f"{code}:{name.rpartition(':')[2]}"
 
 
 def scenario_to_dict(scenario: Scenario, base: Path, inline: bool | None = None) -> dict[str, Any]:
@@ -159,10 +261,18 @@ def scenario_to_dict(scenario: Scenario, base: Path, inline: bool | None = None)
         "robot": {"start": list(world.robot)},
         "target": {"start": list(world.target), "policy": scenario.target_policy,
                    **scenario.policy_params},
-        "planner": {"name": scenario.planner, **scenario.planner_params},
+        "planner": {"name": _relative_spec(scenario.planner, base), **scenario.planner_params},
         "episode": {"clock": scenario.clock, "seed": scenario.seed,
                     "max_moves": scenario.max_moves},
     }
+
+
+def _relative_spec(spec: str, base: Path) -> str:
+    """A planner file relative to the scenario's folder, as the loader resolves it."""
+    code = code_file(spec)
+    if code is None:
+        return spec
+    return f"{os.path.relpath(code.resolve(), base)}:{spec.rpartition(':')[2]}"
 
 
 def save_scenario(

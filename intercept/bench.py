@@ -14,10 +14,10 @@ from contextlib import contextmanager
 
 from intercept.benchreport import Row, build_rows, csv_text, headers, markdown
 from intercept.benchrun import EpisodeTask, OracleTask, run_episode, run_oracle, run_tasks
+from intercept.options import positive_float, positive_int
 from intercept.suite_options import (
     add_run_arguments,
     add_suite_arguments,
-    check_positive,
     scenes_from_args,
 )
 from planners.maps.atomic import write_atomically
@@ -34,16 +34,15 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--figures", action="store_true",
                         help="also write DIR/figures/SCENE-PLANNER.png for every episode")
     parser.add_argument("--no-oracle", action="store_true", help="leave the optimum column blank")
-    parser.add_argument("--oracle-states", type=int, default=100_000_000,
+    parser.add_argument("--oracle-states", type=positive_int, default=100_000_000,
                         help="the oracle gives up past this many joint states")
-    parser.add_argument("--oracle-seconds", type=float, default=120.0,
+    parser.add_argument("--oracle-seconds", type=positive_float, default=120.0,
                         help="the oracle gives up after this many seconds")
 
 
 def run(args: argparse.Namespace) -> int:
     if args.figures and args.out is None:
         raise ValueError("--figures needs --out DIR")
-    check_positive(args, "max_moves", "oracle_states", "oracle_seconds", "time_budget")
     planners = [name.strip() for name in args.planners.split(",") if name.strip()]
     for name in planners:
         planner_class(name)  # an unknown name fails here, not in a worker

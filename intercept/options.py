@@ -3,9 +3,11 @@
 from __future__ import annotations
 
 import argparse
+import math
 from pathlib import Path
 from typing import Any
 
+from game.engine.guard import DEFAULT_MEMORY_MB, DEFAULT_TIME_LIMIT, Limits
 from planners.errors import InterceptError
 from planners.maps.builtin import builtin_scenario
 from planners.maps.files import read_map
@@ -20,6 +22,11 @@ from planners.targets import POLICIES, TargetPolicy, create_policy
 def add_world_arguments(parser: argparse.ArgumentParser, require_world: bool = False) -> None:
     world = parser.add_argument_group("world")
     world.add_argument("--scenario", type=Path, help="scenario TOML file (map, starts, planner)")
+    world.add_argument(
+        "--allow-code", action="store_true",
+        help="let the scenario's [planner] name = 'file.py:Class' run that file (off: a "
+        "scenario from someone else must not run code unasked)",
+    )
     world.add_argument("--map", type=Path, help="map: course .txt[.gz], Moving AI .map or .png")
     world.add_argument("--robot", type=parse_cell, metavar="X,Y", help="robot start cell")
     world.add_argument("--target", type=parse_cell, metavar="X,Y", help="target start cell")
@@ -30,8 +37,8 @@ def add_world_arguments(parser: argparse.ArgumentParser, require_world: bool = F
     )
     plan = parser.add_argument_group("planner and target")
     plan.add_argument("--planner", help="planner name or path/to/file.py:ClassName")
-    plan.add_argument("--n", type=int, help="node limit of limited-astar, rtaa, lrta")
-    plan.add_argument("--epsilon", type=float, help="heuristic weight of astar")
+    plan.add_argument("--n", type=positive_int, help="node limit of limited-astar, rtaa, lrta")
+    plan.add_argument("--epsilon", type=finite_float, help="heuristic weight of astar")
     plan.add_argument(
         "--param", action="append", default=[], metavar="KEY=VALUE",
         help="any other planner parameter (repeatable)",
@@ -45,10 +52,60 @@ class OptionError(InterceptError):
     """Options that do not fit together; the message is one line for the user."""
 
 
+def finite_float(text: str) -> float:
+    """An argparse type: a float that is a real number (NaN and infinity mean nothing here)."""
+    try:
+        value = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected a number, got {text!r}") from None
+    if not math.isfinite(value):
+        raise argparse.ArgumentTypeError(f"expected a finite number, got {text!r}")
+    return value
+
+
+def positive_float(text: str) -> float:
+    """An argparse type: a finite float above zero (a limit or a budget)."""
+    value = finite_float(text)
+    if value <= 0:
+        raise argparse.ArgumentTypeError(f"expected a number above 0, got {text!r}")
+    return value
+
+
+def positive_int(text: str) -> int:
+    """An argparse type: a whole number of at least 1 (a count or a limit)."""
+    try:
+        value = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected a whole number, got {text!r}") from None
+    if value < 1:
+        raise argparse.ArgumentTypeError(f"expected a whole number of at least 1, got {text!r}")
+    return value
+
+
+def add_limit_arguments(parser: argparse.ArgumentParser) -> None:
+    """The limits of one planning call: plug-in planners run in a worker process that is
+    stopped past them (see game.engine.guard)."""
+    limits = parser.add_argument_group("planner limits")
+    limits.add_argument(
+        "--time-limit", type=positive_float, default=DEFAULT_TIME_LIMIT, metavar="SECONDS",
+        help=f"end the episode as too slow when one move takes longer ({DEFAULT_TIME_LIMIT:g})",
+    )
+    limits.add_argument(
+        "--memory-limit", type=positive_int, default=DEFAULT_MEMORY_MB, metavar="MB",
+        help=f"address space of a plug-in planner's worker process ({DEFAULT_MEMORY_MB})",
+    )
+
+
+def limits_from_args(args: argparse.Namespace) -> Limits:
+    return Limits(seconds=args.time_limit, memory_mb=args.memory_limit)
+
+
 def scenario_from_args(args: argparse.Namespace) -> Scenario:
     """The scenario the options describe: a file, a map with starts, or the built-in world."""
     if args.scenario is not None:
-        scenario = load_scenario(args.scenario)
+        # A planner named with --planner replaces the scenario's, so its code would not run.
+        allowed = args.allow_code or args.planner is not None
+        scenario = load_scenario(args.scenario, allow_code=allowed)
     elif args.map is not None:
         if args.robot is None or args.target is None:
             raise OptionError("--map needs --robot X,Y and --target X,Y (or use --scenario)")

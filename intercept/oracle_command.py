@@ -11,7 +11,12 @@ import json
 from pathlib import Path
 
 from game.engine.episode import Episode
-from intercept.options import add_world_arguments, scenario_from_args
+from intercept.options import (
+    add_world_arguments,
+    positive_float,
+    positive_int,
+    scenario_from_args,
+)
 from planners.maps.atomic import write_atomically
 from planners.maps.grid import Cell
 from planners.maps.world import World
@@ -24,9 +29,11 @@ UPPER_BOUND_PLANNER = "limited-astar"
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     add_world_arguments(parser, require_world=True)
-    parser.add_argument("--max-states", type=int,
-                        help="give up past this many joint states (about 50 bytes each)")
-    parser.add_argument("--max-seconds", type=float, help="give up after this many seconds")
+    parser.add_argument("--max-states", type=positive_int,
+                        help="give up past this many joint states (about 50 bytes each; "
+                        "default: as many as fit in half the available memory)")
+    parser.add_argument("--max-seconds", type=positive_float,
+                        help="give up after this many seconds")
     parser.add_argument("--upper-bound-moves", type=int, default=20000, metavar="N",
                         help=f"when giving up, play {UPPER_BOUND_PLANNER} for at most N moves "
                         "for an upper bound (0: do not)")
@@ -36,10 +43,6 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
-    for name in ("max_states", "max_seconds"):
-        value = getattr(args, name)
-        if value is not None and value <= 0:
-            raise ValueError(f"--{name.replace('_', '-')} must be positive, got {value}")
     world = scenario_from_args(args).world
     result = solve(world.grid, world.robot, world.target, args.max_states, args.max_seconds)
     upper = result.upper_bound

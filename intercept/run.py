@@ -8,18 +8,28 @@ import sys
 from pathlib import Path
 
 from game.engine.episode import Episode, make_clock
+from game.engine.guard import start_planner
 from game.engine.stats import EpisodeStats
-from intercept.options import add_world_arguments, build_planner, build_policy, scenario_from_args
+from intercept.options import (
+    add_limit_arguments,
+    add_world_arguments,
+    build_policy,
+    limits_from_args,
+    positive_int,
+    scenario_from_args,
+)
 from intercept.progress import episode_progress
-from planners.registry import warm_up
+from planners.registry import is_builtin, warm_up
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     add_world_arguments(parser, require_world=True)
+    add_limit_arguments(parser)
     parser.add_argument("--clock", choices=("logical", "realtime"),
                         help="logical: one target move per robot move (default); realtime: the "
                         "course's clock, one target move per started 2 s of planning")
-    parser.add_argument("--max-moves", type=int, help="give up after this many moves (20000)")
+    parser.add_argument("--max-moves", type=positive_int,
+                        help="give up after this many moves (20000)")
     parser.add_argument("--plot", type=Path, metavar="OUT.png",
                         help="write the final map and both trails as a PNG")
     parser.add_argument("--json", action="store_true", help="print one JSON object on stdout")
@@ -31,14 +41,17 @@ def run(args: argparse.Namespace) -> int:
         scenario.clock = args.clock
     if args.max_moves is not None:
         scenario.max_moves = args.max_moves
-    warm_up(scenario.planner, **scenario.planner_params)  # not timed as the first move
+    limits = limits_from_args(args)
+    if is_builtin(scenario.planner):
+        warm_up(scenario.planner, **scenario.planner_params)  # not timed as the first move
     episode = Episode(
         scenario.world,
-        build_planner(scenario),
+        start_planner(scenario.planner, scenario.planner_params, limits),
         build_policy(scenario),
         clock=make_clock(scenario.clock),
         max_moves=scenario.max_moves,
         seed=scenario.seed,
+        time_limit=limits.seconds,
         rewindable=False,
     )
     with episode_progress(episode, enabled=not args.json and sys.stderr.isatty()) as on_round:

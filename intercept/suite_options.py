@@ -6,6 +6,7 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
+from intercept.options import add_limit_arguments, finite_float, positive_float, positive_int
 from intercept.suites import (
     Scene,
     SuiteError,
@@ -28,8 +29,9 @@ def add_suite_arguments(parser: argparse.ArgumentParser) -> None:
                        "movingai: the .map files")
     suite.add_argument("--scenes", help="only these scenes, comma-separated (e.g. map0,map4)")
     suite.add_argument("--size", default="16x16", metavar="WxH", help="random map size")
-    suite.add_argument("--density", type=float, default=0.2, help="random obstacle density")
-    suite.add_argument("--count", type=int, default=5,
+    suite.add_argument("--density", type=finite_float, default=0.2,
+                       help="random obstacle density")
+    suite.add_argument("--count", type=positive_int, default=5,
                        help="random: number of maps; movingai: start pairs per map")
     suite.add_argument("--seed", type=int, default=0, help="seed of random maps and starts")
 
@@ -39,19 +41,13 @@ def add_run_arguments(parser: argparse.ArgumentParser) -> None:
     runs.add_argument("--clock", choices=("logical", "realtime"), default="logical",
                       help="logical: one target move per robot move (default); realtime: "
                       "one target move per started 2 s of planning")
-    runs.add_argument("--max-moves", type=int, default=20000, help="move limit per episode")
-    runs.add_argument("--time-budget", type=float, metavar="SECONDS",
+    runs.add_argument("--max-moves", type=positive_int, default=20000,
+                      help="move limit per episode")
+    runs.add_argument("--time-budget", type=positive_float, metavar="SECONDS",
                       help="end an episode after this much time, reported as gave up")
-    runs.add_argument("--workers", type=int, default=1, help="episodes run in parallel")
+    runs.add_argument("--workers", type=positive_int, default=1, help="episodes run in parallel")
     runs.add_argument("--out", type=Path, metavar="DIR", help="write the results here")
-
-
-def check_positive(args: argparse.Namespace, *names: str) -> None:
-    """One-line errors for limits that must be positive when given."""
-    for name in names:
-        value = getattr(args, name)
-        if value is not None and value <= 0:
-            raise SuiteError(f"--{name.replace('_', '-')} must be positive, got {value}")
+    add_limit_arguments(parser)
 
 
 def scenes_from_args(args: argparse.Namespace) -> list[Scene]:

@@ -15,7 +15,6 @@ from intercept.plots import pyplot, save_figure
 from intercept.suite_options import (
     add_run_arguments,
     add_suite_arguments,
-    check_positive,
     scenes_from_args,
 )
 from planners.maps.atomic import write_atomically
@@ -35,7 +34,6 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
-    check_positive(args, "max_moves", "time_budget")
     if args.out is None:
         raise ValueError("sweep needs --out DIR for its CSV and plot")
     cls = planner_class(args.planner)

@@ -5,9 +5,11 @@ runs to completion (``run()``) or ``k`` expansions at a time (``step(k)``) so a 
 records events only when asked to. Its result is the robot's next cell.
 
 Planners write their search as a generator that ``yield``s once after each expansion (or
-``yield k`` after k expansions done at once, by a compiled search nobody watches) and
-``return``s the next cell; they must change their own state only after the last ``yield``, so a
-search abandoned half-way (the user restarted) leaves the planner as it was.
+``yield k`` after k expansions done at once, by a compiled search nobody watches; ``yield 0``
+while waiting for work done elsewhere, such as a planner's worker process, hands control back
+to a caller that asked for a number of expansions) and ``return``s the next cell; they must
+change their own state only after the last ``yield``, so a search abandoned half-way (the user
+restarted) leaves the planner as it was.
 """
 
 from __future__ import annotations
@@ -30,11 +32,13 @@ class Search:
         self._events: list[Event] | None = [] if record else None
         self._steps = start(None if self._events is None else self._events.append)
         self.expansions = 0
+        self.finished = False
+        # What the planner returned: a cell if it keeps the protocol; the engine checks it.
         self.move: Cell | None = None
 
     @property
     def done(self) -> bool:
-        return self.move is not None
+        return self.finished
 
     def step(self, expansions: int | None = 1) -> list[Event]:
         """Run up to ``expansions`` more expansions (None: to the end); return the new events."""
@@ -44,16 +48,18 @@ class Search:
     def run(self) -> Cell:
         """Finish the search and return the robot's next cell (events stay for take_events)."""
         self._advance(None)
-        assert self.move is not None
-        return self.move
+        return self.move  # type: ignore[return-value]  # None only from a faulty planner
 
     def _advance(self, expansions: int | None) -> None:
-        while not self.done and (expansions is None or expansions > 0):
+        while not self.finished and (expansions is None or expansions > 0):
             try:
                 batch = next(self._steps)
             except StopIteration as finished:
                 self.move = finished.value
+                self.finished = True
                 break
+            if batch == 0 and expansions is not None:
+                break  # waiting on work done elsewhere: give the caller control back
             done = 1 if batch is None else batch
             self.expansions += done
             if expansions is not None:

@@ -51,7 +51,7 @@ def test_the_target_sees_the_robot_before_its_move():
     assert seen == [(0, 0), (1, 0)]
 
 
-@pytest.mark.parametrize(("move", "why"), [((2, 0), "illegal"), ((-1, 0), "illegal"), ("up", "illegal")])
+@pytest.mark.parametrize(("move", "why"), [((2, 0), "illegal"), ((-1, 0), "illegal"), ("up", "answered 'up', not a cell")])
 def test_an_illegal_move_ends_the_episode_with_its_reason(move, why):
     episode = Episode(world(), Scripted_Robot([move]), Stationary())
     ending = episode.run()
@@ -161,7 +161,7 @@ def test_a_time_limit_stops_a_search_that_never_ends(whole):
     while not pending.done:
         pending.step(None if whole else 1000)
     episode.commit()
-    assert episode.ending.reason == "planner went over the 0.05 s limit for one move"
+    assert episode.ending.reason == "too slow: over the 0.05 s limit for one move"
     assert episode.moves == 0
 
 

@@ -15,6 +15,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from game.engine.faults import answer_cell, exception_reason
 from planners.events import Event
 from planners.maps.grid import Cell, is_caught
 from planners.maps.world import World
@@ -95,7 +96,11 @@ class PendingMove:
     """A robot move being planned; the engine times each step of its search.
 
     With a ``time_limit`` the search runs in chunks of expansions and stops with an error once
-    it has used more planning time than that, even in the middle of one ``step(None)``.
+    it has used more planning time than that, even in the middle of one ``step(None)``. (A
+    planner in a worker process is also stopped by its own hard limit, which counts wall-clock
+    time, not only the time spent in these steps.) Everything the planner does wrong, including
+    an answer that is not a cell, ends the move with ``error`` set to the reason; ``move`` is
+    the checked answer.
     """
 
     def __init__(
@@ -105,6 +110,7 @@ class PendingMove:
         self.seconds = 0.0
         self.error = error
         self.time_limit = time_limit
+        self.move: Cell | None = None
 
     @property
     def done(self) -> bool:
@@ -115,7 +121,8 @@ class PendingMove:
         return self.search.expansions if self.search is not None else 0
 
     def step(self, expansions: int | None = 1) -> list[Event]:
-        """Advance the planner's search; a planner exception ends the move with an error."""
+        """Advance the planner's search; a planner exception ends the move with an error.
+        ``None`` runs it to the end."""
         if self.time_limit is None:
             return self._timed_step(expansions) if not self.done else []
         events: list[Event] = []
@@ -125,16 +132,19 @@ class PendingMove:
             if expansions is not None:
                 expansions -= chunk
             if self.seconds > self.time_limit and not self.done:
-                self.error = f"planner went over the {self.time_limit:g} s limit for one move"
+                self.error = f"too slow: over the {self.time_limit:g} s limit for one move"
         return events
 
     def _timed_step(self, expansions: int | None) -> list[Event]:
         assert self.search is not None
         started = time.perf_counter()
         try:
-            return self.search.step(expansions)
-        except Exception as error:  # the planner is plug-in code: report, never crash
-            self.error = f"planner raised {type(error).__name__}: {error}"
+            events = self.search.step(expansions)
+            if self.search.done:
+                self.move = answer_cell(self.search.move)
+            return events
+        except (Exception, SystemExit) as error:  # plug-in code: report, never crash or exit
+            self.error = exception_reason(error)
             return []
         finally:
             self.seconds += time.perf_counter() - started
@@ -201,8 +211,8 @@ class Episode:
             try:
                 search = self.planner.search(self.robot, self.target, record=record)
                 self._pending = PendingMove(search, time_limit=self.time_limit)
-            except Exception as error:  # plug-in code
-                self._pending = PendingMove(None, f"planner raised {type(error).__name__}: {error}")
+            except (Exception, SystemExit) as error:  # plug-in code
+                self._pending = PendingMove(None, exception_reason(error))
         return self._pending
 
     def commit(self) -> Round | None:
@@ -213,15 +223,14 @@ class Episode:
         if pending.error is not None:
             self.ending = Ending(False, pending.error)
             return None
-        assert pending.search is not None and pending.search.move is not None
-        move = _as_cell(pending.search.move)
-        if move is None or not self.world.grid.is_legal_robot_move(self.robot, move):
-            self.ending = Ending(False, f"illegal robot move {self.robot} -> {pending.search.move}")
+        move = pending.move
+        assert move is not None
+        if not self.world.grid.is_legal_robot_move(self.robot, move):
+            self.ending = Ending(False, f"illegal robot move {self.robot} -> {move}")
             return None
         if self.time_limit is not None and pending.seconds > self.time_limit:
-            self.ending = Ending(
-                False, f"planner took {pending.seconds:.2f} s (limit {self.time_limit:g} s)"
-            )
+            took = f"{pending.seconds:.2f} s for one move (limit {self.time_limit:g} s)"
+            self.ending = Ending(False, f"too slow: {took}")
             return None
         return self._apply(move, pending.seconds, pending.expansions)
 
@@ -271,8 +280,8 @@ class Episode:
     def _reset_planner(self) -> None:
         try:
             self.planner.reset(self.world.grid, self.robot, self.target)
-        except Exception as error:  # plug-in code
-            self.ending = Ending(False, f"planner raised {type(error).__name__}: {error}")
+        except (Exception, SystemExit) as error:  # plug-in code
+            self.ending = Ending(False, exception_reason(error))
 
     # -- rewinding ------------------------------------------------------------------------
 
@@ -312,14 +321,3 @@ class Episode:
     def restart(self) -> None:
         """Back to the start of the same world."""
         self.rewind(0)
-
-
-def _as_cell(value: object) -> Cell | None:
-    """A planner's answer as an (x, y) tuple of ints, or None if it is not one."""
-    try:
-        x, y = value  # type: ignore[misc]
-        if int(x) != x or int(y) != y:
-            return None
-        return (int(x), int(y))
-    except (TypeError, ValueError):
-        return None

@@ -1,0 +1,127 @@
+"""The worker process a plug-in planner runs in (the other end of game.engine.process_planner).
+
+It serves one planner over a pipe: create it, reset it on a grid, plan one move at a time. Every
+fault of the planner's code, ``sys.exit`` and ``MemoryError`` included, is answered as a
+("fault", reason) message instead of ending the worker; what cannot be caught (``os._exit``, a
+crash, a kill past the time limit) ends only this process, and the engine reports it. Before
+any plug-in code runs, the worker limits its own address space, sends its standard output to
+standard error (so a plug-in's prints cannot corrupt ``--json`` output), ignores Ctrl+C (the
+parent stops it) and asks Linux to kill it if the parent dies.
+
+Answers are reduced to plain values here (two ints, the project's own event classes), so the
+parent never unpickles an object of the plug-in's making by accident. This isolates faults, not
+malice: the plug-in still runs with the user's rights.
+"""
+
+from __future__ import annotations
+
+import ctypes
+import os
+import resource
+import signal
+import sys
+from multiprocessing.connection import Connection
+from typing import Any
+
+import numpy as np
+
+from game.engine.faults import PlannerFault, answer_cell, exception_reason
+from planners import events
+from planners.errors import InterceptError
+from planners.maps.grid import Grid
+from planners.protocol import Planner
+from planners.registry import create_planner
+
+EVENT_TYPES = tuple(
+    kind for kind in vars(events).values()
+    if isinstance(kind, type) and kind.__module__ == events.__name__
+)
+PR_SET_PDEATHSIG = 1
+
+
+def main(connection: Connection, memory_mb: int | None) -> None:
+    """Serve requests until the pipe closes."""
+    _contain(memory_mb)
+    planner: Planner | None = None
+    while True:
+        try:
+            request = connection.recv()
+        except (EOFError, OSError):
+            return  # the parent closed the pipe or died
+        try:
+            reply, planner = _handle(request, planner)
+        except BaseException as error:  # noqa: B036  # the plug-in's faults, sys.exit included
+            reply = ("fault", _reason(error, memory_mb))
+        try:
+            connection.send(reply)
+        except (EOFError, OSError):
+            return
+        except Exception as error:  # an answer that does not pickle: nothing was sent yet
+            connection.send(("fault", f"planner's answer cannot be passed on: {error}"))
+
+
+def _contain(memory_mb: int | None) -> None:
+    os.dup2(2, 1)
+    sys.stdout = sys.stderr
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+    if sys.platform.startswith("linux"):
+        try:
+            ctypes.CDLL(None).prctl(PR_SET_PDEATHSIG, signal.SIGKILL)
+        except (OSError, AttributeError):
+            pass  # without it an orphaned worker still ends when its pipe closes
+    if memory_mb is not None:
+        limit = memory_mb * 1024 * 1024
+        resource.setrlimit(resource.RLIMIT_AS, (limit, limit))
+
+
+def _reason(error: BaseException, memory_mb: int | None) -> str:
+    if isinstance(error, MemoryError) and memory_mb is not None:
+        return f"planner ran out of memory (limit {memory_mb} MB)"
+    if isinstance(error, InterceptError):
+        return str(error)  # the registry's own one-line reasons (no such file, bad parameter)
+    return exception_reason(error)
+
+
+def _handle(request: tuple[Any, ...], planner: Planner | None) -> tuple[tuple[Any, ...], Planner]:
+    kind = request[0]
+    if kind == "create":
+        _, spec, params = request
+        created = create_planner(spec, **params)
+        return ("ok", str(getattr(created, "name", spec)), _plain_parameters(created)), created
+    if planner is None:
+        raise PlannerFault("planner used before it was created")
+    if kind == "reset":
+        _, blocked, corner_cutting, robot, target = request
+        planner.reset(Grid(np.asarray(blocked, dtype=bool), corner_cutting), robot, target)
+        return ("ok",), planner
+    if kind == "plan":
+        _, robot, target, record = request
+        return _plan(planner, robot, target, record), planner
+    if kind == "learned":
+        learned = {answer_cell(cell): float(h) for cell, h in planner.learned_heuristic().items()}
+        return ("ok", learned), planner
+    raise PlannerFault(f"unknown request {kind!r}")
+
+
+def _plan(planner: Planner, robot: Any, target: Any, record: bool) -> tuple[Any, ...]:
+    """One planning call; with ``record``, the events grouped by the step that emitted them,
+    so the parent can replay the search expansion by expansion."""
+    search = planner.search(robot, target, record=record)
+    if not record:
+        move = search.run()
+        return ("move", answer_cell(move), [(search.expansions, [])])
+    steps: list[tuple[int, list[events.Event]]] = []
+    while not search.done:
+        before = search.expansions
+        found = [event for event in search.step(1) if isinstance(event, EVENT_TYPES)]
+        steps.append((search.expansions - before, found))
+    return ("move", answer_cell(search.move), steps)
+
+
+def _plain_parameters(planner: Planner) -> dict[str, Any]:
+    """The planner's parameters, keeping only values that are plain numbers, text or flags."""
+    try:
+        values = planner.parameters()
+    except Exception:
+        return {}
+    return {str(k): v for k, v in values.items() if type(v) in (int, float, str, bool)}

@@ -1,0 +1,196 @@
+"""A planner that runs in a worker process, behind the ordinary Planner protocol.
+
+The engine and both front ends drive it like any planner (``reset``, ``search``, ``step``), so
+the same :class:`~game.engine.episode.Episode` and ``PendingMove`` guard it. What it adds is a
+hard limit: a planning call that has not answered within ``seconds`` of wall-clock time is
+stopped by killing the worker, and the search raises :class:`PlannerFault` ("too slow"). A
+worker that dies (``os._exit``, a crash, the memory limit) is reported the same way. While it
+waits, the search yields 0, so a front end stepping it a few expansions per frame stays
+responsive.
+
+A copy (the episode's rewind checkpoints) starts no process until it is used; it then starts a
+fresh worker and replays the calls made since the last reset, so it decides as the original did.
+"""
+
+from __future__ import annotations
+
+import multiprocessing
+import signal
+import time
+import weakref
+from multiprocessing.connection import Connection
+from multiprocessing.process import BaseProcess
+from typing import Any
+
+from game.engine import planner_worker
+from game.engine.faults import PlannerFault
+from planners.events import Emit
+from planners.maps.grid import Cell, Grid
+from planners.protocol import Planner, SearchSteps
+from planners.registry import PlannerError
+
+POLL_SECONDS = 0.01  # how long one step of a waiting search blocks
+STARTUP_SECONDS = 30.0  # starting Python and importing the plug-in is not one move's time
+
+
+class ProcessPlanner(Planner):
+    """The planner ``spec`` with ``params``, run in its own process.
+
+    Building it starts the worker and builds the planner there; a planner that cannot be built
+    raises PlannerError with the worker's reason.
+    """
+
+    summary = "a plug-in planner, run in a worker process with a time and memory limit"
+
+    def __init__(self, spec: str, params: dict[str, Any] | None = None,
+                 seconds: float | None = None, memory_mb: int | None = None) -> None:
+        super().__init__()
+        self.name = spec  # type: ignore[misc]  # per instance: the planner it stands for
+        self.spec, self.params = spec, dict(params or {})
+        self.seconds, self.memory_mb = seconds, memory_mb
+        self._connection: Connection | None = None
+        self._stopper: weakref.finalize | None = None
+        self._reset_args: tuple[Grid, Cell, Cell] | None = None
+        self._history: list[tuple[Cell, Cell]] = []  # plan calls since the last reset
+        self._values: dict[str, Any] = {}
+        self._start()
+
+    # -- the Planner protocol -------------------------------------------------------------
+
+    def parameters(self) -> dict[str, Any]:
+        return dict(self._values)
+
+    def reset(self, grid: Grid, robot: Cell, target: Cell) -> None:
+        super().reset(grid, robot, target)
+        self._reset_args = (grid, robot, target)
+        self._history = []
+        if self._connection is None:
+            self._start()
+        else:
+            self._call(("reset", grid.blocked, grid.corner_cutting, robot, target))
+
+    def plan(self, robot: Cell, target: Cell, emit: Emit) -> SearchSteps:
+        if self._connection is None:
+            self._start()
+        finished = False
+        try:
+            self._send(("plan", robot, target, emit is not None))
+            started = time.monotonic()
+            while not self._ready(POLL_SECONDS):
+                if self.seconds is not None and time.monotonic() - started > self.seconds:
+                    raise self._too_slow(self.seconds)
+                yield 0
+            _, move, steps = self._receive()
+            for count, found in steps:
+                if emit is not None:
+                    for event in found:
+                        emit(event)
+                yield count
+            finished = True
+        finally:
+            if not finished:
+                # Abandoned or failed half-way: the worker is busy or a call ahead of us.
+                self.close()
+        self._history.append((robot, target))
+        return move
+
+    def learned_heuristic(self) -> dict[Cell, float]:
+        if self._connection is None:
+            return {}
+        try:
+            return self._call(("learned",))[1]
+        except PlannerFault:
+            return {}  # for the heat map only; the next move reports the fault
+
+    def close(self) -> None:
+        """Stop the worker now (a later call starts a new one and replays the history)."""
+        if self._stopper is not None:
+            self._stopper()
+        self._connection, self._stopper = None, None
+
+    def __deepcopy__(self, memo: dict[int, Any]) -> ProcessPlanner:
+        copy = ProcessPlanner.__new__(ProcessPlanner)
+        copy.__dict__.update(self.__dict__)
+        copy._connection, copy._stopper = None, None  # started when first used
+        copy._history = list(self._history)
+        copy._values = dict(self._values)
+        return copy
+
+    # -- the worker -----------------------------------------------------------------------
+
+    def _start(self) -> None:
+        """A fresh worker with the planner built, reset and replayed to where this one is."""
+        context = multiprocessing.get_context("spawn")
+        connection, child = context.Pipe()
+        process = context.Process(target=planner_worker.main, args=(child, self.memory_mb),
+                                  daemon=True, name=f"planner {self.spec}")
+        process.start()
+        child.close()
+        self._connection = connection
+        self._stopper = weakref.finalize(self, _stop, process, connection)
+        self._process = process
+        try:
+            reply = self._call(("create", self.spec, self.params),
+                               STARTUP_SECONDS + (self.seconds or 0.0))
+        except PlannerFault as fault:
+            raise PlannerError(str(fault)) from None
+        self._values = reply[2]
+        if self._reset_args is not None:
+            grid, robot, target = self._reset_args
+            self._call(("reset", grid.blocked, grid.corner_cutting, robot, target))
+            for robot_before, target_before in self._history:
+                self._call(("plan", robot_before, target_before, False))
+
+    def _call(self, request: tuple[Any, ...], seconds: float | None = None) -> tuple[Any, ...]:
+        """Send a request and wait for its answer, at most ``seconds`` (default: the limit)."""
+        self._send(request)
+        wait = self.seconds if seconds is None else seconds
+        if not self._ready(wait):
+            raise self._too_slow(wait)
+        return self._receive()
+
+    def _send(self, request: tuple[Any, ...]) -> None:
+        assert self._connection is not None
+        try:
+            self._connection.send(request)
+        except (OSError, EOFError):
+            raise self._ended() from None
+
+    def _ready(self, seconds: float | None) -> bool:
+        assert self._connection is not None
+        return self._connection.poll(seconds)
+
+    def _receive(self) -> tuple[Any, ...]:
+        assert self._connection is not None
+        try:
+            reply = self._connection.recv()
+        except (OSError, EOFError):
+            raise self._ended() from None
+        except Exception as error:  # bytes that do not unpickle: a worker writing to its pipe
+            self.close()
+            raise PlannerFault(f"planner's worker sent an unreadable answer ({error})") from None
+        if reply[0] == "fault":
+            raise PlannerFault(str(reply[1]))
+        return reply
+
+    def _too_slow(self, seconds: float | None) -> PlannerFault:
+        self.close()
+        return PlannerFault(f"too slow: no answer within {seconds:g} s (planner stopped)")
+
+    def _ended(self) -> PlannerFault:
+        process = self._process
+        process.join(timeout=1.0)
+        code = process.exitcode
+        self.close()
+        if code is not None and -code in signal.valid_signals():
+            how = f"killed by {signal.Signals(-code).name}"
+        else:
+            how = f"exit code {code}"
+        return PlannerFault(f"planner's process ended ({how}): os._exit, a crash or no memory")
+
+
+def _stop(process: BaseProcess, connection: Connection) -> None:
+    connection.close()
+    if process.is_alive():
+        process.kill()
+    process.join(timeout=5.0)

@@ -13,15 +13,22 @@ from collections.abc import Callable, Iterator
 from contextlib import contextmanager
 
 from intercept.benchreport import Row, build_rows, csv_text, headers, markdown
-from intercept.benchrun import EpisodeTask, OracleTask, run_episode, run_oracle, run_tasks
-from intercept.options import positive_float, positive_int
+from intercept.benchrun import (
+    EpisodeTask,
+    OracleTask,
+    episode_failed,
+    run_episode,
+    run_oracle,
+    run_tasks,
+)
+from intercept.options import limits_from_args, positive_float, positive_int
 from intercept.suite_options import (
     add_run_arguments,
     add_suite_arguments,
     scenes_from_args,
 )
 from planners.maps.atomic import write_atomically
-from planners.registry import planner_class
+from planners.registry import check_spec
 
 DEFAULT_PLANNERS = "greedy,astar,limited-astar,rtaa,lrta"
 
@@ -45,7 +52,7 @@ def run(args: argparse.Namespace) -> int:
         raise ValueError("--figures needs --out DIR")
     planners = [name.strip() for name in args.planners.split(",") if name.strip()]
     for name in planners:
-        planner_class(name)  # an unknown name fails here, not in a worker
+        check_spec(name)  # an unknown name fails here, not in a worker (and runs no code)
     scenes = scenes_from_args(args)
     figures = None
     if args.figures:
@@ -53,7 +60,7 @@ def run(args: argparse.Namespace) -> int:
         figures.mkdir(parents=True, exist_ok=True)
     tasks = [
         EpisodeTask(scene, planner, clock=args.clock, max_moves=args.max_moves,
-                    time_budget=args.time_budget,
+                    time_budget=args.time_budget, limits=limits_from_args(args),
                     figure=None if figures is None else figures / f"{scene.name}-{planner}.png")
         for scene in scenes for planner in planners
     ]
@@ -62,7 +69,7 @@ def run(args: argparse.Namespace) -> int:
     ]
     with progress(len(tasks) + len(oracle_tasks), sys.stderr.isatty()) as advance:
         optima = run_tasks(run_oracle, oracle_tasks, args.workers, advance)
-        results = run_tasks(run_episode, tasks, args.workers, advance)
+        results = run_tasks(run_episode, tasks, args.workers, advance, episode_failed)
     rows = build_rows(scenes, results, {summary.scene: summary for summary in optima})
     if args.out is not None:
         args.out.mkdir(parents=True, exist_ok=True)

@@ -9,6 +9,7 @@ Results come back in task order whatever order they finish in. Nothing here prin
 from __future__ import annotations
 
 import multiprocessing
+import signal
 import time
 from collections.abc import Callable, Sequence
 from concurrent.futures import ProcessPoolExecutor
@@ -17,10 +18,12 @@ from pathlib import Path
 from typing import Any, TypeVar
 
 from game.engine.episode import Episode, make_clock
+from game.engine.guard import Limits, start_planner
 from game.engine.stats import EpisodeStats
 from intercept.suites import Scene
+from planners.errors import InterceptError
 from planners.maps.world import WorldError
-from planners.registry import create_planner, warm_up
+from planners.registry import is_builtin, warm_up
 from planners.targets import Minimax
 
 T = TypeVar("T")
@@ -38,6 +41,7 @@ class EpisodeTask:
     max_moves: int = 20000
     time_budget: float | None = None  # seconds for the whole episode
     figure: Path | None = None  # write intercept.plots.plot_episode here
+    limits: Limits = Limits()  # of one move; plug-ins run in a worker stopped past them
 
 
 @dataclass(frozen=True)
@@ -53,6 +57,11 @@ class EpisodeResult(EpisodeStats):
     def of_task(cls, task: EpisodeTask, stats: EpisodeStats, peak_rss_mb: float) -> EpisodeResult:
         return cls(**asdict(stats), scene=task.scene.name, planner=task.planner,
                    params=dict(task.params), peak_rss_mb=peak_rss_mb)
+
+    @classmethod
+    def failed(cls, task: EpisodeTask, reason: str) -> EpisodeResult:
+        """A row for an episode that could not be played, saying why."""
+        return cls.of_task(task, EpisodeStats(False, 0, reason, 0.0, 0.0, 0.0, 0.0), 0.0)
 
 
 @dataclass(frozen=True)
@@ -102,13 +111,17 @@ def run_episode(task: EpisodeTask) -> EpisodeResult:
     try:
         world = task.scene.world()
     except WorldError as error:  # a listed scene that cannot be played: a row that says so
-        unplayable = EpisodeStats(False, 0, f"scene not playable: {error}", 0.0, 0.0, 0.0, 0.0)
-        return EpisodeResult.of_task(task, unplayable, 0.0)
-    warm_up(task.planner, **task.params)  # imports and compiled kernels before the baseline
+        return EpisodeResult.failed(task, f"scene not playable: {error}")
+    if is_builtin(task.planner):
+        warm_up(task.planner, **task.params)  # imports and compiled kernels before the baseline
     memory = _Memory()
-    planner = create_planner(task.planner, **task.params)
+    try:
+        planner = start_planner(task.planner, task.params, task.limits)
+    except InterceptError as error:  # a plug-in that cannot be built: this row says why
+        return EpisodeResult.failed(task, str(error))
     episode = Episode(world, planner, Minimax(), clock=make_clock(task.clock),
-                      max_moves=task.max_moves, rewindable=False)
+                      max_moves=task.max_moves, time_limit=task.limits.seconds,
+                      rewindable=False)
     started = time.perf_counter()
     reason = None
     while not episode.finished:
@@ -148,14 +161,45 @@ def run_tasks(
     tasks: Sequence[T],
     workers: int,
     on_done: Callable[[], None] | None = None,
+    on_error: Callable[[T, BaseException], R] | None = None,
 ) -> list[R]:
-    """``function`` over ``tasks``, each in a fresh process, at most ``workers`` at a time."""
+    """``function`` over ``tasks``, each in a fresh process, at most ``workers`` at a time.
+
+    A task whose process fails gives ``on_error(task, error)`` in its place (without it, the
+    error is raised), so one bad episode does not lose the others. Ctrl+C stops every worker
+    at once; the workers ignore it themselves, so none prints a traceback.
+    """
     if workers < 1:
         raise ValueError(f"--workers must be at least 1, got {workers}")
     context = multiprocessing.get_context("spawn")
-    with ProcessPoolExecutor(workers, mp_context=context, max_tasks_per_child=1) as pool:
+    pool = ProcessPoolExecutor(workers, mp_context=context, max_tasks_per_child=1,
+                               initializer=_ignore_interrupts)
+    try:
         futures = [pool.submit(function, task) for task in tasks]
         if on_done is not None:
             for future in futures:
                 future.add_done_callback(lambda _: on_done())
-        return [future.result() for future in futures]
+        results = []
+        for task, future in zip(tasks, futures, strict=True):
+            try:
+                results.append(future.result())
+            except Exception as error:  # a worker that died or raised: its row says so
+                if on_error is None:
+                    raise
+                results.append(on_error(task, error))
+        return results
+    except KeyboardInterrupt:
+        for child in multiprocessing.active_children():
+            child.terminate()
+        raise
+    finally:
+        pool.shutdown(wait=True, cancel_futures=True)
+
+
+def _ignore_interrupts() -> None:
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+
+
+def episode_failed(task: EpisodeTask, error: BaseException) -> EpisodeResult:
+    """The row of an episode whose worker process failed."""
+    return EpisodeResult.failed(task, f"failed: {type(error).__name__}: {error}")

@@ -10,7 +10,8 @@ import sys
 from pathlib import Path
 
 from intercept.bench import progress
-from intercept.benchrun import EpisodeResult, EpisodeTask, run_episode, run_tasks
+from intercept.benchrun import EpisodeResult, EpisodeTask, episode_failed, run_episode, run_tasks
+from intercept.options import limits_from_args
 from intercept.plots import pyplot, save_figure
 from intercept.suite_options import (
     add_run_arguments,
@@ -41,11 +42,12 @@ def run(args: argparse.Namespace) -> int:
     scenes = scenes_from_args(args)
     tasks = [
         EpisodeTask(scene, args.planner, {args.param: value}, clock=args.clock,
-                    max_moves=args.max_moves, time_budget=args.time_budget)
+                    max_moves=args.max_moves, time_budget=args.time_budget,
+                    limits=limits_from_args(args))
         for scene in scenes for value in values
     ]
     with progress(len(tasks), sys.stderr.isatty()) as advance:
-        results = run_tasks(run_episode, tasks, args.workers, advance)
+        results = run_tasks(run_episode, tasks, args.workers, advance, episode_failed)
     args.out.mkdir(parents=True, exist_ok=True)
     csv_path = args.out / f"sweep-{args.param}.csv"
     png_path = args.out / f"sweep-{args.param}.png"

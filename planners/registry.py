@@ -63,6 +63,18 @@ def code_file(spec: str) -> Path | None:
     return Path(spec.rpartition(":")[0])
 
 
+def check_spec(spec: str) -> None:
+    """Raise PlannerError unless ``spec`` is a known name or an existing file, without
+    importing anything: for checking a list of planners before starting a long run."""
+    if spec in BUILTIN or spec in _plugins():
+        return
+    code = code_file(spec)
+    if code is None:
+        planner_class(spec)  # raises the "unknown planner" message
+    elif not code.is_file():
+        raise PlannerError(f"planner file {code} does not exist")
+
+
 def planner_class(spec: str) -> type[Planner]:
     """Resolve a registry name, an entry-point name or ``path/to/file.py:ClassName``.
 

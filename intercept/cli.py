@@ -8,7 +8,11 @@ from __future__ import annotations
 
 import argparse
 import importlib
+import re
 import sys
+from typing import NoReturn
+
+from planners.errors import InterceptError
 
 #: name -> (module, one-line help). Loading is lazy so ``intercept run`` never imports pygame.
 COMMANDS: dict[str, tuple[str, str]] = {
@@ -26,13 +30,39 @@ COMMANDS: dict[str, tuple[str, str]] = {
 USER_ERRORS = (ValueError, OSError)
 
 
+NEGATIVE = re.compile(r"-\d[\d.,\s-]*")
+
+
+class UsageError(InterceptError):
+    """Options argparse cannot read; reported in one line like every other user error."""
+
+
+class _Parser(argparse.ArgumentParser):
+    def error(self, message: str) -> NoReturn:
+        raise UsageError(f"{message} (see --help)")
+
+
 def build_parser(command: str) -> argparse.ArgumentParser:
     module_name, help_text = COMMANDS[command]
     module = importlib.import_module(module_name)
-    parser = argparse.ArgumentParser(prog=f"intercept {command}", description=help_text)
+    parser = _Parser(prog=f"intercept {command}", description=help_text)
     module.add_arguments(parser)
     parser.set_defaults(handler=module.run)
     return parser
+
+
+def _attach_negative_values(argv: list[str]) -> list[str]:
+    """``--robot -1,0`` as ``--robot=-1,0``: argparse takes a value that starts with a dash
+    and is not a plain number for an option, and would report a missing value instead of the
+    cell's real problem (outside the map)."""
+    joined: list[str] = []
+    for token in argv:
+        previous = joined[-1] if joined else ""
+        if previous.startswith("--") and "=" not in previous and NEGATIVE.fullmatch(token):
+            joined[-1] = f"{previous}={token}"
+        else:
+            joined.append(token)
+    return joined
 
 
 def overview() -> str:
@@ -53,9 +83,8 @@ def main(argv: list[str] | None = None) -> int:
     if command not in COMMANDS:
         print(f"intercept: error: unknown command {command!r}\n\n{overview()}", file=sys.stderr)
         return 2
-    parser = build_parser(command)
-    args = parser.parse_args(argv)
     try:
+        args = build_parser(command).parse_args(_attach_negative_values(argv))
         return int(args.handler(args) or 0)
     except KeyboardInterrupt:
         print("intercept: interrupted", file=sys.stderr)

@@ -22,10 +22,28 @@ def test_edited_maps_get_their_own_key():
     assert map_key("arena", blocked) != map_key("arena", edited)
 
 
-def test_a_corrupt_file_counts_as_empty(tmp_path):
+def test_a_corrupt_file_is_kept_aside_and_the_book_starts_empty(tmp_path):
     path = tmp_path / "scores.json"
     path.write_text("{not json")
-    assert ScoreBook(path).best == {}
+    book = ScoreBook(path)
+    assert book.best == {} and "not valid JSON" in book.notice
+    (aside,) = tmp_path.glob("scores.json.bad-*")
+    assert aside.read_text() == "{not json"
+    assert book.record("m#1", 5) and ScoreBook(path).best_for("m#1") == 5
+
+
+def test_an_unwritable_file_keeps_scores_in_memory_and_says_so(tmp_path):
+    (tmp_path / "file").write_text("")  # a file where the folder should be (works as root too)
+    book = ScoreBook(tmp_path / "file" / "scores.json")
+    assert book.record("m#1", 5) and book.best_for("m#1") == 5
+    assert book.notice is not None and "scores not saved" in book.notice
+
+
+def test_a_folder_in_the_files_place_is_left_alone(tmp_path):
+    (tmp_path / "scores.json").mkdir()
+    book = ScoreBook(tmp_path / "scores.json")
+    assert book.record("m#1", 5) and "is a folder" in book.notice
+    assert (tmp_path / "scores.json").is_dir()
 
 
 def test_the_environment_variable_overrides_the_path(tmp_path, monkeypatch):

@@ -10,6 +10,9 @@ from __future__ import annotations
 
 import gzip
 import os
+import stat
+import struct
+import warnings
 import zlib
 from pathlib import Path
 
@@ -19,7 +22,14 @@ from planners.errors import InterceptError
 from planners.maps.atomic import write_atomically
 
 GZIP_MAGIC = b"\x1f\x8b"
+PNG_MAGIC = b"\x89PNG\r\n\x1a\n"
 FORMATS = ("course", "movingai", "png")
+#: The largest map read: twice the course's map7 (5000 x 5000). Sizes are checked before
+#: anything of that size is allocated, so a hostile header or image cannot exhaust memory.
+MAX_CELLS = 50_000_000
+#: The most bytes read from a file, or decompressed from a .gz (course text needs about 2
+#: bytes per cell; map7 is 50 MB).
+MAX_BYTES = 256 * 1024 * 1024
 
 
 class MapError(InterceptError):
@@ -48,13 +58,50 @@ def read_map(path: str | os.PathLike[str]) -> np.ndarray:
     """Read any supported map file into a boolean obstacle array indexed [x, y]."""
     path = Path(path)
     kind = format_of(path)
-    data = _read_bytes(path)
+    data = read_limited(path, MAX_BYTES, MapError)
     if kind == "png":
         return parse_png(data, str(path))
     text_data = _gunzip(data, path)
     if kind == "movingai":
         return parse_movingai(text_data.decode("latin-1"), str(path))
     return parse_course(text_data, str(path))
+
+
+def read_limited(path: Path, limit: int, error: type[Exception]) -> bytes:
+    """A regular file's bytes, at most ``limit`` of them, else ``error`` with one line.
+
+    The file is opened without blocking and checked with fstat, so a FIFO, a device such as
+    /dev/zero or a folder is refused instead of hanging or filling memory.
+    """
+    try:
+        fd = os.open(path, os.O_RDONLY | os.O_NONBLOCK)
+    except FileNotFoundError:
+        raise error(f"{path}: no such file") from None
+    except IsADirectoryError:
+        raise error(f"{path}: is a directory, not a file") from None
+    except OSError as failure:
+        raise error(f"{path}: cannot read: {failure.strerror}") from None
+    try:
+        status = os.fstat(fd)
+        if stat.S_ISDIR(status.st_mode):
+            raise error(f"{path}: is a directory, not a file")
+        if not stat.S_ISREG(status.st_mode):
+            raise error(f"{path}: not a regular file (a device, pipe or socket)")
+        if status.st_size > limit:
+            raise error(f"{path}: {status.st_size} bytes is more than the {_mb(limit)} limit")
+        with os.fdopen(fd, "rb", closefd=False) as handle:
+            data = handle.read(limit + 1)
+    except OSError as failure:
+        raise error(f"{path}: cannot read: {failure.strerror}") from None
+    finally:
+        os.close(fd)
+    if len(data) > limit:
+        raise error(f"{path}: more than the {_mb(limit)} limit")
+    return data
+
+
+def _mb(size: int) -> str:
+    return f"{size // (1024 * 1024)} MB"
 
 
 def write_map(blocked: np.ndarray, path: str | os.PathLike[str]) -> None:
@@ -69,24 +116,29 @@ def write_map(blocked: np.ndarray, path: str | os.PathLike[str]) -> None:
     write_atomically(path, data)
 
 
-def _read_bytes(path: Path) -> bytes:
-    try:
-        return path.read_bytes()
-    except FileNotFoundError:
-        raise MapError(f"{path}: no such file") from None
-    except IsADirectoryError:
-        raise MapError(f"{path}: is a directory, not a map file") from None
-    except OSError as error:
-        raise MapError(f"{path}: cannot read: {error.strerror}") from None
-
-
 def _gunzip(data: bytes, path: Path) -> bytes:
+    """Decompress gzip data (detected by content), at most MAX_BYTES of it: a small .gz can
+    expand to gigabytes."""
     if not data.startswith(GZIP_MAGIC):
         return data
+    from io import BytesIO
+
     try:
-        return gzip.decompress(data)
+        with gzip.GzipFile(fileobj=BytesIO(data)) as stream:
+            text = stream.read(MAX_BYTES + 1)
     except (OSError, EOFError, zlib.error):
         raise MapError(f"{path}: damaged gzip data") from None
+    if len(text) > MAX_BYTES:
+        raise MapError(f"{path}: expands to more than the {_mb(MAX_BYTES)} limit")
+    return text
+
+
+def check_size(width: int, height: int, source: str) -> None:
+    """Refuse an empty or oversized map before anything is allocated for it."""
+    if width < 1 or height < 1:
+        raise MapError(f"{source}: a map needs at least one cell, got {width} x {height}")
+    if width * height > MAX_CELLS:
+        raise MapError(f"{source}: {width} x {height} is more than the {MAX_CELLS} cell limit")
 
 
 # -- the course text format ------------------------------------------------------------------
@@ -105,6 +157,9 @@ def parse_course(data: bytes, source: str = "<map>") -> np.ndarray:
     blanks = sum(int(np.count_nonzero(raw == code)) for code in b" \t\r")
     if not digits or digits + blanks + line_ends.size != raw.size:
         return _parse_course_slowly(data, source)
+    carriage = np.flatnonzero(raw == 13)
+    if carriage.size and (carriage[-1] + 1 >= raw.size or (raw[carriage + 1] != 10).any()):
+        return _parse_course_slowly(data, source)  # a lone CR ends a line, as in splitlines
     if (is_digit[1:] & is_digit[:-1]).any():
         return _parse_course_slowly(data, source)  # multi-digit values such as 10
     regular = _parse_fixed_layout(raw, digits, line_ends)
@@ -116,6 +171,7 @@ def parse_course(data: bytes, source: str = "<map>") -> np.ndarray:
     rows = per_line[per_line > 0]
     if (rows != rows[0]).any():
         _raise_ragged(per_line, source)
+    check_size(rows.size, int(rows[0]), source)
     return (raw[is_digit] == 49).reshape(rows.size, int(rows[0]))
 
 
@@ -132,6 +188,8 @@ def _parse_fixed_layout(raw: np.ndarray, digits: int, line_ends: np.ndarray) -> 
     cells = lines[:, columns]
     # Every line has a digit in each of these columns, and there are no other digits.
     if cells.size != digits or not ((cells == 48) | (cells == 49)).all():
+        return None
+    if cells.shape[1] == 0:
         return None
     return cells == 49
 
@@ -176,6 +234,7 @@ def _parse_course_slowly(data: bytes, source: str) -> np.ndarray:
         rows.append(row)
     if not rows:
         raise MapError(f"{source}: empty file")
+    check_size(len(rows), len(rows[0]), source)
     return np.array(rows, dtype=bool)
 
 
@@ -197,7 +256,8 @@ _MOVINGAI_BLOCKED = set("@OTW")
 def parse_movingai(text: str, source: str = "<map>") -> np.ndarray:
     """Parse a Moving AI map. Its first map line is y = 0 and x runs along a line, as in the
     benchmark's scenario files; the array is indexed [x, y] like every map here."""
-    lines = text.splitlines()
+    # Lines end at LF (or CRLF) only: splitlines would also split at bytes such as 0x85.
+    lines = [line.rstrip("\r") for line in text.removesuffix("\n").split("\n")]
     if not any(line.strip() for line in lines):
         raise MapError(f"{source}: empty file")
     header: dict[str, str] = {}
@@ -221,12 +281,16 @@ def parse_movingai(text: str, source: str = "<map>") -> np.ndarray:
         raise MapError(f"{source}: header has no {missing.args[0]!r} line") from None
     except ValueError:
         raise MapError(f"{source}: height and width must be whole numbers") from None
+    check_size(width, height, source)
     body = lines[number : number + height]
     if len(body) < height:
         raise MapError(f"{source}: header says {height} rows, the file has {len(body)}")
+    extra = [line for line in lines[number + height :] if line.strip()]
+    if extra:
+        raise MapError(f"{source}: header says {height} rows, the file has "
+                       f"{height + len(extra)} (line {number + height + 1} and on)")
     blocked = np.zeros((width, height), dtype=bool)
     for y, row in enumerate(body):
-        row = row.rstrip("\r\n")
         line_number = number + y + 1
         if len(row) != width:
             raise MapError(
@@ -251,19 +315,51 @@ def encode_movingai(blocked: np.ndarray) -> bytes:
 
 
 def parse_png(data: bytes, source: str = "<map>") -> np.ndarray:
-    """Dark pixels (luminance below half) are obstacles; the bottom image row is y = 0, so the
-    picture looks like the map drawn with y up."""
+    """Dark pixels (luminance below half of the image's range) are obstacles; transparent
+    pixels show the white page behind them and are free. The bottom image row is y = 0, so the
+    picture looks like the map drawn with y up.
+
+    Only PNG is decoded (Pillow would otherwise open whatever format the bytes are, a
+    PostScript file through Ghostscript included), and the image's size is checked before its
+    pixels are.
+    """
     from io import BytesIO
 
-    from PIL import Image, UnidentifiedImageError
+    from PIL import Image
 
+    if not data.startswith(PNG_MAGIC):
+        raise MapError(f"{source}: not a PNG image (the name says .png, the content does not)")
+    if data[12:16] == b"IHDR" and len(data) >= 24:
+        width, height = struct.unpack(">II", data[16:24])
+        check_size(width, height, source)  # before Pillow allocates anything
     try:
-        with Image.open(BytesIO(data)) as image:
-            grey = np.asarray(image.convert("L"))
-    except (UnidentifiedImageError, OSError):
-        raise MapError(f"{source}: not a readable PNG image") from None
+        with warnings.catch_warnings():
+            warnings.simplefilter("error", Image.DecompressionBombWarning)
+            with Image.open(BytesIO(data), formats=["PNG"]) as image:
+                check_size(image.width, image.height, source)
+                dark = _dark_pixels(image)
+    except MapError:
+        raise
+    except Exception:  # Pillow raises many types for damaged data; all mean "bad file"
+        raise MapError(f"{source}: not a readable PNG image (damaged or truncated)") from None
     # image rows go downwards; [x, y] with y up means transposing and flipping.
-    return (grey < 128).T[:, ::-1].copy()
+    return dark.T[:, ::-1].copy()
+
+
+def _dark_pixels(image: object) -> np.ndarray:
+    """Obstacles by luminance, in the image's own range (16-bit greys go to 65535)."""
+    from PIL import Image
+
+    assert isinstance(image, Image.Image)
+    if image.mode in ("I", "I;16", "I;16B", "I;16L", "F"):
+        # 16-bit greyscale: convert("L") would clip everything above 255 to white.
+        values = np.asarray(image, dtype=np.float64)
+        return values < 32768
+    has_alpha = image.mode in ("RGBA", "LA", "PA", "La", "RGBa") or "transparency" in image.info
+    if has_alpha:
+        page = Image.new("RGBA", image.size, (255, 255, 255, 255))
+        image = Image.alpha_composite(page, image.convert("RGBA"))
+    return np.asarray(image.convert("L")) < 128
 
 
 def encode_png(blocked: np.ndarray) -> bytes:

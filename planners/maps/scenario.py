@@ -22,6 +22,7 @@ An inline map is drawn as it looks on screen: one line per row from the top (lar
 
 from __future__ import annotations
 
+import inspect
 import os
 import tomllib
 from dataclasses import dataclass, field
@@ -33,11 +34,11 @@ import tomli_w
 
 from planners.errors import InterceptError
 from planners.maps.atomic import write_atomically
-from planners.maps.files import MapError, read_map
+from planners.maps.files import MAX_BYTES, MapError, check_size, read_limited, read_map
 from planners.maps.grid import Grid
 from planners.maps.world import World, WorldError
 from planners.registry import code_file
-from planners.targets import create_policy
+from planners.targets import POLICIES, create_policy
 
 CLOCKS = ("logical", "realtime")
 
@@ -71,6 +72,7 @@ def parse_inline_map(text: str, source: str = "<inline map>") -> np.ndarray:
         if set(row) - set("#."):
             bad = sorted(set(row) - set("#."))[0]
             raise MapError(f"{source}: row {number} has {bad!r}; use '#' or '.'")
+    check_size(width, len(rows), source)
     picture = np.array([[c == "#" for c in row] for row in rows], dtype=bool)
     return picture[::-1].T.copy()
 
@@ -109,8 +111,8 @@ def _table(data: dict[str, Any], key: str, source: str, required: bool) -> dict[
     if value is None and not required:
         return {}
     if not isinstance(value, dict):
-        raise ScenarioError(f"{source}: [{key}] must be a table" + (
-            "" if key in data else " (it is missing)"))
+        found = f", got {value!r}" if key in data else " (it is missing)"
+        raise ScenarioError(f"{source}: [{key}] must be a table{found}")
     known = _TABLES[key]
     if known is not None and set(value) - known:
         unknown = sorted(set(value) - known)[0]
@@ -151,18 +153,14 @@ def load_scenario(path: str | os.PathLike[str], allow_code: bool = False) -> Sce
     scenario's folder and raises :class:`CodeNotAllowed` unless ``allow_code``: opening a
     scenario must never run code its author chose without the user saying so."""
     path = Path(path)
-    if path.exists() and not path.is_file():
-        raise ScenarioError(f"{path}: not a regular file")
+    data = read_limited(path, MAX_BYTES, ScenarioError)
     try:
-        data = tomllib.loads(path.read_text(encoding="utf-8"))
-    except FileNotFoundError:
-        raise ScenarioError(f"{path}: no such file") from None
-    except (OSError, UnicodeDecodeError) as error:
-        reason = error.strerror if isinstance(error, OSError) else "not UTF-8 text"
-        raise ScenarioError(f"{path}: cannot read: {reason}") from None
+        tables = tomllib.loads(data.decode("utf-8"))
+    except UnicodeDecodeError:
+        raise ScenarioError(f"{path}: cannot read: not UTF-8 text") from None
     except tomllib.TOMLDecodeError as error:
         raise ScenarioError(f"{path}: not valid TOML: {error}") from None
-    return scenario_from_dict(data, path, allow_code)
+    return scenario_from_dict(tables, path, allow_code)
 
 
 def scenario_from_dict(data: dict[str, Any], path: Path, allow_code: bool = False) -> Scenario:
@@ -180,7 +178,10 @@ def scenario_from_dict(data: dict[str, Any], path: Path, allow_code: bool = Fals
         blocked = parse_inline_map(inline, f"{source} [map] inline")
     elif "path" in map_table:
         map_path = (path.parent / _typed(map_table, "map", "path", str, "", source)).resolve()
-        blocked = read_map(map_path)
+        try:
+            blocked = read_map(map_path)
+        except MapError as error:
+            raise ScenarioError(f"{source}: [map] path: {error}") from None
     else:
         raise ScenarioError(f"{source}: [map] needs path or inline")
     corner_cutting = _typed(map_table, "map", "corner_cutting", bool, True, source)
@@ -228,6 +229,14 @@ def scenario_from_dict(data: dict[str, Any], path: Path, allow_code: bool = Fals
 
 def _check_policy(name: str, params: dict[str, Any], source: str) -> None:
     """Build the target policy once, so a bad name or parameter is reported with the file."""
+    if name in POLICIES:
+        takes = [p.name for p in inspect.signature(POLICIES[name]).parameters.values()
+                 if p.kind not in (p.VAR_POSITIONAL, p.VAR_KEYWORD)]
+        unknown = sorted(set(params) - set(takes))
+        if unknown:
+            raise ScenarioError(
+                f"{source}: [target] has no key {unknown[0]!r} "
+                f"(it takes start, policy{''.join(', ' + p for p in takes)})")
     try:
         create_policy(name, **params)
     except (TypeError, ValueError) as error:

@@ -10,6 +10,8 @@ short by a state or time limit says so and keeps a proven lower bound, never a g
 from __future__ import annotations
 
 import math
+import os
+import resource
 import time
 from collections.abc import Generator
 from dataclasses import dataclass, field
@@ -25,6 +27,9 @@ from planners.protocol import Planner, SearchSteps, immediate
 OPTIMAL, UNCATCHABLE, GAVE_UP = "optimal", "uncatchable", "gave up"
 _FIRST_CAPACITY = 1 << 12
 _FIRST_TABLE_BITS = 13
+#: Peak bytes per visited state: two int32 cells, the int64 hash table at half load, and the
+#: copies made while an array doubles (map7 measured 44).
+BYTES_PER_STATE = 50
 
 
 class OracleError(InterceptError):
@@ -106,6 +111,28 @@ def warm_up() -> None:
         solve(Grid.empty(64, 64), (0, 0), (63, 63))
 
 
+def memory_state_limit() -> int:
+    """As many states as fit in half the memory available now (and under this process's
+    address-space limit), so a search without ``max_states`` gives up with its bounds instead
+    of dying of MemoryError."""
+    available = _available_bytes()
+    soft, _ = resource.getrlimit(resource.RLIMIT_AS)
+    if soft != resource.RLIM_INFINITY:
+        available = min(available, soft)
+    return max(1, available // 2 // BYTES_PER_STATE)
+
+
+def _available_bytes() -> int:
+    try:
+        with open("/proc/meminfo", encoding="ascii") as meminfo:
+            for line in meminfo:
+                if line.startswith("MemAvailable:"):
+                    return int(line.split()[1]) * 1024
+    except OSError:
+        pass
+    return os.sysconf("SC_AVPHYS_PAGES") * os.sysconf("SC_PAGE_SIZE")
+
+
 def _kernel() -> ModuleType:
     from planners import oracle_kernel
 
@@ -120,7 +147,15 @@ def solve_steps(
     max_states: int | None = None,
     max_seconds: float | None = None,
 ) -> Generator[int, None, OracleResult]:
-    """The search as a generator: yields the depth after each BFS level, returns the result."""
+    """The search as a generator: yields the depth after each BFS level, returns the result.
+
+    ``max_states`` is capped by :func:`memory_state_limit`; reaching either limit, or running
+    out of memory anyway, gives up with the proven lower bound.
+    """
+    memory_limit = memory_state_limit()
+    why = ""
+    if max_states is None or max_states > memory_limit:
+        max_states, why = memory_limit, " (as many as fit in half the available memory)"
     for who, cell in (("robot", robot), ("target", target)):
         if not grid.is_free(cell):
             raise OracleError(f"{who} cell {cell} is not a free cell of the map")
@@ -147,9 +182,12 @@ def solve_steps(
             )
             if status != kernel.LEVEL_FULL:
                 break
-            if max_states is not None and states.count + kernel.MAX_SUCCESSORS > max_states:
-                return ended(GAVE_UP, f"state limit of {max_states} reached")
-            states.grow()
+            if states.count + kernel.MAX_SUCCESSORS > max_states:
+                return ended(GAVE_UP, f"state limit of {max_states} reached{why}")
+            try:
+                states.grow()
+            except MemoryError:
+                return ended(GAVE_UP, f"out of memory at {states.count} states")
         if status == kernel.LEVEL_CAUGHT:
             return _optimal(grid, kernel, free, states, bounds, index, catch, started)
         bounds.append(states.count)

@@ -185,3 +185,24 @@ def test_registering_the_oracle_loads_no_numba_and_no_ui() -> None:
     done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
                           cwd=root, env={**os.environ, "PYTHONPATH": str(root)}, check=True)
     assert done.stdout.strip() == "[]"
+
+
+def test_without_a_state_limit_the_search_gives_up_within_memory(monkeypatch):
+    # As if little memory were available: the search stops with its bounds, not MemoryError.
+    from planners import oracle
+
+    monkeypatch.setattr(oracle, "_available_bytes", lambda: 2 * oracle.BYTES_PER_STATE * 5000)
+    result = oracle.solve(Grid.empty(200, 200), (0, 0), (199, 199))
+    assert result.status == oracle.GAVE_UP and "half the available memory" in result.reason
+    assert result.lower_bound > 0 and result.states <= 5000
+
+
+def test_running_out_of_memory_while_growing_gives_up(monkeypatch):
+    from planners import oracle
+
+    def no_memory(self):
+        raise MemoryError
+
+    monkeypatch.setattr(oracle._States, "grow", no_memory)
+    result = oracle.solve(Grid.empty(200, 200), (0, 0), (199, 199))
+    assert result.status == oracle.GAVE_UP and result.reason.startswith("out of memory at")

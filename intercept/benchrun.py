@@ -21,6 +21,7 @@ from game.engine.episode import Episode, make_clock
 from game.engine.guard import Limits, start_planner
 from game.engine.stats import EpisodeStats
 from intercept.suites import Scene
+from planners.course_rules import MOVE_LIMIT
 from planners.errors import InterceptError
 from planners.maps.world import WorldError
 from planners.registry import is_builtin, warm_up
@@ -38,7 +39,7 @@ class EpisodeTask:
     planner: str
     params: dict[str, Any] = field(default_factory=dict)
     clock: str = "logical"
-    max_moves: int = 20000
+    max_moves: int = MOVE_LIMIT
     time_budget: float | None = None  # seconds for the whole episode
     figure: Path | None = None  # write intercept.plots.plot_episode here
     limits: Limits = Limits()  # of one move; plug-ins run in a worker stopped past them

@@ -17,6 +17,7 @@ from intercept.options import (
     positive_int,
     scenario_from_args,
 )
+from planners.course_rules import MOVE_LIMIT
 from planners.maps.atomic import write_atomically
 from planners.maps.grid import Cell
 from planners.maps.world import World
@@ -34,7 +35,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                         "default: as many as fit in half the available memory)")
     parser.add_argument("--max-seconds", type=positive_float,
                         help="give up after this many seconds")
-    parser.add_argument("--upper-bound-moves", type=int, default=20000, metavar="N",
+    parser.add_argument("--upper-bound-moves", type=int, default=MOVE_LIMIT, metavar="N",
                         help=f"when giving up, play {UPPER_BOUND_PLANNER} for at most N moves "
                         "for an upper bound (0: do not)")
     parser.add_argument("--path-out", type=Path, metavar="FILE",

@@ -5,20 +5,21 @@ from __future__ import annotations
 import argparse
 import json
 import sys
+from dataclasses import replace
 from pathlib import Path
 
-from game.engine.episode import Episode, make_clock
-from game.engine.guard import start_planner
+from game.engine.guard import planner_factory
+from game.engine.session import build_episode
 from game.engine.stats import EpisodeStats
 from intercept.options import (
     add_limit_arguments,
     add_world_arguments,
-    build_policy,
     limits_from_args,
     positive_int,
     scenario_from_args,
 )
 from intercept.progress import episode_progress
+from planners.course_rules import MOVE_LIMIT
 from planners.registry import is_builtin, warm_up
 
 
@@ -29,7 +30,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                         help="logical: one target move per robot move (default); realtime: the "
                         "course's clock, one target move per started 2 s of planning")
     parser.add_argument("--max-moves", type=positive_int,
-                        help="give up after this many moves (20000)")
+                        help=f"give up after this many moves ({MOVE_LIMIT})")
     parser.add_argument("--plot", type=Path, metavar="OUT.png",
                         help="write the final map and both trails as a PNG")
     parser.add_argument("--json", action="store_true", help="print one JSON object on stdout")
@@ -38,22 +39,14 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 def run(args: argparse.Namespace) -> int:
     scenario = scenario_from_args(args)
     if args.clock is not None:
-        scenario.clock = args.clock
+        scenario = replace(scenario, clock=args.clock)
     if args.max_moves is not None:
-        scenario.max_moves = args.max_moves
+        scenario = replace(scenario, max_moves=args.max_moves)
     limits = limits_from_args(args)
     if is_builtin(scenario.planner):
         warm_up(scenario.planner, **scenario.planner_params)  # not timed as the first move
-    episode = Episode(
-        scenario.world,
-        start_planner(scenario.planner, scenario.planner_params, limits),
-        build_policy(scenario),
-        clock=make_clock(scenario.clock),
-        max_moves=scenario.max_moves,
-        seed=scenario.seed,
-        time_limit=limits.seconds,
-        rewindable=False,
-    )
+    episode = build_episode(scenario, rewindable=False, time_limit=limits.seconds,
+                            make_planner=planner_factory(limits))
     with episode_progress(episode, enabled=not args.json and sys.stderr.isatty()) as on_round:
         episode.run(on_round)
     stats = EpisodeStats.of(episode)

@@ -15,6 +15,7 @@ from importlib.metadata import entry_points
 from pathlib import Path
 from typing import Any
 
+from planners.code_spec import code_file
 from planners.errors import InterceptError
 from planners.protocol import Planner
 
@@ -51,16 +52,6 @@ def planner_names() -> list[str]:
 def is_builtin(spec: str) -> bool:
     """Whether ``spec`` names one of this project's own planners (trusted, run in-process)."""
     return spec in BUILTIN
-
-
-def code_file(spec: str) -> Path | None:
-    """The Python file ``spec`` would run (``path/to/file.py:Class``), or None for a name.
-
-    Callers use it to ask before running code that a scenario file, not the user, named.
-    """
-    if spec in BUILTIN or ".py:" not in spec:
-        return None
-    return Path(spec.rpartition(":")[0])
 
 
 def check_spec(spec: str) -> None:

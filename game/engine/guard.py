@@ -9,6 +9,7 @@ and cannot end, print over or corrupt the program that runs it.
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Any
 
@@ -41,3 +42,13 @@ def start_planner(spec: str, params: dict[str, Any] | None = None, limits: Limit
     from game.engine.process_planner import ProcessPlanner
 
     return ProcessPlanner(spec, params, limits.seconds, limits.memory_mb)
+
+
+def planner_factory(limits: Limits = Limits()) -> Callable[..., Planner]:
+    """``make_planner(spec, **params)`` for the engine's session: built-ins in-process, the
+    rest in a worker with these limits."""
+
+    def make_planner(spec: str, **params: Any) -> Planner:
+        return start_planner(spec, params, limits)
+
+    return make_planner

@@ -14,7 +14,7 @@
     [episode]
     clock = "logical"
     seed = 0
-    max_moves = 20000
+    max_moves = 20000              # the course's move limit
 
 An inline map is drawn as it looks on screen: one line per row from the top (largest y) down,
 ``#`` for an obstacle and ``.`` for a free cell.
@@ -25,19 +25,20 @@ from __future__ import annotations
 import inspect
 import os
 import tomllib
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 import tomli_w
 
+from planners.code_spec import code_file
+from planners.course_rules import MOVE_LIMIT
 from planners.errors import InterceptError
 from planners.maps.atomic import write_atomically
 from planners.maps.files import MAX_BYTES, MapError, check_size, read_limited, read_map
 from planners.maps.grid import Grid
 from planners.maps.world import World, WorldError
-from planners.registry import code_file
 from planners.targets import POLICIES, create_policy
 
 CLOCKS = ("logical", "realtime")
@@ -47,8 +48,11 @@ class ScenarioError(InterceptError):
     """A scenario file that cannot be used; the message is one line for the user."""
 
 
-@dataclass
+@dataclass(frozen=True)
 class Scenario:
+    """Everything an episode is built from. A value: change it with ``dataclasses.replace``
+    (or :meth:`with_planner`), never in place, so whoever holds one sees it stay as it was."""
+
     world: World
     planner: str = "limited-astar"
     planner_params: dict[str, Any] = field(default_factory=dict)
@@ -56,8 +60,17 @@ class Scenario:
     policy_params: dict[str, Any] = field(default_factory=dict)
     clock: str = "logical"
     seed: int = 0
-    max_moves: int = 20000
+    max_moves: int = MOVE_LIMIT
     map_path: Path | None = None  # where the map came from, if a file
+
+    def __post_init__(self) -> None:
+        # Own copies of the parameter tables: a caller's dict changed later changes nothing here.
+        object.__setattr__(self, "planner_params", dict(self.planner_params))
+        object.__setattr__(self, "policy_params", dict(self.policy_params))
+
+    def with_planner(self, name: str, params: dict[str, Any] | None = None) -> Scenario:
+        """Another planner; its parameters start from ``params`` (none: its defaults)."""
+        return replace(self, planner=name, planner_params=dict(params or {}))
 
 
 def parse_inline_map(text: str, source: str = "<inline map>") -> np.ndarray:
@@ -211,7 +224,7 @@ def scenario_from_dict(data: dict[str, Any], path: Path, allow_code: bool = Fals
     clock = _typed(episode, "episode", "clock", str, "logical", source)
     if clock not in CLOCKS:
         raise ScenarioError(f"{source}: [episode] clock must be logical or realtime, got {clock!r}")
-    max_moves = _typed(episode, "episode", "max_moves", int, 20000, source)
+    max_moves = _typed(episode, "episode", "max_moves", int, MOVE_LIMIT, source)
     if max_moves < 1:
         raise ScenarioError(f"{source}: [episode] max_moves must be at least 1, got {max_moves}")
     return Scenario(

@@ -5,8 +5,9 @@ fault of the planner's code, ``sys.exit`` and ``MemoryError`` included, is answe
 ("fault", reason) message instead of ending the worker; what cannot be caught (``os._exit``, a
 crash, a kill past the time limit) ends only this process, and the engine reports it. Before
 any plug-in code runs, the worker limits its own address space, sends its standard output to
-standard error (so a plug-in's prints cannot corrupt ``--json`` output), ignores Ctrl+C (the
-parent stops it) and asks Linux to kill it if the parent dies.
+standard error (so a plug-in's prints cannot corrupt ``--json`` output), ignores Ctrl+C (its
+owner stops it) and starts a watchdog thread that ends it once its owner is gone (the worker's
+parent is a fork server, so the parent's death says nothing).
 
 Answers are reduced to plain values here (two ints, the project's own event classes), so the
 parent never unpickles an object of the plug-in's making by accident. This isolates faults, not
@@ -15,11 +16,12 @@ malice: the plug-in still runs with the user's rights.
 
 from __future__ import annotations
 
-import ctypes
 import os
 import resource
 import signal
 import sys
+import threading
+import time
 from multiprocessing.connection import Connection
 from typing import Any
 
@@ -36,12 +38,12 @@ EVENT_TYPES = tuple(
     kind for kind in vars(events).values()
     if isinstance(kind, type) and kind.__module__ == events.__name__
 )
-PR_SET_PDEATHSIG = 1
+WATCH_SECONDS = 0.5
 
 
-def main(connection: Connection, memory_mb: int | None) -> None:
-    """Serve requests until the pipe closes."""
-    _contain(memory_mb)
+def main(connection: Connection, memory_mb: int | None, owner: int) -> None:
+    """Serve requests until the pipe closes or the ``owner`` process ends."""
+    _contain(memory_mb, owner)
     planner: Planner | None = None
     while True:
         try:
@@ -60,18 +62,25 @@ def main(connection: Connection, memory_mb: int | None) -> None:
             connection.send(("fault", f"planner's answer cannot be passed on: {error}"))
 
 
-def _contain(memory_mb: int | None) -> None:
+def _contain(memory_mb: int | None, owner: int) -> None:
     os.dup2(2, 1)
     sys.stdout = sys.stderr
     signal.signal(signal.SIGINT, signal.SIG_IGN)
-    if sys.platform.startswith("linux"):
-        try:
-            ctypes.CDLL(None).prctl(PR_SET_PDEATHSIG, signal.SIGKILL)
-        except (OSError, AttributeError):
-            pass  # without it an orphaned worker still ends when its pipe closes
+    threading.Thread(target=_watch, args=(owner,), daemon=True, name="owner watchdog").start()
     if memory_mb is not None:
         limit = memory_mb * 1024 * 1024
         resource.setrlimit(resource.RLIMIT_AS, (limit, limit))
+
+
+def _watch(owner: int) -> None:
+    """End this process soon after ``owner`` ends (killed, or Ctrl+C), even while the
+    plug-in's code spins in the main thread."""
+    while True:
+        time.sleep(WATCH_SECONDS)
+        try:
+            os.kill(owner, 0)
+        except (ProcessLookupError, PermissionError):  # gone (or its number reused by another
+            os._exit(1)  # user's process)
 
 
 def _reason(error: BaseException, memory_mb: int | None) -> str:

@@ -15,6 +15,8 @@ fresh worker and replays the calls made since the last reset, so it decides as t
 from __future__ import annotations
 
 import multiprocessing
+import multiprocessing.context
+import os
 import signal
 import time
 import weakref
@@ -24,6 +26,7 @@ from typing import Any
 
 from game.engine import planner_worker
 from game.engine.faults import PlannerFault
+from planners.code_spec import code_file
 from planners.events import Emit
 from planners.maps.grid import Cell, Grid
 from planners.protocol import Planner, SearchSteps
@@ -120,9 +123,10 @@ class ProcessPlanner(Planner):
 
     def _start(self) -> None:
         """A fresh worker with the planner built, reset and replayed to where this one is."""
-        context = multiprocessing.get_context("spawn")
+        context = _context()
         connection, child = context.Pipe()
-        process = context.Process(target=planner_worker.main, args=(child, self.memory_mb),
+        process = context.Process(target=planner_worker.main,
+                                  args=(child, self.memory_mb, os.getpid()),
                                   daemon=True, name=f"planner {self.spec}")
         process.start()
         child.close()
@@ -130,7 +134,7 @@ class ProcessPlanner(Planner):
         self._stopper = weakref.finalize(self, _stop, process, connection)
         self._process = process
         try:
-            reply = self._call(("create", self.spec, self.params),
+            reply = self._call(("create", _absolute(self.spec), self.params),
                                STARTUP_SECONDS + (self.seconds or 0.0))
         except PlannerFault as fault:
             raise PlannerError(str(fault)) from None
@@ -187,6 +191,23 @@ class ProcessPlanner(Planner):
         else:
             how = f"exit code {code}"
         return PlannerFault(f"planner's process ended ({how}): os._exit, a crash or no memory")
+
+
+def _context() -> multiprocessing.context.BaseContext:
+    """Workers come from a fork server where there is one: a fresh worker then takes about
+    0.1 s instead of 0.7 s (spawning re-imports numpy every time), and unlike a plain fork it
+    does not copy a parent that runs threads (the terminal app does)."""
+    if "forkserver" in multiprocessing.get_all_start_methods():
+        context = multiprocessing.get_context("forkserver")
+        context.set_forkserver_preload([planner_worker.__name__])
+        return context
+    return multiprocessing.get_context("spawn")
+
+
+def _absolute(spec: str) -> str:
+    """A planner file as an absolute path: the worker's folder may not be ours."""
+    code = code_file(spec)
+    return spec if code is None else f"{code.resolve()}:{spec.rpartition(':')[2]}"
 
 
 def _stop(process: BaseProcess, connection: Connection) -> None:

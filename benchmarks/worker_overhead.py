@@ -5,8 +5,8 @@
 Plays course map3 (robot 249,249, target 399,399, minimax, logical clock) with each planner
 twice, in-process and in a worker (game.engine.process_planner), and prints the mean planning
 time per move as the engine measures it, after the first move (best of 3; a fresh worker's
-first move also pays for importing and loading compiled kernels). The worker adds a pipe round trip and a
-pickled answer to every move; the figure is in the README.
+first move also pays for importing and loading compiled kernels). The worker adds a pipe round
+trip and a pickled answer to every move; the figure is in the README.
 """
 
 from __future__ import annotations

@@ -81,13 +81,14 @@ def positive_int(text: str) -> int:
     return value
 
 
-def add_limit_arguments(parser: argparse.ArgumentParser) -> None:
+def add_limit_arguments(parser: argparse.ArgumentParser,
+                        seconds: float = DEFAULT_TIME_LIMIT) -> None:
     """The limits of one planning call: plug-in planners run in a worker process that is
-    stopped past them (see game.engine.guard)."""
+    stopped past them (see game.engine.guard). The front ends pass a shorter default."""
     limits = parser.add_argument_group("planner limits")
     limits.add_argument(
-        "--time-limit", type=positive_float, default=DEFAULT_TIME_LIMIT, metavar="SECONDS",
-        help=f"end the episode as too slow when one move takes longer ({DEFAULT_TIME_LIMIT:g})",
+        "--time-limit", type=positive_float, default=seconds, metavar="SECONDS",
+        help=f"end the episode as too slow when one move takes longer ({seconds:g})",
     )
     limits.add_argument(
         "--memory-limit", type=positive_int, default=DEFAULT_MEMORY_MB, metavar="MB",

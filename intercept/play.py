@@ -8,9 +8,15 @@ import sys
 from pathlib import Path
 
 from game.engine.episode import UI_TIME_LIMIT
+from game.engine.guard import planner_factory
 from game.engine.scores import ScoreBook
 from game.engine.session import Session, build_planner
-from intercept.options import add_world_arguments, scenario_from_args
+from intercept.options import (
+    add_limit_arguments,
+    add_world_arguments,
+    limits_from_args,
+    scenario_from_args,
+)
 
 MODES = ("edit", "watch", "evade", "race")
 #: SDL drivers that draw nowhere. SDL falls back to "offscreen" when it finds no display; only
@@ -23,9 +29,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--mode", choices=MODES, default="watch", help="mode to open in")
     parser.add_argument("--scores", type=Path, metavar="FILE",
                         help="best-scores file (default $INTERCEPT_SCORES or the data directory)")
-    parser.add_argument("--time-limit", type=float, default=UI_TIME_LIMIT,
-                        metavar="SECONDS",
-                        help="end the episode when one planning call takes longer (%(default)s)")
+    add_limit_arguments(parser, seconds=UI_TIME_LIMIT)
 
 
 def run(args: argparse.Namespace) -> int:
@@ -35,7 +39,9 @@ def run(args: argparse.Namespace) -> int:
 
     from game.desktop.app import WINDOW_SIZE, App
 
-    build_planner(scenario)  # an unknown planner or bad parameter fails here, in one line
+    limits = limits_from_args(args)
+    make_planner = planner_factory(limits)
+    build_planner(scenario, make_planner)  # a bad planner or parameter fails here, in one line
     try:
         pygame.display.init()
         driver = pygame.display.get_driver()
@@ -47,7 +53,8 @@ def run(args: argparse.Namespace) -> int:
         print(f"intercept play: cannot open a window ({error}); "
               "try the terminal app: intercept tui", file=sys.stderr)
         return 2
-    session = Session(scenario, ScoreBook(args.scores), time_limit=args.time_limit)
+    session = Session(scenario, ScoreBook(args.scores), make_planner=make_planner,
+                      time_limit=limits.seconds)
     try:
         return App(session, screen, start_mode=MODES.index(args.mode)).run()
     finally:

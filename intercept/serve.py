@@ -1,12 +1,15 @@
 """``intercept serve``: the same terminal app in a browser, for projecting in a classroom.
 
 textual-serve starts one ``intercept tui`` process per browser tab; this command forwards the
-world options to it unchanged.
+world options to it, checked first (a bad --map, --planner or --port fails here, not in every
+tab), and adds ``--root``: whoever reaches the page loads and saves only inside that folder (the
+working directory by default) and runs no scenario's code.
 """
 
 from __future__ import annotations
 
 import argparse
+import ipaddress
 import shlex
 import sys
 from pathlib import Path
@@ -14,16 +17,34 @@ from typing import Any
 
 from textual_serve.server import Server
 
+from game.engine.guard import planner_factory
+from game.engine.session import build_planner
 from intercept import tui_command
+from intercept.options import limits_from_args, scenario_from_args
 
 DEFAULT_HOST = "127.0.0.1"
 DEFAULT_PORT = 8000
 
 
+LOOPBACK = ("localhost", "::1")
+
+
+def port_number(text: str) -> int:
+    """An argparse type: a TCP port, 1 to 65535."""
+    try:
+        port = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected a port number, got {text!r}") from None
+    if not 1 <= port <= 65535:
+        raise argparse.ArgumentTypeError(f"a port is 1 to 65535, got {port}")
+    return port
+
+
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     tui_command.add_arguments(parser)
     parser.add_argument("--host", default=DEFAULT_HOST, help="address to listen on (127.0.0.1)")
-    parser.add_argument("--port", type=int, default=DEFAULT_PORT, help="port to listen on (8000)")
+    parser.add_argument("--port", type=port_number, default=DEFAULT_PORT,
+                        help="port to listen on (8000)")
 
 
 def _as_text(value: Any) -> str:
@@ -66,9 +87,34 @@ def build_server(args: argparse.Namespace) -> Server:
     return Server(server_command(args), host=args.host, port=args.port, title="Intercept")
 
 
+def check(args: argparse.Namespace) -> None:
+    """Everything each tab would fail on, once, before serving."""
+    if args.lesson is not None:
+        tui_command.read_lesson(args.lesson)
+    args.root = (args.root or Path.cwd()).resolve()
+    if not args.root.is_dir():
+        raise ValueError(f"--root {args.root}: not a folder")
+    scenario = scenario_from_args(args)
+    planner = build_planner(scenario, planner_factory(limits_from_args(args)))
+    close = getattr(planner, "close", None)
+    if close is not None:
+        close()  # a plug-in's worker, started only to check it
+
+
+def is_loopback(host: str) -> bool:
+    if host in LOOPBACK:
+        return True
+    try:
+        return ipaddress.ip_address(host).is_loopback
+    except ValueError:
+        return False
+
+
 def run(args: argparse.Namespace) -> int:
-    if args.lesson is not None and not Path(args.lesson).is_file():
-        raise ValueError(f"lesson file {args.lesson} does not exist")
+    check(args)
+    if not is_loopback(args.host):
+        print(f"intercept serve: warning: --host {args.host} serves the app to anyone who can "
+              f"reach this machine; they can load and save files in {args.root}", file=sys.stderr)
     print(f"Serving Intercept on http://{args.host}:{args.port} (Ctrl+C stops)")
     build_server(args).serve()
     return 0

@@ -33,6 +33,7 @@ class Search:
         self._steps = start(None if self._events is None else self._events.append)
         self.expansions = 0
         self.finished = False
+        self.waiting = False  # the last step ended on ``yield 0``: work is being done elsewhere
         # What the planner returned: a cell if it keeps the protocol; the engine checks it.
         self.move: Cell | None = None
 
@@ -51,6 +52,7 @@ class Search:
         return self.move  # type: ignore[return-value]  # None only from a faulty planner
 
     def _advance(self, expansions: int | None) -> None:
+        self.waiting = False
         while not self.finished and (expansions is None or expansions > 0):
             try:
                 batch = next(self._steps)
@@ -59,7 +61,8 @@ class Search:
                 self.finished = True
                 break
             if batch == 0 and expansions is not None:
-                break  # waiting on work done elsewhere: give the caller control back
+                self.waiting = True  # work done elsewhere: give the caller control back
+                break
             done = 1 if batch is None else batch
             self.expansions += done
             if expansions is not None:

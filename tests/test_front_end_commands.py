@@ -53,3 +53,26 @@ def test_unreadable_lesson_is_a_user_error(tmp_path: Path) -> None:
     with pytest.raises(ValueError, match="cannot read lesson"):
         read_lesson(tmp_path / "absent.md")
     assert read_lesson(None) is None
+
+
+def test_serve_checks_its_options_before_serving(tmp_path: Path, capsys, monkeypatch) -> None:
+    from intercept.cli import main
+
+    served = []
+    monkeypatch.setattr("intercept.serve.Server.serve", lambda self: served.append(self))
+    monkeypatch.chdir(tmp_path)
+    for argv, message in [
+        (["--port", "70000"], "a port is 1 to 65535, got 70000"),
+        (["--planner", "nope"], "unknown planner 'nope'"),
+        (["--map", "absent.txt", "--robot", "0,0", "--target", "1,1"], "absent.txt: no such file"),
+        (["--root", "nowhere"], "--root"),
+    ]:
+        assert main(["serve", *argv]) == 2
+        (line,) = capsys.readouterr().err.splitlines()
+        assert message in line
+    assert not served
+    assert main(["serve", "--host", "0.0.0.0"]) == 0
+    out, err = capsys.readouterr()
+    assert "warning: --host 0.0.0.0 serves the app to anyone" in err
+    (server,) = served
+    assert f"--root {tmp_path}" in server.command  # each tab stays in the working directory

@@ -21,15 +21,17 @@ from textual.widgets import Footer, Header, Markdown
 
 from game.engine.editor import WorldEditor
 from game.engine.episode import Episode
+from game.engine.guard import UI_LIMITS, Limits, planner_factory
 from game.engine.playback import Playback
-from game.engine.session import Session
-from planners.maps.scenario import Scenario
+from game.engine.session import OutsideRoot, Session
+from planners.maps.scenario import CodeNotAllowed, Scenario
+from planners.registry import planner_class
 from planners.targets import Steered
 from tui.grid_view import GridView
 from tui.palette_commands import InterceptCommands
 from tui.panels import Legend, SettingsPanel, StatsPanel, planner_explanation
 from tui.render import Scene
-from tui.screens import ConfirmQuitScreen, HelpScreen, PathScreen
+from tui.screens import ConfirmQuitScreen, ConfirmScreen, HelpScreen, PathScreen
 
 TICKS_PER_SECOND = 20
 
@@ -80,9 +82,14 @@ class InterceptApp(App[None]):
     mode: reactive[str] = reactive("watch", bindings=True, init=False)
     playing: reactive[bool] = reactive(False, bindings=True, init=False)
 
-    def __init__(self, scenario: Scenario, lesson: str | None = None) -> None:
+    def __init__(self, scenario: Scenario, lesson: str | None = None,
+                 limits: Limits = UI_LIMITS, root: Path | None = None) -> None:
+        """``root``: served to a browser (``intercept serve``): files only inside that folder,
+        no file contents in messages, overwrites and nothing run from a scenario's code."""
         super().__init__()
-        self.session = Session(scenario)
+        self.serving = root is not None
+        self.session = Session(scenario, make_planner=planner_factory(limits),
+                               time_limit=limits.seconds, root=root)
         self.session.planner()  # a bad planner or parameter fails here, before the app runs
         self.lesson = lesson
         self.cursor = scenario.world.robot
@@ -137,7 +144,8 @@ class InterceptApp(App[None]):
     def _narration_text(self) -> str:
         if self.lesson is not None:
             return self.lesson
-        return planner_explanation(type(self.episode.planner))
+        # By name: a plug-in's planner object is a proxy to its worker process.
+        return planner_explanation(planner_class(self.session.planner_name))
 
     # -- drawing -------------------------------------------------------------------------
 
@@ -428,32 +436,68 @@ class InterceptApp(App[None]):
         if path is None:
             return
         try:
+            target = self.session.inside_root(path)
+        except ValueError as error:
+            self.notify(str(error), title="Not saved", severity="error")
+            return
+        if self.serving and target.exists():
+            self.push_screen(ConfirmScreen(f"{path} exists. Overwrite it?", "Overwrite", "Keep"),
+                             lambda yes: self._save(path) if yes else None)
+        else:
+            self._save(path)
+
+    def _save(self, path: str) -> None:
+        try:
             self.session.save(path)
         except (ValueError, OSError) as error:
-            self.notify(str(error), title="Not saved", severity="error")
+            self.notify(self._error_text(error, path), title="Not saved", severity="error")
             return
         self.notify(f"Saved {path}")
 
-    def load_from(self, path: str | None) -> None:
+    def load_from(self, path: str | None, allow_code: bool = False) -> None:
         if path is None:
             return
         before = self.session.scenario
         try:
-            self.session.load(path)
+            self.session.load(path, allow_code=allow_code)
             self.session.planner()
             self.session.policy()
+        except CodeNotAllowed as refused:
+            self._ask_to_run(path, refused)
+            return
         except (ValueError, OSError) as error:
+            message = self._error_text(error, path)
             if self.session.scenario.world is not before.world:  # the world came, the planner not
                 self.session.choose(before.planner, before.planner_params,
                                     before.target_policy, before.policy_params)
-                self.notify(f"{error}; keeping the current planner and target", severity="error")
+                self.notify(f"{message}; keeping the current planner and target", severity="error")
             else:
-                self.notify(str(error), title="Not loaded", severity="error")
+                self.notify(message, title="Not loaded", severity="error")
                 return
         self.cursor = self.editor.robot
         self._use_session_choice()
         self._show_settings()
         self.notify(f"Loaded {Path(path).name}")
+
+    def _ask_to_run(self, path: str, refused: CodeNotAllowed) -> None:
+        """A scenario that names planner code: ask the user (never a browser's visitor)."""
+        if self.serving:
+            self.notify(f"{Path(path).name} names planner code ({refused.code.name}), which is "
+                        "not run here", title="Not loaded", severity="error")
+            return
+        self.push_screen(
+            ConfirmScreen(f"{Path(path).name} runs the Python file {refused.code}. "
+                          "Run it? Only if you trust it.", "Run it", "Cancel"),
+            lambda yes: self.load_from(path, allow_code=True) if yes else None)
+
+    def _error_text(self, error: Exception, path: str) -> str:
+        """The error for the user; when served, without anything read from the file (a
+        message may quote the line it could not read)."""
+        if not self.serving:
+            return str(error)
+        if isinstance(error, OutsideRoot):
+            return str(error)
+        return f"{Path(path).name}: not a map or scenario this app can use"
 
     # -- quitting ------------------------------------------------------------------------
 

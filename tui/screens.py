@@ -1,4 +1,5 @@
-"""Modal screens: help, asking for a file path, and confirming a quit that would lose edits."""
+"""Modal screens: help, asking for a file path, and yes/no questions (a quit that would lose
+edits, running a scenario's planner code, overwriting a file)."""
 
 from __future__ import annotations
 
@@ -44,20 +45,31 @@ class PathScreen(ModalScreen[str | None]):
         self.dismiss(event.value.strip() or None)
 
 
-class ConfirmQuitScreen(ModalScreen[bool]):
-    """Quitting with unsaved edits asks first; dismisses with True to quit."""
+class ConfirmScreen(ModalScreen[bool]):
+    """A yes/no question (y or n); dismisses with True for yes."""
 
     BINDINGS = [
-        Binding("y", "dismiss(True)", "Quit"),
-        Binding("n,escape", "dismiss(False)", "Stay"),
+        Binding("y", "dismiss(True)", "Yes"),
+        Binding("n,escape", "dismiss(False)", "No"),
     ]
 
+    def __init__(self, question: str, yes: str = "Yes", no: str = "No") -> None:
+        super().__init__()
+        self._question, self._yes, self._no = question, yes, no
+
     def compose(self) -> ComposeResult:
-        with Vertical(id="quit-box", classes="dialog"):
-            yield Label("The map has unsaved edits. Quit anyway?")
+        with Vertical(classes="dialog confirm-box"):
+            yield Label(self._question)
             with Horizontal(classes="buttons"):
-                yield Button("Quit (y)", variant="error", id="quit")
-                yield Button("Stay (n)", variant="primary", id="stay")
+                yield Button(f"{self._yes} (y)", variant="error", id="yes")
+                yield Button(f"{self._no} (n)", variant="primary", id="no")
 
     def on_button_pressed(self, event: Button.Pressed) -> None:
-        self.dismiss(event.button.id == "quit")
+        self.dismiss(event.button.id == "yes")
+
+
+class ConfirmQuitScreen(ConfirmScreen):
+    """Quitting with unsaved edits asks first; dismisses with True to quit."""
+
+    def __init__(self) -> None:
+        super().__init__("The map has unsaved edits. Quit anyway?", "Quit", "Stay")

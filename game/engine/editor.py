@@ -13,7 +13,7 @@ from pathlib import Path
 
 import numpy as np
 
-from planners.maps.files import format_of, read_map, write_map
+from planners.maps.files import check_size, format_of, read_map, write_map
 from planners.maps.generators import generate
 from planners.maps.grid import Cell, Grid
 from planners.maps.scenario import Scenario, load_scenario, save_scenario
@@ -144,9 +144,11 @@ class WorldEditor:
         self._free_starts()
 
     def resize(self, width: int, height: int) -> None:
-        """Crop or extend (with free cells) to width x height; starts are pulled inside."""
+        """Crop or extend (with free cells) to width x height; starts are pulled inside.
+        Maps larger than the readers accept (planners.maps.files.MAX_CELLS) are refused."""
         if width < 2 or height < 2:
             raise ValueError(f"a map needs at least 2x2 cells, got {width}x{height}")
+        check_size(width, height, "resize")
         self._remember()
         resized = np.zeros((width, height), dtype=bool)
         w, h = min(width, self.shape[0]), min(height, self.shape[1])
@@ -181,9 +183,10 @@ class WorldEditor:
         self.dirty = False
         self._note_recent(path)
 
-    def load(self, path: str | Path) -> Scenario | None:
+    def load(self, path: str | Path, allow_code: bool = False) -> Scenario | None:
         """Load a scenario (``.toml``, returned so its planner and target can be taken too) or
-        a map (None); on any error the current world is kept.
+        a map (None); on any error the current world is kept. A scenario that names planner
+        code raises CodeNotAllowed unless ``allow_code`` (the user confirmed the file).
 
         A bare map keeps the current starts where they are free, else moves them to the first
         free cells.
@@ -191,7 +194,7 @@ class WorldEditor:
         path = Path(path)
         scenario = None
         if path.suffix.lower() == ".toml":
-            scenario = load_scenario(path)
+            scenario = load_scenario(path, allow_code=allow_code)
             world, map_path = scenario.world, scenario.map_path
         else:
             format_of(path)  # a clear error for an unknown extension before reading

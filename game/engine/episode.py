@@ -119,6 +119,12 @@ class PendingMove:
     def expansions(self) -> int:
         return self.search.expansions if self.search is not None else 0
 
+    @property
+    def waiting(self) -> bool:
+        """The last step came back without progress: the planner's worker is still busy, and
+        a front end should draw a frame and try again later instead of spinning."""
+        return not self.done and self.search is not None and self.search.waiting
+
     def step(self, expansions: int | None = 1) -> list[Event]:
         """Advance the planner's search; a planner exception ends the move with an error.
         ``None`` runs it to the end."""

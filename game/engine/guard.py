@@ -13,6 +13,7 @@ from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Any
 
+from game.engine.episode import UI_TIME_LIMIT
 from planners.protocol import Planner
 from planners.registry import create_planner, is_builtin
 
@@ -26,6 +27,10 @@ class Limits:
 
     seconds: float | None = DEFAULT_TIME_LIMIT
     memory_mb: int | None = DEFAULT_MEMORY_MB
+
+
+#: The front ends' limits: a window must not wait a minute for one move.
+UI_LIMITS = Limits(seconds=UI_TIME_LIMIT)
 
 
 def start_planner(spec: str, params: dict[str, Any] | None = None, limits: Limits = Limits(),

@@ -63,12 +63,15 @@ class Stepper:
         return self.episode.finished
 
     def step_event(self) -> Event | Round | None:
-        """Show the next search event, or play the move once the search is fully shown."""
+        """Show the next search event, or play the move once the search is fully shown.
+        None when the episode has ended, or while a planner's worker has not answered yet."""
         if self.episode.finished:
             return None
         pending = self.episode.begin(record=True)
         while not self._queue and not pending.done:  # expansions may emit nothing
             self._queue.extend(pending.step(1))
+            if pending.waiting:
+                return None
         if self._queue:
             event = self._queue.popleft()
             self.overlay.apply(event)
@@ -198,6 +201,8 @@ class Playback:
                 self._budget = 0.0
                 break
             result = self.stepper.step_event()
+            if result is None:
+                break  # ended, or waiting for a planner's worker: next frame
             events += 1
             if speed.unit == "event" or isinstance(result, Round):
                 count -= 1

@@ -14,10 +14,12 @@ fresh worker and replays the calls made since the last reset, so it decides as t
 
 from __future__ import annotations
 
+import contextlib
 import multiprocessing
 import multiprocessing.context
 import os
 import signal
+import sys
 import time
 import weakref
 from multiprocessing.connection import Connection
@@ -128,7 +130,10 @@ class ProcessPlanner(Planner):
         process = context.Process(target=planner_worker.main,
                                   args=(child, self.memory_mb, os.getpid()),
                                   daemon=True, name=f"planner {self.spec}")
-        process.start()
+        # Starting the fork server passes it our stderr's descriptor; a front end that replaces
+        # sys.stderr (Textual does) would hand over an invalid one.
+        with contextlib.redirect_stderr(sys.__stderr__ or sys.stderr):
+            process.start()
         child.close()
         self._connection = connection
         self._stopper = weakref.finalize(self, _stop, process, connection)

@@ -10,6 +10,7 @@ user switches away and back) and the best scores. No pygame, no Textual.
 
 from __future__ import annotations
 
+import tomllib
 from collections.abc import Callable, Hashable
 from dataclasses import replace
 from pathlib import Path
@@ -17,7 +18,10 @@ from typing import Any
 
 from game.engine.editor import WorldEditor
 from game.engine.episode import UI_TIME_LIMIT, Episode, make_clock
+from game.engine.guard import Limits, planner_factory
 from game.engine.scores import ScoreBook, map_key
+from planners.errors import InterceptError
+from planners.maps.files import MAX_BYTES, read_limited
 from planners.maps.scenario import Scenario
 from planners.maps.world import World
 from planners.protocol import Planner
@@ -31,6 +35,10 @@ from planners.registry import (
 from planners.targets import TargetPolicy, create_policy
 
 PlannerFactory = Callable[..., Planner]
+
+
+class OutsideRoot(InterceptError):
+    """A path a served session may not open or save (outside its folder, or hidden)."""
 #: Planners a user does not switch to by cycling (the oracle is a yardstick, not a chaser).
 NOT_CYCLED = ("oracle",)
 
@@ -79,13 +87,18 @@ class Session:
         self,
         scenario: Scenario,
         scores: ScoreBook | None = None,
-        make_planner: PlannerFactory = create_planner,
+        make_planner: PlannerFactory | None = None,
         time_limit: float | None = UI_TIME_LIMIT,
+        root: Path | None = None,
     ) -> None:
+        """``make_planner`` defaults to built-ins in-process and plug-ins in a worker stopped
+        past ``time_limit`` (game.engine.guard). With ``root``, files are loaded and saved only
+        inside that folder (``intercept serve``: whoever reaches the page is not trusted)."""
         self.editor = WorldEditor(scenario.world, scenario.map_path)
         self.scores = scores
-        self.make_planner = make_planner
+        self.make_planner = make_planner or planner_factory(Limits(seconds=time_limit))
         self.time_limit = time_limit
+        self.root = root.resolve() if root is not None else None
         self._chosen = scenario  # its world is the editor's starting point, not kept in step
         self._params_by_planner: dict[str, dict[str, Any]] = {
             scenario.planner: dict(scenario.planner_params)
@@ -131,9 +144,13 @@ class Session:
             self._world = self.editor.world()
         return self._world
 
-    def load(self, path: str | Path) -> None:
-        """Load a map (the planner stays) or a scenario (its planner and target are taken)."""
-        loaded = self.editor.load(path)
+    def load(self, path: str | Path, allow_code: bool = False) -> None:
+        """Load a map (the planner stays) or a scenario (its planner and target are taken).
+        A scenario naming planner code raises CodeNotAllowed unless ``allow_code``."""
+        path = self.inside_root(path)
+        if self.root is not None:
+            self._check_scenario_map(path)
+        loaded = self.editor.load(path, allow_code=allow_code)
         if loaded is not None:
             self._chosen = loaded
             self._params_by_planner[loaded.planner] = dict(loaded.planner_params)
@@ -141,7 +158,32 @@ class Session:
 
     def save(self, path: str | Path) -> None:
         """Save the map, or the whole scenario for ``.toml``."""
-        self.editor.save(path, self.scenario)
+        self.editor.save(self.inside_root(path), self.scenario)
+
+    def inside_root(self, path: str | Path) -> Path:
+        """``path`` itself, or with a root: resolved, and refused (OutsideRoot) unless it is
+        inside the root and not hidden, so no one saves over a dotfile or reads /etc."""
+        path = Path(path)
+        if self.root is None:
+            return path
+        resolved = (self.root / path).resolve()
+        if not resolved.is_relative_to(self.root):
+            raise OutsideRoot(f"{path}: only files inside {self.root} can be opened or saved here")
+        if any(part.startswith(".") for part in resolved.relative_to(self.root).parts):
+            raise OutsideRoot(f"{path}: hidden files cannot be opened or saved here")
+        return resolved
+
+    def _check_scenario_map(self, path: Path) -> None:
+        """A scenario's map file must be inside the root too (checked before it is read)."""
+        if path.suffix.lower() != ".toml":
+            return
+        try:
+            tables = tomllib.loads(read_limited(path, MAX_BYTES, ValueError).decode("utf-8"))
+        except (tomllib.TOMLDecodeError, UnicodeDecodeError):
+            return  # the loader reports it
+        table = tables.get("map")
+        if isinstance(table, dict) and isinstance(table.get("path"), str):
+            self.inside_root(path.parent / table["path"])
 
     @property
     def map_name(self) -> str:

@@ -7,6 +7,8 @@ changed.
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import pygame
 
 from game.desktop.keys import Binding
@@ -15,6 +17,7 @@ from game.desktop.render import Scene
 from game.engine.editor import WorldEditor
 from game.engine.session import Session
 from planners.maps.grid import Cell
+from planners.maps.scenario import CodeNotAllowed
 
 BRUSHES = (1, 2, 3, 5, 9, 15, 25, 51)
 DENSITY_STEP = 0.05
@@ -172,13 +175,23 @@ class EditMode(Mode):
     def action_load(self) -> None:
         self.ui.prompt("Load map or scenario", "", self.load, [str(p) for p in self.editor.recent])
 
-    def load(self, path: str) -> None:
+    def load(self, path: str, allow_code: bool = False) -> None:
         try:
-            self.session.load(path.strip())
+            self.session.load(path.strip(), allow_code=allow_code)
+        except CodeNotAllowed as refused:  # ask, naming the file; nothing has run
+            self.ui.prompt(f"{Path(path.strip()).name} runs {refused.code}. Type yes to run it",
+                           "", lambda answer: self._run_code_if_yes(path, answer))
+            return
         except (ValueError, OSError) as error:  # the current world stays
             self.ui.notify(str(error), error=True)
             return
         self.edited(f"loaded {path.strip()}")
+
+    def _run_code_if_yes(self, path: str, answer: str) -> None:
+        if answer.strip().lower() in ("y", "yes"):
+            self.load(path, allow_code=True)
+        else:
+            self.ui.notify(f"not loaded: {Path(path.strip()).name} names planner code")
 
     def action_resize(self) -> None:
         width, height = self.editor.shape

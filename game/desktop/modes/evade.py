@@ -60,6 +60,9 @@ class EvadeMode(EpisodeMode):
             return
         scores, key = self.session.scores, self.session.score_key()
         news = "a new best!" if scores.record(key, self.score) else f"best {scores.best_for(key)}"
+        if scores.notice is not None:  # the scores file was unusable: say so, never crash
+            self.ui.notify(f"Caught after {self.score} moves. {scores.notice}", error=True)
+            return
         self.ui.notify(f"Caught after {self.score} moves: {news}  (R to play again)")
 
     def panel(self) -> list[Line]:
@@ -69,5 +72,6 @@ class EvadeMode(EpisodeMode):
             (f"Chased by: {self.session.planner_name}", "text"),
             (f"Score (moves survived): {self.score}", "good"),
             (f"Best on {self.session.map_name}: {best if best is not None else '-'}", "text"),
+            *([(self.session.scores.notice, "warn")] if self.session.scores.notice else []),
             *self.status_lines(),
         ]

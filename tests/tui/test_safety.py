@@ -1,0 +1,87 @@
+"""The terminal app with untrusted files and planners: a scenario's code runs only after the
+user says yes (and never when served), served sessions stay inside their folder, ask before
+overwriting and show no file contents, and a faulty plug-in never freezes the app."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+from textual.pilot import Pilot
+
+from game.engine.guard import Limits
+from planners.maps.builtin import builtin_scenario
+from tests.data.planners import faulty
+from tests.tui.tui_helpers import error_messages, play
+from tui.app import InterceptApp
+from tui.screens import ConfirmScreen
+
+FAULTY = Path(faulty.__file__)
+SCENARIO = ('[map]\ninline = """\n......\n......\n"""\n[robot]\nstart = [0, 0]\n'
+            '[target]\nstart = [5, 1]\n[planner]\nname = "{spec}"\n')
+
+
+def test_a_scenario_naming_code_asks_first(tmp_path: Path) -> None:
+    path = tmp_path / "s.toml"
+    path.write_text(SCENARIO.format(spec=f"{FAULTY}:Good"))
+    app = InterceptApp(builtin_scenario())
+
+    async def script(pilot: Pilot) -> None:
+        app.load_from(str(path))
+        await pilot.pause()
+        assert isinstance(app.screen, ConfirmScreen)
+        await pilot.press("n")
+        assert app.session.planner_name == "limited-astar"
+        app.load_from(str(path))
+        await pilot.pause()
+        await pilot.press("y")
+        await pilot.pause()
+        assert app.session.planner_name == f"{FAULTY}:Good", error_messages(app)
+
+    play(app, script)
+
+
+def test_a_served_session_stays_in_its_folder(tmp_path: Path) -> None:
+    (tmp_path / "served").mkdir()
+    root = tmp_path / "served"
+    secret = tmp_path / "secret.txt"
+    secret.write_text("root:$6$hash:19000:0:99999:7:::\n")
+    (root / "bad.txt").write_text("root:$6$hash:19000\n")
+    (root / "code.toml").write_text(SCENARIO.format(spec=f"{FAULTY}:Good"))
+    (root / "kept.txt").write_text("0 0\n0 0\n")
+    app = InterceptApp(builtin_scenario(), root=root)
+
+    async def script(pilot: Pilot) -> None:
+        for path in (str(secret), "../secret.txt", ".hidden.txt"):
+            app.load_from(path)
+            app.save_to(path)
+        app.load_from("bad.txt")  # inside, but unreadable: the message quotes nothing of it
+        app.load_from("code.toml")  # no question for a visitor: refused
+        await pilot.pause()
+        messages = error_messages(app)
+        assert not any("$6$" in m for m in messages)
+        assert sum("only files inside" in m for m in messages) == 4
+        assert sum("hidden files" in m for m in messages) == 2
+        assert any("names planner code" in m for m in messages)
+        assert not isinstance(app.screen, ConfirmScreen) and not (root / ".hidden.txt").exists()
+        app.save_to("kept.txt")
+        await pilot.pause()
+        assert isinstance(app.screen, ConfirmScreen)  # overwrite? asks first
+        await pilot.press("n")
+        assert (root / "kept.txt").read_text() == "0 0\n0 0\n"
+
+    play(app, script)
+
+
+def test_a_sleeping_plug_in_does_not_freeze_the_app(tmp_path: Path) -> None:
+    scenario = builtin_scenario().with_planner(f"{FAULTY}:Sleeps")
+    app = InterceptApp(scenario, limits=Limits(seconds=0.5))
+
+    async def script(pilot: Pilot) -> None:
+        await pilot.press("space")  # play: the timer's ticks return while the worker sleeps
+        for _ in range(100):
+            await pilot.pause(0.05)
+            if app.episode.finished:
+                break
+        assert "too slow: no answer within 0.5 s" in app.episode.ending.reason
+
+    play(app, script)

@@ -10,6 +10,7 @@ from __future__ import annotations
 import importlib
 import importlib.util
 import inspect
+import math
 from dataclasses import dataclass
 from importlib.metadata import entry_points
 from pathlib import Path
@@ -156,6 +157,8 @@ def convert_parameter(cls: type[Planner], name: str, value: Any) -> Any:
         choices = ", ".join(known) or "none"
         raise PlannerError(f"planner {cls.name!r} has no parameter {name!r} (it takes: {choices})")
     kind = known[name].kind
+    if kind is float and isinstance(value, int | float | str) and math.isnan(_float_or(value)):
+        raise PlannerError(f"parameter {name!r} of {cls.name!r} must be a number, got NaN")
     if isinstance(value, kind) and not (kind is int and isinstance(value, bool)):
         return value
     text = str(value).strip()
@@ -173,6 +176,13 @@ def convert_parameter(cls: type[Planner], name: str, value: Any) -> Any:
         raise PlannerError(
             f"parameter {name!r} of {cls.name!r} must be {kind.__name__}, got {value!r}"
         ) from None
+
+
+def _float_or(value: int | float | str) -> float:
+    try:
+        return float(value)
+    except ValueError:
+        return 0.0  # not a number at all: the conversion below says so
 
 
 def create_planner(spec: str, **params: Any) -> Planner:

@@ -159,7 +159,12 @@ def planners(folder: Path, tally: Counter) -> None:
         endings = {row["planner"]: row["ending"] for row in csv.DictReader(handle)}
     for name, reason in {**faulty.REASONS, **faulty.FAILS_TO_BUILD}.items():
         ending = endings.get(f"{path}:{name}", "no row")
-        ok = reason in ending
+        # On the bench's map a planner that keeps the rules ends by that map (off its edge,
+        # caught); every other one must end with its own reason.
+        if name in faulty.ENDS_BY_WORLD:
+            ok = ending != "no row" and not ending.startswith("failed:")
+        else:
+            ok = reason in ending
         record(tally, "faulty planner (bench)", "read" if ok else f"crash: {ending}", name)
 
 

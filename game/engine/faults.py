@@ -47,8 +47,10 @@ def answer_cell(value: object) -> Cell:
 
 
 def exception_reason(error: BaseException) -> str:
-    """The ending for a planner that raised (or called sys.exit, or ran out of memory)."""
-    if isinstance(error, PlannerFault):
+    """The ending for a planner that raised (or called sys.exit, or ran out of memory). The
+    project's own errors (a fault seen by the worker's guard, the oracle giving up, a plug-in
+    that cannot be built) already say it in one line."""
+    if isinstance(error, InterceptError):
         return str(error)
     if isinstance(error, SystemExit):
         return f"planner tried to end the program (sys.exit({describe(error.code)}))"

@@ -29,7 +29,6 @@ import numpy as np
 
 from game.engine.faults import PlannerFault, answer_cell, exception_reason
 from planners import events
-from planners.errors import InterceptError
 from planners.maps.grid import Grid
 from planners.protocol import Planner
 from planners.registry import create_planner
@@ -86,8 +85,6 @@ def _watch(owner: int) -> None:
 def _reason(error: BaseException, memory_mb: int | None) -> str:
     if isinstance(error, MemoryError) and memory_mb is not None:
         return f"planner ran out of memory (limit {memory_mb} MB)"
-    if isinstance(error, InterceptError):
-        return str(error)  # the registry's own one-line reasons (no such file, bad parameter)
     return exception_reason(error)
 
 

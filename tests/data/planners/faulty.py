@@ -177,6 +177,8 @@ REASONS = {
     "BadReset": "planner raised OSError: cannot reset",
     "NotAGenerator": "planner raised TypeError",
 }
+#: planners whose ending depends on the world (on another map they may walk off it, or catch)
+ENDS_BY_WORLD = {"Good", "Prints", "Teleports", "WritesGrid"}
 FAILS_TO_BUILD = {
     "BadConstructor": "could not be built: KeyError: 'missing setting'",
     "ExitingConstructor": "planner tried to end the program (sys.exit('no'))",

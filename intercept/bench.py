@@ -21,7 +21,7 @@ from intercept.benchrun import (
     run_oracle,
     run_tasks,
 )
-from intercept.options import limits_from_args, positive_float, positive_int
+from intercept.options import OptionError, limits_from_args, positive_float, positive_int
 from intercept.suite_options import (
     add_run_arguments,
     add_suite_arguments,
@@ -49,7 +49,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 
 def run(args: argparse.Namespace) -> int:
     if args.figures and args.out is None:
-        raise ValueError("--figures needs --out DIR")
+        raise OptionError("--figures needs --out DIR")
     planners = [name.strip() for name in args.planners.split(",") if name.strip()]
     for name in planners:
         check_spec(name)  # an unknown name fails here, not in a worker (and runs no code)

@@ -17,15 +17,16 @@ from dataclasses import asdict, dataclass, field, replace
 from pathlib import Path
 from typing import Any, TypeVar
 
-from game.engine.episode import Episode, make_clock
-from game.engine.guard import Limits, start_planner
+from game.engine.guard import Limits, planner_factory
+from game.engine.session import build_episode
 from game.engine.stats import EpisodeStats
-from intercept.suites import Scene
+from intercept.options import OptionError
+from intercept.suites import BenchScene
 from planners.course_rules import MOVE_LIMIT
 from planners.errors import InterceptError
+from planners.maps.scenario import Scenario
 from planners.maps.world import WorldError
 from planners.registry import is_builtin, warm_up
-from planners.targets import Minimax
 
 T = TypeVar("T")
 R = TypeVar("R")
@@ -35,7 +36,7 @@ R = TypeVar("R")
 class EpisodeTask:
     """One planner on one scene against the minimax target."""
 
-    scene: Scene
+    scene: BenchScene
     planner: str
     params: dict[str, Any] = field(default_factory=dict)
     clock: str = "logical"
@@ -67,7 +68,7 @@ class EpisodeResult(EpisodeStats):
 
 @dataclass(frozen=True)
 class OracleTask:
-    scene: Scene
+    scene: BenchScene
     max_states: int
     max_seconds: float
 
@@ -116,13 +117,13 @@ def run_episode(task: EpisodeTask) -> EpisodeResult:
     if is_builtin(task.planner):
         warm_up(task.planner, **task.params)  # imports and compiled kernels before the baseline
     memory = _Memory()
+    scenario = Scenario(world, task.planner, task.params, clock=task.clock,
+                        max_moves=task.max_moves)
     try:
-        planner = start_planner(task.planner, task.params, task.limits)
+        episode = build_episode(scenario, rewindable=False, time_limit=task.limits.seconds,
+                                make_planner=planner_factory(task.limits))
     except InterceptError as error:  # a plug-in that cannot be built: this row says why
         return EpisodeResult.failed(task, str(error))
-    episode = Episode(world, planner, Minimax(), clock=make_clock(task.clock),
-                      max_moves=task.max_moves, time_limit=task.limits.seconds,
-                      rewindable=False)
     started = time.perf_counter()
     reason = None
     while not episode.finished:
@@ -171,7 +172,7 @@ def run_tasks(
     at once; the workers ignore it themselves, so none prints a traceback.
     """
     if workers < 1:
-        raise ValueError(f"--workers must be at least 1, got {workers}")
+        raise OptionError(f"--workers must be at least 1, got {workers}")
     context = multiprocessing.get_context("spawn")
     pool = ProcessPoolExecutor(workers, mp_context=context, max_tasks_per_child=1,
                                initializer=_ignore_interrupts)

@@ -1,7 +1,9 @@
 """``intercept``: one entry point, one module per subcommand, each imported only when used.
 
 A subcommand module defines ``add_arguments(parser)`` and ``run(args) -> int``. Errors the user
-can fix (a bad map, an unknown planner, a start on an obstacle) print one line and exit 2.
+can fix (a bad map, an unknown planner, a start on an obstacle: the project's InterceptError, and
+OSError) print one line and exit 2; ``--debug`` shows their traceback too. Any other exception is
+a bug in Intercept and keeps its traceback.
 """
 
 from __future__ import annotations
@@ -27,7 +29,7 @@ COMMANDS: dict[str, tuple[str, str]] = {
     "convert": ("intercept.convert", "convert a map between formats"),
 }
 
-USER_ERRORS = (ValueError, OSError)
+USER_ERRORS = (InterceptError, OSError)
 
 
 NEGATIVE = re.compile(r"-\d[\d.,\s-]*")
@@ -47,6 +49,8 @@ def build_parser(command: str) -> argparse.ArgumentParser:
     module = importlib.import_module(module_name)
     parser = _Parser(prog=f"intercept {command}", description=help_text)
     module.add_arguments(parser)
+    parser.add_argument("--debug", action="store_true",
+                        help="show tracebacks: of an error, and of a planner that raised")
     parser.set_defaults(handler=module.run)
     return parser
 
@@ -83,6 +87,7 @@ def main(argv: list[str] | None = None) -> int:
     if command not in COMMANDS:
         print(f"intercept: error: unknown command {command!r}\n\n{overview()}", file=sys.stderr)
         return 2
+    args = None
     try:
         args = build_parser(command).parse_args(_attach_negative_values(argv))
         return int(args.handler(args) or 0)
@@ -90,5 +95,7 @@ def main(argv: list[str] | None = None) -> int:
         print("intercept: interrupted", file=sys.stderr)
         return 130
     except USER_ERRORS as error:
+        if args is not None and args.debug:
+            raise
         print(f"intercept {command}: error: {error}", file=sys.stderr)
         return 2

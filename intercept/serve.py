@@ -20,7 +20,7 @@ from textual_serve.server import Server
 from game.engine.guard import planner_factory
 from game.engine.session import build_planner
 from intercept import tui_command
-from intercept.options import limits_from_args, scenario_from_args
+from intercept.options import OptionError, limits_from_args, scenario_from_args
 
 DEFAULT_HOST = "127.0.0.1"
 DEFAULT_PORT = 8000
@@ -93,7 +93,7 @@ def check(args: argparse.Namespace) -> None:
         tui_command.read_lesson(args.lesson)
     args.root = (args.root or Path.cwd()).resolve()
     if not args.root.is_dir():
-        raise ValueError(f"--root {args.root}: not a folder")
+        raise OptionError(f"--root {args.root}: not a folder")
     scenario = scenario_from_args(args)
     planner = build_planner(scenario, planner_factory(limits_from_args(args)))
     close = getattr(planner, "close", None)

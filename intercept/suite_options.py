@@ -8,7 +8,7 @@ from pathlib import Path
 
 from intercept.options import add_limit_arguments, finite_float, positive_float, positive_int
 from intercept.suites import (
-    Scene,
+    BenchScene,
     SuiteError,
     course_scenes,
     movingai_scenes,
@@ -51,7 +51,7 @@ def add_run_arguments(parser: argparse.ArgumentParser) -> None:
     add_limit_arguments(parser)
 
 
-def scenes_from_args(args: argparse.Namespace) -> list[Scene]:
+def scenes_from_args(args: argparse.Namespace) -> list[BenchScene]:
     names = [name.strip() for name in args.scenes.split(",")] if args.scenes else None
     if args.suite == "course":
         if args.maps is not None and len(args.maps) != 1:

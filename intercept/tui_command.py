@@ -7,6 +7,7 @@ from pathlib import Path
 
 from game.engine.episode import UI_TIME_LIMIT
 from intercept.options import (
+    OptionError,
     add_limit_arguments,
     add_world_arguments,
     limits_from_args,
@@ -30,14 +31,14 @@ def read_lesson(path: Path | None) -> str | None:
     try:
         return path.read_text(encoding="utf-8")
     except (OSError, UnicodeDecodeError) as error:
-        raise ValueError(f"cannot read lesson {path}: {error}") from None
+        raise OptionError(f"cannot read lesson {path}: {error}") from None
 
 
 def run(args: argparse.Namespace) -> int:
     from tui.app import InterceptApp
 
     if args.root is not None and not args.root.is_dir():
-        raise ValueError(f"--root {args.root}: not a folder")
+        raise OptionError(f"--root {args.root}: not a folder")
     app = InterceptApp(scenario_from_args(args), lesson=read_lesson(args.lesson),
                        limits=limits_from_args(args), root=args.root)
     app.run()

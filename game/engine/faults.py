@@ -9,13 +9,19 @@ same way.
 from __future__ import annotations
 
 import math
+import traceback
 
 from planners.errors import InterceptError
 from planners.maps.grid import Cell
 
 
 class PlannerFault(InterceptError):
-    """A planner that misbehaved; the message is the episode's ending."""
+    """A planner that misbehaved; the message is the episode's ending, ``traceback`` where
+    the planner's code raised (in its worker process), if it did."""
+
+    def __init__(self, reason: str, traceback: str | None = None) -> None:
+        super().__init__(reason)
+        self.traceback = traceback
 
 
 def describe(value: object) -> str:
@@ -44,6 +50,14 @@ def answer_cell(value: object) -> Cell:
         return (cell[0], cell[1])
     except Exception:  # any conversion error of a foreign object means "not a cell"
         raise PlannerFault(f"planner answered {describe(value)}, not a cell (x, y)") from None
+
+
+def planner_fault(error: BaseException) -> tuple[str, str | None]:
+    """The one-line reason for an exception out of planner code, and its traceback (shown by
+    ``--debug``, so a student can find the bug); call it inside the ``except``."""
+    if isinstance(error, PlannerFault):
+        return str(error), error.traceback
+    return exception_reason(error), traceback.format_exc()
 
 
 def exception_reason(error: BaseException) -> str:

@@ -27,7 +27,7 @@ from typing import Any
 
 import numpy as np
 
-from game.engine.faults import PlannerFault, answer_cell, exception_reason
+from game.engine.faults import PlannerFault, answer_cell, planner_fault
 from planners import events
 from planners.maps.grid import Grid
 from planners.protocol import Planner
@@ -52,13 +52,16 @@ def main(connection: Connection, memory_mb: int | None, owner: int) -> None:
         try:
             reply, planner = _handle(request, planner)
         except BaseException as error:  # noqa: B036  # the plug-in's faults, sys.exit included
-            reply = ("fault", _reason(error, memory_mb))
+            reason, where = planner_fault(error)
+            if isinstance(error, MemoryError) and memory_mb is not None:
+                reason = f"planner ran out of memory (limit {memory_mb} MB)"
+            reply = ("fault", reason, where)
         try:
             connection.send(reply)
         except (EOFError, OSError):
             return
         except Exception as error:  # an answer that does not pickle: nothing was sent yet
-            connection.send(("fault", f"planner's answer cannot be passed on: {error}"))
+            connection.send(("fault", f"planner's answer cannot be passed on: {error}", None))
 
 
 def _contain(memory_mb: int | None, owner: int) -> None:
@@ -80,12 +83,6 @@ def _watch(owner: int) -> None:
             os.kill(owner, 0)
         except (ProcessLookupError, PermissionError):  # gone (or its number reused by another
             os._exit(1)  # user's process)
-
-
-def _reason(error: BaseException, memory_mb: int | None) -> str:
-    if isinstance(error, MemoryError) and memory_mb is not None:
-        return f"planner ran out of memory (limit {memory_mb} MB)"
-    return exception_reason(error)
 
 
 def _handle(request: tuple[Any, ...], planner: Planner | None) -> tuple[tuple[Any, ...], Planner]:

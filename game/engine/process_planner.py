@@ -179,7 +179,7 @@ class ProcessPlanner(Planner):
             self.close()
             raise PlannerFault(f"planner's worker sent an unreadable answer ({error})") from None
         if reply[0] == "fault":
-            raise PlannerFault(str(reply[1]))
+            raise PlannerFault(str(reply[1]), reply[2])
         return reply
 
     def _too_slow(self, seconds: float | None) -> PlannerFault:

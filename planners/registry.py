@@ -7,10 +7,12 @@ UI input) are converted with the type of the argument's default.
 
 from __future__ import annotations
 
+import contextlib
 import importlib
 import importlib.util
 import inspect
 import math
+import sys
 from dataclasses import dataclass
 from importlib.metadata import entry_points
 from pathlib import Path
@@ -109,7 +111,9 @@ def _import_class(path: Path, class_name: str, spec: str) -> type[Planner]:
         raise PlannerError(f"cannot import planner file {path}")
     module = importlib.util.module_from_spec(module_spec)
     try:
-        module_spec.loader.exec_module(module)
+        # Its prints go to stderr, so a command's own output (--json) stays clean.
+        with contextlib.redirect_stdout(sys.stderr):
+            module_spec.loader.exec_module(module)
     except (Exception, SystemExit) as error:  # the user's file: report, never crash or exit
         raise PlannerError(f"{path}: {type(error).__name__}: {error}") from error
     if not hasattr(module, class_name):

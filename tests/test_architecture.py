@@ -64,7 +64,8 @@ def test_imports_go_one_way_in_planners():
     assert not {(f, m) for f, m in imports_of("planners")
                 if m == "planners.registry" and f != "planners/to_course.py"}
     registry = {m for f, m in imports_of("planners") if f == "planners/registry.py"}
-    assert registry <= {"__future__", "importlib", "importlib.util", "inspect", "dataclasses",
+    assert registry <= {"__future__", "contextlib", "importlib", "importlib.util", "inspect",
+                        "dataclasses", "sys",
                         "importlib.metadata", "math", "pathlib", "typing", "planners.errors",
                         "planners.code_spec",
                         "planners.protocol", "planners.from_course", "planners.maps.grid"}

@@ -139,15 +139,13 @@ def _typed(table: dict[str, Any], table_name: str, key: str, kind: type, default
     """``table[key]`` if it has exactly the type ``kind`` (no bool for int, no int for bool)."""
     value = table.get(key, default)
     ok = isinstance(value, kind) and not (kind is int and isinstance(value, bool))
-    if kind is float:
-        ok = isinstance(value, int | float) and not isinstance(value, bool)
     if not ok:
         raise ScenarioError(
             f"{source}: [{table_name}] {key} must be {_KIND_NAMES[kind]}, got {value!r}")
     return value
 
 
-_KIND_NAMES = {bool: "true or false", int: "a whole number", str: "text", float: "a number"}
+_KIND_NAMES = {bool: "true or false", int: "a whole number", str: "text"}
 
 
 def _cell(table: dict[str, Any], key: str, source: str) -> tuple[int, int]:

@@ -4,7 +4,8 @@ from __future__ import annotations
 
 import argparse
 
-from planners.registry import PlannerError, planner_class, planner_names, planner_parameters
+from game.engine.guard import planner_info
+from planners.registry import PlannerError, planner_names, planner_parameters
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
@@ -15,7 +16,7 @@ def run(args: argparse.Namespace) -> int:
     names = [args.name] if args.name else planner_names()
     for name in names:
         try:
-            cls = planner_class(name)
+            cls = planner_info(name)  # a plug-in is read by its worker: its code runs there
         except PlannerError as error:  # a broken plug-in must not hide the others
             print(f"{name:<15} (cannot load: {error})")
             continue

@@ -9,6 +9,7 @@ import io
 import sys
 from pathlib import Path
 
+from game.engine.guard import planner_info
 from intercept.bench import progress
 from intercept.benchrun import EpisodeResult, EpisodeTask, episode_failed, run_episode, run_tasks
 from intercept.options import OptionError, limits_from_args
@@ -19,7 +20,7 @@ from intercept.suite_options import (
     scenes_from_args,
 )
 from planners.maps.atomic import write_atomically
-from planners.registry import convert_parameter, planner_class
+from planners.registry import convert_parameter
 
 CSV_HEADER = ("scene", "planner", "parameter", "value", "caught", "moves", "ms/move mean",
               "ms/move p95", "expansions/move", "ending")
@@ -37,7 +38,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 def run(args: argparse.Namespace) -> int:
     if args.out is None:
         raise OptionError("sweep needs --out DIR for its CSV and plot")
-    cls = planner_class(args.planner)
+    cls = planner_info(args.planner, limits_from_args(args))
     values = [convert_parameter(cls, args.param, text) for text in args.values.split(",")]
     scenes = scenes_from_args(args)
     tasks = [

@@ -144,8 +144,28 @@ class Parameter:
     kind: type
 
 
-def planner_parameters(cls: type[Planner]) -> list[Parameter]:
+@dataclass(frozen=True)
+class PlannerInfo:
+    """What the command line and the UIs show of a planner: its name, summary, docstring and
+    parameters. Read from the class in-process, or for a plug-in by its worker process
+    (game.engine.guard.planner_info), so that showing it runs none of its code here."""
+
+    name: str
+    summary: str
+    doc: str
+    parameters: tuple[Parameter, ...]
+
+
+def describe(cls: type[Planner]) -> PlannerInfo:
+    """A planner class's info (its plain-valued parameters only: they must cross a pipe)."""
+    plain = tuple(p for p in planner_parameters(cls) if type(p.default) in (int, float, str, bool))
+    return PlannerInfo(str(cls.name), str(cls.summary), inspect.getdoc(cls) or "", plain)
+
+
+def planner_parameters(cls: type[Planner] | PlannerInfo) -> list[Parameter]:
     """The planner's keyword arguments with their defaults."""
+    if isinstance(cls, PlannerInfo):
+        return list(cls.parameters)
     params = []
     for p in inspect.signature(cls.__init__).parameters.values():
         if p.name == "self" or p.default is inspect.Parameter.empty:
@@ -154,7 +174,7 @@ def planner_parameters(cls: type[Planner]) -> list[Parameter]:
     return params
 
 
-def convert_parameter(cls: type[Planner], name: str, value: Any) -> Any:
+def convert_parameter(cls: type[Planner] | PlannerInfo, name: str, value: Any) -> Any:
     """Convert ``value`` (often text) to the type of the parameter's default."""
     known = {p.name: p for p in planner_parameters(cls)}
     if name not in known:

@@ -174,3 +174,16 @@ def test_ctrl_c_during_bench_stops_everything_without_tracebacks(tmp_path: Path)
     os.killpg(bench.pid, signal.SIGINT)
     out, err = bench.communicate(timeout=30)  # every process holding the pipes has ended
     assert bench.returncode == 130 and err == "intercept: interrupted\n" and out == ""
+
+
+def test_describing_a_plug_in_runs_its_code_only_in_a_worker(tmp_path: Path, capsys) -> None:
+    from game.engine.guard import planner_info
+
+    exits = tmp_path / "exits.py"
+    exits.write_text("import os\nos._exit(9)\n")  # at import: would end any process that imports it
+    with pytest.raises(PlannerError, match=r"process ended \(exit code 9\)"):
+        planner_info(f"{exits}:Planner")
+    assert main(["planners", f"{exits}:Planner"]) == 0  # still here, and says why
+    assert "cannot load" in capsys.readouterr().out
+    info = planner_info(spec("Good"))
+    assert info.name == "good" and info.parameters == ()

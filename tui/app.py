@@ -21,11 +21,10 @@ from textual.widgets import Footer, Header, Markdown
 
 from game.engine.editor import WorldEditor
 from game.engine.episode import Episode
-from game.engine.guard import UI_LIMITS, Limits, planner_factory
+from game.engine.guard import UI_LIMITS, Limits, planner_factory, planner_info
 from game.engine.playback import Playback
 from game.engine.session import OutsideRoot, Session
 from planners.maps.scenario import CodeNotAllowed, Scenario
-from planners.registry import planner_class
 from planners.targets import Steered
 from tui.grid_view import GridView
 from tui.palette_commands import InterceptCommands
@@ -145,7 +144,7 @@ class InterceptApp(App[None]):
         if self.lesson is not None:
             return self.lesson
         # By name: a plug-in's planner object is a proxy to its worker process.
-        return planner_explanation(planner_class(self.session.planner_name))
+        return planner_explanation(planner_info(self.session.planner_name, self.session.limits))
 
     # -- drawing -------------------------------------------------------------------------
 

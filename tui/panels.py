@@ -6,7 +6,6 @@ the episode themselves.
 
 from __future__ import annotations
 
-import inspect
 from typing import Any
 
 from rich.table import Table
@@ -16,11 +15,11 @@ from textual.containers import Vertical
 from textual.message import Message
 from textual.widgets import Input, Label, Select, Static
 
+from game.engine.guard import UI_LIMITS, planner_info
 from game.engine.layers import Layer
 from game.engine.palette import palette as project_palette
 from game.engine.playback import Stepper
-from planners.protocol import Planner
-from planners.registry import planner_class, planner_names, planner_parameters
+from planners.registry import PlannerInfo, planner_names, planner_parameters
 from planners.targets import POLICIES
 from tui.render import paint_colour, palette_for
 
@@ -77,7 +76,7 @@ class SettingsPanel(Vertical):
         box = self.query_one("#params", Vertical)
         await box.remove_children()
         try:
-            parameters = planner_parameters(planner_class(self._planner))
+            parameters = planner_parameters(planner_info(self._planner, UI_LIMITS))
         except ValueError:
             parameters = []
         widgets = []
@@ -186,12 +185,12 @@ class Legend(Static):
         self.update(legend_text(palette_for(self.app.current_theme.dark)))
 
 
-def planner_explanation(planner: type[Planner]) -> str:
+def planner_explanation(planner: PlannerInfo) -> str:
     """The built-in narration: what the chosen planner does and how to read the picture."""
     def plain(text: str) -> str:  # "A*" and "RTAA*" must not start emphasis
         return text.replace("*", r"\*")
 
-    doc = plain(inspect.cleandoc(planner.__doc__ or ""))
+    doc = plain(planner.doc)
     word = {layer: look.word for layer, look in project_palette().looks.items()}
     params = ", ".join(f"`{p.name}` = {p.default}" for p in planner_parameters(planner))
     return "\n\n".join(part for part in (

@@ -32,7 +32,7 @@ from planners.code_spec import code_file
 from planners.events import Emit
 from planners.maps.grid import Cell, Grid
 from planners.protocol import Planner, SearchSteps
-from planners.registry import PlannerError
+from planners.registry import Parameter, PlannerError, PlannerInfo
 
 POLL_SECONDS = 0.01  # how long one step of a waiting search blocks
 STARTUP_SECONDS = 30.0  # starting Python and importing the plug-in is not one move's time
@@ -53,8 +53,7 @@ class ProcessPlanner(Planner):
         self.name = spec  # type: ignore[misc]  # per instance: the planner it stands for
         self.spec, self.params = spec, dict(params or {})
         self.seconds, self.memory_mb = seconds, memory_mb
-        self._connection: Connection | None = None
-        self._stopper: weakref.finalize | None = None
+        self._worker: Worker | None = None
         self._reset_args: tuple[Grid, Cell, Cell] | None = None
         self._history: list[tuple[Cell, Cell]] = []  # plan calls since the last reset
         self._values: dict[str, Any] = {}
@@ -69,23 +68,26 @@ class ProcessPlanner(Planner):
         super().reset(grid, robot, target)
         self._reset_args = (grid, robot, target)
         self._history = []
-        if self._connection is None:
+        if self._worker is None or not self._worker.alive:
             self._start()
         else:
-            self._call(("reset", grid.blocked, grid.corner_cutting, robot, target))
+            self._worker.call(("reset", grid.blocked, grid.corner_cutting, robot, target),
+                              self.seconds)
 
     def plan(self, robot: Cell, target: Cell, emit: Emit) -> SearchSteps:
-        if self._connection is None:
+        if self._worker is None or not self._worker.alive:
             self._start()
+        worker = self._worker
+        assert worker is not None
         finished = False
         try:
-            self._send(("plan", robot, target, emit is not None))
+            worker.send(("plan", robot, target, emit is not None))
             started = time.monotonic()
-            while not self._ready(POLL_SECONDS):
+            while not worker.ready(POLL_SECONDS):
                 if self.seconds is not None and time.monotonic() - started > self.seconds:
-                    raise self._too_slow(self.seconds)
+                    raise worker.too_slow(self.seconds)
                 yield 0
-            _, move, steps = self._receive()
+            _, move, steps = worker.receive()
             for count, found in steps:
                 if emit is not None:
                     for event in found:
@@ -100,102 +102,126 @@ class ProcessPlanner(Planner):
         return move
 
     def learned_heuristic(self) -> dict[Cell, float]:
-        if self._connection is None:
+        if self._worker is None or not self._worker.alive:
             return {}
         try:
-            return self._call(("learned",))[1]
+            return self._worker.call(("learned",), self.seconds)[1]
         except PlannerFault:
             return {}  # for the heat map only; the next move reports the fault
 
     def close(self) -> None:
         """Stop the worker now (a later call starts a new one and replays the history)."""
-        if self._stopper is not None:
-            self._stopper()
-        self._connection, self._stopper = None, None
+        if self._worker is not None:
+            self._worker.stop()
+        self._worker = None
 
     def __deepcopy__(self, memo: dict[int, Any]) -> ProcessPlanner:
         copy = ProcessPlanner.__new__(ProcessPlanner)
         copy.__dict__.update(self.__dict__)
-        copy._connection, copy._stopper = None, None  # started when first used
+        copy._worker = None  # started when first used
         copy._history = list(self._history)
         copy._values = dict(self._values)
         return copy
 
-    # -- the worker -----------------------------------------------------------------------
-
     def _start(self) -> None:
         """A fresh worker with the planner built, reset and replayed to where this one is."""
-        context = _context()
-        connection, child = context.Pipe()
-        process = context.Process(target=planner_worker.main,
-                                  args=(child, self.memory_mb, os.getpid()),
-                                  daemon=True, name=f"planner {self.spec}")
-        # Starting the fork server passes it our stderr's descriptor; a front end that replaces
-        # sys.stderr (Textual does) would hand over an invalid one.
-        with contextlib.redirect_stderr(sys.__stderr__ or sys.stderr):
-            process.start()
-        child.close()
-        self._connection = connection
-        self._stopper = weakref.finalize(self, _stop, process, connection)
-        self._process = process
+        self.close()
+        self._worker = worker = Worker(f"planner {self.spec}", self.memory_mb)
         try:
-            reply = self._call(("create", _absolute(self.spec), self.params),
-                               STARTUP_SECONDS + (self.seconds or 0.0))
+            reply = worker.call(("create", _absolute(self.spec), self.params),
+                                STARTUP_SECONDS + (self.seconds or 0.0))
         except PlannerFault as fault:
             raise PlannerError(str(fault)) from None
         self._values = reply[2]
         if self._reset_args is not None:
             grid, robot, target = self._reset_args
-            self._call(("reset", grid.blocked, grid.corner_cutting, robot, target))
+            worker.call(("reset", grid.blocked, grid.corner_cutting, robot, target), self.seconds)
             for robot_before, target_before in self._history:
-                self._call(("plan", robot_before, target_before, False))
+                worker.call(("plan", robot_before, target_before, False), self.seconds)
 
-    def _call(self, request: tuple[Any, ...], seconds: float | None = None) -> tuple[Any, ...]:
-        """Send a request and wait for its answer, at most ``seconds`` (default: the limit)."""
-        self._send(request)
-        wait = self.seconds if seconds is None else seconds
-        if not self._ready(wait):
-            raise self._too_slow(wait)
-        return self._receive()
 
-    def _send(self, request: tuple[Any, ...]) -> None:
-        assert self._connection is not None
+class Worker:
+    """One worker process (game.engine.planner_worker) and its pipe. Every way talking to it
+    can fail (no answer in time, the process gone, bytes that do not unpickle) stops it and is
+    raised as a PlannerFault saying so."""
+
+    def __init__(self, name: str, memory_mb: int | None) -> None:
+        context = _context()
+        connection, child = context.Pipe()
+        process = context.Process(target=planner_worker.main,
+                                  args=(child, memory_mb, os.getpid()), daemon=True, name=name)
+        # Starting the fork server passes it our stderr's descriptor; a front end that replaces
+        # sys.stderr (Textual does) would hand over an invalid one.
+        with contextlib.redirect_stderr(sys.__stderr__ or sys.stderr):
+            process.start()
+        child.close()
+        self.connection, self.process = connection, process
+        self._stopper = weakref.finalize(self, _stop, process, connection)
+
+    @property
+    def alive(self) -> bool:
+        """Not stopped yet (a stopped worker is replaced, never reused)."""
+        return self._stopper.alive
+
+    def stop(self) -> None:
+        self._stopper()
+
+    def call(self, request: tuple[Any, ...], seconds: float | None) -> tuple[Any, ...]:
+        """Send a request and wait for its answer, at most ``seconds`` (None: no limit)."""
+        self.send(request)
+        if not self.ready(seconds):
+            raise self.too_slow(seconds)
+        return self.receive()
+
+    def send(self, request: tuple[Any, ...]) -> None:
         try:
-            self._connection.send(request)
+            self.connection.send(request)
         except (OSError, EOFError):
-            raise self._ended() from None
+            raise self.ended() from None
 
-    def _ready(self, seconds: float | None) -> bool:
-        assert self._connection is not None
-        return self._connection.poll(seconds)
+    def ready(self, seconds: float | None) -> bool:
+        return self.connection.poll(seconds)
 
-    def _receive(self) -> tuple[Any, ...]:
-        assert self._connection is not None
+    def receive(self) -> tuple[Any, ...]:
         try:
-            reply = self._connection.recv()
+            reply = self.connection.recv()
         except (OSError, EOFError):
-            raise self._ended() from None
+            raise self.ended() from None
         except Exception as error:  # bytes that do not unpickle: a worker writing to its pipe
-            self.close()
+            self.stop()
             raise PlannerFault(f"planner's worker sent an unreadable answer ({error})") from None
         if reply[0] == "fault":
             raise PlannerFault(str(reply[1]), reply[2])
         return reply
 
-    def _too_slow(self, seconds: float | None) -> PlannerFault:
-        self.close()
+    def too_slow(self, seconds: float | None) -> PlannerFault:
+        self.stop()
         return PlannerFault(f"too slow: no answer within {seconds:g} s (planner stopped)")
 
-    def _ended(self) -> PlannerFault:
-        process = self._process
-        process.join(timeout=1.0)
-        code = process.exitcode
-        self.close()
+    def ended(self) -> PlannerFault:
+        self.process.join(timeout=1.0)
+        code = self.process.exitcode
+        self.stop()
         if code is not None and -code in signal.valid_signals():
             how = f"killed by {signal.Signals(-code).name}"
         else:
             how = f"exit code {code}"
         return PlannerFault(f"planner's process ended ({how}): os._exit, a crash or no memory")
+
+
+def describe_in_worker(spec: str, memory_mb: int | None = None) -> PlannerInfo:
+    """What a plug-in's class says about itself (name, summary, parameters), read in a worker,
+    so showing a student's planner runs none of its code in this process."""
+    worker = Worker(f"describe {spec}", memory_mb)
+    try:
+        _, name, summary, doc, parameters = worker.call(("describe", _absolute(spec)),
+                                                       STARTUP_SECONDS)
+    except PlannerFault as fault:
+        raise PlannerError(str(fault)) from None
+    finally:
+        worker.stop()
+    return PlannerInfo(name, summary, doc, tuple(
+        Parameter(key, default, type(default)) for key, default in parameters))
 
 
 def _context() -> multiprocessing.context.BaseContext:

@@ -18,7 +18,7 @@ from typing import Any
 
 from game.engine.editor import WorldEditor
 from game.engine.episode import UI_TIME_LIMIT, Episode, make_clock
-from game.engine.guard import Limits, planner_factory
+from game.engine.guard import Limits, planner_factory, planner_info
 from game.engine.scores import ScoreBook, map_key
 from planners.errors import InterceptError
 from planners.maps.files import MAX_BYTES, read_limited
@@ -28,7 +28,6 @@ from planners.protocol import Planner
 from planners.registry import (
     convert_parameter,
     create_planner,
-    planner_class,
     planner_names,
     planner_parameters,
 )
@@ -98,6 +97,7 @@ class Session:
         self.scores = scores
         self.make_planner = make_planner or planner_factory(Limits(seconds=time_limit))
         self.time_limit = time_limit
+        self.limits = Limits(seconds=time_limit)
         self.root = root.resolve() if root is not None else None
         self._chosen = scenario  # its world is the editor's starting point, not kept in step
         self._params_by_planner: dict[str, dict[str, Any]] = {
@@ -208,9 +208,9 @@ class Session:
         A planner chosen again gets back the parameters it had (``params`` updates them)."""
         name = planner if planner is not None else self._chosen.planner
         remembered = self._params_by_planner.get(name, {})
-        cls = planner_class(name)
+        info = planner_info(name, self.limits)
         merged = {**remembered, **(params or {})}
-        converted = {key: convert_parameter(cls, key, value) for key, value in merged.items()}
+        converted = {key: convert_parameter(info, key, value) for key, value in merged.items()}
         policy_name = policy if policy is not None else self._chosen.target_policy
         if policy_params is None:  # the scenario's own policy keeps its settings (a script)
             same = policy_name == self._chosen.target_policy
@@ -233,7 +233,8 @@ class Session:
 
     def node_limit(self) -> int | None:
         """The planner's n, if it has one."""
-        defaults = {p.name: p.default for p in planner_parameters(planner_class(self.planner_name))}
+        info = planner_info(self.planner_name, self.limits)
+        defaults = {p.name: p.default for p in planner_parameters(info)}
         if "n" not in defaults:
             return None
         return int(self._chosen.planner_params.get("n", defaults["n"]))

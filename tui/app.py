@@ -250,10 +250,10 @@ class InterceptApp(App[None]):
     def _tick(self) -> None:
         if self.playback.advance(1 / TICKS_PER_SECOND):
             self._refresh_view()
-        self.playing = self.playback.playing
+        self.playing = self.playback.busy  # a move's search going on in the background too
 
     def _after_key(self) -> None:
-        self.playing = self.playback.playing
+        self.playing = self.playback.busy
         self._refresh_view()
 
     def action_step_event(self) -> None:

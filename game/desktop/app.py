@@ -121,8 +121,9 @@ class App:
         self.toast = (text, error, self.now + TOAST_MS * (2 if error else 1))
 
     def prompt(self, label: str, text: str, on_submit: Callable[[str], None],
-               choices: Sequence[str] = ()) -> None:
-        self.prompting = Prompt(label, text, on_submit, choices)
+               choices: Sequence[str] = (),
+               alternate: Callable[[str], None] | None = None) -> None:
+        self.prompting = Prompt(label, text, on_submit, choices, alternate)
 
     # -- the loop -----------------------------------------------------------------------------
 

@@ -104,6 +104,8 @@ class PendingMove:
 
     With a ``time_limit`` the search runs in chunks of expansions and stops with an error once
     it has used more planning time than that, even in the middle of one ``step(None)``.
+    Planning time is read from ``timer``: the wall clock, unless a background search charges
+    the planner its own thread's CPU time (the front end's drawing is not the planner's).
     """
 
     def __init__(
@@ -114,6 +116,7 @@ class PendingMove:
         self.error = error
         self.traceback: str | None = None
         self.time_limit = time_limit
+        self.timer: Callable[[], float] = time.perf_counter
 
     @property
     def done(self) -> bool:
@@ -139,14 +142,14 @@ class PendingMove:
 
     def _timed_step(self, expansions: int | None) -> list[Event]:
         assert self.search is not None
-        started = time.perf_counter()
+        started = self.timer()
         try:
             return self.search.step(expansions)
         except Exception as error:  # the planner is plug-in code: report, never crash
             self.error, self.traceback = _planner_fault(error)
             return []
         finally:
-            self.seconds += time.perf_counter() - started
+            self.seconds += self.timer() - started
 
 
 @dataclass
@@ -299,10 +302,15 @@ class Episode:
         keep = max(0, min(keep, self.moves))
         if keep == self.moves and self._pending is None and self.ending is None:
             return
+        searched = self._pending is not None and self._pending.done
         self._pending = None
         self.ending = None
         if keep == 0 and not self.rounds:  # ended before its first move: start afresh
             self._reset_planner()
+        elif keep == self.moves and searched and self._before_round is not None:
+            # The dropped move's search ran to its end, and a planner updates itself there (a
+            # path to follow, learned h): rebuild it as it was before that search.
+            self._restore_planner(keep)
         elif keep < self.moves:
             snapshot = self._snapshots[keep]
             self.policy = copy.deepcopy(snapshot.policy)
@@ -315,7 +323,10 @@ class Episode:
 
     def _restore_planner(self, keep: int) -> None:
         checkpoint = keep - keep % CHECKPOINT_EVERY
-        stored = self._snapshots[checkpoint].planner
+        before = self._snapshots[checkpoint] if checkpoint < len(self._snapshots) else \
+            self._before_round  # the checkpoint of the move that was being planned
+        assert before is not None
+        stored = before.planner
         assert stored is not None
         self.planner = self._copy_planner(stored)
         for played in self.rounds[checkpoint:keep]:

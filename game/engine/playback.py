@@ -8,12 +8,12 @@ means and what "back" does after the end are the same in the window and in the t
 from __future__ import annotations
 
 import time
-from collections import deque
 from dataclasses import dataclass
 
+from game.engine.background import BackgroundSearch
 from game.engine.episode import Episode, Round
 from game.engine.overlay import SearchOverlay
-from planners.events import Event
+from planners.events import Event, SearchStarted
 
 
 @dataclass(frozen=True)
@@ -43,88 +43,144 @@ PRESENT_SPEED = SPEEDS.index(Speed(10, "event"))
 #: front end keeps answering keys.
 MAX_EVENTS_PER_ADVANCE = 20000
 MAX_SECONDS_PER_ADVANCE = 0.010
+#: A key that shows one event waits this long for the search to supply it.
+EVENT_WAIT_SECONDS = 0.25
+#: A whole move (N, or a player's move in Evade) planned within this long is shown at once;
+#: a longer search goes on in the background while the front end draws its events.
+SETTLE_SECONDS = 0.2
 
 
 class Stepper:
     """Reveals an episode one search event at a time and keeps its overlay in step with it.
 
-    ``step_event`` reveals one search event (pulling one expansion's events at a time from the
-    planner); when the search is finished and everything is shown, the next call plays the move.
+    The search of the move being planned runs in a :class:`BackgroundSearch` (started when its
+    first event is asked for); the stepper folds its events into the overlay and plays the
+    move once the search is over and all of it is shown. :meth:`reveal` waits at most until a
+    deadline; ``step_event``, ``step_events`` and ``step_move`` wait as long as the search
+    takes, for headless use and tests. Front ends go through :class:`Playback`, which never
+    waits longer than a frame's budget.
     """
 
     def __init__(self, episode: Episode) -> None:
         self.episode = episode
         self.overlay = SearchOverlay()
-        self._queue: deque[Event] = deque()
         self.last_round: Round | None = None
+        #: The played move whose search the overlay shows (a move that follows a path planned
+        #: earlier expands nothing and leaves the overlay showing that earlier search).
+        self.searched_round: Round | None = None
+        self._search: BackgroundSearch | None = None
+        self._stopping: BackgroundSearch | None = None  # cancelled, inside a long expansion
+        self._shown_move: int | None = None  # the move whose SearchStarted the overlay shows
 
     @property
     def finished(self) -> bool:
         return self.episode.finished
 
+    @property
+    def search(self) -> BackgroundSearch | None:
+        """The search of the move being planned, once started."""
+        return self._search
+
+    @property
+    def stuck(self) -> bool:
+        """A cancelled search is still inside one expansion: nothing new starts until it
+        ends, so two searches never touch the planner at once."""
+        if self._stopping is not None and not self._stopping.running:
+            self._stopping = None
+        return self._stopping is not None
+
+    def reveal(self, limit: int, deadline: float | None) -> tuple[list[Event], Round | None]:
+        """Show up to ``limit`` events of the move being planned, waiting for the first until
+        ``deadline`` (``time.perf_counter()``; None: as long as the search takes); once the
+        search is over and all of it is shown, play the move. Returns the events shown and the
+        move played, if any."""
+        if self.episode.finished or self.stuck:
+            return [], None
+        if self._search is None:
+            self._search = BackgroundSearch(self.episode.begin(record=True))
+        events = self._search.take(limit, deadline)
+        for event in events:
+            if isinstance(event, SearchStarted):
+                self._shown_move = self.episode.moves + 1
+            self.overlay.apply(event)
+        if len(events) < limit and self._search.finished:
+            return events, self._commit()
+        return events, None
+
     def step_event(self) -> Event | Round | None:
         """Show the next search event, or play the move once the search is fully shown."""
-        if self.episode.finished:
-            return None
-        pending = self.episode.begin(record=True)
-        while not self._queue and not pending.done:  # expansions may emit nothing
-            self._queue.extend(pending.step(1))
-        if self._queue:
-            event = self._queue.popleft()
-            self.overlay.apply(event)
-            return event
-        return self._commit()
-
-    def step_move(self) -> Round | None:
-        """Finish the current search (showing all of it) and play the move."""
-        if self.episode.finished:
-            return None
-        pending = self.episode.begin(record=True)
-        self._queue.extend(pending.step(None))
-        while self._queue:
-            self.overlay.apply(self._queue.popleft())
-        return self._commit()
+        events, played = self.reveal(1, None)
+        return events[0] if events else played
 
     def step_events(self, count: int) -> Round | None:
         """Show up to ``count`` events (stops at a played move); returns that move if any."""
-        for _ in range(count):
-            result = self.step_event()
-            if result is None or isinstance(result, Round):
-                return result
+        while count > 0:
+            events, played = self.reveal(count, None)
+            count -= len(events)
+            if played is not None or not events:
+                return played
         return None
 
+    def step_move(self) -> Round | None:
+        """Finish the current search (showing all of it) and play the move."""
+        while True:
+            events, played = self.reveal(MAX_EVENTS_PER_ADVANCE, None)
+            if played is not None or not events:
+                return played
+
     def _commit(self) -> Round | None:
+        self._search = None
         played = self.episode.commit()
         self.last_round = played
+        if played is not None and played.number == self._shown_move:
+            self.searched_round = played
         return played
+
+    def cancel(self) -> bool:
+        """Stop planning the move being planned and forget it: the episode stays where it is,
+        ready to plan that move again. False when nothing was being planned."""
+        search, self._search = self._search, None
+        if search is not None and not search.stop():
+            self._stopping = search
+        if self.episode.pending is None:
+            return search is not None
+        self.episode.rewind(self.episode.moves)
+        self._reset_view()
+        return True
 
     def back(self) -> None:
         """Back one move (or to the start of the move being planned)."""
-        planning = self.episode.pending is not None
-        self.episode.rewind(self.episode.moves if planning else None)
-        self._reset_view()
+        if not self.cancel():
+            self.episode.rewind()
+            self._reset_view()
 
     def restart(self) -> None:
+        self.cancel()
         self.episode.restart()
         self._reset_view()
 
     def _reset_view(self) -> None:
-        self._queue.clear()
         self.overlay.clear()
         self.overlay.learned.update(self.episode.planner.learned_heuristic())
         self.last_round = self.episode.rounds[-1] if self.episode.rounds else None
+        self.searched_round = None
+        self._shown_move = None
 
 
 class Playback:
     """A :class:`Stepper` with play/pause and a speed: what a front end's keys and timer call.
 
-    The front end calls :meth:`advance` with the time since its last frame or tick; every other
-    method is one key.
+    The front end calls :meth:`advance` with the time since its last frame or tick, while
+    :attr:`busy`; every other method is one key, and none waits longer than a moment: a long
+    search goes on in the background, its events shown as they come.
     """
 
     def __init__(self, episode: Episode, speed: int = DEFAULT_SPEED) -> None:
         self.stepper = Stepper(episode)
         self.playing = False
+        #: N was pressed: the rest of this move's search is shown as fast as it comes, then the
+        #: move is played.
+        self.finishing = False
         self.speed = speed
         self._budget = 0.0
 
@@ -141,31 +197,63 @@ class Playback:
         return self.stepper.finished
 
     @property
+    def busy(self) -> bool:
+        """Playing, or finishing a move: the front end must keep calling :meth:`advance`."""
+        return self.playing or self.finishing
+
+    @property
     def speed_label(self) -> str:
         return SPEEDS[self.speed].label
+
+    def progress(self) -> str | None:
+        """While a search runs: how far it has got, for a progress line."""
+        if self.stepper.stuck:
+            return "stopping: the planner is inside one long expansion"
+        search = self.stepper.search
+        if search is None or not search.running:
+            return None
+        pending = search.pending
+        limit = f" of {pending.time_limit:g}" if pending.time_limit is not None else ""
+        return (f"searching: {pending.expansions:,} expansions, {pending.seconds:.1f}{limit} s"
+                " (Esc cancels)")
 
     # -- keys --------------------------------------------------------------------------------
 
     def toggle_play(self) -> bool:
         """Play or pause; an ended episode stays paused (returns False then)."""
         self.playing = not self.playing and not self.finished
+        self.finishing = False
         self._budget = 0.0
         return self.playing or not self.finished
 
     def step_event(self) -> Event | Round | None:
-        self.playing = False
-        return self.stepper.step_event()
+        """One more search event (waiting a moment for it), or the move once all are shown."""
+        self.playing = self.finishing = False
+        events, played = self.stepper.reveal(1, time.perf_counter() + EVENT_WAIT_SECONDS)
+        return events[0] if events else played
 
     def step_move(self) -> Round | None:
+        """Finish the move being planned, showing all of its search, and play it. A search
+        that takes longer than ``SETTLE_SECONDS`` goes on in the background (returns None)."""
         self.playing = False
-        return self.stepper.step_move()
+        self.finishing = True
+        return self._finish(time.perf_counter() + SETTLE_SECONDS)[1]
+
+    def wait(self) -> Round | None:
+        """Finish what :meth:`step_move` started, however long the search takes."""
+        return self._finish(None)[1] if self.finishing else None
+
+    def cancel(self) -> bool:
+        """Stop the search of the move being planned (Esc); True if there was one."""
+        self.playing = self.finishing = False
+        return self.stepper.cancel()
 
     def back(self) -> None:
-        self.playing = False
+        self.playing = self.finishing = False
         self.stepper.back()
 
     def restart(self) -> None:
-        self.playing = False
+        self.playing = self.finishing = False
         self.stepper.restart()
 
     def faster(self) -> None:
@@ -176,31 +264,54 @@ class Playback:
 
     # -- the clock ---------------------------------------------------------------------------
 
+    def _finish(self, deadline: float | None) -> tuple[bool, Round | None]:
+        """Show the move's events as they come until it is played or ``deadline`` passes;
+        returns whether anything was shown and the move played, if any."""
+        changed = False
+        while self.finishing:
+            events, played = self.stepper.reveal(MAX_EVENTS_PER_ADVANCE, deadline)
+            changed = changed or bool(events) or played is not None
+            if played is not None or self.finished:
+                self.finishing = False
+                return True, played
+            if not events or (deadline is not None and time.perf_counter() >= deadline):
+                break  # still searching: the next advance goes on
+        return changed, None
+
     def advance(self, elapsed_seconds: float) -> bool:
         """Play on for ``elapsed_seconds`` at the current speed; True when anything was shown.
 
-        A slow planner slows the animation, not the front end: past
-        ``MAX_SECONDS_PER_ADVANCE`` of work the rest of the budget is dropped."""
-        if not self.playing or self.finished:
+        Each call works for at most ``MAX_SECONDS_PER_ADVANCE`` (waiting for the search's
+        events included), so the front end keeps drawing and answering keys; a search slower
+        than the speed slows the animation, not the front end."""
+        if self.finished:
+            self.playing = self.finishing = False
             self._budget = 0.0
-            self.playing = False
+            return False
+        deadline = time.perf_counter() + MAX_SECONDS_PER_ADVANCE
+        if self.finishing:
+            return self._finish(deadline)[0]
+        if not self.playing:
+            self._budget = 0.0
             return False
         speed = SPEEDS[self.speed]
         self._budget += speed.rate * elapsed_seconds
         count = int(self._budget)
         if count <= 0:
             return False
-        self._budget -= count
-        deadline = time.perf_counter() + MAX_SECONDS_PER_ADVANCE
-        events = 0
-        while count > 0 and events < MAX_EVENTS_PER_ADVANCE and not self.finished:
-            if time.perf_counter() > deadline:
-                self._budget = 0.0
-                break
-            result = self.stepper.step_event()
-            events += 1
-            if speed.unit == "event" or isinstance(result, Round):
+        self._budget -= count  # what the search cannot supply in time is dropped, not owed
+        changed = False
+        while count > 0 and not self.finished and time.perf_counter() < deadline:
+            limit = min(count, MAX_EVENTS_PER_ADVANCE) if speed.unit == "event" else \
+                MAX_EVENTS_PER_ADVANCE
+            events, played = self.stepper.reveal(limit, deadline)
+            changed = changed or bool(events) or played is not None
+            if speed.unit == "event":
+                count -= len(events) + (played is not None)
+            elif played is not None:
                 count -= 1
+            if not events and played is None:
+                break  # the search has nothing more yet
         if self.finished:
             self.playing = False
-        return True
+        return changed

@@ -18,6 +18,7 @@ from typing import Any
 from game.engine.editor import WorldEditor
 from game.engine.episode import UI_TIME_LIMIT, Episode, make_clock
 from game.engine.scores import ScoreBook, map_key
+from planners.maps.grid import Cell
 from planners.maps.scenario import Scenario
 from planners.maps.world import World
 from planners.protocol import Planner
@@ -179,6 +180,12 @@ class Session:
         self._chosen = candidate
         self._params_by_planner[name] = converted
 
+    def parameters_of(self, name: str) -> dict[str, Any]:
+        """Every parameter of planner ``name``: the values set so far, else its defaults."""
+        remembered = self._params_by_planner.get(name, {})
+        return {p.name: remembered.get(p.name, p.default)
+                for p in planner_parameters(planner_class(name))}
+
     def choices(self) -> list[str]:
         """Planners a user can cycle through."""
         return [name for name in planner_names() if name not in NOT_CYCLED]
@@ -207,10 +214,14 @@ class Session:
         return build_policy(self._chosen)
 
     def episode(self, planner: Planner | None = None, policy: TargetPolicy | None = None,
-                max_moves: int | None = None) -> Episode:
-        """A fresh episode on the edited world (the planner and target chosen, unless given)."""
+                max_moves: int | None = None, start: tuple[Cell, Cell] | None = None) -> Episode:
+        """A fresh episode on the edited world (the planner and target chosen, unless given).
+        ``start`` (robot, target) begins it from other cells, to continue a chase from where
+        it stands with another planner or parameters (a blocked cell raises WorldError)."""
         scenario = self.scenario
         if max_moves is not None:
             scenario = replace(scenario, max_moves=max_moves)
+        if start is not None:
+            scenario = replace(scenario, world=scenario.world.moved(*start))
         return build_episode(scenario, planner=planner or self.planner(),
                              policy=policy or self.policy(), time_limit=self.time_limit)

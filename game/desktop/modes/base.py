@@ -28,7 +28,8 @@ class UI(Protocol):
     def notify(self, text: str, error: bool = False) -> None: ...
 
     def prompt(self, label: str, text: str, on_submit: Callable[[str], None],
-               choices: Sequence[str] = ()) -> None: ...
+               choices: Sequence[str] = (),
+               alternate: Callable[[str], None] | None = None) -> None: ...
 
 
 class Mode(ABC):
@@ -70,9 +71,14 @@ class Mode(ABC):
     def panel(self) -> list[Line]: ...
 
 
+#: Every episode mode stops a search with Esc (its worker runs between two frames).
+CANCEL = Binding((pygame.K_ESCAPE,), "cancel", "Esc", "stop the search being planned")
+
+
 class EpisodeMode(Mode):
     """A mode that plays an episode on the edited world, rebuilt whenever the world or the
-    planner changes."""
+    planner changes. Its searches run in the engine's background worker: the mode's
+    ``update`` shows their events as they come, so the window never waits for a planner."""
 
     def __init__(self, session: Session, ui: UI) -> None:
         super().__init__(session, ui)
@@ -81,12 +87,26 @@ class EpisodeMode(Mode):
         self.playback = self._new_playback()
 
     @abstractmethod
-    def new_episode(self) -> Episode: ...
+    def new_episode(self, start: tuple[Cell, Cell] | None = None) -> Episode:
+        """A fresh episode; ``start`` (robot, target) continues from other cells than the
+        world's starts."""
 
-    def _new_playback(self) -> Playback:
+    def _new_playback(self, start: tuple[Cell, Cell] | None = None) -> Playback:
+        episode = self.new_episode(start)
+        old = getattr(self, "playback", None)
+        if old is not None:
+            old.cancel()  # its worker must not go on searching for an episode nobody shows
         self._setup = self.session.setup()
         self._reported = False
-        return Playback(self.new_episode())
+        return Playback(episode, old.speed) if old is not None else Playback(episode)
+
+    def update(self, elapsed_ms: float) -> None:
+        if self.playback.advance(elapsed_ms / 1000.0):
+            self.changed()
+
+    def action_cancel(self) -> None:
+        if self.playback.cancel():
+            self.ui.notify("Search stopped: this move will be planned again")
 
     @property
     def episode(self) -> Episode:
@@ -96,15 +116,21 @@ class EpisodeMode(Mode):
         if self._setup != self.session.setup():  # the world or the planner changed meanwhile
             self.rebuild()
 
-    def rebuild(self) -> None:
-        """A fresh episode from the current world and planner; a planner that cannot be built
-        (a bad parameter in a loaded scenario) is reported and the old episode kept."""
+    def rebuild(self, start: tuple[Cell, Cell] | None = None) -> None:
+        """A fresh episode from the current world and planner (from ``start`` instead of the
+        world's starts when given); a planner that cannot be built (a bad parameter in a
+        loaded scenario) is reported and the old episode kept."""
         try:
-            self.playback = self._new_playback()
+            self.playback = self._new_playback(start)
         except ValueError as error:
             self.ui.notify(str(error), error=True)
             return
         self.changed()
+
+    def continue_here(self) -> None:
+        """A fresh episode with the current planner from the robot's and target's current
+        cells: the chase goes on from here instead of from the start."""
+        self.rebuild((self.episode.robot, self.episode.target))
 
     def changed(self) -> None:
         """The episode moved on: report its ending once."""
@@ -135,9 +161,12 @@ class EpisodeMode(Mode):
         )
 
     def status_lines(self) -> list[Line]:
-        """Moves so far and how the episode stands."""
+        """Moves so far, how the episode stands, and a search under way."""
         episode = self.episode
         lines: list[Line] = [(f"Moves so far: {episode.moves}", "text")]
+        progress = self.playback.progress()
+        if progress is not None:
+            lines.append((progress, "title"))
         if episode.ending is None:
             lines.append(("Not caught yet", "dim"))
         elif episode.ending.caught:

@@ -5,7 +5,7 @@ from __future__ import annotations
 import pygame
 
 from game.desktop.keys import TARGET_KEYS, Binding, direction_of
-from game.desktop.modes.base import EpisodeMode, Line
+from game.desktop.modes.base import CANCEL, EpisodeMode, Line
 from game.engine.episode import Episode
 from planners.maps.grid import Cell
 from planners.targets import Steered
@@ -15,13 +15,14 @@ class EvadeMode(EpisodeMode):
     name = "Evade"
     hint = "Arrows or WASD run  Space wait  R restart: survive as many moves as you can"
     bindings = (
+        CANCEL,
         Binding((pygame.K_SPACE,), "wait", "Space", "stay put for one move"),
         Binding((pygame.K_r,), "restart", "R", "start again"),
     )
     extra_help = (("Arrows / WASD", "move the target one cell (4 directions)"),)
 
-    def new_episode(self) -> Episode:
-        return self.session.episode(self.session.planner(), Steered())
+    def new_episode(self, start: tuple[Cell, Cell] | None = None) -> Episode:
+        return self.session.episode(self.session.planner(), Steered(), start=start)
 
     def handle(self, event: pygame.event.Event) -> bool:
         direction = direction_of(event, TARGET_KEYS)
@@ -34,6 +35,9 @@ class EvadeMode(EpisodeMode):
         """One round: the target goes ``direction`` (None: stays) and the planner replies."""
         if self.episode.finished:
             self.ui.notify("Caught! Press R to play again")
+            return
+        if self.playback.finishing:
+            self.ui.notify("The robot is still planning its move (Esc stops it)")
             return
         policy = self.episode.policy
         assert isinstance(policy, Steered)

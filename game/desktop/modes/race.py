@@ -8,7 +8,7 @@ from dataclasses import dataclass
 import pygame
 
 from game.desktop.keys import ROBOT_KEYS, Binding, direction_of
-from game.desktop.modes.base import EpisodeMode, Line
+from game.desktop.modes.base import CANCEL, EpisodeMode, Line
 from game.desktop.render import WindowScene
 from game.engine.episode import Episode
 from planners.events import Emit
@@ -56,13 +56,13 @@ def chase(label: str, episode: Episode) -> Result:
 class RaceMode(EpisodeMode):
     name = "Race"
     hint = "QWE/AD/ZXC or numpad move, S stay, R restart: catch the target in fewer moves"
-    bindings = (Binding((pygame.K_r,), "restart", "R", "race again"),)
+    bindings = (CANCEL, Binding((pygame.K_r,), "restart", "R", "race again"))
     extra_help = (("Q W E / A S D / Z X C", "move your robot (S or numpad 5 stays)"),
                   ("Numpad 1-9", "move your robot"))
 
-    def new_episode(self) -> Episode:
+    def new_episode(self, start: tuple[Cell, Cell] | None = None) -> Episode:
         self.results: list[Result] = []  # filled when the race ends
-        return self.session.episode(HumanRobot(), Minimax())
+        return self.session.episode(HumanRobot(), Minimax(), start=start)
 
     def handle(self, event: pygame.event.Event) -> bool:
         direction = direction_of(event, ROBOT_KEYS)

@@ -1,20 +1,26 @@
-"""Watch: the planner's search animated event by event, paced by the engine's Playback."""
+"""Watch: the planner's search animated event by event, paced by the engine's Playback, and
+the planner and its parameters set live."""
 
 from __future__ import annotations
+
+from typing import Any
 
 import pygame
 
 from game.desktop.keys import Binding
-from game.desktop.modes.base import EpisodeMode, Line
-from game.engine.episode import Episode, Round
+from game.desktop.modes.base import CANCEL, EpisodeMode, Line
+from game.engine.episode import Episode
+from planners.maps.grid import Cell
+from planners.registry import planner_class, planner_names, planner_parameters
 
 N_FACTOR = 1.25
 
 
 class WatchMode(EpisodeMode):
     name = "Watch"
-    hint = "Space play/pause  Right event  N move  Left back  Up/Down speed  P planner  [ ] n"
+    hint = "Space play/pause  Right event  N move  Left back  Up/Down speed  E planner  [ ] n"
     bindings = (
+        CANCEL,
         Binding((pygame.K_SPACE,), "toggle_play", "Space", "play / pause"),
         Binding((pygame.K_RIGHT,), "step_move", "Shift+Right", "one whole move", shift=True),
         Binding((pygame.K_RIGHT,), "step_event", "Right", "one search event"),
@@ -30,18 +36,18 @@ class WatchMode(EpisodeMode):
                 args=(N_FACTOR,)),
         Binding((pygame.K_LEFTBRACKET,), "scale_nodes", "[", "smaller node limit n",
                 args=(1 / N_FACTOR,)),
+        Binding((pygame.K_e,), "edit_planner", "E",
+                "choose the planner and edit its parameters"),
     )
+    extra_help = (("E, then Enter", "apply and restart"),
+                  ("E, then Shift+Enter", "apply and go on from the current cells"))
 
-    def new_episode(self) -> Episode:
-        return self.session.episode(self.session.planner(), self.session.policy())
+    def new_episode(self, start: tuple[Cell, Cell] | None = None) -> Episode:
+        return self.session.episode(self.session.planner(), self.session.policy(), start=start)
 
     @property
     def playing(self) -> bool:
         return self.playback.playing
-
-    def update(self, elapsed_ms: float) -> None:
-        if self.playback.advance(elapsed_ms / 1000.0):
-            self.changed()
 
     # -- actions ----------------------------------------------------------------------------
 
@@ -80,20 +86,71 @@ class WatchMode(EpisodeMode):
         self.session.set_node_limit(changed if changed != n else n + (1 if factor > 1 else -1))
         self.rebuild()
 
+    # -- the planner editor -----------------------------------------------------------------
+
+    def setting_line(self, name: str) -> str:
+        """A planner and its parameters as the editor writes them: ``name key=value ...``."""
+        values = self.session.parameters_of(name)
+        return " ".join([name, *(f"{key}={value}" for key, value in values.items())])
+
+    def action_edit_planner(self) -> None:
+        """A prompt with every registered planner (Up/Down) and its parameters as text."""
+        params = planner_parameters(planner_class(self.session.planner_name))
+        types = ", ".join(f"{p.name}: {p.kind.__name__}" for p in params) or "no parameters"
+        self.ui.prompt(
+            f"Planner ({types}; Enter restarts, Shift+Enter goes on from here)",
+            self.setting_line(self.session.planner_name),
+            lambda text: self.apply_setting(text, restart=True),
+            [self.setting_line(name) for name in planner_names()],
+            alternate=lambda text: self.apply_setting(text, restart=False),
+        )
+
+    def apply_setting(self, text: str, restart: bool) -> None:
+        """Choose ``name key=value ...``; the session checks every value first, so a bad one
+        is reported and changes nothing."""
+        name, *pairs = text.split() or [""]
+        params: dict[str, Any] = {}
+        for pair in pairs:
+            key, equals, value = pair.partition("=")
+            if not equals:
+                self.ui.notify(f"write parameters as key=value, not {pair!r}", error=True)
+                return
+            params[key] = value
+        try:
+            self.session.choose(planner=name, params=params)
+        except ValueError as error:  # PlannerError: unknown name, parameter or bad value
+            self.ui.notify(str(error), error=True)
+            return
+        if restart:
+            self.rebuild()
+        else:
+            self.continue_here()
+
     # -- panel ------------------------------------------------------------------------------
 
-    def this_move(self) -> tuple[int, float]:
-        """Expansions and milliseconds of the move being planned, else of the last one."""
+    def move_lines(self) -> list[Line]:
+        """Expansions and milliseconds of the move being planned, else of the last one, and
+        which move's search the overlay shows when the last move searched nothing."""
+        stepper = self.playback.stepper
         pending = self.episode.pending
         if pending is not None:
-            return pending.expansions, pending.seconds * 1000.0
-        last: Round | None = self.playback.stepper.last_round
-        return (last.expansions, last.seconds * 1000.0) if last else (0, 0.0)
+            return [(f"This move: {pending.expansions} expansions, "
+                     f"{pending.seconds * 1000.0:.2f} ms", "text")]
+        last = stepper.last_round
+        if last is None:
+            return [("This move: not planned yet", "text")]
+        lines: list[Line] = [(f"Last move: {last.expansions} expansions, "
+                              f"{last.seconds * 1000.0:.2f} ms", "text")]
+        shown = stepper.searched_round
+        if shown is not None and shown is not last:
+            lines.append((f"  no search: it follows the path of move {shown.number}", "dim"))
+            lines.append((f"  drawn: move {shown.number}'s search, {shown.expansions} "
+                          "expansions", "dim"))
+        return lines
 
     def panel(self) -> list[Line]:
         session = self.session
         params = self.episode.planner.parameters()
-        expansions, ms = self.this_move()
         sizes = self.playback.overlay.sizes()
         state = "playing" if self.playing else "paused"
         lines: list[Line] = [
@@ -102,7 +159,7 @@ class WatchMode(EpisodeMode):
             (f"Target: {session.target_policy}", "text"),
             (f"Speed: {self.playback.speed_label} ({state})", "dim"),
             *self.status_lines(),
-            (f"This move: {expansions} expansions, {ms:.2f} ms", "text"),
+            *self.move_lines(),
             (f"OPEN {sizes['open']}   EXPANDED {sizes['expanded']}   OUTER {sizes['outer']}",
              "text"),
         ]

@@ -1,0 +1,173 @@
+"""A move's search run off the front end's thread, so planning never stops drawing and keys.
+
+A worker thread steps the :class:`PendingMove` in small chunks of expansions and hands their
+events over through a bounded queue; the front end's thread takes them at its own pace and
+folds them into its overlay. Nothing else crosses between the threads: the worker only touches
+the pending move (its search and its clock), the front end everything else, and the episode
+plays the move (on the front end's thread) only once the worker has stopped.
+
+Back-pressure is the pause: a front end that stops taking events (paused, or showing them one
+by one) fills the queue and the worker waits, so the search's memory stays bounded and its
+planning clock stops. Stopping is cooperative, checked between chunks, because a thread cannot
+be killed; a planner stuck inside one expansion needs a worker process (issue 13), not this.
+"""
+
+from __future__ import annotations
+
+import gc
+import queue
+import threading
+import time
+import weakref
+from collections import deque
+
+from game.engine.episode import PendingMove
+from planners.events import Event
+
+#: Expansions per chunk: small enough that a stop or a full queue is noticed within about a
+#: millisecond of Python search, large enough that handing over costs little.
+CHUNK_EXPANSIONS = 64
+#: Chunks waiting for the front end, at most (about 40 000 events of an A* on a grid).
+QUEUE_CHUNKS = 64
+#: How often a worker waiting on a full queue looks at its stop flag.
+STOP_POLL_SECONDS = 0.05
+#: How long a stop waits for the worker to finish its chunk.
+STOP_WAIT_SECONDS = 1.0
+
+_END = None  # what the worker queues last: the search is over
+
+
+class _CollectorPause:
+    """Python's cyclic collector held off while any background search runs.
+
+    A full collection walks every object of a big search's heap (map7: millions) holding the
+    interpreter lock, which froze the window for up to 0.6 s every few seconds; reference
+    counting still frees a search's memory (it makes no cycles). When the last search has
+    ended the collector runs again, and what lived through the search (the overlay of a
+    million cells) is frozen first, or the first collection would walk it all at once."""
+
+    def __init__(self) -> None:
+        self._lock = threading.Lock()
+        self._searches = 0
+
+    def __enter__(self) -> None:
+        with self._lock:
+            self._searches += 1
+            if self._searches == 1:
+                self._was_enabled = gc.isenabled()
+                gc.disable()
+
+    def __exit__(self, *exc: object) -> None:
+        with self._lock:
+            self._searches -= 1
+            if self._searches == 0 and self._was_enabled:
+                gc.freeze()
+                gc.enable()
+
+
+_COLLECTOR_PAUSE = _CollectorPause()
+
+
+def _put(chunks: queue.Queue[list[Event] | None], item: list[Event] | None,
+         stop: threading.Event) -> bool:
+    """Queue ``item``, waiting while the queue is full; False once asked to stop."""
+    while not stop.is_set():
+        try:
+            chunks.put(item, timeout=STOP_POLL_SECONDS)
+            return True
+        except queue.Full:
+            continue
+    return False
+
+
+def _work(pending: PendingMove, chunks: queue.Queue[list[Event] | None],
+          stop: threading.Event) -> None:
+    """The worker: step the search chunk by chunk until it is over or asked to stop."""
+    with _COLLECTOR_PAUSE:
+        try:
+            while not pending.done and not stop.is_set():
+                events = pending.step(CHUNK_EXPANSIONS)
+                if events and not _put(chunks, events, stop):
+                    break
+        except Exception as error:  # the engine's own fault: end the move, keep the window
+            pending.error = f"the background search failed: {type(error).__name__}: {error}"
+        finally:
+            _abandon(pending)
+        _put(chunks, _END, stop)
+
+
+def _abandon(pending: PendingMove) -> None:
+    """Free a search that will not be finished (stopped, or over its time limit) here in the
+    worker: freeing map7's tables on the front end's thread froze it for two seconds."""
+    if pending.search is None or pending.search.done:
+        return
+    try:
+        pending.search.close()
+    except Exception:  # plug-in code refusing to close: it is dropped all the same
+        pass
+
+
+class BackgroundSearch:
+    """The search of one pending move, running in a worker thread from construction on.
+
+    Only the front end's thread calls its methods. The planning clock of the move is the
+    worker's own CPU time, so the time the front end spends drawing is not charged to the
+    planner.
+    """
+
+    def __init__(self, pending: PendingMove) -> None:
+        self.pending = pending
+        self.started = time.perf_counter()
+        self._chunks: queue.Queue[list[Event] | None] = queue.Queue(maxsize=QUEUE_CHUNKS)
+        self._ready: deque[Event] = deque()
+        self._ended = False
+        self._stop = threading.Event()
+        pending.timer = time.thread_time
+        self._thread = threading.Thread(target=_work, args=(pending, self._chunks, self._stop),
+                                        name="intercept-search", daemon=True)
+        # A front end that drops its playback without stopping it must not leave a worker
+        # waiting on a full queue for ever, holding a big search.
+        weakref.finalize(self, self._stop.set)
+        self._thread.start()
+
+    @property
+    def finished(self) -> bool:
+        """The search is over and every one of its events has been taken."""
+        return self._ended and not self._ready
+
+    @property
+    def running(self) -> bool:
+        """The worker is still stepping (or stopping) the search."""
+        return self._thread.is_alive()
+
+    @property
+    def elapsed(self) -> float:
+        """Seconds since the search started, by the wall clock."""
+        return time.perf_counter() - self.started
+
+    def take(self, limit: int, deadline: float | None = None) -> list[Event]:
+        """Up to ``limit`` events, waiting until ``deadline`` (``time.perf_counter()``; None:
+        as long as it takes) while none has arrived and the search is not over."""
+        while len(self._ready) < limit and not self._ended:
+            try:
+                if self._ready:  # something to show already: take only what has arrived
+                    item = self._chunks.get_nowait()
+                elif deadline is None:
+                    item = self._chunks.get()
+                else:
+                    item = self._chunks.get(timeout=max(0.0, deadline - time.perf_counter()))
+            except queue.Empty:
+                break
+            if item is _END:
+                self._ended = True
+            else:
+                self._ready.extend(item)
+        count = min(limit, len(self._ready))
+        return [self._ready.popleft() for _ in range(count)]
+
+    def stop(self) -> bool:
+        """Ask the worker to stop and wait a moment for it; True when it has stopped (False:
+        the planner is inside one long expansion and will stop after it)."""
+        self._stop.set()
+        self._thread.join(STOP_WAIT_SECONDS)
+        return not self._thread.is_alive()

@@ -21,6 +21,10 @@ from planners.maps.scenario import Scenario, load_scenario, save_scenario
 from planners.maps.world import World
 
 UNDO_LIMIT = 200
+#: The largest map an editor makes: the largest course map (map7, 5000 x 5000). Its layers,
+#: pyramid and undo copies already take hundreds of megabytes; 60000 x 60000 would need
+#: tens of gigabytes and failed inside the drawing code.
+MAX_CELLS = 5000 * 5000
 
 
 @dataclass
@@ -148,6 +152,11 @@ class WorldEditor:
         """Crop or extend (with free cells) to width x height; starts are pulled inside."""
         if width < 2 or height < 2:
             raise InterceptError(f"a map needs at least 2x2 cells, got {width}x{height}")
+        if width * height > MAX_CELLS:
+            raise InterceptError(
+                f"{width}x{height} is {width * height:,} cells; at most {MAX_CELLS:,} (the "
+                "largest course map, 5000x5000): a bigger one would not fit in memory to draw"
+            )
         self._remember()
         resized = np.zeros((width, height), dtype=bool)
         w, h = min(width, self.shape[0]), min(height, self.shape[1])

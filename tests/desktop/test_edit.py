@@ -155,3 +155,17 @@ def test_loading_a_scenario_takes_its_planner_too(make_app, tmp_path):
     assert app.session.planner_name == "rtaa" and app.session.planner_params == {"n": 20}
     app.handle(key(pygame.K_F2))
     assert app.mode.episode.planner.name == "rtaa" and app.mode.episode.world.grid.shape == (4, 2)
+
+
+def test_a_resize_too_big_to_draw_is_refused_with_the_reason(make_app):
+    """Defect 3: 60000 x 60000 raised MemoryError inside the drawing code."""
+    app, editor = _edit(make_app)
+    shape = editor.shape
+    app.handle(key(pygame.K_r, CTRL))
+    app.prompting.text = ""
+    type_text(app, "60000x60000")
+    app.handle(key(pygame.K_RETURN))
+    assert editor.shape == shape
+    assert app.toast is not None and app.toast[1]
+    assert "at most 25,000,000" in app.toast[0] and "largest course map" in app.toast[0]
+    app.frame(16)

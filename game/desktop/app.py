@@ -62,7 +62,11 @@ class App:
         Binding((pygame.K_UP,), "pan", "Ctrl+arrows", "pan", ctrl=True, args=(0, PAN_STEP)),
         Binding((pygame.K_DOWN,), "pan", "Ctrl+arrows", "pan", ctrl=True, args=(0, -PAN_STEP)),
         Binding((pygame.K_F5,), "screenshot", "F5", "save a PNG screenshot"),
-        Binding((pygame.K_F6,), "gif", "F6", "save a GIF of the episode"),
+        Binding((pygame.K_F6,), "gif", "Shift+F6", "GIF of the episode with its searches",
+                shift=True, args=(True,)),
+        Binding((pygame.K_F6,), "gif", "F6", "save a GIF of the episode (trails)",
+                args=(False,)),
+        Binding((pygame.K_t,), "theme", "T", "dark / light theme"),
         Binding((pygame.K_q,), "quit", "Ctrl+Q", "quit (asks if edits are unsaved)", ctrl=True),
     )
     mouse_help = (
@@ -217,17 +221,22 @@ class App:
     def _screenshot_later(self, path: str) -> None:
         self._screenshot_to = path.strip()  # taken after the next frame, without the prompt
 
-    def action_gif(self) -> None:
+    def action_theme(self) -> None:
+        palette.use_theme(palette.other_theme())
+        self.notify(f"{palette.THEME.name} theme")
+
+    def action_gif(self, searches: bool) -> None:
         mode = self.mode
         if not isinstance(mode, EpisodeMode):
             self.notify("GIFs record an episode: switch to Watch, Evade or Race first")
             return
-        self.prompt("Save GIF of this episode as", "intercept-episode.gif",
-                    lambda path: self._save_gif(mode, path.strip()))
+        label = "with its searches " if searches else ""
+        self.prompt(f"Save GIF of this episode {label}as", "intercept-episode.gif",
+                    lambda path: self._save_gif(mode, path.strip(), searches))
 
-    def _save_gif(self, mode: EpisodeMode, path: str) -> None:
+    def _save_gif(self, mode: EpisodeMode, path: str, searches: bool) -> None:
         try:
-            frames = export.save_gif(mode.episode, path)
+            frames = export.save_gif(mode.episode, path, searches=searches)
         except (OSError, ValueError) as error:
             self.notify(f"cannot save {path}: {error}", error=True)
             return

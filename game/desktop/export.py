@@ -1,5 +1,7 @@
 """Exports: a PNG of the window, and a GIF of an episode replayed from its recorded rounds
-(so it works the same for a planner's, a player's or a race's episode, without planning again).
+(so it works the same for a planner's, a player's or a race's episode). With ``searches`` each
+frame also shows the search that decided its move: a copy of the planner from before the first
+move runs the episode's searches again, recording only those of the frames.
 """
 
 from __future__ import annotations
@@ -15,6 +17,7 @@ import pygame
 from game.desktop.render import MapRenderer, WindowScene
 from game.desktop.viewport import Rect, Viewport
 from game.engine.episode import Episode
+from game.engine.overlay import SearchOverlay
 
 GIF_SIDE = 640  # pixels of the longer side, at most
 GIF_MAX_ZOOM = 16.0
@@ -26,8 +29,10 @@ def save_png(surface: pygame.Surface, path: str | Path) -> None:
     pygame.image.save(surface, str(path))
 
 
-def episode_frames(episode: Episode, max_frames: int = GIF_FRAMES) -> Iterator[np.ndarray]:
-    """RGB frames (height, width, 3) of the episode's moves, first and last always included."""
+def episode_frames(episode: Episode, max_frames: int = GIF_FRAMES,
+                   searches: bool = False) -> Iterator[np.ndarray]:
+    """RGB frames (height, width, 3) of the episode's moves, first and last always included;
+    with ``searches``, each over the search that decided its move."""
     grid = episode.world.grid
     zoom = min(GIF_SIDE / grid.width, GIF_SIDE / grid.height, GIF_MAX_ZOOM)
     size = (math.ceil(grid.width * zoom), math.ceil(grid.height * zoom))
@@ -36,16 +41,32 @@ def episode_frames(episode: Episode, max_frames: int = GIF_FRAMES) -> Iterator[n
     renderer = MapRenderer()
     robots, targets = episode.trail("robot"), episode.trail("target")
     every = max(1, math.ceil(len(robots) / max_frames))
-    moves = sorted(set(range(0, len(robots), every)) | {len(robots) - 1})
-    for number in moves:
-        scene = WindowScene(grid, robots[number], targets[number], robot_trail=robots[:number + 1],
-                      target_trail=targets[:number + 1], version=number)
+    shown = set(range(0, len(robots), every)) | {len(robots) - 1}
+    planner = episode.planner_at_start() if searches else None
+    overlay = SearchOverlay() if searches else None
+    for number in range(len(robots)):
+        if planner is not None and overlay is not None and number > 0:
+            played = episode.rounds[number - 1]  # every move is searched again: the planner's
+            search = planner.search(played.robot_before, played.target_before,  # state
+                                    record=number in shown)                     # depends on all
+            try:
+                search.run()
+            except Exception as error:  # plug-in code: the export fails, not the window
+                raise ValueError(f"the planner failed when its searches were run again: "
+                                 f"{type(error).__name__}: {error}") from error
+            for event in search.take_events():
+                overlay.apply(event)
+        if number not in shown:
+            continue
+        scene = WindowScene(grid, robots[number], targets[number], overlay,
+                            robot_trail=robots[:number + 1], target_trail=targets[:number + 1],
+                            version=number)
         renderer.draw(canvas, view, scene)
         yield pygame.surfarray.array3d(canvas).transpose(1, 0, 2)
 
 
-def save_gif(episode: Episode, path: str | Path) -> int:
-    """Write the GIF; returns the number of frames."""
-    frames = list(episode_frames(episode))
+def save_gif(episode: Episode, path: str | Path, searches: bool = False) -> int:
+    """Write the GIF (with each move's search if ``searches``); returns the number of frames."""
+    frames = list(episode_frames(episode, searches=searches))
     iio.imwrite(Path(path), frames, extension=".gif", duration=GIF_FRAME_MS, loop=0)
     return len(frames)

@@ -1,44 +1,94 @@
-"""Colours of the desktop view: one per :class:`Layer`, a heat scale, and the chrome.
+"""Colours of the desktop view: one per :class:`Layer`, a heat scale, and the chrome, in the
+light or the dark theme of the project's one palette (assets/palette.toml).
 
 The map is drawn by looking codes up in :data:`LOOKUP`, so the legend, the tests and the
-renderer read the same table, made from the project's one palette.
+renderer read the same table. Everything reads these module attributes when it draws, so
+:func:`use_theme` switches the whole window (map, legend, panel) at the next frame.
 """
 
 from __future__ import annotations
 
+from dataclasses import dataclass
+
 import numpy as np
 
 from game.engine.layers import Layer
-from game.engine.palette import palette
+from game.engine.palette import THEMES, Theme, palette
 
 Colour = tuple[int, int, int]
 
-#: The map's colours come from the project's palette (assets/palette.toml); the window's own
-#: chrome (panel, text) is set here.
-THEME = palette().themes["light"]
-LAYER_COLOURS: dict[Layer, Colour] = THEME.layers
+
+@dataclass(frozen=True)
+class Chrome:
+    """The window's own colours around the map (the map's come from the palette)."""
+
+    panel: Colour
+    text: Colour
+    dim_text: Colour
+    accent: Colour
+    warning: Colour
+    good: Colour
+    grid_line: Colour
+    race_trail: Colour  # the planner's route beside the player's in a race
+    shade: tuple[int, int, int, int]  # over the map behind the help and questions
+
+
+CHROME = {
+    "light": Chrome(panel=(232, 233, 236), text=(30, 32, 38), dim_text=(96, 101, 112),
+                    accent=(150, 96, 0), warning=(190, 40, 30), good=(20, 120, 40),
+                    grid_line=(222, 222, 214), race_trail=(24, 150, 60),
+                    shade=(246, 246, 242, 238)),
+    "dark": Chrome(panel=(38, 41, 49), text=(228, 230, 235), dim_text=(150, 155, 165),
+                   accent=(250, 224, 56), warning=(250, 120, 100), good=(140, 220, 140),
+                   grid_line=(60, 64, 74), race_trail=(80, 220, 110),
+                   shade=(10, 12, 16, 238)),
+}
 
 HEAT_LEVELS = 32
 HEAT_BASE = len(Layer)  # codes from here up are free cells tinted by a learned h value
-CROSS = THEME.marks["cross"]  # the x over EXPANDED cells
-GRID_LINE = (222, 222, 214)
-RACE_TRAIL = (24, 150, 60)  # the planner's route beside the player's in a race
-BACKGROUND = (28, 30, 36)
-PANEL = (38, 41, 49)
-TEXT = (228, 230, 235)
-DIM_TEXT = (150, 155, 165)
-ACCENT = (250, 224, 56)
-WARNING = (250, 120, 100)
-SHADE = (10, 12, 16, 238)
+
+# Set by use_theme below.
+THEME: Theme = palette().themes["light"]
+LAYER_COLOURS: dict[Layer, Colour]
+LOOKUP: np.ndarray  # code -> RGB for every code a frame can contain
+CROSS: Colour  # the x over EXPANDED cells
+BACKGROUND: Colour  # around the map and under the status bar: the palette's void
+GRID_LINE: Colour
+RACE_TRAIL: Colour
+PANEL: Colour
+TEXT: Colour
+DIM_TEXT: Colour
+ACCENT: Colour
+WARNING: Colour
+GOOD: Colour
+SHADE: tuple[int, int, int, int]
 
 
-def _lookup() -> np.ndarray:
+def _lookup(theme: Theme) -> np.ndarray:
     table = np.zeros((256, 3), dtype=np.uint8)
-    for layer, colour in LAYER_COLOURS.items():
+    for layer, colour in theme.layers.items():
         table[layer] = colour
-    table[HEAT_BASE:HEAT_BASE + HEAT_LEVELS] = THEME.heat(HEAT_LEVELS)
+    table[HEAT_BASE:HEAT_BASE + HEAT_LEVELS] = theme.heat(HEAT_LEVELS)
     return table
 
 
-#: Code -> RGB for every code a frame can contain.
-LOOKUP = _lookup()
+def use_theme(name: str) -> None:
+    """Draw from now on in theme ``name`` ("light" or "dark")."""
+    if name not in THEMES:
+        raise ValueError(f"unknown theme {name!r}; choose {' or '.join(THEMES)}")
+    theme, chrome = palette().themes[name], CHROME[name]
+    globals().update(
+        THEME=theme, LAYER_COLOURS=theme.layers, LOOKUP=_lookup(theme),
+        CROSS=theme.marks["cross"], BACKGROUND=theme.marks["void"],
+        GRID_LINE=chrome.grid_line, RACE_TRAIL=chrome.race_trail, PANEL=chrome.panel,
+        TEXT=chrome.text, DIM_TEXT=chrome.dim_text, ACCENT=chrome.accent,
+        WARNING=chrome.warning, GOOD=chrome.good, SHADE=chrome.shade,
+    )
+
+
+def other_theme() -> str:
+    """The theme a toggle switches to."""
+    return "light" if THEME.name == "dark" else "dark"
+
+
+use_theme("light")

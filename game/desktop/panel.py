@@ -16,13 +16,12 @@ from game.engine.palette import palette as project_palette
 
 PADDING = 10
 SWATCH = 12
-STYLES: dict[str, palette.Colour] = {
-    "title": palette.ACCENT,
-    "text": palette.TEXT,
-    "dim": palette.DIM_TEXT,
-    "warn": palette.WARNING,
-    "good": (140, 220, 140),
-}
+
+
+def style_colour(style: str) -> palette.Colour:
+    """The colour of a panel line's style, in the current theme."""
+    return {"title": palette.ACCENT, "text": palette.TEXT, "dim": palette.DIM_TEXT,
+            "warn": palette.WARNING, "good": palette.GOOD}[style]
 
 
 class Panel:
@@ -42,7 +41,7 @@ class Panel:
                          (rect.left + rect.width - PADDING, y))
         y += 6
         for text, style in lines:
-            self.text.draw(surface, text, STYLES[style], rect.left + PADDING, y)
+            self.text.draw(surface, text, style_colour(style), rect.left + PADDING, y)
             y += self.text.line_height
         self.legend(surface, rect)
 

@@ -51,6 +51,7 @@ class MapRenderer:
     def __init__(self) -> None:
         self._arrays = _Arrays()
         self._image: pygame.Surface | None = None
+        self._image_lookup: np.ndarray | None = None  # the colour table the image has
         self._pyramid: tuple[Grid, ObstaclePyramid] | None = None
         self._last_grid: Grid | None = None
 
@@ -72,7 +73,10 @@ class MapRenderer:
         """The codes as an 8-bit image, y flipped so the top row is the largest y."""
         if self._image is None or self._image.get_size() != codes.shape:
             self._image = pygame.Surface(codes.shape, depth=8)
+            self._image_lookup = None
+        if self._image_lookup is not palette.LOOKUP:  # new, or the theme changed
             self._image.set_palette([tuple(int(v) for v in rgb) for rgb in palette.LOOKUP])
+            self._image_lookup = palette.LOOKUP
         pygame.surfarray.blit_array(self._image, codes[:, ::-1])
         return self._image
 

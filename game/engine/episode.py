@@ -332,6 +332,15 @@ class Episode:
         for played in self.rounds[checkpoint:keep]:
             self.planner.next_move(played.robot_before, played.target_before)
 
+    def planner_at_start(self) -> Planner:
+        """A copy of the planner as it was before the first move, to run the episode's
+        searches again exactly (a GIF of them); only a rewindable episode keeps one."""
+        if not self.rewindable:
+            raise RuntimeError("this episode keeps no snapshots (rewindable=False)")
+        first = self._snapshots[0] if self._snapshots else self._before_round
+        stored = first.planner if first is not None else None
+        return self._copy_planner(stored if stored is not None else self.planner)
+
     def restart(self) -> None:
         """Back to the start of the same world."""
         self.rewind(0)

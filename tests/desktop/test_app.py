@@ -3,8 +3,12 @@
 import argparse
 
 import imageio.v3 as iio
+import numpy as np
 import pygame
 
+from game.desktop import palette as desktop_palette
+from game.engine.layers import Layer
+from game.engine.palette import palette
 from intercept import cli
 from intercept import play as command
 from tests.desktop.helpers import key, type_text
@@ -152,3 +156,44 @@ def test_a_bad_world_fails_before_a_window_opens(capsys):
     assert cli.main(["play", "--map", "missing.txt", "--robot", "0,0", "--target", "1,1"]) == 2
     assert "missing.txt: no such file" in capsys.readouterr().err
     assert not pygame.display.get_init()
+
+
+def _count(surface_or_frame, colour) -> int:
+    pixels = surface_or_frame if isinstance(surface_or_frame, np.ndarray) else \
+        pygame.surfarray.array3d(surface_or_frame)
+    return int(np.all(pixels[..., :3] == np.array(colour), axis=-1).sum())
+
+
+def test_t_switches_map_legend_and_panel_to_the_dark_theme(make_app):
+    light, dark = palette().themes["light"], palette().themes["dark"]
+    app = make_app(mode=1)
+    app.handle(key(pygame.K_n))
+    try:
+        app.frame(16)
+        panel = app.screen.subsurface(app.panel_rect.as_tuple())
+        assert _count(app.screen, light.layers[Layer.FREE]) > 0
+        assert _count(panel, dark.layers[Layer.OPEN]) == 0
+        app.handle(key(pygame.K_t))
+        app.frame(16)
+        assert _count(app.screen, light.layers[Layer.FREE]) == 0
+        assert _count(app.screen, dark.layers[Layer.FREE]) > 0  # the map
+        assert _count(panel, dark.layers[Layer.OPEN]) > 0  # the legend's swatch
+        assert app.toast is not None and "dark theme" in app.toast[0]
+    finally:
+        desktop_palette.use_theme("light")
+
+
+def test_shift_f6_gifs_show_each_moves_search(make_app, tmp_path):
+    app = make_app(mode=1)
+    for _ in range(2):
+        app.handle(key(pygame.K_n))
+    expanded = palette().themes["light"].layers[Layer.EXPANDED]
+    for name, mod in (("trails.gif", 0), ("searches.gif", pygame.KMOD_LSHIFT)):
+        app.handle(key(pygame.K_F6, mod))
+        app.prompting.text = str(tmp_path / name)
+        app.handle(key(pygame.K_RETURN))
+    trails = iio.imread(tmp_path / "trails.gif", index=None)
+    searches = iio.imread(tmp_path / "searches.gif", index=None)
+    assert len(trails) == len(searches) == 3
+    assert _count(trails[1], expanded) == 0
+    assert _count(searches[1], expanded) > 0  # move 1's search, drawn in the palette's blue

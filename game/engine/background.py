@@ -20,6 +20,8 @@ import threading
 import time
 import weakref
 from collections import deque
+from collections.abc import Callable
+from typing import Any
 
 from game.engine.episode import PendingMove
 from planners.events import Event
@@ -171,3 +173,35 @@ class BackgroundSearch:
         self._stop.set()
         self._thread.join(STOP_WAIT_SECONDS)
         return not self._thread.is_alive()
+
+
+class BackgroundCall:
+    """Any long piece of engine work (a race's comparison runs) in a worker thread: ``work``
+    gets a stop flag to look at between its steps, and its result (or the exception it
+    raised) waits for the front end to collect it."""
+
+    def __init__(self, work: Callable[[threading.Event], Any]) -> None:
+        self._stop = threading.Event()
+        self.result: Any = None
+        self.error: Exception | None = None
+        self._thread = threading.Thread(target=self._run, args=(work,), name="intercept-work",
+                                         daemon=True)
+        self._thread.start()
+
+    def _run(self, work: Callable[[threading.Event], Any]) -> None:
+        try:
+            self.result = work(self._stop)
+        except Exception as error:  # planner or engine code: reported by the front end
+            self.error = error
+
+    @property
+    def done(self) -> bool:
+        return not self._thread.is_alive()
+
+    def wait(self) -> None:
+        """Wait for the work to end (headless use and tests; a front end polls ``done``)."""
+        self._thread.join()
+
+    def stop(self) -> None:
+        """Ask the work to stop at its next look at the flag (it is not waited for)."""
+        self._stop.set()

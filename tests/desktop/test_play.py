@@ -69,6 +69,9 @@ def test_race_moves_the_robot_ignores_walls_and_compares_afterwards(make_app, mo
     while not racing.episode.finished:
         app.handle(key(pygame.K_d))
     assert racing.episode.ending.caught
+    assert any("same scene..." in text for text, _ in racing.panel())  # in a worker thread
+    racing.comparison.wait()
+    app.frame(16)
     labels = [r.label for r in racing.results]
     assert labels == [app.session.planner_name]
     assert racing.results[0].caught and racing.scene().other_trail
@@ -82,4 +85,6 @@ def test_race_shows_the_optimum_when_an_oracle_is_registered(make_app, monkeypat
     app = make_app(small_scenario(CORRIDOR, (0, 1), (4, 1)), mode=3)
     while not app.mode.episode.finished:
         app.handle(key(pygame.K_d))
+    app.mode.comparison.wait()
+    app.frame(16)
     assert [r.label for r in app.mode.results][-1] == "optimum (oracle)"

@@ -3,6 +3,7 @@ are shown beside the planner's on the same scene, and the optimum's when an orac
 
 from __future__ import annotations
 
+import threading
 from dataclasses import dataclass
 
 import pygame
@@ -10,6 +11,7 @@ import pygame
 from game.desktop.keys import ROBOT_KEYS, Binding, direction_of
 from game.desktop.modes.base import CANCEL, EpisodeMode, Line
 from game.desktop.render import WindowScene
+from game.engine.background import BackgroundCall
 from game.engine.episode import Episode
 from planners.events import Emit
 from planners.maps.grid import Cell
@@ -48,9 +50,15 @@ class Result:
     trail: tuple[Cell, ...] = ()
 
 
-def chase(label: str, episode: Episode) -> Result:
-    ending = episode.run()
-    return Result(label, episode.moves, ending.caught, ending.reason, tuple(episode.trail("robot")))
+def chase(label: str, episode: Episode, stop: threading.Event) -> Result | None:
+    """Play ``episode`` to its end (None if asked to stop first)."""
+    while not episode.finished:
+        if stop.is_set():
+            return None
+        episode.play_round()
+    assert episode.ending is not None
+    return Result(label, episode.moves, episode.ending.caught, episode.ending.reason,
+                  tuple(episode.trail("robot")))
 
 
 class RaceMode(EpisodeMode):
@@ -62,6 +70,11 @@ class RaceMode(EpisodeMode):
 
     def new_episode(self, start: tuple[Cell, Cell] | None = None) -> Episode:
         self.results: list[Result] = []  # filled when the race ends
+        comparison = getattr(self, "comparison", None)
+        if comparison is not None:
+            comparison.stop()
+        #: The planner's (and the optimum's) runs on the race's scene, in a worker thread.
+        self.comparison: BackgroundCall | None = None
         return self.session.episode(HumanRobot(), Minimax(), start=start)
 
     def handle(self, event: pygame.event.Event) -> bool:
@@ -91,18 +104,32 @@ class RaceMode(EpisodeMode):
         self.rebuild()
 
     def finished(self) -> None:
+        """Say why, and start the planner's and the optimum's runs on the same scene."""
         super().finished()
         limit = max(1000, COMPARE_MOVE_FACTOR * self.episode.moves)
         session = self.session
-        self.results = [chase(session.planner_name,
-                              session.episode(session.planner(), Minimax(), max_moves=limit))]
+        runs = [(session.planner_name,
+                 session.episode(session.planner(), Minimax(), max_moves=limit))]
         if ORACLE in planner_names():
             try:
-                oracle = create_planner(ORACLE)
-                self.results.append(chase("optimum (oracle)",
-                                          session.episode(oracle, Minimax(), max_moves=limit)))
+                runs.append(("optimum (oracle)",
+                             session.episode(create_planner(ORACLE), Minimax(), max_moves=limit)))
             except Exception as error:  # another engineer's code: report, keep the window
                 self.ui.notify(f"oracle failed: {type(error).__name__}: {error}", error=True)
+        self.comparison = BackgroundCall(
+            lambda stop: [chase(label, episode, stop) for label, episode in runs])
+
+    def update(self, elapsed_ms: float) -> None:
+        super().update(elapsed_ms)
+        comparison = self.comparison
+        if comparison is None or not comparison.done:
+            return
+        self.comparison = None
+        if comparison.error is not None:
+            error = comparison.error
+            self.ui.notify(f"comparison failed: {type(error).__name__}: {error}", error=True)
+        else:
+            self.results = [result for result in comparison.result if result is not None]
 
     def scene(self) -> WindowScene:
         scene = super().scene()
@@ -113,6 +140,8 @@ class RaceMode(EpisodeMode):
 
     def panel(self) -> list[Line]:
         lines: list[Line] = [("You are the robot", "title"), *self.status_lines()]
+        if self.comparison is not None:
+            lines.append(("Playing the planner on the same scene...", "dim"))
         if not self.results:
             return lines
         lines.append(("Same scene, minimax target:", "title"))

@@ -43,19 +43,20 @@ def figures(samples: list[float]) -> str:
 
 
 def measure(app: App, frames: int) -> dict[str, list[float]]:
-    """Per frame: wall time of the whole frame and of drawing, and the process's CPU time of
-    the whole frame (on a shared machine the wall time also counts waiting for a core)."""
-    figures: dict[str, list[float]] = {"whole frame": [], "drawing": [], "whole frame, CPU": []}
+    """Per frame: wall time of the whole frame and of drawing, and the CPU time of drawing on
+    the window's thread alone (on a shared machine the wall time also counts waiting for a
+    core, and the process's CPU time would count the search's worker thread too)."""
+    figures: dict[str, list[float]] = {"whole frame": [], "drawing": [], "drawing, CPU": []}
     for _ in range(frames):
-        started, cpu = time.perf_counter(), time.process_time()
+        started = time.perf_counter()
         app.mode.update(FRAME_MS)
-        stepped = time.perf_counter()
+        stepped, cpu = time.perf_counter(), time.thread_time()
         app.draw()
         pygame.display.flip()
         done = time.perf_counter()
         figures["whole frame"].append((done - started) * 1000)
         figures["drawing"].append((done - stepped) * 1000)
-        figures["whole frame, CPU"].append((time.process_time() - cpu) * 1000)
+        figures["drawing, CPU"].append((time.thread_time() - cpu) * 1000)
     return figures
 
 
@@ -84,6 +85,7 @@ def main() -> None:
     assert isinstance(watch, WatchMode)
     watch.playback.speed = SPEEDS.index(Speed(args.speed, "event"))
     watch.playback.toggle_play()
+    print(f"{pygame.version.ver} (SDL {'.'.join(map(str, pygame.get_sdl_version()))})")
     print(f"window {WINDOW_SIZE[0]}x{WINDOW_SIZE[1]}, planner {args.planner}, "
           f"{args.speed:g} search events/s, {args.frames} frames per view")
     views = {

@@ -214,8 +214,7 @@ class Playback:
             return None
         pending = search.pending
         limit = f" of {pending.time_limit:g}" if pending.time_limit is not None else ""
-        return (f"searching: {pending.expansions:,} expansions, {pending.seconds:.1f}{limit} s"
-                " (Esc cancels)")
+        return f"searching: {pending.expansions:,} expansions, {pending.seconds:.1f}{limit} s"
 
     # -- keys --------------------------------------------------------------------------------
 

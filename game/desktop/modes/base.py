@@ -166,7 +166,7 @@ class EpisodeMode(Mode):
         lines: list[Line] = [(f"Moves so far: {episode.moves}", "text")]
         progress = self.playback.progress()
         if progress is not None:
-            lines.append((progress, "title"))
+            lines += [(progress, "title"), ("  Esc stops the search", "dim")]
         if episode.ending is None:
             lines.append(("Not caught yet", "dim"))
         elif episode.ending.caught:

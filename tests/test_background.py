@@ -26,6 +26,8 @@ def test_a_long_move_goes_on_in_the_background_and_esc_stops_it() -> None:
     playback = Playback(build_episode(open_field(1500)))
     assert playback.step_move() is None  # a million cells: not planned within the settle time
     assert playback.busy and playback.progress().startswith("searching: ")
+    playback.toggle_play()  # Space pauses the move being finished, not plays on
+    assert not playback.busy and playback.progress().startswith("paused: ")
     assert playback.cancel()
     assert not playback.busy and playback.progress() is None
     assert playback.episode.pending is None and playback.episode.moves == 0

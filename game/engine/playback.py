@@ -214,14 +214,18 @@ class Playback:
             return None
         pending = search.pending
         limit = f" of {pending.time_limit:g}" if pending.time_limit is not None else ""
-        return f"searching: {pending.expansions:,} expansions, {pending.seconds:.1f}{limit} s"
+        state = "searching" if self.busy else "paused"  # paused: the worker waits for the display
+        return f"{state}: {pending.expansions:,} expansions, {pending.seconds:.1f}{limit} s"
 
     # -- keys --------------------------------------------------------------------------------
 
     def toggle_play(self) -> bool:
-        """Play or pause; an ended episode stays paused (returns False then)."""
-        self.playing = not self.playing and not self.finished
-        self.finishing = False
+        """Play, or pause whatever runs (playing, or a move finishing after N: its search
+        then waits too); an ended episode stays paused (returns False then)."""
+        if self.busy:
+            self.playing = self.finishing = False
+        else:
+            self.playing = not self.finished
         self._budget = 0.0
         return self.playing or not self.finished
 

@@ -7,6 +7,7 @@ from pathlib import Path
 
 import pytest
 
+from game.engine import playback
 from planners.maps.files import read_map
 from planners.maps.grid import Grid
 
@@ -49,3 +50,17 @@ def course_grid(course_maps: Path):
         return cache[name]
 
     return load
+
+
+#: How long the front ends let a key wait for a quick search (tests of the background use it).
+FRONT_END_SETTLE = playback.SETTLE_SECONDS
+
+
+@pytest.fixture(autouse=True)
+def patient_keys(monkeypatch):
+    """A key that plays a move (N) or shows an event waits for the search in every test: on a
+    loaded machine a small search can outlast the front ends' fraction of a second, and a test
+    looks at the state after its key presses. Tests of a long search in the background put
+    ``FRONT_END_SETTLE`` back."""
+    monkeypatch.setattr(playback, "SETTLE_SECONDS", 600.0)
+    monkeypatch.setattr(playback, "EVENT_WAIT_SECONDS", 600.0)

@@ -5,6 +5,7 @@ import time
 
 import numpy as np
 
+from game.engine import playback as pacing
 from game.engine.background import CHUNK_EXPANSIONS, QUEUE_CHUNKS
 from game.engine.playback import Playback, Stepper
 from game.engine.session import build_episode
@@ -14,6 +15,7 @@ from planners.maps.grid import Cell, Grid
 from planners.maps.scenario import Scenario
 from planners.maps.world import World
 from planners.protocol import Planner, SearchSteps
+from tests.conftest import FRONT_END_SETTLE
 
 
 def open_field(side: int, planner: str = "dijkstra") -> Scenario:
@@ -22,7 +24,8 @@ def open_field(side: int, planner: str = "dijkstra") -> Scenario:
     return Scenario(world=World(grid, (0, 0), (side - 1, side - 1)), planner=planner)
 
 
-def test_a_long_move_goes_on_in_the_background_and_esc_stops_it() -> None:
+def test_a_long_move_goes_on_in_the_background_and_esc_stops_it(monkeypatch) -> None:
+    monkeypatch.setattr(pacing, "SETTLE_SECONDS", FRONT_END_SETTLE)
     playback = Playback(build_episode(open_field(1500)))
     assert playback.step_move() is None  # a million cells: not planned within the settle time
     assert playback.busy and playback.progress().startswith("searching: ")

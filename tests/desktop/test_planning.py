@@ -5,12 +5,14 @@ move, and restarting an episode that ended on its first move."""
 import numpy as np
 import pygame
 
+from game.engine import playback
 from planners.events import Emit
 from planners.maps.grid import Grid
 from planners.maps.scenario import Scenario
 from planners.maps.world import World
 from planners.protocol import Planner, SearchSteps
 from planners.registry import planner_names
+from tests.conftest import FRONT_END_SETTLE
 from tests.desktop.helpers import key, type_text
 
 
@@ -18,12 +20,16 @@ def panel_text(app) -> list[str]:
     return [text for text, _ in app.mode.panel()]
 
 
-def test_a_long_search_keeps_the_window_drawing_and_esc_stops_it(make_app):
+def test_a_long_search_keeps_the_window_drawing_and_esc_stops_it(make_app, monkeypatch):
+    monkeypatch.setattr(playback, "SETTLE_SECONDS", FRONT_END_SETTLE)
     grid = Grid(np.zeros((1500, 1500), dtype=bool))
     app = make_app(Scenario(world=World(grid, (0, 0), (1499, 1499)), planner="dijkstra"))
     watch = app.mode
     app.handle(key(pygame.K_n))
-    app.run(frames=3)  # frames go on while the worker searches a million cells
+    for _ in range(100):  # frames go on while the worker searches two million cells
+        app.run(frames=1)
+        if watch.playback.overlay.expanded:
+            break
     assert watch.episode.pending is not None and watch.episode.moves == 0
     assert any(line.startswith("searching: ") for line in panel_text(app))
     assert watch.playback.overlay.expanded  # its events are drawn as they come

@@ -121,9 +121,9 @@ class SettingsPanel(Vertical):
 def stats_table(stepper: Stepper, mode: str, speed: str) -> Table:
     """The numbers a student watches: this move's cost, the set sizes, the outcome."""
     episode = stepper.episode
-    pending = episode.pending
-    if pending is not None:
-        expansions, ms, label = pending.expansions, pending.seconds * 1000, "planning"
+    planning = stepper.planning()  # as far as shown: the background search runs ahead
+    if planning is not None:
+        expansions, ms, label = planning[0], planning[1] * 1000, "planning"
     elif stepper.last_round is not None:
         last = stepper.last_round
         expansions, ms, label = last.expansions, last.seconds * 1000, "last move"

@@ -21,6 +21,7 @@ import time
 import weakref
 from collections import deque
 from collections.abc import Callable
+from dataclasses import dataclass
 from typing import Any
 
 from game.engine.episode import PendingMove
@@ -70,8 +71,21 @@ class _CollectorPause:
 _COLLECTOR_PAUSE = _CollectorPause()
 
 
-def _put(chunks: queue.Queue[list[Event] | None], item: list[Event] | None,
-         stop: threading.Event) -> bool:
+@dataclass(frozen=True)
+class Step:
+    """The events of one expansion, with the search's expansions and planning seconds once it
+    was done: the front end shows how far the search it draws has got, not how far the worker
+    has run ahead."""
+
+    expansions: int
+    seconds: float
+    events: list[Event]
+
+
+Chunk = list[Step] | None  # None (_END): the search is over
+
+
+def _put(chunks: queue.Queue[Chunk], item: Chunk, stop: threading.Event) -> bool:
     """Queue ``item``, waiting while the queue is full; False once asked to stop."""
     while not stop.is_set():
         try:
@@ -82,14 +96,19 @@ def _put(chunks: queue.Queue[list[Event] | None], item: list[Event] | None,
     return False
 
 
-def _work(pending: PendingMove, chunks: queue.Queue[list[Event] | None],
-          stop: threading.Event) -> None:
+def _work(pending: PendingMove, chunks: queue.Queue[Chunk], stop: threading.Event) -> None:
     """The worker: step the search chunk by chunk until it is over or asked to stop."""
     with _COLLECTOR_PAUSE:
         try:
             while not pending.done and not stop.is_set():
-                events = pending.step(CHUNK_EXPANSIONS)
-                if events and not _put(chunks, events, stop):
+                steps = []
+                for _ in range(CHUNK_EXPANSIONS):
+                    events = pending.step(1)
+                    if events:  # an expansion may emit nothing: its count goes with the next
+                        steps.append(Step(pending.expansions, pending.seconds, events))
+                    if pending.done:
+                        break
+                if steps and not _put(chunks, steps, stop):
                     break
         except Exception as error:  # the engine's own fault: end the move, keep the window
             pending.error = f"the background search failed: {type(error).__name__}: {error}"
@@ -119,12 +138,15 @@ class BackgroundSearch:
 
     def __init__(self, pending: PendingMove) -> None:
         self.pending = pending
-        self.started = time.perf_counter()
-        self._chunks: queue.Queue[list[Event] | None] = queue.Queue(maxsize=QUEUE_CHUNKS)
-        self._ready: deque[Event] = deque()
+        #: Expansions and planning seconds of the search as far as its events have been taken.
+        self.shown_expansions = 0
+        self.shown_seconds = 0.0
+        self._chunks: queue.Queue[Chunk] = queue.Queue(maxsize=QUEUE_CHUNKS)
+        self._steps: deque[Step] = deque()
+        self._events: deque[Event] = deque()  # the rest of the step being shown
         self._ended = False
         self._stop = threading.Event()
-        pending.timer = time.thread_time
+        pending.charge_thread_time()
         self._thread = threading.Thread(target=_work, args=(pending, self._chunks, self._stop),
                                         name="intercept-search", daemon=True)
         # A front end that drops its playback without stopping it must not leave a worker
@@ -135,37 +157,52 @@ class BackgroundSearch:
     @property
     def finished(self) -> bool:
         """The search is over and every one of its events has been taken."""
-        return self._ended and not self._ready
+        return self._ended and not self._events and not self._steps
 
     @property
     def running(self) -> bool:
         """The worker is still stepping (or stopping) the search."""
         return self._thread.is_alive()
 
-    @property
-    def elapsed(self) -> float:
-        """Seconds since the search started, by the wall clock."""
-        return time.perf_counter() - self.started
-
     def take(self, limit: int, deadline: float | None = None) -> list[Event]:
         """Up to ``limit`` events, waiting until ``deadline`` (``time.perf_counter()``; None:
         as long as it takes) while none has arrived and the search is not over."""
-        while len(self._ready) < limit and not self._ended:
-            try:
-                if self._ready:  # something to show already: take only what has arrived
-                    item = self._chunks.get_nowait()
-                elif deadline is None:
-                    item = self._chunks.get()
-                else:
-                    item = self._chunks.get(timeout=max(0.0, deadline - time.perf_counter()))
-            except queue.Empty:
-                break
-            if item is _END:
-                self._ended = True
+        taken: list[Event] = []
+        while len(taken) < limit:
+            if not self._events:
+                if not self._steps and not self._receive(wait=not taken, deadline=deadline):
+                    break
+                if not self._steps:
+                    continue  # the end arrived
+                step = self._steps.popleft()
+                self._events.extend(step.events)
+                self.shown_expansions, self.shown_seconds = step.expansions, step.seconds
+            count = min(limit - len(taken), len(self._events))
+            taken += [self._events.popleft() for _ in range(count)]
+        if self.finished:
+            self.shown_expansions, self.shown_seconds = self.pending.expansions, \
+                self.pending.seconds  # the worker is done: its figures are final
+        return taken
+
+    def _receive(self, wait: bool, deadline: float | None) -> bool:
+        """Take one chunk off the queue (waiting until ``deadline`` if ``wait``); False when
+        there was none, or the search had already ended."""
+        if self._ended:
+            return False
+        try:
+            if not wait:
+                item = self._chunks.get_nowait()
+            elif deadline is None:
+                item = self._chunks.get()
             else:
-                self._ready.extend(item)
-        count = min(limit, len(self._ready))
-        return [self._ready.popleft() for _ in range(count)]
+                item = self._chunks.get(timeout=max(0.0, deadline - time.perf_counter()))
+        except queue.Empty:
+            return False
+        if item is _END:
+            self._ended = True
+        else:
+            self._steps.extend(item)
+        return True
 
     def stop(self) -> bool:
         """Ask the worker to stop and wait a moment for it; True when it has stopped (False:

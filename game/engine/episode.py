@@ -118,6 +118,11 @@ class PendingMove:
         self.time_limit = time_limit
         self.timer: Callable[[], float] = time.perf_counter
 
+    def charge_thread_time(self) -> None:
+        """From now on, time the planner by the CPU time of the thread stepping it (a
+        background search: the front end's drawing meanwhile is not the planner's time)."""
+        self.timer = time.thread_time
+
     @property
     def done(self) -> bool:
         return self.error is not None or (self.search is not None and self.search.done)

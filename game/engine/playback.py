@@ -81,6 +81,13 @@ class Stepper:
         """The search of the move being planned, once started."""
         return self._search
 
+    def planning(self) -> tuple[int, float] | None:
+        """Expansions and planning seconds of the move being planned, as far as its search is
+        shown (the worker may have run ahead); None when no move is being planned."""
+        if self._search is not None:
+            return self._search.shown_expansions, self._search.shown_seconds
+        return (0, 0.0) if self.episode.pending is not None else None
+
     @property
     def stuck(self) -> bool:
         """A cancelled search is still inside one expansion: nothing new starts until it
@@ -212,10 +219,11 @@ class Playback:
         search = self.stepper.search
         if search is None or not search.running:
             return None
-        pending = search.pending
-        limit = f" of {pending.time_limit:g}" if pending.time_limit is not None else ""
+        limit = search.pending.time_limit
+        of = f" of {limit:g}" if limit is not None else ""
         state = "searching" if self.busy else "paused"  # paused: the worker waits for the display
-        return f"{state}: {pending.expansions:,} expansions, {pending.seconds:.1f}{limit} s"
+        return (f"{state}: {search.shown_expansions:,} expansions, "
+                f"{search.shown_seconds:.1f}{of} s")
 
     # -- keys --------------------------------------------------------------------------------
 

@@ -15,6 +15,8 @@ class FrozenTime:
     def perf_counter() -> float:
         return 0.0
 
+    thread_time = perf_counter  # a background search's clock
+
 
 @pytest.fixture(autouse=True)
 def frozen_planning_time(monkeypatch: pytest.MonkeyPatch) -> None:

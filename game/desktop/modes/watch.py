@@ -132,10 +132,10 @@ class WatchMode(EpisodeMode):
         """Expansions and milliseconds of the move being planned, else of the last one, and
         which move's search the overlay shows when the last move searched nothing."""
         stepper = self.playback.stepper
-        pending = self.episode.pending
-        if pending is not None:
-            return [(f"This move: {pending.expansions} expansions, "
-                     f"{pending.seconds * 1000.0:.2f} ms", "text")]
+        planning = stepper.planning()
+        if planning is not None:
+            expansions, seconds = planning
+            return [(f"This move: {expansions} expansions, {seconds * 1000.0:.2f} ms", "text")]
         last = stepper.last_round
         if last is None:
             return [("This move: not planned yet", "text")]

@@ -8,8 +8,8 @@ plays the move (on the front end's thread) only once the worker has stopped.
 
 Back-pressure is the pause: a front end that stops taking events (paused, or showing them one
 by one) fills the queue and the worker waits, so the search's memory stays bounded and its
-planning clock stops. Stopping is cooperative, checked between chunks, because a thread cannot
-be killed; a planner stuck inside one expansion needs a worker process (issue 13), not this.
+planning clock stops. Stopping is cooperative, checked between expansions, because a thread
+cannot be killed; a planner stuck inside one expansion needs a worker process (issue 13).
 """
 
 from __future__ import annotations
@@ -27,14 +27,14 @@ from typing import Any
 from game.engine.episode import PendingMove
 from planners.events import Event
 
-#: Expansions per chunk: small enough that a stop or a full queue is noticed within about a
-#: millisecond of Python search, large enough that handing over costs little.
+#: Expansions per chunk handed over: small enough that the front end sees a search grow
+#: smoothly, large enough that handing over costs little (a stop is noticed after any one).
 CHUNK_EXPANSIONS = 64
 #: Chunks waiting for the front end, at most (about 40 000 events of an A* on a grid).
 QUEUE_CHUNKS = 64
 #: How often a worker waiting on a full queue looks at its stop flag.
 STOP_POLL_SECONDS = 0.05
-#: How long a stop waits for the worker to finish its chunk.
+#: How long a stop waits for the worker to finish its expansion.
 STOP_WAIT_SECONDS = 1.0
 
 _END = None  # what the worker queues last: the search is over
@@ -106,7 +106,7 @@ def _work(pending: PendingMove, chunks: queue.Queue[Chunk], stop: threading.Even
                     events = pending.step(1)
                     if events:  # an expansion may emit nothing: its count goes with the next
                         steps.append(Step(pending.expansions, pending.seconds, events))
-                    if pending.done:
+                    if pending.done or stop.is_set():
                         break
                 if steps and not _put(chunks, steps, stop):
                     break

@@ -32,6 +32,7 @@ def test_a_long_search_keeps_the_window_drawing_and_esc_stops_it(make_app, monke
             break
     assert watch.episode.pending is not None and watch.episode.moves == 0
     assert any(line.startswith("searching: ") for line in panel_text(app))
+    assert "Speed: 500 events/s (finishing this move)" in panel_text(app)
     assert watch.playback.overlay.expanded  # its events are drawn as they come
     app.handle(key(pygame.K_ESCAPE))
     assert watch.episode.pending is None and not watch.playback.busy

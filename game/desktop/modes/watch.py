@@ -152,7 +152,9 @@ class WatchMode(EpisodeMode):
         session = self.session
         params = self.episode.planner.parameters()
         sizes = self.playback.overlay.sizes()
-        state = "playing" if self.playing else "paused"
+        playback = self.playback
+        state = "playing" if playback.playing else "finishing this move" if playback.finishing \
+            else "paused"
         lines: list[Line] = [
             ("Planner: " + session.planner_name, "title"),
             *[(f"  {k} = {v}", "text") for k, v in params.items()],

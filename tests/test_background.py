@@ -1,6 +1,7 @@
 """A move's search in the background: the front end's keys work while it runs, it can be
 stopped, a paused search holds little, and a planner's fault ends the move, not the program."""
 
+import gc
 import time
 
 import numpy as np
@@ -82,3 +83,15 @@ def test_a_planner_raising_in_the_worker_ends_the_episode_with_its_reason() -> N
     assert episode.finished and "ZeroDivisionError: oops" in episode.ending.reason
     playback.restart()  # ended on its first move: restarts all the same (defect 1)
     assert not episode.finished
+
+
+def test_the_collector_waits_during_a_search_and_runs_again_after() -> None:
+    """A full collection of a big search's heap held the interpreter lock for 0.6 s."""
+    stepper = Stepper(build_episode(builtin_scenario()))
+    stepper.reveal(1, None)  # the worker has produced an event: it is inside its search
+    search = stepper.search
+    assert search is not None and not gc.isenabled()
+    stepper.step_move()
+    while search.running:
+        time.sleep(0.01)
+    assert gc.isenabled()

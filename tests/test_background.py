@@ -87,11 +87,9 @@ def test_a_planner_raising_in_the_worker_ends_the_episode_with_its_reason() -> N
 
 def test_the_collector_waits_during_a_search_and_runs_again_after() -> None:
     """A full collection of a big search's heap held the interpreter lock for 0.6 s."""
-    stepper = Stepper(build_episode(builtin_scenario()))
+    stepper = Stepper(build_episode(open_field(1500)))
     stepper.reveal(1, None)  # the worker has produced an event: it is inside its search
     search = stepper.search
-    assert search is not None and not gc.isenabled()
-    stepper.step_move()
-    while search.running:
-        time.sleep(0.01)
-    assert gc.isenabled()
+    assert search is not None and search.running and not gc.isenabled()
+    stepper.cancel()
+    assert not search.running and gc.isenabled()

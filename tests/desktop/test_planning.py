@@ -116,3 +116,28 @@ def test_a_move_that_follows_its_path_says_whose_search_is_drawn(make_app):
     lines = panel_text(app)
     assert any(line.startswith("Last move: 0 expansions") for line in lines)
     assert f"  drawn: move 1's search, {searched.expansions} expansions" in lines
+
+
+PLUG_IN = """
+from planners.protocol import Planner, immediate
+
+
+class Tunable(Planner):
+    name = "tunable"
+
+    def __init__(self, n: int = 5, label=None) -> None:
+        super().__init__()
+        self.n, self.label = n, label
+
+    def plan(self, robot, target, emit):
+        return (yield from immediate(robot))
+"""
+
+
+def test_a_plug_in_parameter_defaulting_to_none_survives_the_editor(make_app, tmp_path):
+    path = tmp_path / "tunable.py"
+    path.write_text(PLUG_IN, encoding="utf-8")
+    app = make_app()
+    _edit_planner(app, f"{path}:Tunable n=7 label=None")  # None untouched: not text to convert
+    planner = app.mode.episode.planner
+    assert planner.name == "tunable" and planner.n == 7 and planner.label is None

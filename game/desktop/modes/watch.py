@@ -110,15 +110,16 @@ class WatchMode(EpisodeMode):
         is reported and changes nothing."""
         name, *pairs = text.split() or [""]
         params: dict[str, Any] = {}
-        for pair in pairs:
-            key, equals, value = pair.partition("=")
-            if not equals:
-                self.ui.notify(f"write parameters as key=value, not {pair!r}", error=True)
-                return
-            params[key] = value
         try:
+            current = self.session.parameters_of(name)
+            for pair in pairs:
+                key, equals, value = pair.partition("=")
+                if not equals:
+                    raise ValueError(f"write parameters as key=value, not {pair!r}")
+                if key not in current or str(current[key]) != value:  # only what was edited:
+                    params[key] = value  # a default such as None is not text to convert back
             self.session.choose(planner=name, params=params)
-        except ValueError as error:  # PlannerError: unknown name, parameter or bad value
+        except (ValueError, TypeError) as error:  # PlannerError: a bad name, key or value
             self.ui.notify(str(error), error=True)
             return
         if restart:

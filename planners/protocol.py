@@ -59,12 +59,6 @@ class Search:
             if expansions is not None:
                 expansions -= done
 
-    def close(self) -> None:
-        """Abandon the search now, freeing what it holds (a big search's tables take seconds
-        to free: a background worker does it, not the front end's thread)."""
-        if not self.done:
-            self._steps.close()
-
     def take_events(self) -> list[Event]:
         """Events recorded since the last call (empty when not recording)."""
         if not self._events:

@@ -112,20 +112,7 @@ def _work(pending: PendingMove, chunks: queue.Queue[Chunk], stop: threading.Even
                     break
         except Exception as error:  # the engine's own fault: end the move, keep the window
             pending.error = f"the background search failed: {type(error).__name__}: {error}"
-        finally:
-            _abandon(pending)
         _put(chunks, _END, stop)
-
-
-def _abandon(pending: PendingMove) -> None:
-    """Free a search that will not be finished (stopped, or over its time limit) here in the
-    worker: freeing map7's tables on the front end's thread froze it for two seconds."""
-    if pending.search is None or pending.search.done:
-        return
-    try:
-        pending.search.close()
-    except Exception:  # plug-in code refusing to close: it is dropped all the same
-        pass
 
 
 class BackgroundSearch:

@@ -98,7 +98,9 @@ class PendingMove:
     """A robot move being planned; the engine times each step of its search.
 
     With a ``time_limit`` the search runs in chunks of expansions and stops with an error once
-    it has used more planning time than that, even in the middle of one ``step(None)``. (A
+    it has used more planning time than that, even in the middle of one ``step(None)``.
+    Planning time is read from ``timer``: the wall clock, unless a background search charges
+    the planner its own thread's CPU time (the front end's drawing is not the planner's). (A
     planner in a worker process is also stopped by its own hard limit, which counts wall-clock
     time, not only the time spent in these steps.) Everything the planner does wrong, including
     an answer that is not a cell, ends the move with ``error`` set to the reason; ``move`` is
@@ -114,6 +116,12 @@ class PendingMove:
         self.traceback: str | None = None
         self.time_limit = time_limit
         self.move: Cell | None = None
+        self.timer: Callable[[], float] = time.perf_counter
+
+    def charge_thread_time(self) -> None:
+        """From now on, time the planner by the CPU time of the thread stepping it (a
+        background search: the front end's drawing meanwhile is not the planner's time)."""
+        self.timer = time.thread_time
 
     @property
     def done(self) -> bool:
@@ -122,12 +130,6 @@ class PendingMove:
     @property
     def expansions(self) -> int:
         return self.search.expansions if self.search is not None else 0
-
-    @property
-    def waiting(self) -> bool:
-        """The last step came back without progress: the planner's worker is still busy, and
-        a front end should draw a frame and try again later instead of spinning."""
-        return not self.done and self.search is not None and self.search.waiting
 
     def step(self, expansions: int | None = 1) -> list[Event]:
         """Advance the planner's search; a planner exception ends the move with an error.
@@ -146,7 +148,7 @@ class PendingMove:
 
     def _timed_step(self, expansions: int | None) -> list[Event]:
         assert self.search is not None
-        started = time.perf_counter()
+        started = self.timer()
         try:
             events = self.search.step(expansions)
             if self.search.done:
@@ -156,7 +158,7 @@ class PendingMove:
             self.error, self.traceback = planner_fault(error)
             return []
         finally:
-            self.seconds += time.perf_counter() - started
+            self.seconds += self.timer() - started
 
 
 @dataclass
@@ -308,10 +310,15 @@ class Episode:
         keep = max(0, min(keep, self.moves))
         if keep == self.moves and self._pending is None and self.ending is None:
             return
+        searched = self._pending is not None and self._pending.done
         self._pending = None
         self.ending = None
         if keep == 0 and not self.rounds:  # ended before its first move: start afresh
             self._reset_planner()
+        elif keep == self.moves and searched and self._before_round is not None:
+            # The dropped move's search ran to its end, and a planner updates itself there (a
+            # path to follow, learned h): rebuild it as it was before that search.
+            self._restore_planner(keep)
         elif keep < self.moves:
             snapshot = self._snapshots[keep]
             self.policy = copy.deepcopy(snapshot.policy)
@@ -324,11 +331,23 @@ class Episode:
 
     def _restore_planner(self, keep: int) -> None:
         checkpoint = keep - keep % CHECKPOINT_EVERY
-        stored = self._snapshots[checkpoint].planner
+        before = self._snapshots[checkpoint] if checkpoint < len(self._snapshots) else \
+            self._before_round  # the checkpoint of the move that was being planned
+        assert before is not None
+        stored = before.planner
         assert stored is not None
         self.planner = self._copy_planner(stored)
         for played in self.rounds[checkpoint:keep]:
             self.planner.next_move(played.robot_before, played.target_before)
+
+    def planner_at_start(self) -> Planner:
+        """A copy of the planner as it was before the first move, to run the episode's
+        searches again exactly (a GIF of them); only a rewindable episode keeps one."""
+        if not self.rewindable:
+            raise RuntimeError("this episode keeps no snapshots (rewindable=False)")
+        first = self._snapshots[0] if self._snapshots else self._before_round
+        stored = first.planner if first is not None else None
+        return self._copy_planner(stored if stored is not None else self.planner)
 
     def restart(self) -> None:
         """Back to the start of the same world."""

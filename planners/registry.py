@@ -144,6 +144,10 @@ class Parameter:
     kind: type
 
 
+#: Parameter values that cross to and from a planner's worker process as they are.
+PLAIN = (int, float, str, bool, type(None))
+
+
 @dataclass(frozen=True)
 class PlannerInfo:
     """What the command line and the UIs show of a planner: its name, summary, docstring and
@@ -158,7 +162,7 @@ class PlannerInfo:
 
 def describe(cls: type[Planner]) -> PlannerInfo:
     """A planner class's info (its plain-valued parameters only: they must cross a pipe)."""
-    plain = tuple(p for p in planner_parameters(cls) if type(p.default) in (int, float, str, bool))
+    plain = tuple(p for p in planner_parameters(cls) if type(p.default) in PLAIN)
     return PlannerInfo(str(cls.name), str(cls.summary), inspect.getdoc(cls) or "", plain)
 
 

@@ -31,7 +31,7 @@ from game.engine.faults import PlannerFault, answer_cell, planner_fault
 from planners import events
 from planners.maps.grid import Grid
 from planners.protocol import Planner
-from planners.registry import create_planner, describe, planner_class
+from planners.registry import PLAIN, create_planner, describe, planner_class
 
 EVENT_TYPES = tuple(
     kind for kind in vars(events).values()
@@ -132,4 +132,4 @@ def _plain_parameters(planner: Planner) -> dict[str, Any]:
         values = planner.parameters()
     except Exception:
         return {}
-    return {str(k): v for k, v in values.items() if type(v) in (int, float, str, bool)}
+    return {str(k): v for k, v in values.items() if type(v) in PLAIN}

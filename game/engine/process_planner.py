@@ -132,7 +132,7 @@ class ProcessPlanner(Planner):
                                 STARTUP_SECONDS + (self.seconds or 0.0))
         except PlannerFault as fault:
             raise PlannerError(str(fault)) from None
-        self._values = reply[2]
+        self.name, self._values = reply[1], reply[2]  # type: ignore[misc]  # the plug-in's name
         if self._reset_args is not None:
             grid, robot, target = self._reset_args
             worker.call(("reset", grid.blocked, grid.corner_cutting, robot, target), self.seconds)

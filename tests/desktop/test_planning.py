@@ -139,5 +139,5 @@ def test_a_plug_in_parameter_defaulting_to_none_survives_the_editor(make_app, tm
     path.write_text(PLUG_IN, encoding="utf-8")
     app = make_app()
     _edit_planner(app, f"{path}:Tunable n=7 label=None")  # None untouched: not text to convert
-    planner = app.mode.episode.planner
-    assert planner.name == "tunable" and planner.n == 7 and planner.label is None
+    planner = app.mode.episode.planner  # a plug-in: a proxy to its worker process (issue 13)
+    assert planner.name == "tunable" and planner.parameters() == {"n": 7, "label": None}

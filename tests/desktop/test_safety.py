@@ -62,7 +62,7 @@ def test_a_huge_resize_is_refused(make_app):
     type_text(app, "100000x100000")
     app.handle(key(pygame.K_RETURN))
     assert app.session.editor.shape != (100000, 100000)
-    assert app.toast is not None and app.toast[1] and "cell limit" in app.toast[0]
+    assert app.toast is not None and app.toast[1] and "at most 25,000,000" in app.toast[0]
 
 
 def test_an_unusable_scores_file_is_set_aside_and_reported(make_app, tmp_path):

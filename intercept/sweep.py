@@ -9,18 +9,18 @@ import io
 import sys
 from pathlib import Path
 
+from game.engine.guard import planner_info
 from intercept.bench import progress
-from intercept.benchrun import EpisodeResult, EpisodeTask, run_episode, run_tasks
-from intercept.options import OptionError
+from intercept.benchrun import EpisodeResult, EpisodeTask, episode_failed, run_episode, run_tasks
+from intercept.options import OptionError, limits_from_args
 from intercept.plots import pyplot, save_figure
 from intercept.suite_options import (
     add_run_arguments,
     add_suite_arguments,
-    check_positive,
     scenes_from_args,
 )
 from planners.maps.atomic import write_atomically
-from planners.registry import convert_parameter, planner_class
+from planners.registry import convert_parameter
 
 CSV_HEADER = ("scene", "planner", "parameter", "value", "caught", "moves", "ms/move mean",
               "ms/move p95", "expansions/move", "ending")
@@ -36,19 +36,19 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
-    check_positive(args, "max_moves", "time_budget")
     if args.out is None:
         raise OptionError("sweep needs --out DIR for its CSV and plot")
-    cls = planner_class(args.planner)
+    cls = planner_info(args.planner, limits_from_args(args))
     values = [convert_parameter(cls, args.param, text) for text in args.values.split(",")]
     scenes = scenes_from_args(args)
     tasks = [
         EpisodeTask(scene, args.planner, {args.param: value}, clock=args.clock,
-                    max_moves=args.max_moves, time_budget=args.time_budget)
+                    max_moves=args.max_moves, time_budget=args.time_budget,
+                    limits=limits_from_args(args))
         for scene in scenes for value in values
     ]
     with progress(len(tasks), sys.stderr.isatty()) as advance:
-        results = run_tasks(run_episode, tasks, args.workers, advance)
+        results = run_tasks(run_episode, tasks, args.workers, advance, episode_failed)
     args.out.mkdir(parents=True, exist_ok=True)
     csv_path = args.out / f"sweep-{args.param}.csv"
     png_path = args.out / f"sweep-{args.param}.png"

@@ -7,14 +7,18 @@ UI input) are converted with the type of the argument's default.
 
 from __future__ import annotations
 
+import contextlib
 import importlib
 import importlib.util
 import inspect
+import math
+import sys
 from dataclasses import dataclass
 from importlib.metadata import entry_points
 from pathlib import Path
 from typing import Any
 
+from planners.code_spec import code_file
 from planners.errors import InterceptError
 from planners.protocol import Planner
 
@@ -48,8 +52,29 @@ def planner_names() -> list[str]:
     return sorted(BUILTIN) + sorted(set(_plugins()) - set(BUILTIN))
 
 
+def is_builtin(spec: str) -> bool:
+    """Whether ``spec`` names one of this project's own planners (trusted, run in-process)."""
+    return spec in BUILTIN
+
+
+def check_spec(spec: str) -> None:
+    """Raise PlannerError unless ``spec`` is a known name or an existing file, without
+    importing anything: for checking a list of planners before starting a long run."""
+    if spec in BUILTIN or spec in _plugins():
+        return
+    code = code_file(spec)
+    if code is None:
+        planner_class(spec)  # raises the "unknown planner" message
+    elif not code.is_file():
+        raise PlannerError(f"planner file {code} does not exist")
+
+
 def planner_class(spec: str) -> type[Planner]:
-    """Resolve a registry name, an entry-point name or ``path/to/file.py:ClassName``."""
+    """Resolve a registry name, an entry-point name or ``path/to/file.py:ClassName``.
+
+    A file is imported once per process (and again only when it changes), so asking for the
+    same planner several times does not run the student's module several times.
+    """
     if spec in BUILTIN:
         module_name, _, class_name = BUILTIN[spec].partition(":")
         return getattr(importlib.import_module(module_name), class_name)
@@ -64,18 +89,32 @@ def planner_class(spec: str) -> type[Planner]:
     )
 
 
+# (resolved path, class name, mtime_ns, size) -> the class loaded from it
+_FILE_CLASSES: dict[tuple[str, str, int, int], type[Planner]] = {}
+
+
 def _load_from_file(spec: str) -> type[Planner]:
     path_text, _, class_name = spec.rpartition(":")
     path = Path(path_text)
     if not path.is_file():
         raise PlannerError(f"planner file {path} does not exist")
+    status = path.stat()
+    key = (str(path.resolve()), class_name, status.st_mtime_ns, status.st_size)
+    if key not in _FILE_CLASSES:
+        _FILE_CLASSES[key] = _import_class(path, class_name, spec)
+    return _FILE_CLASSES[key]
+
+
+def _import_class(path: Path, class_name: str, spec: str) -> type[Planner]:
     module_spec = importlib.util.spec_from_file_location(f"intercept_plugin_{path.stem}", path)
     if module_spec is None or module_spec.loader is None:
         raise PlannerError(f"cannot import planner file {path}")
     module = importlib.util.module_from_spec(module_spec)
     try:
-        module_spec.loader.exec_module(module)
-    except Exception as error:  # the user's file: report, never crash
+        # Its prints go to stderr, so a command's own output (--json) stays clean.
+        with contextlib.redirect_stdout(sys.stderr):
+            module_spec.loader.exec_module(module)
+    except (Exception, SystemExit) as error:  # the user's file: report, never crash or exit
         raise PlannerError(f"{path}: {type(error).__name__}: {error}") from error
     if not hasattr(module, class_name):
         raise PlannerError(f"{path} has no {class_name!r}")
@@ -84,6 +123,9 @@ def _load_from_file(spec: str) -> type[Planner]:
 
 def _checked(obj: Any, spec: str) -> type[Planner]:
     if inspect.isclass(obj) and issubclass(obj, Planner):
+        if inspect.isabstract(obj):
+            missing = ", ".join(sorted(obj.__abstractmethods__))
+            raise PlannerError(f"{spec!r} is abstract: it does not implement {missing}")
         return obj
     if callable(obj):
         # A course-style function robotplanner(envmap, robotpos, targetpos).
@@ -102,8 +144,32 @@ class Parameter:
     kind: type
 
 
-def planner_parameters(cls: type[Planner]) -> list[Parameter]:
+#: Parameter values that cross to and from a planner's worker process as they are.
+PLAIN = (int, float, str, bool, type(None))
+
+
+@dataclass(frozen=True)
+class PlannerInfo:
+    """What the command line and the UIs show of a planner: its name, summary, docstring and
+    parameters. Read from the class in-process, or for a plug-in by its worker process
+    (game.engine.guard.planner_info), so that showing it runs none of its code here."""
+
+    name: str
+    summary: str
+    doc: str
+    parameters: tuple[Parameter, ...]
+
+
+def describe(cls: type[Planner]) -> PlannerInfo:
+    """A planner class's info (its plain-valued parameters only: they must cross a pipe)."""
+    plain = tuple(p for p in planner_parameters(cls) if type(p.default) in PLAIN)
+    return PlannerInfo(str(cls.name), str(cls.summary), inspect.getdoc(cls) or "", plain)
+
+
+def planner_parameters(cls: type[Planner] | PlannerInfo) -> list[Parameter]:
     """The planner's keyword arguments with their defaults."""
+    if isinstance(cls, PlannerInfo):
+        return list(cls.parameters)
     params = []
     for p in inspect.signature(cls.__init__).parameters.values():
         if p.name == "self" or p.default is inspect.Parameter.empty:
@@ -112,13 +178,15 @@ def planner_parameters(cls: type[Planner]) -> list[Parameter]:
     return params
 
 
-def convert_parameter(cls: type[Planner], name: str, value: Any) -> Any:
+def convert_parameter(cls: type[Planner] | PlannerInfo, name: str, value: Any) -> Any:
     """Convert ``value`` (often text) to the type of the parameter's default."""
     known = {p.name: p for p in planner_parameters(cls)}
     if name not in known:
         choices = ", ".join(known) or "none"
         raise PlannerError(f"planner {cls.name!r} has no parameter {name!r} (it takes: {choices})")
     kind = known[name].kind
+    if kind is float and isinstance(value, int | float | str) and math.isnan(_float_or(value)):
+        raise PlannerError(f"parameter {name!r} of {cls.name!r} must be a number, got NaN")
     if isinstance(value, kind) and not (kind is int and isinstance(value, bool)):
         return value
     text = str(value).strip()
@@ -138,6 +206,13 @@ def convert_parameter(cls: type[Planner], name: str, value: Any) -> Any:
         ) from None
 
 
+def _float_or(value: int | float | str) -> float:
+    try:
+        return float(value)
+    except ValueError:
+        return 0.0  # not a number at all: the conversion below says so
+
+
 def create_planner(spec: str, **params: Any) -> Planner:
     """Build a planner from its name and parameters (text values are converted)."""
     cls = planner_class(spec)
@@ -146,6 +221,9 @@ def create_planner(spec: str, **params: Any) -> Planner:
         return cls(**converted)
     except ValueError as error:
         raise PlannerError(f"planner {spec!r}: {error}") from error
+    except Exception as error:  # plug-in code: any fault in its constructor is reported
+        raise PlannerError(f"planner {spec!r} could not be built: "
+                           f"{type(error).__name__}: {error}") from error
 
 
 def warm_up(spec: str, **params: Any) -> None:

@@ -1,0 +1,79 @@
+"""Which planners run where, and the limits of one planning call.
+
+The project's own planners run in-process: they are trusted, and a worker process would add a
+pipe round trip to every move (see benchmarks/worker_overhead.py for the measured cost).
+Everything else (a ``file.py:Class`` or an installed plug-in) runs in a
+:class:`~game.engine.process_planner.ProcessPlanner`, which can be stopped past the time limit
+and cannot end, print over or corrupt the program that runs it.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from dataclasses import dataclass
+from typing import Any
+
+from game.engine.episode import UI_TIME_LIMIT
+from planners.code_spec import code_file
+from planners.protocol import Planner
+from planners.registry import PlannerInfo, create_planner, describe, is_builtin, planner_class
+
+DEFAULT_TIME_LIMIT = 60.0  # seconds for one move; map7 with A* takes about 15
+DEFAULT_MEMORY_MB = 4096  # address space of a plug-in's worker
+
+
+@dataclass(frozen=True)
+class Limits:
+    """How long one planning call may take and how much memory a plug-in's worker may map."""
+
+    seconds: float | None = DEFAULT_TIME_LIMIT
+    memory_mb: int | None = DEFAULT_MEMORY_MB
+
+
+#: The front ends' limits: a window must not wait a minute for one move.
+UI_LIMITS = Limits(seconds=UI_TIME_LIMIT)
+
+
+def start_planner(spec: str, params: dict[str, Any] | None = None, limits: Limits = Limits(),
+                  isolate: bool | None = None) -> Planner:
+    """The planner ``spec``: in-process if built in, else in a worker (``isolate`` forces it).
+
+    Raises PlannerError (one line) if it cannot be built.
+    """
+    params = dict(params or {})
+    if isolate is None:
+        isolate = not is_builtin(spec)
+    if not isolate:
+        return create_planner(spec, **params)
+    from game.engine.process_planner import ProcessPlanner
+
+    return ProcessPlanner(spec, params, limits.seconds, limits.memory_mb)
+
+
+def planner_factory(limits: Limits = Limits()) -> Callable[..., Planner]:
+    """``make_planner(spec, **params)`` for the engine's session: built-ins in-process, the
+    rest in a worker with these limits."""
+
+    def make_planner(spec: str, **params: Any) -> Planner:
+        return start_planner(spec, params, limits)
+
+    return make_planner
+
+
+# (spec, file modification time) -> what its worker said about it
+_INFO: dict[tuple[str, int], PlannerInfo] = {}
+
+
+def planner_info(spec: str, limits: Limits = Limits()) -> PlannerInfo:
+    """What a front end shows of ``spec`` (name, summary, parameters): read from the class for a
+    built-in, by a short-lived worker for anything else (remembered until the file changes), so
+    looking at a student's planner never runs its code in the front end's process."""
+    if is_builtin(spec):
+        return describe(planner_class(spec))
+    from game.engine.process_planner import describe_in_worker
+
+    code = code_file(spec)
+    key = (spec, code.stat().st_mtime_ns if code is not None and code.is_file() else 0)
+    if key not in _INFO:
+        _INFO[key] = describe_in_worker(spec, limits.memory_mb)
+    return _INFO[key]

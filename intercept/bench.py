@@ -13,16 +13,22 @@ from collections.abc import Callable, Iterator
 from contextlib import contextmanager
 
 from intercept.benchreport import Row, build_rows, csv_text, headers, markdown
-from intercept.benchrun import EpisodeTask, OracleTask, run_episode, run_oracle, run_tasks
-from intercept.options import OptionError
+from intercept.benchrun import (
+    EpisodeTask,
+    OracleTask,
+    episode_failed,
+    run_episode,
+    run_oracle,
+    run_tasks,
+)
+from intercept.options import OptionError, limits_from_args, positive_float, positive_int
 from intercept.suite_options import (
     add_run_arguments,
     add_suite_arguments,
-    check_positive,
     scenes_from_args,
 )
 from planners.maps.atomic import write_atomically
-from planners.registry import planner_class
+from planners.registry import check_spec
 
 DEFAULT_PLANNERS = "greedy,astar,limited-astar,rtaa,lrta"
 
@@ -35,19 +41,18 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--figures", action="store_true",
                         help="also write DIR/figures/SCENE-PLANNER.png for every episode")
     parser.add_argument("--no-oracle", action="store_true", help="leave the optimum column blank")
-    parser.add_argument("--oracle-states", type=int, default=100_000_000,
+    parser.add_argument("--oracle-states", type=positive_int, default=100_000_000,
                         help="the oracle gives up past this many joint states")
-    parser.add_argument("--oracle-seconds", type=float, default=120.0,
+    parser.add_argument("--oracle-seconds", type=positive_float, default=120.0,
                         help="the oracle gives up after this many seconds")
 
 
 def run(args: argparse.Namespace) -> int:
     if args.figures and args.out is None:
         raise OptionError("--figures needs --out DIR")
-    check_positive(args, "max_moves", "oracle_states", "oracle_seconds", "time_budget")
     planners = [name.strip() for name in args.planners.split(",") if name.strip()]
     for name in planners:
-        planner_class(name)  # an unknown name fails here, not in a worker
+        check_spec(name)  # an unknown name fails here, not in a worker (and runs no code)
     scenes = scenes_from_args(args)
     figures = None
     if args.figures:
@@ -55,7 +60,7 @@ def run(args: argparse.Namespace) -> int:
         figures.mkdir(parents=True, exist_ok=True)
     tasks = [
         EpisodeTask(scene, planner, clock=args.clock, max_moves=args.max_moves,
-                    time_budget=args.time_budget,
+                    time_budget=args.time_budget, limits=limits_from_args(args),
                     figure=None if figures is None else figures / f"{scene.name}-{planner}.png")
         for scene in scenes for planner in planners
     ]
@@ -64,7 +69,7 @@ def run(args: argparse.Namespace) -> int:
     ]
     with progress(len(tasks) + len(oracle_tasks), sys.stderr.isatty()) as advance:
         optima = run_tasks(run_oracle, oracle_tasks, args.workers, advance)
-        results = run_tasks(run_episode, tasks, args.workers, advance)
+        results = run_tasks(run_episode, tasks, args.workers, advance, episode_failed)
     rows = build_rows(scenes, results, {summary.scene: summary for summary in optima})
     if args.out is not None:
         args.out.mkdir(parents=True, exist_ok=True)

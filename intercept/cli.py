@@ -10,7 +10,9 @@ from __future__ import annotations
 
 import argparse
 import importlib
+import re
 import sys
+from typing import NoReturn
 
 from planners.errors import InterceptError
 
@@ -30,15 +32,41 @@ COMMANDS: dict[str, tuple[str, str]] = {
 USER_ERRORS = (InterceptError, OSError)
 
 
+NEGATIVE = re.compile(r"-\d[\d.,\s-]*")
+
+
+class UsageError(InterceptError):
+    """Options argparse cannot read; reported in one line like every other user error."""
+
+
+class _Parser(argparse.ArgumentParser):
+    def error(self, message: str) -> NoReturn:
+        raise UsageError(f"{message} (see --help)")
+
+
 def build_parser(command: str) -> argparse.ArgumentParser:
     module_name, help_text = COMMANDS[command]
     module = importlib.import_module(module_name)
-    parser = argparse.ArgumentParser(prog=f"intercept {command}", description=help_text)
+    parser = _Parser(prog=f"intercept {command}", description=help_text)
     module.add_arguments(parser)
     parser.add_argument("--debug", action="store_true",
                         help="show tracebacks: of an error, and of a planner that raised")
     parser.set_defaults(handler=module.run)
     return parser
+
+
+def _attach_negative_values(argv: list[str]) -> list[str]:
+    """``--robot -1,0`` as ``--robot=-1,0``: argparse takes a value that starts with a dash
+    and is not a plain number for an option, and would report a missing value instead of the
+    cell's real problem (outside the map)."""
+    joined: list[str] = []
+    for token in argv:
+        previous = joined[-1] if joined else ""
+        if previous.startswith("--") and "=" not in previous and NEGATIVE.fullmatch(token):
+            joined[-1] = f"{previous}={token}"
+        else:
+            joined.append(token)
+    return joined
 
 
 def overview() -> str:
@@ -59,15 +87,15 @@ def main(argv: list[str] | None = None) -> int:
     if command not in COMMANDS:
         print(f"intercept: error: unknown command {command!r}\n\n{overview()}", file=sys.stderr)
         return 2
-    parser = build_parser(command)
-    args = parser.parse_args(argv)
+    args = None
     try:
+        args = build_parser(command).parse_args(_attach_negative_values(argv))
         return int(args.handler(args) or 0)
     except KeyboardInterrupt:
         print("intercept: interrupted", file=sys.stderr)
         return 130
     except USER_ERRORS as error:
-        if args.debug:
+        if args is not None and args.debug:
             raise
         print(f"intercept {command}: error: {error}", file=sys.stderr)
         return 2

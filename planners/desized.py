@@ -51,7 +51,9 @@ class Desized(Planner):
         """``m``: the block size; ``inner``: the planner that plans on the small map;
         ``blocked``: when a block is blocked: "any" cell, the "majority" of its cells, or
         unless a path crosses it ("passable")."""
-        from planners.registry import create_planner  # the registry resolves the inner name
+        # The registry resolves the inner name. Built-ins only: plug-in code runs in a guarded
+        # worker process (game.engine.guard), never inside another planner.
+        from planners.registry import BUILTIN, create_planner
 
         super().__init__()
         if m < 1:
@@ -59,6 +61,9 @@ class Desized(Planner):
         check_choice("blocked", blocked, BLOCK_RULES)
         if inner == self.name:
             raise ValueError("the inner planner of desized cannot be desized")
+        if inner not in BUILTIN:
+            raise ValueError(f"the inner planner of desized must be a built-in one "
+                             f"({', '.join(sorted(set(BUILTIN) - {self.name}))}), got {inner!r}")
         self.m = int(m)
         self.inner = inner
         self.blocked = blocked

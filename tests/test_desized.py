@@ -61,8 +61,10 @@ def test_the_overlay_shows_the_small_map_and_its_path():
 def test_its_parameters_are_checked():
     with pytest.raises(PlannerError, match="blocked must be one of"):
         create_planner("desized", blocked="some")
-    with pytest.raises(PlannerError, match="unknown planner"):
+    with pytest.raises(PlannerError, match="must be a built-in one"):
         create_planner("desized", inner="nope")
+    with pytest.raises(PlannerError, match="must be a built-in one"):
+        create_planner("desized", inner="plugin.py:Planner")  # plug-ins run guarded, not inside
     with pytest.raises(PlannerError, match="cannot be desized"):
         create_planner("desized", inner="desized")
     assert create_planner("desized", m="4").parameters() == {

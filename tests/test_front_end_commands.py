@@ -24,7 +24,7 @@ def test_serve_forwards_the_world_options_to_each_session(tmp_path: Path) -> Non
     lesson = tmp_path / "lesson.md"
     args = build_parser("serve").parse_args([
         "--port", "8123", "--host", "0.0.0.0", "--map", "maps/a.txt", "--robot", "1,2",
-        "--target", "3,4", "--n", "50", "--param", "goal_radius=1", "--no-corner-cutting",
+        "--target", "3,4", "--n", "50", "--param", "goal_test=target-cell", "--no-corner-cutting",
         "--lesson", str(lesson),
     ])
     server = build_server(args)
@@ -36,7 +36,7 @@ def test_serve_forwards_the_world_options_to_each_session(tmp_path: Path) -> Non
     assert rest[rest.index("--robot") + 1] == "1,2"
     assert rest[rest.index("--target") + 1] == "3,4"
     assert rest[rest.index("--n") + 1] == "50"
-    assert rest[rest.index("--param") + 1] == "goal_radius=1"
+    assert rest[rest.index("--param") + 1] == "goal_test=target-cell"
     assert rest[rest.index("--lesson") + 1] == str(lesson.resolve())
     assert "--no-corner-cutting" in rest and "--port" not in rest and "--host" not in rest
     # The forwarded options parse back to the same world options.

@@ -74,13 +74,14 @@ def test_the_planner_editor_lists_every_planner_and_sets_any_parameter(make_app)
     listed = [line.split()[0] for line in app.prompting.choices]
     assert listed == planner_names()  # the registry's list, the oracle and plug-ins included
     app.handle(key(pygame.K_ESCAPE))
-    _edit_planner(app, "limited-astar n=50 goal_radius=1")
+    _edit_planner(app, "limited-astar n=50 goal_test=target-cell")
     assert watch.episode.planner.parameters()["n"] == 50
-    assert watch.episode.planner.parameters()["goal_radius"] == 1
+    assert watch.episode.planner.parameters()["goal_test"] == "target-cell"
     _edit_planner(app, "astar epsilon=2.5")
     assert watch.episode.planner.name == "astar" and watch.episode.planner.epsilon == 2.5
     app.handle(key(pygame.K_e))  # limited-astar keeps what was set for it
-    assert "limited-astar n=50 open_cap=inserted goal_radius=1" in app.prompting.choices
+    assert ("limited-astar n=50 open_limit_counts=heap-entries goal_test=target-cell "
+            "ties=deeper-first") in app.prompting.choices
 
 
 def test_a_bad_parameter_is_reported_and_changes_nothing(make_app):

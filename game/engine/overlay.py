@@ -105,6 +105,12 @@ class Stepper:
     def finished(self) -> bool:
         return self.episode.finished
 
+    @property
+    def all_shown(self) -> bool:
+        """Every event taken from the search so far is shown: after ``step_event`` pulled an
+        expansion, the overlay holds that expansion and all the children it generated."""
+        return not self._queue
+
     def step_event(self) -> Event | Round | None:
         """Show the next search event, or play the move once the search is fully shown."""
         if self.episode.finished:

@@ -1,0 +1,225 @@
+"""What a lesson can quote or ask about, computed from the state of its episode.
+
+Each quantity is read from the engine's own objects (the episode, the search overlay, the
+world) or computed by the project's own code (a headless episode for ``catch``, the oracle for
+``optimum``), so a figure in a lesson is exactly what the program shows and does.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable, Iterable
+from dataclasses import dataclass, field, replace
+from typing import Any
+
+from game.engine.episode import Episode, make_clock
+from game.engine.lessons.figures import Quantity, Value
+from game.engine.overlay import Stepper
+from planners.maps.grid import ROBOT_STEPS, TARGET_STEPS, Cell, parse_cell, step_cost
+from planners.maps.scenario import Scenario
+from planners.protocol import Planner
+from planners.registry import create_planner
+from planners.targets import create_policy, minimax_step
+
+PlannerFactory = Callable[..., Planner]
+
+#: Places a click question or a highlight may name: one cell each, or None when not defined.
+PLACES = ("robot", "target", "frontier", "target_next", "goal")
+#: Sets of cells a click question may name: any cell of the set is right. ``least_f`` is the
+#: OPEN cells of least f, one of which A* expands next.
+CELL_SETS = ("open", "outer", "expanded", "path", "learned", "least_f")
+
+
+class QuantityError(ValueError):
+    """A quantity the lesson names that does not exist or cannot be computed here."""
+
+
+@dataclass
+class Facts:
+    """The state of a lesson at one point, and the figures read from it.
+
+    ``scenario`` is the world the current episode was built from (its starts, planner and
+    policy), ``stepper`` the episode with its overlay. Headless runs are cached in ``cache``,
+    shared across the steps of a lesson, so going back and forth never runs them again.
+    """
+
+    scenario: Scenario
+    stepper: Stepper
+    make_planner: PlannerFactory = create_planner
+    cache: dict[tuple[Any, ...], Value] = field(default_factory=dict)
+
+    @property
+    def episode(self) -> Episode:
+        return self.stepper.episode
+
+    # -- one value --------------------------------------------------------------------------
+
+    def value(self, quantity: Quantity) -> Value:
+        """The value of a quantity here; a number written as the quantity is itself."""
+        literal = _number(quantity.name)
+        if literal is not None:
+            return literal
+        args = dict(quantity.args)
+        simple = self._simple()
+        if quantity.name in simple:
+            return simple[quantity.name]()
+        if quantity.name in ("g", "h", "f"):
+            return self._cost(quantity.name, args)
+        if quantity.name == "catch":
+            return self._catch(args)
+        if quantity.name == "optimum":
+            return self._optimum()
+        parameters = self.episode.planner.parameters()
+        if quantity.name in parameters:
+            return parameters[quantity.name]
+        raise QuantityError(f"unknown quantity {quantity.name!r}; see lessons/README.md")
+
+    def _simple(self) -> dict[str, Callable[[], Value]]:
+        episode, overlay = self.episode, self.stepper.overlay
+        ending = episode.ending
+        return {
+            "moves": lambda: episode.moves,
+            "expansions": self._expansions,
+            "open": lambda: len(overlay.open),
+            "expanded": lambda: len(overlay.expanded),
+            "outer": lambda: len(overlay.outer),
+            "path": lambda: max(0, len(overlay.path) - 1),
+            "learned": lambda: len(overlay.learned),
+            "caught": lambda: "yes" if ending is not None and ending.caught else "no",
+            "max_moves": lambda: episode.max_moves,
+            "robot_directions": lambda: len(ROBOT_STEPS),
+            "target_directions": lambda: len(TARGET_STEPS),
+            "diagonal": lambda: step_cost(1, 1),
+            **{name: (lambda name=name: self._place_value(name)) for name in PLACES},
+        }
+
+    def _expansions(self) -> int:
+        """Expansions of the planning call under way, else of the last move played."""
+        episode = self.episode
+        if episode.pending is not None:
+            return episode.pending.expansions
+        return episode.rounds[-1].expansions if episode.rounds else 0
+
+    def _place_value(self, name: str) -> Value:
+        cell = self.place(name)
+        return cell if cell is not None else "none"
+
+    # -- cells ------------------------------------------------------------------------------
+
+    def place(self, name: str) -> Cell | None:
+        """The cell a place names here (None when there is none, as a frontier before any)."""
+        episode, overlay = self.episode, self.stepper.overlay
+        if name == "robot":
+            return episode.robot
+        if name == "target":
+            return episode.target
+        if name == "frontier":
+            return overlay.frontier
+        if name == "goal":
+            return overlay.goal
+        if name == "target_next":
+            return minimax_step(episode.world.grid, episode.target, episode.robot)
+        raise QuantityError(f"unknown place {name!r}; use one of {', '.join(PLACES)} or a cell")
+
+    def cells(self, name: str) -> Iterable[Cell]:
+        """The cells a click question accepts: one place, or any cell of a set."""
+        overlay = self.stepper.overlay
+        if name == "least_f":
+            return self._least_f()
+        sets: dict[str, Iterable[Cell]] = {
+            "open": overlay.open, "outer": overlay.outer, "expanded": overlay.expanded,
+            "path": overlay.path, "learned": overlay.learned,
+        }
+        if name in sets:
+            return sets[name]
+        cell = self.place(name)
+        return [] if cell is None else [cell]
+
+    def _least_f(self) -> list[Cell]:
+        overlay = self.stepper.overlay
+        f = {cell: overlay.g[cell] + overlay.h[cell] for cell in overlay.open}
+        if not f:
+            return []
+        least = min(f.values())
+        return [cell for cell, value in f.items() if value <= least + 1e-9]
+
+    def _cell_argument(self, args: dict[str, str]) -> Cell:
+        if "cell" not in args:
+            raise QuantityError("g, h and f need cell=X,Y (or cell=frontier, a place)")
+        text = args["cell"]
+        cell = self.place(text) if text in PLACES else parse_cell(text)
+        if cell is None:
+            raise QuantityError(f"there is no {text} here")
+        return cell
+
+    def _cost(self, name: str, args: dict[str, str]) -> Value:
+        cell = self._cell_argument(args)
+        values = self.stepper.overlay.values_at(cell)
+        if values is None:
+            raise QuantityError(f"the search has not seen {cell}, so it has no {name}")
+        g, h, f = values
+        return round({"g": g, "h": h, "f": f}[name], 6)
+
+    # -- headless runs ----------------------------------------------------------------------
+
+    def _catch(self, args: dict[str, str]) -> Value:
+        """Moves to catch from this world's start, with any settings changed (``planner``,
+        ``policy``, ``max_moves``, any planner parameter); "never" if not within the limit."""
+        scenario = self.scenario
+        planner = args.pop("planner", scenario.planner)
+        params = dict(scenario.planner_params) if planner == scenario.planner else {}
+        policy = args.pop("policy", scenario.target_policy)
+        policy_params = scenario.policy_params if policy == scenario.target_policy else {}
+        max_moves = int(args.pop("max_moves", scenario.max_moves))
+        params.update(args)
+        key = ("catch", scenario.world, planner, repr(sorted(params.items())), policy,
+               repr(sorted(policy_params.items())), scenario.seed, max_moves)
+        if key not in self.cache:
+            variant = replace(scenario, planner=planner, planner_params=params,
+                              target_policy=policy, policy_params=policy_params,
+                              max_moves=max_moves)
+            episode = headless_episode(variant, self.make_planner)
+            ending = episode.run()
+            self.cache[key] = episode.moves if ending.caught else "never"
+        return self.cache[key]
+
+    def _optimum(self) -> Value:
+        """The oracle's fewest moves to catch the minimax target from this world's start."""
+        from planners.oracle import OPTIMAL, UNCATCHABLE, solve
+
+        world = self.scenario.world
+        key = ("optimum", world)
+        if key not in self.cache:
+            result = solve(world.grid, world.robot, world.target)
+            if result.status == OPTIMAL:
+                self.cache[key] = result.lower_bound
+            elif result.status == UNCATCHABLE:
+                self.cache[key] = "never"
+            else:
+                raise QuantityError(f"the oracle gave up: {result.reason}")
+        return self.cache[key]
+
+
+def headless_episode(scenario: Scenario, make_planner: PlannerFactory = create_planner) -> Episode:
+    """An episode of the scenario that nobody watches or rewinds."""
+    return Episode(
+        scenario.world,
+        make_planner(scenario.planner, **scenario.planner_params),
+        create_policy(scenario.target_policy, **scenario.policy_params),
+        clock=make_clock(scenario.clock),
+        max_moves=scenario.max_moves,
+        seed=scenario.seed,
+        rewindable=False,
+    )
+
+
+def _number(text: str) -> int | float | None:
+    try:
+        return int(text)
+    except ValueError:
+        pass
+    try:
+        number = float(text)
+    except ValueError:
+        return None
+    return number if math.isfinite(number) else None

@@ -1,0 +1,441 @@
+"""A lesson being played: which step is open, its episode, how far it has run, the answers.
+
+:class:`LessonRun` is the one state machine both front ends drive: they draw its episode
+through its :class:`Stepper` like any other, show its narration, call :meth:`advance` on their
+timer, and pass on Next, Back, answers, clicks and (in play steps) the learner's moves. It
+imports no UI library, so a test can play a whole lesson without a window.
+
+Going back (or to any step) rebuilds the episode from the last step that set the world and
+replays the runs in between: episodes are deterministic, so the learner sees exactly what they
+saw before, and no snapshot of a step has to be kept.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+from game.engine.episode import UI_TIME_LIMIT, Episode, make_clock
+from game.engine.lessons.figures import Figure, Quantity, Value, figures, format_value, matches
+from game.engine.lessons.figures import render as render_markers
+from game.engine.lessons.format import Lesson, LessonError, Step
+from game.engine.lessons.quantities import Facts, PlannerFactory, QuantityError
+from game.engine.lessons.worlds import WorldMissing, build_scenario
+from game.engine.overlay import Stepper
+from game.engine.players import HumanRobot
+from planners.maps.grid import Cell, chebyshev, parse_cell
+from planners.maps.scenario import Scenario
+from planners.registry import create_planner
+from planners.targets import Steered, create_policy
+
+
+@dataclass(frozen=True)
+class Verdict:
+    """What the learner is told after an answer."""
+
+    correct: bool
+    text: str
+
+
+@dataclass(frozen=True)
+class Attempt:
+    answer: str
+    correct: bool
+
+
+@dataclass(frozen=True)
+class FigureCheck:
+    """A quoted figure beside what the project computes at that point of the lesson."""
+
+    figure: Figure
+    value: Value | None
+    error: str | None = None
+
+    @property
+    def ok(self) -> bool:
+        return self.error is None and self.value is not None and matches(self.figure.quoted,
+                                                                         self.value)
+
+    def __str__(self) -> str:
+        found = self.error if self.error is not None else format_value(self.value)  # type: ignore[arg-type]
+        return f"{{{{{self.figure.quantity} = {self.figure.quoted}}}}}: computed {found}"
+
+
+@dataclass
+class Progress:
+    """What the learner has done while the lesson is open."""
+
+    attempts: dict[int, list[Attempt]] = field(default_factory=dict)
+    solved: set[int] = field(default_factory=set)
+    visited: set[int] = field(default_factory=set)
+    presses: dict[int, list[Cell | None]] = field(default_factory=dict)  # play steps' moves
+
+
+class LessonRun:
+    """Plays a :class:`Lesson` step by step over the engine's own Episode and Stepper."""
+
+    def __init__(self, lesson: Lesson, make_planner: PlannerFactory = create_planner,
+                 time_limit: float | None = UI_TIME_LIMIT) -> None:
+        self.lesson = lesson
+        self.make_planner = make_planner
+        self.time_limit = time_limit
+        self.progress = Progress()
+        self.feedback: Verdict | None = None
+        self.cache: dict[tuple[object, ...], Value] = {}
+        self.index = 0
+        self.scenario: Scenario | None = None
+        self.stepper: Stepper | None = None
+        self.missing: str | None = None  # why the step's world is absent
+        self.started = self.reached = False
+        self.failure: str | None = None  # why the run cannot reach its point
+        self._enter(0)
+
+    # -- where we are -----------------------------------------------------------------------
+
+    @property
+    def step(self) -> Step:
+        return self.lesson.steps[self.index]
+
+    @property
+    def count(self) -> int:
+        return len(self.lesson.steps)
+
+    @property
+    def at_last(self) -> bool:
+        return self.index == self.count - 1
+
+    @property
+    def available(self) -> bool:
+        """False when the step's world is absent (an optional course map): it is skipped."""
+        return self.stepper is not None
+
+    @property
+    def running(self) -> bool:
+        """The step's run has started and its point is not reached yet."""
+        return self.available and self.started and not self.reached and self.failure is None
+
+    @property
+    def asking(self) -> bool:
+        """The step's question waits for a right answer."""
+        return (self.available and self.reached and self.step.question is not None
+                and self.index not in self.progress.solved)
+
+    @property
+    def playing(self) -> str | None:
+        """"evade" or "race" while the learner plays this step's episode."""
+        return self.step.world.play if self.available and not self.reached else None
+
+    @property
+    def facts(self) -> Facts:
+        assert self.scenario is not None and self.stepper is not None
+        return Facts(self.scenario, self.stepper, self.make_planner, self.cache)
+
+    @property
+    def episode(self) -> Episode:
+        assert self.stepper is not None
+        return self.stepper.episode
+
+    # -- what to show -----------------------------------------------------------------------
+
+    def narration(self, colour_word: dict[str, str] | None = None) -> str:
+        """The step's Markdown as the learner reads it (the introduction with the first)."""
+        colour_word = colour_word or {}
+        parts = [self.lesson.intro] if self.index == 0 and self.lesson.intro else []
+        parts.append(self.step.narration)
+        if self.missing is not None:
+            parts.append(f"*This step is skipped here: {self.missing}.*")
+        return render_markers("\n\n".join(parts), colour_word)
+
+    def highlights(self) -> list[Cell]:
+        """The cells the step asks the front end to mark."""
+        if not self.available:
+            return []
+        cells: list[Cell] = []
+        for item in self.step.highlight:
+            cells += [item] if isinstance(item, tuple) else list(self.facts.cells(item))
+        return cells
+
+    def check_figures(self) -> list[FigureCheck]:
+        """Every figure quoted in the step's text against what the project computes here."""
+        text = self.step.narration
+        if self.index == 0:
+            text = self.lesson.intro + "\n" + text
+        checks = []
+        for figure in figures(text):
+            try:
+                checks.append(FigureCheck(figure, self.facts.value(figure.quantity)))
+            except (QuantityError, ValueError) as error:
+                checks.append(FigureCheck(figure, None, str(error)))
+        return checks
+
+    # -- moving through the lesson ----------------------------------------------------------
+
+    def start(self) -> None:
+        """Start a run that waits (``pause = true``)."""
+        self.started = True
+
+    def next(self) -> bool:
+        """Go on: first to the end of an unfinished run, then (once a question is answered)
+        to the next step. Returns whether anything changed."""
+        if self.running and self.step.world.play is None:
+            self.finish()
+            return True
+        if self.asking:
+            self.feedback = Verdict(False, "Answer the question first.")
+            return False
+        if self.at_last:
+            return False
+        self.goto(self.index + 1)
+        return True
+
+    def back(self) -> bool:
+        if self.index == 0:
+            return False
+        self.goto(self.index - 1, reached=True)
+        return True
+
+    def goto(self, index: int, reached: bool = False) -> None:
+        """Open step ``index``, replaying the steps before it from their world; ``reached``
+        opens it as it was at the end of its run (going back)."""
+        if not 0 <= index < self.count:
+            raise IndexError(f"the lesson has steps 1 to {self.count}")
+        self.feedback = None
+        self._enter(index, reached)
+
+    def _enter(self, index: int, reached: bool = False) -> None:
+        self.index = index
+        self.progress.visited.add(index)
+        self.scenario, self.stepper, self.missing = None, None, None
+        first = self._build_world(index)
+        if self.stepper is not None:
+            for earlier in range(first, index):
+                self._replay(earlier)
+        self.index = index
+        if reached and self.available:
+            self._replay(index)
+        else:
+            self._open_step()
+
+    def _build_world(self, index: int) -> int:
+        """Set up the world of the last step up to ``index`` that set one; returns it."""
+        scenario: Scenario | None = None
+        first = 0
+        for k in range(index + 1):
+            step = self.lesson.steps[k]
+            if k > 0 and step.world.empty:
+                continue
+            first = k
+            try:
+                scenario = build_scenario(step.world, scenario, self.lesson.base)
+                self.missing = None
+            except WorldMissing as error:
+                if not step.optional:
+                    raise LessonError(f"{self.lesson.path}:{step.line}: {error}") from None
+                scenario, self.missing = None, str(error)
+            except ValueError as error:
+                raise LessonError(f"{self.lesson.path}:{step.line}: {error}") from None
+        self.scenario = scenario
+        if scenario is not None:
+            self.stepper = Stepper(self._episode(scenario, self.lesson.steps[first]))
+        return first
+
+    def _episode(self, scenario: Scenario, step: Step) -> Episode:
+        play = step.world.play
+        planner = (HumanRobot() if play == "race"
+                   else self.make_planner(scenario.planner, **scenario.planner_params))
+        policy = (Steered() if play == "evade"
+                  else create_policy(scenario.target_policy, **scenario.policy_params))
+        return Episode(scenario.world, planner, policy, clock=make_clock(scenario.clock),
+                       max_moves=scenario.max_moves, seed=scenario.seed,
+                       time_limit=self.time_limit)
+
+    def _open_step(self) -> None:
+        step = self.step
+        self.started = not step.pause
+        self.reached = step.run is None
+        self.failure = None
+        if self.available and step.world.play is not None:
+            self.progress.presses[self.index] = []
+        self._check_reached(None)
+
+    def _replay(self, index: int) -> None:
+        """Run step ``index`` to its point at once (its presses again, for a play step)."""
+        self.index = index
+        self._open_step_for_replay()
+        if self.lesson.steps[index].world.play is not None:
+            for direction in self.progress.presses.get(index, []):
+                self._play_move(direction)
+        else:
+            self.finish()
+
+    def _open_step_for_replay(self) -> None:
+        step = self.step
+        self.started, self.reached, self.failure = True, step.run is None, None
+        self._check_reached(None)
+
+    # -- running ----------------------------------------------------------------------------
+
+    def advance(self, budget: int = 1) -> bool:
+        """Run towards the step's point by up to ``budget`` search events (or whole moves, for
+        "move N" and "end"); returns whether anything was shown."""
+        if not self.running or self.step.world.play is not None:
+            return False
+        assert self.stepper is not None and self.step.run is not None
+        by_moves = self.step.run.kind in ("move", "end")
+        for _ in range(budget):
+            result = self.stepper.step_move() if by_moves else self.stepper.step_event()
+            self._check_reached(result)
+            if not self.running:
+                break
+        return True
+
+    def finish(self) -> None:
+        """Reach the step's point now (Next while a run is shown, and every replay)."""
+        if not self.running or self.step.world.play is not None:
+            return
+        assert self.stepper is not None and self.step.run is not None
+        point = self.step.run
+        if point.kind not in ("move", "end"):
+            while self.running:
+                self._check_reached(self.stepper.step_event())
+            return
+        episode = self.episode
+        if episode.pending is not None:
+            self._check_reached(self.stepper.step_move())
+        last = point.count - 1 if point.kind == "move" else None
+        played = False
+        while self.running and not episode.finished and (last is None or episode.moves < last):
+            episode.play_round()  # unwatched: fast
+            played = True
+        if self.running and (played or last is not None) and not episode.finished:
+            self._check_reached(self.stepper.step_move())
+        elif played and episode.moves:
+            self.stepper.back()  # show the search of the last move played
+            self.stepper.step_move()
+        self._check_reached(None)
+
+    def _check_reached(self, result: object) -> None:
+        """Update ``reached``/``failure`` after one event or move (``result``) of the run."""
+        point = self.step.run
+        if point is None or self.stepper is None or self.reached:
+            return
+        episode = self.episode
+        if point.kind == "next" and point.event is not None and isinstance(result, point.event):
+            self.reached = True
+        elif point.kind == "expansions":
+            self.reached = (episode.pending is not None and self.stepper.all_shown
+                            and len(self.stepper.overlay.expanded) >= point.count)
+        elif point.kind == "move":
+            self.reached = episode.moves >= point.count
+        elif point.kind == "end":
+            self.reached = episode.finished
+        if not self.reached and episode.finished:
+            assert episode.ending is not None
+            self.failure = f"the episode ended ({episode.ending.reason}) before {self._goal()}"
+
+    def _goal(self) -> str:
+        point = self.step.run
+        assert point is not None
+        if point.kind == "next":
+            assert point.event is not None
+            return f"the next {point.event.__name__} event"
+        return f"{point.count} {'expansions' if point.kind == 'expansions' else 'moves'}"
+
+    # -- the learner plays ------------------------------------------------------------------
+
+    def press(self, direction: Cell | None) -> bool:
+        """One move of the learner in a play step: the target's step (evade; None waits) or
+        the robot's (race). Returns False when the move is not allowed."""
+        if self.playing is None or self.failure is not None:
+            return False
+        if self.playing == "race" and direction is None:
+            direction = (0, 0)
+        if not self._play_move(direction):
+            return False
+        self.progress.presses[self.index].append(direction)
+        return True
+
+    def _play_move(self, direction: Cell | None) -> bool:
+        episode = self.episode
+        if episode.finished:
+            return False
+        if isinstance(episode.planner, HumanRobot):
+            assert direction is not None
+            robot = episode.robot
+            if not episode.world.grid.is_legal_robot_move(
+                    robot, (robot[0] + direction[0], robot[1] + direction[1])):
+                return False
+            episode.planner.direction = direction
+        elif isinstance(episode.policy, Steered) and direction is not None:
+            episode.policy.press(direction)
+        assert self.stepper is not None
+        self._check_reached(self.stepper.step_move())
+        return True
+
+    # -- questions --------------------------------------------------------------------------
+
+    def answer(self, given: str | Cell) -> Verdict:
+        """Check an answer to the step's question: a choice (its text, number or letter), a
+        number, or a cell (clicked, or typed X,Y). Right moves on to the next step."""
+        question = self.step.question
+        if not self.asking or question is None:
+            return Verdict(False, "There is no question to answer here.")
+        try:
+            correct = self._is_right(given)
+        except ValueError as error:
+            self.feedback = Verdict(False, str(error))
+            return self.feedback
+        self.progress.attempts.setdefault(self.index, []).append(Attempt(str(given), correct))
+        if not correct:
+            self.feedback = Verdict(False, question.hint or "Not quite: try again.")
+            return self.feedback
+        self.progress.solved.add(self.index)
+        verdict = Verdict(True, "Right. " + question.explain if question.explain else "Right.")
+        if not self.at_last:
+            self.goto(self.index + 1)
+        self.feedback = verdict
+        return verdict
+
+    def right_answer(self) -> str | Cell:
+        """The answer the question accepts (for a teacher's reveal and for tests)."""
+        question = self.step.question
+        assert question is not None
+        if question.kind == "choice":
+            return question.answer
+        if question.kind == "number":
+            return format_value(self.facts.value(Quantity.parse(question.answer)))
+        cells = list(self.facts.cells(question.answer))
+        if not cells:
+            raise QuantityError(f"{question.answer} has no cells here")
+        return cells[0]
+
+    def _is_right(self, given: str | Cell) -> bool:
+        question = self.step.question
+        assert question is not None
+        if question.kind == "choice":
+            return self._choice(given) == question.answer
+        if question.kind == "number":
+            value = self.facts.value(Quantity.parse(question.answer))
+            if isinstance(value, str | tuple):
+                raise QuantityError(f"{question.answer} is {value!r} here, not a number")
+            try:
+                number = float(str(given).strip())
+            except ValueError:
+                raise ValueError(f"{given!r} is not a number") from None
+            return abs(number - float(value)) <= question.tolerance + 1e-9
+        cell = given if isinstance(given, tuple) else parse_cell(str(given))
+        return any(chebyshev(cell, right) <= question.tolerance
+                   for right in self.facts.cells(question.answer))
+
+    def _choice(self, given: str | Cell) -> str:
+        question = self.step.question
+        assert question is not None
+        text = str(given).strip()
+        choices = question.choices
+        if text.isdigit() and 1 <= int(text) <= len(choices):
+            return choices[int(text) - 1]
+        if len(text) == 1 and text.isalpha() and ord(text.lower()) - 97 < len(choices):
+            return choices[ord(text.lower()) - 97]
+        if text in choices:
+            return text
+        raise ValueError(f"choose 1 to {len(choices)}")
+

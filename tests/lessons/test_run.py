@@ -193,3 +193,21 @@ def test_a_search_event_run_point_by_class_name(tmp_path):
     run = lesson(SMALL.replace('"next outer"', '"next OuterAdded"'), tmp_path)
     run.finish()
     assert run.reached and run.step.run.event is OuterAdded
+
+
+def test_after_a_race_the_score_table_puts_the_learner_beside_the_planner_and_the_optimum(tmp_path):
+    steps = ('## Race\n```step\nmap = "open.txt"\nrobot = [0, 0]\ntarget = [3, 3]\n'
+             'planner = "astar"\nplay = "race"\nrun = "end"\n```\nGo!\n')
+    run = lesson(steps, tmp_path)
+    assert run.score_table() == []
+    for _ in range(20):
+        if run.playing is None:
+            break
+        run.press((1, 1))
+    table = dict(run.score_table())
+    assert table["you"] == f"{run.episode.moves} moves"
+    assert table["astar"].endswith("moves") and table["optimum (oracle)"].endswith("moves")
+    assert table["your best in this lesson"] == f"{run.episode.moves} moves"
+    run.restart_play()
+    assert run.episode.moves == 0 and run.playing == "race"
+    assert dict(run.score_table()) == {}

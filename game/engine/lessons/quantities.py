@@ -14,7 +14,7 @@ from typing import Any
 
 from game.engine.episode import Episode, make_clock
 from game.engine.lessons.figures import Quantity, Value
-from game.engine.overlay import Stepper
+from game.engine.overlay import SearchOverlay, Stepper
 from planners.maps.grid import ROBOT_STEPS, TARGET_STEPS, Cell, parse_cell, step_cost
 from planners.maps.scenario import Scenario
 from planners.protocol import Planner
@@ -26,8 +26,9 @@ PlannerFactory = Callable[..., Planner]
 #: Places a click question or a highlight may name: one cell each, or None when not defined.
 PLACES = ("robot", "target", "frontier", "target_next", "goal")
 #: Sets of cells a click question may name: any cell of the set is right. ``least_f`` is the
-#: OPEN cells of least f, one of which A* expands next.
-CELL_SETS = ("open", "outer", "expanded", "path", "learned", "least_f")
+#: OPEN cells of least f, one of which A* expands next; ``least_f_outer`` the OUTER cells of
+#: least f, one of which the paper's planner heads for.
+CELL_SETS = ("open", "outer", "expanded", "path", "learned", "least_f", "least_f_outer")
 
 
 class QuantityError(ValueError):
@@ -79,12 +80,13 @@ class Facts:
         ending = episode.ending
         return {
             "moves": lambda: episode.moves,
+            "visited": lambda: len(set(episode.trail("robot"))),
             "expansions": self._expansions,
             "open": lambda: len(overlay.open),
             "expanded": lambda: len(overlay.expanded),
             "outer": lambda: len(overlay.outer),
             "path": lambda: max(0, len(overlay.path) - 1),
-            "learned": lambda: len(overlay.learned),
+            "learned": lambda: len(episode.planner.learned_heuristic()),
             "caught": lambda: "yes" if ending is not None and ending.caught else "no",
             "max_moves": lambda: episode.max_moves,
             "robot_directions": lambda: len(ROBOT_STEPS),
@@ -125,7 +127,9 @@ class Facts:
         """The cells a click question accepts: one place, or any cell of a set."""
         overlay = self.stepper.overlay
         if name == "least_f":
-            return self._least_f()
+            return _least_f(overlay.open, overlay)
+        if name == "least_f_outer":
+            return _least_f(overlay.outer, overlay)
         sets: dict[str, Iterable[Cell]] = {
             "open": overlay.open, "outer": overlay.outer, "expanded": overlay.expanded,
             "path": overlay.path, "learned": overlay.learned,
@@ -134,14 +138,6 @@ class Facts:
             return sets[name]
         cell = self.place(name)
         return [] if cell is None else [cell]
-
-    def _least_f(self) -> list[Cell]:
-        overlay = self.stepper.overlay
-        f = {cell: overlay.g[cell] + overlay.h[cell] for cell in overlay.open}
-        if not f:
-            return []
-        least = min(f.values())
-        return [cell for cell, value in f.items() if value <= least + 1e-9]
 
     def _cell_argument(self, args: dict[str, str]) -> Cell:
         if "cell" not in args:
@@ -223,3 +219,12 @@ def _number(text: str) -> int | float | None:
     except ValueError:
         return None
     return number if math.isfinite(number) else None
+
+
+def _least_f(cells: Iterable[Cell], overlay: SearchOverlay) -> list[Cell]:
+    """The cells of least f = g + h among ``cells``, as the overlay knows them."""
+    f = {cell: overlay.g[cell] + overlay.h[cell] for cell in cells}
+    if not f:
+        return []
+    least = min(f.values())
+    return [cell for cell, value in f.items() if value <= least + 1e-9]

@@ -68,6 +68,7 @@ class Progress:
     solved: set[int] = field(default_factory=set)
     visited: set[int] = field(default_factory=set)
     presses: dict[int, list[Cell | None]] = field(default_factory=dict)  # play steps' moves
+    best: dict[int, int] = field(default_factory=dict)  # play steps: the learner's best score
 
 
 class LessonRun:
@@ -301,15 +302,14 @@ class LessonRun:
         episode = self.episode
         if episode.pending is not None:
             self._check_reached(self.stepper.step_move())
-        last = point.count - 1 if point.kind == "move" else None
         played = False
-        while self.running and not episode.finished and (last is None or episode.moves < last):
+        while self.running and not episode.finished and (
+                point.kind == "end" or episode.moves < point.count):
             episode.play_round()  # unwatched: fast
             played = True
-        if self.running and (played or last is not None) and not episode.finished:
-            self._check_reached(self.stepper.step_move())
-        elif played and episode.moves:
-            self.stepper.back()  # show the search of the last move played
+        if played:
+            # Show the last move's search, and learned h values in step with the planner.
+            self.stepper.back()
             self.stepper.step_move()
         self._check_reached(None)
 
@@ -369,7 +369,52 @@ class LessonRun:
             episode.policy.press(direction)
         assert self.stepper is not None
         self._check_reached(self.stepper.step_move())
+        self._record_score()
         return True
+
+    def restart_play(self) -> None:
+        """Play the step again from its start (the best score so far is kept)."""
+        if self.step.world.play is not None and self.available:
+            self.goto(self.index)
+
+    def _record_score(self) -> None:
+        episode = self.episode
+        if episode.ending is None:
+            return
+        if isinstance(episode.planner, HumanRobot):  # race: fewer is better
+            if episode.ending.caught:
+                best = self.progress.best.get(self.index, episode.moves)
+                self.progress.best[self.index] = min(best, episode.moves)
+        else:  # evade: more is better
+            best = self.progress.best.get(self.index, episode.moves)
+            self.progress.best[self.index] = max(best, episode.moves)
+
+    def score_table(self) -> list[tuple[str, str]]:
+        """After a play step: the learner beside the project's own players on the same world
+        (empty while playing, and outside play)."""
+        if not self.available or self.episode.ending is None:
+            return []
+        episode, facts = self.episode, self.facts
+        play = next((self.lesson.steps[k].world.play for k in range(self.index, -1, -1)
+                     if not self.lesson.steps[k].world.empty), None)
+        ending = episode.ending
+        best = next((self.progress.best[k] for k in range(self.index, -1, -1)
+                     if k in self.progress.best), None)
+        if play == "evade":
+            caught = f"{episode.moves} moves" + ("" if ending.caught else " (never caught)")
+            rows = [("you survived", caught),
+                    ("the minimax rule survives", _moves(facts.value(Quantity("catch"))))]
+        elif play == "race":
+            rows = [("you", f"{episode.moves} moves" if ending.caught
+                     else f"not caught in {episode.moves} moves"),
+                    (self.scenario.planner if self.scenario else "planner",
+                     _moves(facts.value(Quantity("catch")))),
+                    ("optimum (oracle)", _moves(facts.value(Quantity("optimum"))))]
+        else:
+            return []
+        if best is not None:
+            rows.append(("your best in this lesson", f"{best} moves"))
+        return rows
 
     # -- questions --------------------------------------------------------------------------
 
@@ -439,3 +484,7 @@ class LessonRun:
             return text
         raise ValueError(f"choose 1 to {len(choices)}")
 
+
+
+def _moves(value: Value) -> str:
+    return "never caught" if value == "never" else f"{format_value(value)} moves"

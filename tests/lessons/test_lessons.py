@@ -1,0 +1,73 @@
+"""Every lesson under lessons/, played through headlessly: each world loads, each run reaches
+its point, each quoted figure is what the project computes, each question takes a wrong answer
+(with a hint) and then the right one."""
+
+from __future__ import annotations
+
+import re
+from pathlib import Path
+
+import pytest
+
+from game.engine.lessons.figures import MARKER
+from game.engine.lessons.format import load_lesson
+from game.engine.lessons.run import LessonRun
+from tests.lessons.play import play_step, wrong_answer
+
+LESSONS = sorted((Path(__file__).resolve().parents[2] / "lessons").glob("[0-9]*.md"))
+#: A number in prose outside a marker. Single digits of the rules, a setting the text gives
+#: (``n = 300``) and map names (``map5``) are allowed unmarked; every other number is a figure.
+FIGURE = re.compile(r"(?<![\w.])(?<!n = )\d+(?:\.\d+)?")
+
+
+def test_there_are_eight_lessons_in_order():
+    assert [p.name[:2] for p in LESSONS] == [f"{i:02d}" for i in range(1, 9)]
+
+
+def _prose(text: str) -> str:
+    """Narration without markers, inline code, code blocks and headings."""
+    text = re.sub(r"```.*?```", "", text, flags=re.DOTALL)
+    text = re.sub(r"`[^`]*`", "", text)
+    text = MARKER.sub("", text)
+    return "\n".join(line for line in text.splitlines() if not line.startswith("#"))
+
+
+@pytest.mark.parametrize("path", LESSONS, ids=lambda p: p.stem)
+def test_every_figure_in_the_prose_is_marked(path):
+    lesson = load_lesson(path)
+    for step in lesson.steps:
+        loose = [n for n in FIGURE.findall(_prose(lesson.intro + "\n" + step.narration))
+                 if len(n) > 1]
+        assert not loose, f"{path.name}, step {step.title!r}: mark {loose} as {{{{quantity = value}}}}"
+
+
+@pytest.mark.parametrize("path", LESSONS, ids=lambda p: p.stem)
+def test_every_lesson_plays_through(path):
+    run = LessonRun(load_lesson(path))
+    questions = 0
+    while True:
+        if not run.available:
+            if run.at_last:
+                break
+            run.next()
+            continue
+        play_step(run)
+        assert run.reached, f"{path.name}, step {run.index + 1}: {run.failure}"
+        bad = [str(c) for c in run.check_figures() if not c.ok]
+        assert not bad, f"{path.name}, step {run.index + 1} {run.step.title!r}: {bad}"
+        last = run.at_last
+        if run.asking:
+            questions += 1
+            index = run.index
+            assert not run.answer(wrong_answer(run)).correct and run.index == index
+            assert run.feedback is not None and run.feedback.text
+            assert run.answer(run.right_answer()).correct
+            assert run.index == index + (0 if last else 1)
+            if last:
+                break
+            continue
+        if last:
+            break
+        assert run.next()
+    assert questions >= 2 or run.lesson.steps[0].optional
+    assert len(run.progress.solved) == questions

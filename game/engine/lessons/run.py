@@ -15,6 +15,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 
 from game.engine.episode import UI_TIME_LIMIT, Episode, make_clock
+from game.engine.lessons import answers
 from game.engine.lessons.figures import Figure, Quantity, Value, figures, format_value, matches
 from game.engine.lessons.figures import render as render_markers
 from game.engine.lessons.format import Lesson, LessonError, Step
@@ -22,7 +23,7 @@ from game.engine.lessons.quantities import Facts, PlannerFactory, QuantityError
 from game.engine.lessons.worlds import WorldMissing, build_scenario
 from game.engine.overlay import Stepper
 from game.engine.players import HumanRobot
-from planners.maps.grid import Cell, chebyshev, parse_cell
+from planners.maps.grid import Cell
 from planners.maps.scenario import Scenario
 from planners.registry import create_planner
 from planners.targets import Steered, create_policy
@@ -425,13 +426,13 @@ class LessonRun:
         if not self.asking or question is None:
             return Verdict(False, "There is no question to answer here.")
         try:
-            correct = self._is_right(given)
+            correct = answers.is_right(question, given, self.facts)
         except ValueError as error:
             self.feedback = Verdict(False, str(error))
             return self.feedback
         self.progress.attempts.setdefault(self.index, []).append(Attempt(str(given), correct))
         if not correct:
-            self.feedback = Verdict(False, question.hint or "Not quite: try again.")
+            self.feedback = Verdict(False, question.hint or answers.TRY_AGAIN)
             return self.feedback
         self.progress.solved.add(self.index)
         verdict = Verdict(True, "Right. " + question.explain if question.explain else "Right.")
@@ -442,48 +443,8 @@ class LessonRun:
 
     def right_answer(self) -> str | Cell:
         """The answer the question accepts (for a teacher's reveal and for tests)."""
-        question = self.step.question
-        assert question is not None
-        if question.kind == "choice":
-            return question.answer
-        if question.kind == "number":
-            return format_value(self.facts.value(Quantity.parse(question.answer)))
-        cells = list(self.facts.cells(question.answer))
-        if not cells:
-            raise QuantityError(f"{question.answer} has no cells here")
-        return cells[0]
-
-    def _is_right(self, given: str | Cell) -> bool:
-        question = self.step.question
-        assert question is not None
-        if question.kind == "choice":
-            return self._choice(given) == question.answer
-        if question.kind == "number":
-            value = self.facts.value(Quantity.parse(question.answer))
-            if isinstance(value, str | tuple):
-                raise QuantityError(f"{question.answer} is {value!r} here, not a number")
-            try:
-                number = float(str(given).strip())
-            except ValueError:
-                raise ValueError(f"{given!r} is not a number") from None
-            return abs(number - float(value)) <= question.tolerance + 1e-9
-        cell = given if isinstance(given, tuple) else parse_cell(str(given))
-        return any(chebyshev(cell, right) <= question.tolerance
-                   for right in self.facts.cells(question.answer))
-
-    def _choice(self, given: str | Cell) -> str:
-        question = self.step.question
-        assert question is not None
-        text = str(given).strip()
-        choices = question.choices
-        if text.isdigit() and 1 <= int(text) <= len(choices):
-            return choices[int(text) - 1]
-        if len(text) == 1 and text.isalpha() and ord(text.lower()) - 97 < len(choices):
-            return choices[ord(text.lower()) - 97]
-        if text in choices:
-            return text
-        raise ValueError(f"choose 1 to {len(choices)}")
-
+        assert self.step.question is not None
+        return answers.right_answer(self.step.question, self.facts)
 
 
 def _moves(value: Value) -> str:

@@ -12,16 +12,15 @@ from collections.abc import Callable, Iterable
 from dataclasses import dataclass, field, replace
 from typing import Any
 
-from game.engine.episode import Episode, make_clock
+from game.engine.episode import Episode
 from game.engine.lessons.figures import Quantity, Value
-from game.engine.overlay import SearchOverlay, Stepper
+from game.engine.overlay import SearchOverlay
+from game.engine.playback import Stepper
+from game.engine.session import PlannerFactory, build_episode, build_planner
 from planners.maps.grid import ROBOT_STEPS, TARGET_STEPS, Cell, parse_cell, step_cost
 from planners.maps.scenario import Scenario
-from planners.protocol import Planner
 from planners.registry import create_planner
-from planners.targets import create_policy, minimax_step
-
-PlannerFactory = Callable[..., Planner]
+from planners.targets import minimax_step
 
 #: Places a click question or a highlight may name: one cell each, or None when not defined.
 PLACES = ("robot", "target", "frontier", "target_next", "goal")
@@ -198,15 +197,8 @@ class Facts:
 
 def headless_episode(scenario: Scenario, make_planner: PlannerFactory = create_planner) -> Episode:
     """An episode of the scenario that nobody watches or rewinds."""
-    return Episode(
-        scenario.world,
-        make_planner(scenario.planner, **scenario.planner_params),
-        create_policy(scenario.target_policy, **scenario.policy_params),
-        clock=make_clock(scenario.clock),
-        max_moves=scenario.max_moves,
-        seed=scenario.seed,
-        rewindable=False,
-    )
+    return build_episode(scenario, planner=build_planner(scenario, make_planner),
+                         rewindable=False)
 
 
 def _number(text: str) -> int | float | None:

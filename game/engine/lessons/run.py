@@ -14,19 +14,20 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
-from game.engine.episode import UI_TIME_LIMIT, Episode, make_clock
+from game.engine.episode import UI_TIME_LIMIT, Episode
 from game.engine.lessons import answers
 from game.engine.lessons.figures import Figure, Quantity, Value, figures, format_value, matches
 from game.engine.lessons.figures import render as render_markers
 from game.engine.lessons.format import Lesson, LessonError, Step
-from game.engine.lessons.quantities import Facts, PlannerFactory, QuantityError
+from game.engine.lessons.quantities import Facts, QuantityError
 from game.engine.lessons.worlds import WorldMissing, build_scenario
-from game.engine.overlay import Stepper
+from game.engine.playback import Stepper
 from game.engine.players import HumanRobot
+from game.engine.session import PlannerFactory, build_episode, build_planner
 from planners.maps.grid import Cell
 from planners.maps.scenario import Scenario
 from planners.registry import create_planner
-from planners.targets import Steered, create_policy
+from planners.targets import Steered
 
 
 @dataclass(frozen=True)
@@ -243,12 +244,10 @@ class LessonRun:
     def _episode(self, scenario: Scenario, step: Step) -> Episode:
         play = step.world.play
         planner = (HumanRobot() if play == "race"
-                   else self.make_planner(scenario.planner, **scenario.planner_params))
-        policy = (Steered() if play == "evade"
-                  else create_policy(scenario.target_policy, **scenario.policy_params))
-        return Episode(scenario.world, planner, policy, clock=make_clock(scenario.clock),
-                       max_moves=scenario.max_moves, seed=scenario.seed,
-                       time_limit=self.time_limit)
+                   else build_planner(scenario, self.make_planner))
+        policy = Steered() if play == "evade" else None
+        return build_episode(scenario, planner=planner, policy=policy,
+                             time_limit=self.time_limit)
 
     def _open_step(self) -> None:
         step = self.step

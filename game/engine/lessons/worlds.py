@@ -38,20 +38,21 @@ def build_scenario(settings: WorldSettings, previous: Scenario | None, base: Pat
                                  f"choose one of {', '.join(BUILTIN_WORLDS)}")
         scenario = builtin_scenario(settings.builtin)
     elif previous is not None:
-        scenario = replace(previous, planner_params=dict(previous.planner_params))
+        scenario = previous
     else:
         scenario = builtin_scenario()
     if settings.map is None and (settings.robot or settings.target):
-        scenario.world = scenario.world.moved(settings.robot, settings.target)
+        scenario = replace(scenario, world=scenario.world.moved(settings.robot, settings.target))
     if settings.planner is not None and settings.planner != scenario.planner:
-        scenario.planner, scenario.planner_params = settings.planner, {}
-    scenario.planner_params.update(settings.params)
+        scenario = scenario.with_planner(settings.planner)
+    if settings.params:
+        scenario = replace(scenario, planner_params={**scenario.planner_params, **settings.params})
     if settings.policy is not None and settings.policy != scenario.target_policy:
-        scenario.target_policy, scenario.policy_params = settings.policy, {}
+        scenario = replace(scenario, target_policy=settings.policy, policy_params={})
     if settings.seed is not None:
-        scenario.seed = settings.seed
+        scenario = replace(scenario, seed=settings.seed)
     if settings.max_moves is not None:
-        scenario.max_moves = settings.max_moves
+        scenario = replace(scenario, max_moves=settings.max_moves)
     return scenario
 
 

@@ -14,6 +14,7 @@ import sys
 COMMANDS: dict[str, tuple[str, str]] = {
     "play": ("intercept.play", "open the desktop game (the default with no command)"),
     "run": ("intercept.run", "play one episode without a window and report the result"),
+    "lesson": ("intercept.lesson_command", "open a guided lesson in the desktop game"),
     "tui": ("intercept.tui_command", "open the terminal app"),
     "serve": ("intercept.serve", "serve the terminal app in a browser on localhost"),
     "oracle": ("intercept.oracle_command", "the exact fewest moves to catch the minimax target"),

@@ -6,6 +6,7 @@ import argparse
 import os
 import sys
 from pathlib import Path
+from typing import Any
 
 from game.engine.episode import UI_TIME_LIMIT
 from game.engine.scores import ScoreBook
@@ -26,29 +27,42 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--time-limit", type=float, default=UI_TIME_LIMIT,
                         metavar="SECONDS",
                         help="end the episode when one planning call takes longer (%(default)s)")
+    add_present_argument(parser)
+
+
+def add_present_argument(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument("--present", action="store_true",
+                        help="projector mode: large cells and text, high contrast, slower runs")
 
 
 def run(args: argparse.Namespace) -> int:
     scenario = scenario_from_args(args)  # bad files and options are reported before a window opens
+    build_planner(scenario)  # an unknown planner or bad parameter fails here, in one line
+    session = Session(scenario, ScoreBook(args.scores), time_limit=args.time_limit)
+    return open_app(session, args.present, start_mode=MODES.index(args.mode))
+
+
+def open_app(session: Session, present: bool, **app_options: Any) -> int:
+    """Open the window and run the desktop app in it until it quits; a missing display is
+    reported in one line (exit status 2) with the terminal app as the way out."""
     os.environ.setdefault("PYGAME_HIDE_SUPPORT_PROMPT", "1")
     import pygame  # only now: a bad option is reported without loading SDL
 
-    from game.desktop.app import WINDOW_SIZE, App
+    from game.desktop.app import PRESENT_WINDOW_SIZE, WINDOW_SIZE, App
 
-    build_planner(scenario)  # an unknown planner or bad parameter fails here, in one line
     try:
         pygame.display.init()
         driver = pygame.display.get_driver()
         if driver in HEADLESS_DRIVERS and os.environ.get("SDL_VIDEODRIVER") != driver:
             raise pygame.error("no display found")
-        screen = pygame.display.set_mode(WINDOW_SIZE, pygame.RESIZABLE)
+        size = PRESENT_WINDOW_SIZE if present else WINDOW_SIZE
+        screen = pygame.display.set_mode(size, pygame.RESIZABLE)
     except pygame.error as error:
         pygame.display.quit()
-        print(f"intercept play: cannot open a window ({error}); "
+        print(f"intercept: cannot open a window ({error}); "
               "try the terminal app: intercept tui", file=sys.stderr)
         return 2
-    session = Session(scenario, ScoreBook(args.scores), time_limit=args.time_limit)
     try:
-        return App(session, screen, start_mode=MODES.index(args.mode)).run()
+        return App(session, screen, present=present, **app_options).run()
     finally:
         pygame.quit()

@@ -17,6 +17,7 @@ from game.desktop.keys import Binding, dispatch
 from game.desktop.modes.base import EpisodeMode, Line, Mode
 from game.desktop.modes.edit import EditMode
 from game.desktop.modes.evade import EvadeMode
+from game.desktop.modes.lesson import LessonMode
 from game.desktop.modes.race import RaceMode
 from game.desktop.modes.watch import WatchMode
 from game.desktop.overlays import HelpSection, draw_confirm, draw_help, draw_prompt
@@ -25,17 +26,29 @@ from game.desktop.prompt import Prompt
 from game.desktop.render import MapRenderer
 from game.desktop.text import TextPainter
 from game.desktop.viewport import Rect, Viewport
+from game.engine.lessons.run import LessonRun
 from game.engine.session import Session
 from planners.maps.grid import Cell, Grid
 
 WINDOW_SIZE = (1280, 800)
+PRESENT_WINDOW_SIZE = (1920, 1080)
 PANEL_WIDTH = 340
 STATUS_HEIGHT = 26
+TEXT_SIZE = 18
+#: A lesson's panel holds its narration: wider, a share of the window.
+LESSON_PANEL_SHARE = 0.36
+#: Projector mode: text readable from the back of a room on 1920 x 1080, and cells at least
+#: this many pixels wide (zoomed on the robot when the whole map would be smaller).
+PRESENT_TEXT_SIZE = 34
+PRESENT_STATUS_HEIGHT = 44
+PRESENT_PANEL_SHARE = 0.42
+PRESENT_MIN_CELL = 14.0
 FPS = 60
 TOAST_MS = 6000
 ZOOM_STEP = 1.25
 PAN_STEP = 80  # pixels per Ctrl+arrow
 MIN_MAP_SIZE = 200
+HIGHLIGHT_WIDTH = 3
 
 
 class Clock(Protocol):
@@ -71,7 +84,10 @@ class App:
     )
 
     def __init__(self, session: Session, screen: pygame.Surface | None = None,
-                 clock: Clock | None = None, start_mode: int = 1) -> None:
+                 clock: Clock | None = None, start_mode: int = 1,
+                 lesson: LessonRun | None = None, present: bool = False) -> None:
+        """With a ``lesson`` the window plays it and has no other mode; ``present`` is the
+        projector mode (large text and cells, slower runs)."""
         pygame.display.init()  # not pygame.init(): the game has no sound to open
         pygame.font.init()
         self.screen = screen if screen is not None else pygame.display.set_mode(
@@ -79,13 +95,20 @@ class App:
         pygame.display.set_caption("Intercept")
         self.clock = clock if clock is not None else pygame.time.Clock()
         self.session = session
+        self.present = present
+        self.lesson = lesson
         self.view = Viewport(session.editor.shape, Rect(0, 0, *WINDOW_SIZE))
         self.lay_out()
-        self.text = TextPainter(18)
-        self.panel = Panel(self.text)
+        self.text = TextPainter(PRESENT_TEXT_SIZE if present else TEXT_SIZE)
+        self.panel = Panel(self.text, legend=not present or lesson is None)
         self.renderer = MapRenderer()
-        self.modes: list[Mode] = [EditMode(session, self), WatchMode(session, self),
-                                  EvadeMode(session, self), RaceMode(session, self)]
+        self.modes: list[Mode]
+        if lesson is not None:
+            self.modes = [LessonMode(session, self, lesson, present)]
+            start_mode = 0
+        else:
+            self.modes = [EditMode(session, self), WatchMode(session, self),
+                          EvadeMode(session, self), RaceMode(session, self)]
         self.active = start_mode
         self.running = True
         self.showing_help = False
@@ -105,15 +128,27 @@ class App:
         """Place map, panel and status bar in the window's current size (also after a resize:
         a projector's resolution is rarely the one the window opened with)."""
         width, height = self.screen.get_size()
-        map_width = max(MIN_MAP_SIZE, width - PANEL_WIDTH)
-        map_height = max(MIN_MAP_SIZE, height - STATUS_HEIGHT)
+        share = PRESENT_PANEL_SHARE if self.present else LESSON_PANEL_SHARE
+        panel_width = max(PANEL_WIDTH, round(width * share)) if (
+            self.present or self.lesson is not None) else PANEL_WIDTH
+        status_height = PRESENT_STATUS_HEIGHT if self.present else STATUS_HEIGHT
+        map_width = max(MIN_MAP_SIZE, width - panel_width)
+        map_height = max(MIN_MAP_SIZE, height - status_height)
         self.map_rect = Rect(0, 0, map_width, map_height)
-        self.panel_rect = Rect(map_width, 0, PANEL_WIDTH, map_height)
-        self.status_rect = Rect(0, map_height, width, STATUS_HEIGHT)
+        self.panel_rect = Rect(map_width, 0, panel_width, map_height)
+        self.status_rect = Rect(0, map_height, width, status_height)
         resized = self.view.screen != self.map_rect
         self.view.screen = self.map_rect
         if resized:
-            self.view.fit()
+            self.fit()
+
+    def fit(self) -> None:
+        """Show the whole map; in projector mode never with cells too small to see."""
+        self.view.fit()
+        if self.present and self.view.zoom < PRESENT_MIN_CELL:
+            self.view.zoom = PRESENT_MIN_CELL
+            if hasattr(self, "modes"):
+                self.view.centre_on(self.mode.scene().robot)
 
     # -- services for the modes ---------------------------------------------------------------
 
@@ -123,6 +158,11 @@ class App:
     def prompt(self, label: str, text: str, on_submit: Callable[[str], None],
                choices: Sequence[str] = ()) -> None:
         self.prompting = Prompt(label, text, on_submit, choices)
+
+    def panel_line_at(self, x: int, y: int) -> str | None:
+        if not self.panel_rect.contains(x, y):
+            return None
+        return self.panel.line_at(y)
 
     # -- the loop -----------------------------------------------------------------------------
 
@@ -202,7 +242,7 @@ class App:
         self.view.zoom_centre(factor)
 
     def action_fit(self) -> None:
-        self.view.fit()
+        self.fit()
 
     def action_follow(self) -> None:
         self.view.centre_on(self.mode.scene().robot)
@@ -268,8 +308,12 @@ class App:
 
     def draw(self) -> None:
         scene = self.mode.scene()
-        self.view.resize_map(scene.grid.shape)  # a mode may still show an older world's size
+        if scene.grid.shape != self.view.map_size:  # a new world (a lesson's next step)
+            self.view.map_size = scene.grid.shape
+            self.fit()
         self.renderer.draw(self.screen, self.view, scene)
+        for cell in self.mode.highlights():
+            self.outline(cell, cell, width=HIGHLIGHT_WIDTH)
         cell, hover_lines = self.hover(scene.grid)
         brush = self.mode.brush_at(cell) if cell is not None else None
         if brush is not None:
@@ -291,14 +335,16 @@ class App:
         if self.confirming_quit:
             draw_confirm(self.screen, self.text, "You have unsaved edits. Quit anyway?")
 
-    def outline(self, low: Cell, high: Cell) -> None:
+    def outline(self, low: Cell, high: Cell, width: int = 1) -> None:
         """A frame around the cells from ``low`` to ``high`` (the brush under the mouse)."""
         left, top = self.view.to_screen(low[0], high[1] + 1)
         right, bottom = self.view.to_screen(high[0] + 1, low[1])
-        area = pygame.Rect(round(left), round(top), max(1, round(right - left)),
-                           max(1, round(bottom - top)))
+        grow = width - 1  # a thick frame stays visible round a cell of a few pixels
+        area = pygame.Rect(round(left) - grow, round(top) - grow,
+                           max(1, round(right - left)) + 2 * grow,
+                           max(1, round(bottom - top)) + 2 * grow)
         self.screen.set_clip(self.map_rect.as_tuple())
-        pygame.draw.rect(self.screen, palette.ACCENT, area, 1)
+        pygame.draw.rect(self.screen, palette.ACCENT, area, width)
         self.screen.set_clip(None)
 
     def _take_screenshot(self, path: str) -> None:

@@ -3,7 +3,7 @@ status bar. They only draw what they are given."""
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 
 import pygame
 
@@ -21,12 +21,16 @@ STYLES: dict[str, palette.Colour] = {
     "dim": palette.DIM_TEXT,
     "warn": palette.WARNING,
     "good": (140, 220, 140),
+    "choice": palette.ACCENT,
 }
 
 
 class Panel:
-    def __init__(self, painter: TextPainter) -> None:
+    def __init__(self, painter: TextPainter, legend: bool = True) -> None:
         self.text = painter
+        self.show_legend = legend
+        #: Where each line was drawn last frame (top, bottom, text), so a click can find it.
+        self.drawn: list[tuple[int, int, str]] = []
 
     def draw(self, surface: pygame.Surface, rect: Rect, tabs: Sequence[str], active: int,
              lines: Sequence[Line]) -> None:
@@ -40,17 +44,28 @@ class Panel:
         pygame.draw.line(surface, palette.DIM_TEXT, (rect.left + PADDING, y),
                          (rect.left + rect.width - PADDING, y))
         y += 6
+        bottom = rect.top + rect.height - PADDING
+        if self.show_legend:
+            bottom = self.legend(surface, rect)
+        self.drawn = []
         for text, style in lines:
-            self.text.draw(surface, text, STYLES[style], rect.left + PADDING, y)
-            y += self.text.line_height
-        self.legend(surface, rect)
+            for part in wrap(text, rect.width - 2 * PADDING, self.text.width):
+                if y + self.text.line_height > bottom:
+                    return
+                self.text.draw(surface, part, STYLES[style], rect.left + PADDING, y)
+                self.drawn.append((y, y + self.text.line_height, text))
+                y += self.text.line_height
 
-    def legend(self, surface: pygame.Surface, rect: Rect) -> None:
-        """A swatch for every colour the map uses, at the bottom of the panel."""
+    def line_at(self, y: int) -> str | None:
+        """The text of the line drawn at height ``y`` last frame (a wrapped line's whole text)."""
+        return next((text for top, bottom, text in self.drawn if top <= y < bottom), None)
+
+    def legend(self, surface: pygame.Surface, rect: Rect) -> int:
+        """A swatch for every colour the map uses, at the bottom of the panel; returns its top."""
         step = self.text.line_height
         rows = len(LEGEND) + 3
         x = rect.left + PADDING
-        y = rect.top + rect.height - PADDING - rows * step - step
+        y = top = rect.top + rect.height - PADDING - rows * step - step
         self.text.draw(surface, "Legend", palette.ACCENT, x, y)
         y += step
         for layer in Layer:
@@ -73,11 +88,27 @@ class Panel:
         pygame.draw.line(surface, palette.RACE_TRAIL, (x, y + SWATCH // 2),
                          (x + SWATCH, y + SWATCH // 2), 3)
         self.text.draw(surface, "planner's route (race)", palette.TEXT, x + SWATCH + 8, y)
+        return top
 
     @staticmethod
     def _swatch(surface: pygame.Surface, x: int, y: int, colour: palette.Colour) -> None:
         pygame.draw.rect(surface, colour, (x, y, SWATCH, SWATCH))
         pygame.draw.rect(surface, palette.DIM_TEXT, (x, y, SWATCH, SWATCH), 1)
+
+
+def wrap(text: str, width: int, measure: Callable[[str], int]) -> list[str]:
+    """``text`` broken at spaces into pieces no wider than ``width`` (a longer word stays whole)."""
+    pieces: list[str] = []
+    current = ""
+    for word in text.split(" "):
+        candidate = f"{current} {word}" if current else word
+        if current and measure(candidate) > width:
+            pieces.append(current)
+            current = word
+        else:
+            current = candidate
+    pieces.append(current)
+    return pieces
 
 
 def draw_status(surface: pygame.Surface, rect: Rect, painter: TextPainter, left: str,

@@ -30,6 +30,10 @@ class UI(Protocol):
     def prompt(self, label: str, text: str, on_submit: Callable[[str], None],
                choices: Sequence[str] = ()) -> None: ...
 
+    def panel_line_at(self, x: int, y: int) -> str | None:
+        """The text of the panel line at a screen point (None outside the panel's lines)."""
+        ...
+
 
 class Mode(ABC):
     name: ClassVar[str]
@@ -62,6 +66,10 @@ class Mode(ABC):
     def brush_at(self, cell: Cell) -> tuple[Cell, Cell] | None:
         """The lowest and highest cell a click at ``cell`` would change, for an outline."""
         return None
+
+    def highlights(self) -> list[Cell]:
+        """Cells to mark on the map (a lesson points at them)."""
+        return []
 
     @abstractmethod
     def scene(self) -> Scene: ...

@@ -1,0 +1,174 @@
+"""Lesson: a guided lesson's steps over the map, its page in the panel, answers by keys or mouse.
+
+The engine's :class:`LessonRun` holds the lesson; this controller only turns keys, clicks and
+frames into calls on it and shows its episode, highlights and page.
+"""
+
+from __future__ import annotations
+
+import pygame
+
+from game.desktop import palette
+from game.desktop.keys import ROBOT_KEYS, TARGET_KEYS, Binding, direction_of
+from game.desktop.modes.base import UI, Line, Mode
+from game.desktop.narration import CHOICE, markdown_lines
+from game.desktop.render import Scene
+from game.engine.colour_words import colour_word
+from game.engine.lessons.pace import Pace
+from game.engine.lessons.page import Keys, page
+from game.engine.lessons.run import LessonRun
+from game.engine.session import Session
+from planners.maps.grid import Cell, Grid
+
+KEYS = Keys(next="Right or PageDown", back="Left or PageUp", start="Space",
+            evade="arrows or WASD, Space waits", race="Q W E / A S D / Z X C",
+            restart="R")
+#: The map shown when the lesson's first world is absent.
+EMPTY = (12, 8)
+#: Keys that can be part of a typed number.
+NUMBER_KEYS = "0123456789.-"
+
+
+def colour_words() -> dict[str, str]:
+    """The word for every colour the map is drawn in, for the lesson's {{colour ...}}."""
+    words = {layer.name.lower(): colour_word(rgb) for layer, rgb in palette.LAYER_COLOURS.items()}
+    words["learned"] = f"shades of {colour_word(palette.HEAT_HIGH).removeprefix('dark ')}"
+    words["highlight"] = colour_word(palette.ACCENT)
+    return words
+
+
+class LessonMode(Mode):
+    name = "Lesson"
+    hint = "Right/PageDown next  Left/PageUp back  Space start  1-9 answer  click a cell"
+    bindings = (
+        Binding((pygame.K_PAGEDOWN,), "next", "PageDown or Right", "next step (or skip the run)"),
+        Binding((pygame.K_PAGEUP,), "back", "PageUp or Left", "previous step"),
+        Binding((pygame.K_RIGHT,), "next", "PageDown or Right", "next step (or skip the run)"),
+        Binding((pygame.K_LEFT,), "back", "PageUp or Left", "previous step"),
+        Binding((pygame.K_SPACE,), "start", "Space", "start a run that waits"),
+        Binding((pygame.K_RETURN, pygame.K_KP_ENTER), "enter", "Enter",
+                "answer with the number typed, or next step"),
+        Binding((pygame.K_BACKSPACE,), "erase", "Backspace", "erase the last digit typed"),
+    )
+    extra_help = (("1-9", "answer a choice"), ("Digits, Enter", "answer with a number"),
+                  ("Click a cell", "answer a 'click the cell' question"),
+                  ("Click a choice", "answer with it"))
+
+    def __init__(self, session: Session, ui: UI, run: LessonRun, present: bool = False) -> None:
+        super().__init__(session, ui)
+        self.run = run
+        self.pace = Pace(present)
+        self.typed = ""
+        self.words = colour_words()
+        self._last_scene: Scene | None = None
+
+    # -- input ------------------------------------------------------------------------------
+
+    def handle(self, event: pygame.event.Event) -> bool:
+        if event.type != pygame.KEYDOWN:
+            return self.handle_mouse(event)
+        playing = self.run.playing
+        if playing is not None:
+            return self._play_key(playing, event)
+        question = self.run.step.question if self.run.asking else None
+        if question is not None and event.unicode and event.unicode in NUMBER_KEYS:
+            if question.kind == "choice" and event.unicode.isdigit():
+                self._answer(event.unicode)
+            elif question.kind == "number":
+                self.typed += event.unicode
+            return True
+        return super().handle(event)
+
+    def _play_key(self, playing: str, event: pygame.event.Event) -> bool:
+        if event.key == pygame.K_r:
+            self.run.restart_play()
+            return True
+        if playing == "evade":
+            direction = direction_of(event, TARGET_KEYS)
+            if direction is not None or event.key == pygame.K_SPACE:
+                self.run.press(direction)
+                return True
+        else:
+            direction = direction_of(event, ROBOT_KEYS)
+            if direction is not None:
+                if not self.run.press(direction):
+                    self.ui.notify("That way is blocked")
+                return True
+        if event.key in (pygame.K_PAGEDOWN, pygame.K_PAGEUP):  # arrows are moves here
+            return super().handle(event)
+        return False
+
+    def handle_mouse(self, event: pygame.event.Event) -> bool:
+        if event.type != pygame.MOUSEBUTTONDOWN or event.button != 1:
+            return False
+        question = self.run.step.question if self.run.asking else None
+        if question is None:
+            return False
+        line = self.ui.panel_line_at(*event.pos)
+        if line is not None:
+            choice = CHOICE.match(line)
+            if question.kind == "choice" and choice is not None:
+                self._answer(choice[1])
+                return True
+            return False
+        cell = self.ui.view.cell_at(*event.pos)
+        if question.kind == "cell" and cell is not None:
+            self._answer(cell)
+            return True
+        return False
+
+    def _answer(self, given: str | Cell) -> None:
+        self.typed = ""
+        self.run.answer(given)
+
+    # -- actions ----------------------------------------------------------------------------
+
+    def action_next(self) -> None:
+        self.typed = ""
+        self.run.next()
+
+    def action_back(self) -> None:
+        self.typed = ""
+        self.run.back()
+
+    def action_start(self) -> None:
+        self.run.start()
+
+    def action_enter(self) -> None:
+        if self.typed:
+            self._answer(self.typed)
+        else:
+            self.action_next()
+
+    def action_erase(self) -> None:
+        self.typed = self.typed[:-1]
+
+    # -- the frame --------------------------------------------------------------------------
+
+    def update(self, elapsed_ms: float) -> None:
+        self.pace.tick(self.run, elapsed_ms / 1000.0)
+
+    def values_at(self, cell: Cell) -> tuple[float, float, float] | None:
+        return self.run.stepper.overlay.values_at(cell) if self.run.available else None
+
+    def highlights(self) -> list[Cell]:
+        return self.run.highlights()
+
+    def scene(self) -> Scene:
+        run = self.run
+        if not run.available:  # an absent course map: keep showing the last world we had
+            return self._last_scene or Scene(Grid.empty(*EMPTY), (0, 0), (EMPTY[0] - 1, 0))
+        episode = run.episode
+        self._last_scene = Scene(
+            episode.world.grid, episode.robot, episode.target, run.stepper.overlay,
+            episode.trail("robot"), episode.trail("target"),
+            version=(id(episode), episode.moves, episode.robot, episode.target),
+        )
+        return self._last_scene
+
+    def panel(self) -> list[Line]:
+        lines = markdown_lines(page(self.run, KEYS, self.words))
+        if self.run.asking and self.run.step.question is not None \
+                and self.run.step.question.kind == "number":
+            lines.append((f"Your answer: {self.typed}_", "title"))
+        return lines

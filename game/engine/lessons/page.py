@@ -1,0 +1,79 @@
+"""What the narration panel shows for the open step, as Markdown, for both front ends.
+
+One text for both, so the desktop game and the terminal app never tell a learner different
+things: where they are in the lesson, the narration, the question and its choices, the
+verdict on the last answer, the score table after a play step, and what to press next (the
+front end names its own keys).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from game.engine.lessons.run import LessonRun
+
+
+@dataclass(frozen=True)
+class Keys:
+    """How a front end's keys are named in the panel."""
+
+    next: str
+    back: str
+    start: str
+    evade: str
+    race: str
+    restart: str
+
+
+def page(run: LessonRun, keys: Keys, colour_word: dict[str, str] | None = None) -> str:
+    """The panel's Markdown for the step that is open."""
+    step = run.step
+    parts = [f"**{run.lesson.title}**, step {run.index + 1} of {run.count}", f"## {step.title}",
+             run.narration(colour_word)]
+    parts += _question(run)
+    if run.feedback is not None:
+        mark = "Right" if run.feedback.correct else "Not yet"
+        text = run.feedback.text.removeprefix("Right.").strip() if run.feedback.correct \
+            else run.feedback.text
+        parts.append(f"> **{mark}.** {text}".rstrip())
+    table = run.score_table()
+    if table:
+        parts.append("| | moves |\n|---|---|\n" + "\n".join(f"| {a} | {b} |" for a, b in table))
+    parts.append(f"*{_status(run, keys)}*")
+    return "\n\n".join(part for part in parts if part)
+
+
+def _question(run: LessonRun) -> list[str]:
+    question = run.step.question
+    if question is None or not run.available or not run.reached:
+        return []
+    solved = run.index in run.progress.solved
+    lines = [f"**Question.** {question.ask}"]
+    if question.kind == "choice":
+        lines.append("\n".join(f"{i}. {choice}" for i, choice in enumerate(question.choices, 1)))
+        how = "Press the number of your answer, or click it."
+    elif question.kind == "number":
+        how = "Type the number and press Enter."
+    else:
+        how = "Click the cell on the map."
+    if not solved:
+        lines.append(f"*{how}*")
+    return lines
+
+
+def _status(run: LessonRun, keys: Keys) -> str:
+    if run.failure is not None:
+        return f"This step could not run: {run.failure}. {keys.next}: go on."
+    if run.playing == "evade":
+        return f"Your move: {keys.evade}. {keys.restart}: start again."
+    if run.playing == "race":
+        return f"Your move: {keys.race}. {keys.restart}: start again."
+    if run.available and not run.started:
+        return f"{keys.start}: start. {keys.back}: back."
+    if run.running:
+        return f"Running... {keys.next}: skip to the end of this step."
+    if run.asking:
+        return f"Answer the question to go on. {keys.back}: back."
+    if run.at_last:
+        return f"The end of the lesson. {keys.back}: back."
+    return f"{keys.next}: next step. {keys.back}: back."

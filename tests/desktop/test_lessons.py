@@ -1,0 +1,114 @@
+"""Every lesson played through in the desktop game, headless, by keys and clicks as a learner
+would: each step's world loads, each run reaches its point, each quoted figure is what the
+project computes, each question is answered wrongly once (and hinted) and then rightly."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pygame
+import pytest
+
+from game.desktop.app import App
+from game.desktop.keys import ROBOT_KEYS, TARGET_KEYS
+from game.engine.lessons.format import load_lesson
+from game.engine.lessons.run import LessonRun
+from game.engine.session import Session
+from planners.maps.builtin import builtin_scenario
+from tests.desktop.helpers import FakeClock, key, mouse, type_text
+from tests.lessons.play import evade_moves, race_moves, wrong_answer
+
+LESSONS = sorted((Path(__file__).resolve().parents[2] / "lessons").glob("[0-9]*.md"))
+
+
+def key_for(table: dict[int, tuple[int, int]], direction) -> int:
+    return next(code for code, move in table.items() if move == direction)
+
+
+def give(app: App, run: LessonRun, answer) -> None:
+    """Answer the open question the way a learner does in the window."""
+    question = run.step.question
+    if question.kind == "choice":
+        number = question.choices.index(answer) + 1
+        app.handle(key(pygame.K_0 + number, unicode=str(number)))
+    elif question.kind == "number":
+        type_text(app, str(answer))
+        app.handle(key(pygame.K_RETURN))
+    else:
+        app.handle(mouse(pygame.MOUSEBUTTONDOWN, app.view.cell_centre(answer)))
+
+
+def play(app: App, run: LessonRun) -> None:
+    for _ in range(300):
+        if run.playing == "evade":
+            direction = evade_moves(run)
+            app.handle(key(pygame.K_SPACE) if direction is None
+                       else key(key_for(TARGET_KEYS, direction)))
+        elif run.playing == "race":
+            app.handle(key(key_for(ROBOT_KEYS, race_moves(run))))
+        else:
+            return
+
+
+@pytest.mark.parametrize("path", LESSONS, ids=lambda p: p.stem)
+def test_every_lesson_plays_through_in_the_window(path):
+    pygame.display.init()
+    screen = pygame.display.set_mode((1280, 800))
+    run = LessonRun(load_lesson(path))
+    app = App(Session(builtin_scenario()), screen, clock=FakeClock(), lesson=run)
+    questions = 0
+    while True:
+        app.frame(16)
+        play(app, run)
+        if run.running:
+            app.handle(key(pygame.K_PAGEDOWN))  # skip to the end of the run
+        app.frame(16)
+        if not run.available:
+            assert "skipped" in run.narration()
+        else:
+            assert run.reached, f"{path.name}, step {run.index + 1}: {run.failure}"
+            assert [str(c) for c in run.check_figures() if not c.ok] == []
+        if run.asking:
+            index, questions = run.index, questions + 1
+            give(app, run, wrong_answer(run))
+            assert run.index == index and not run.feedback.correct
+            app.frame(16)
+            give(app, run, run.right_answer())
+            assert index in run.progress.solved
+            if run.index == index:  # the last step
+                break
+            continue
+        if run.at_last:
+            break
+        before = run.index
+        app.handle(key(pygame.K_PAGEDOWN))
+        assert run.index == before + 1
+    assert questions >= 2
+
+
+def test_a_choice_is_answered_by_clicking_it():
+    pygame.display.init()
+    screen = pygame.display.set_mode((1280, 800))
+    run = LessonRun(load_lesson(LESSONS[1]))  # lesson 2, step 2 asks a choice
+    app = App(Session(builtin_scenario()), screen, clock=FakeClock(), lesson=run)
+    run.goto(1)
+    run.finish()
+    app.frame(16)
+    question = run.step.question
+    number = question.choices.index(question.answer) + 1
+    y = next(top for top, _, text in app.panel.drawn if text.startswith(f"{number}. "))
+    app.handle(mouse(pygame.MOUSEBUTTONDOWN, (app.panel_rect.left + 20, y + 2)))
+    assert 1 in run.progress.solved and run.index == 2
+
+
+def test_projector_mode_has_large_text_and_a_wide_panel():
+    pygame.display.init()
+    screen = pygame.display.set_mode((1920, 1080))
+    run = LessonRun(load_lesson(LESSONS[0]))
+    app = App(Session(builtin_scenario()), screen, clock=FakeClock(), lesson=run, present=True)
+    app.frame(16)
+    normal = App(Session(builtin_scenario()), screen, clock=FakeClock(),
+                 lesson=LessonRun(load_lesson(LESSONS[0])))
+    assert app.text.line_height > 1.5 * normal.text.line_height
+    assert app.panel_rect.width > normal.panel_rect.width
+    assert app.modes[0].pace.rate(run) < normal.modes[0].pace.rate(run)

@@ -313,7 +313,7 @@ class App:
             self.fit()
         self.renderer.draw(self.screen, self.view, scene)
         for cell in self.mode.highlights():
-            self.outline(cell, cell, width=HIGHLIGHT_WIDTH)
+            self.outline(cell, cell, palette.HIGHLIGHT, HIGHLIGHT_WIDTH)
         cell, hover_lines = self.hover(scene.grid)
         brush = self.mode.brush_at(cell) if cell is not None else None
         if brush is not None:
@@ -335,7 +335,8 @@ class App:
         if self.confirming_quit:
             draw_confirm(self.screen, self.text, "You have unsaved edits. Quit anyway?")
 
-    def outline(self, low: Cell, high: Cell, width: int = 1) -> None:
+    def outline(self, low: Cell, high: Cell, colour: palette.Colour = palette.ACCENT,
+                width: int = 1) -> None:
         """A frame around the cells from ``low`` to ``high`` (the brush under the mouse)."""
         left, top = self.view.to_screen(low[0], high[1] + 1)
         right, bottom = self.view.to_screen(high[0] + 1, low[1])
@@ -344,7 +345,7 @@ class App:
                            max(1, round(right - left)) + 2 * grow,
                            max(1, round(bottom - top)) + 2 * grow)
         self.screen.set_clip(self.map_rect.as_tuple())
-        pygame.draw.rect(self.screen, palette.ACCENT, area, width)
+        pygame.draw.rect(self.screen, colour, area, width)
         self.screen.set_clip(None)
 
     def _take_screenshot(self, path: str) -> None:

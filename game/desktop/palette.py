@@ -21,6 +21,7 @@ LAYER_COLOURS: dict[Layer, Colour] = THEME.layers
 HEAT_LEVELS = 32
 HEAT_BASE = len(Layer)  # codes from here up are free cells tinted by a learned h value
 CROSS = THEME.marks["cross"]  # the x over EXPANDED cells
+HIGHLIGHT = THEME.marks["highlight"]  # the frame round cells a lesson points at
 GRID_LINE = (222, 222, 214)
 RACE_TRAIL = (24, 150, 60)  # the planner's route beside the player's in a race
 BACKGROUND = (28, 30, 36)

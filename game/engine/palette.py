@@ -18,7 +18,7 @@ from game.engine.layers import Layer
 
 RGB = tuple[int, int, int]
 THEMES = ("light", "dark")
-MARKS = ("void", "cursor", "cross", "heat_low", "heat_high")
+MARKS = ("void", "cursor", "cross", "heat_low", "heat_high", "highlight")
 HEAT_LEVELS = 32
 
 

@@ -9,8 +9,9 @@ from pathlib import Path
 
 import pytest
 
-from game.engine.lessons.figures import MARKER
+from game.engine.lessons.figures import MARKER, colours
 from game.engine.lessons.format import load_lesson
+from game.engine.lessons.page import colour_words
 from game.engine.lessons.run import LessonRun
 from tests.lessons.play import play_step, wrong_answer
 
@@ -39,6 +40,13 @@ def test_every_figure_in_the_prose_is_marked(path):
         loose = [n for n in FIGURE.findall(_prose(lesson.intro + "\n" + step.narration))
                  if len(n) > 1]
         assert not loose, f"{path.name}, step {step.title!r}: mark {loose} as {{{{quantity = value}}}}"
+
+
+@pytest.mark.parametrize("path", LESSONS, ids=lambda p: p.stem)
+def test_every_colour_named_is_one_the_front_ends_draw(path):
+    lesson = load_lesson(path)
+    named = {c.name for step in lesson.steps for c in colours(lesson.intro + step.narration)}
+    assert named <= set(colour_words()), named - set(colour_words())
 
 
 @pytest.mark.parametrize("path", LESSONS, ids=lambda p: p.stem)

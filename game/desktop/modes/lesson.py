@@ -8,12 +8,10 @@ from __future__ import annotations
 
 import pygame
 
-from game.desktop import palette
 from game.desktop.keys import ROBOT_KEYS, TARGET_KEYS, Binding, direction_of
 from game.desktop.modes.base import UI, Line, Mode
 from game.desktop.narration import CHOICE, markdown_lines
-from game.desktop.render import Scene
-from game.engine.colour_words import colour_word
+from game.desktop.render import WindowScene
 from game.engine.lessons.pace import Pace
 from game.engine.lessons.page import Keys, page
 from game.engine.lessons.run import LessonRun
@@ -27,14 +25,6 @@ KEYS = Keys(next="Right or PageDown", back="Left or PageUp", start="Space",
 EMPTY = (12, 8)
 #: Keys that can be part of a typed number.
 NUMBER_KEYS = "0123456789.-"
-
-
-def colour_words() -> dict[str, str]:
-    """The word for every colour the map is drawn in, for the lesson's {{colour ...}}."""
-    words = {layer.name.lower(): colour_word(rgb) for layer, rgb in palette.LAYER_COLOURS.items()}
-    words["learned"] = f"shades of {colour_word(palette.HEAT_HIGH).removeprefix('dark ')}"
-    words["highlight"] = colour_word(palette.ACCENT)
-    return words
 
 
 class LessonMode(Mode):
@@ -59,8 +49,7 @@ class LessonMode(Mode):
         self.run = run
         self.pace = Pace(present)
         self.typed = ""
-        self.words = colour_words()
-        self._last_scene: Scene | None = None
+        self._last_scene: WindowScene | None = None
 
     # -- input ------------------------------------------------------------------------------
 
@@ -154,12 +143,12 @@ class LessonMode(Mode):
     def highlights(self) -> list[Cell]:
         return self.run.highlights()
 
-    def scene(self) -> Scene:
+    def scene(self) -> WindowScene:
         run = self.run
         if not run.available:  # an absent course map: keep showing the last world we had
-            return self._last_scene or Scene(Grid.empty(*EMPTY), (0, 0), (EMPTY[0] - 1, 0))
+            return self._last_scene or WindowScene(Grid.empty(*EMPTY), (0, 0), (EMPTY[0] - 1, 0))
         episode = run.episode
-        self._last_scene = Scene(
+        self._last_scene = WindowScene(
             episode.world.grid, episode.robot, episode.target, run.stepper.overlay,
             episode.trail("robot"), episode.trail("target"),
             version=(id(episode), episode.moves, episode.robot, episode.target),
@@ -167,7 +156,7 @@ class LessonMode(Mode):
         return self._last_scene
 
     def panel(self) -> list[Line]:
-        lines = markdown_lines(page(self.run, KEYS, self.words))
+        lines = markdown_lines(page(self.run, KEYS))
         if self.run.asking and self.run.step.question is not None \
                 and self.run.step.question.kind == "number":
             lines.append((f"Your answer: {self.typed}_", "title"))

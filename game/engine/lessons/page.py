@@ -11,6 +11,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 from game.engine.lessons.run import LessonRun
+from game.engine.palette import palette
 
 
 @dataclass(frozen=True)
@@ -25,11 +26,22 @@ class Keys:
     restart: str
 
 
-def page(run: LessonRun, keys: Keys, colour_word: dict[str, str] | None = None) -> str:
+def colour_words() -> dict[str, str]:
+    """What ``{{colour NAME}}`` says: the palette's word for a layer (``open``, ``outer``...),
+    for the heat map of learned h (``learned``) and for a lesson's frame (``highlight``)."""
+    project = palette()
+    words = {layer.name.lower(): look.word for layer, look in project.looks.items()}
+    heat = project.mark_words
+    words["learned"] = f"from {heat['heat_low']} (low) to {heat['heat_high']} (high)"
+    words["highlight"] = heat["highlight"]
+    return words
+
+
+def page(run: LessonRun, keys: Keys) -> str:
     """The panel's Markdown for the step that is open."""
     step = run.step
     parts = [f"**{run.lesson.title}**, step {run.index + 1} of {run.count}", f"## {step.title}",
-             run.narration(colour_word)]
+             run.narration(colour_words())]
     parts += _question(run)
     if run.feedback is not None:
         mark = "Right" if run.feedback.correct else "Not yet"

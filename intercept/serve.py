@@ -15,7 +15,8 @@ from typing import Any
 from textual_serve.server import Server
 
 from intercept import tui_command
-from intercept.options import OptionError
+from intercept.lesson_files import find_lesson
+from tui.present import PRESENT_FONT_SIZE
 
 DEFAULT_HOST = "127.0.0.1"
 DEFAULT_PORT = 8000
@@ -67,9 +68,15 @@ def build_server(args: argparse.Namespace) -> Server:
     return Server(server_command(args), host=args.host, port=args.port, title="Intercept")
 
 
+def address(args: argparse.Namespace) -> str:
+    """The page to open; in projector mode it asks textual-serve for a large font."""
+    query = f"?fontsize={PRESENT_FONT_SIZE}" if args.present else ""
+    return f"http://{args.host}:{args.port}/{query}"
+
+
 def run(args: argparse.Namespace) -> int:
-    if args.lesson is not None and not Path(args.lesson).is_file():
-        raise OptionError(f"lesson file {args.lesson} does not exist")
-    print(f"Serving Intercept on http://{args.host}:{args.port} (Ctrl+C stops)")
+    if args.lesson is not None:
+        args.lesson = str(find_lesson(args.lesson).resolve())  # each session finds it again
+    print(f"Serving Intercept on {address(args)} (Ctrl+C stops)")
     build_server(args).serve()
     return 0

@@ -1,31 +1,32 @@
-"""``intercept tui``: the terminal app on a world from the usual options."""
+"""``intercept tui``: the terminal app on a world from the usual options, or a guided lesson."""
 
 from __future__ import annotations
 
 import argparse
-from pathlib import Path
 
-from intercept.options import OptionError, add_world_arguments, scenario_from_args
+from game.engine.episode import UI_TIME_LIMIT
+from game.engine.lessons.format import load_lesson
+from game.engine.lessons.run import LessonRun
+from intercept.lesson_files import find_lesson
+from intercept.options import add_world_arguments, scenario_from_args
+from intercept.play import add_present_argument
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     add_world_arguments(parser)
-    parser.add_argument("--lesson", type=Path, metavar="FILE.md",
-                        help="Markdown shown in the narration pane (n toggles it)")
-
-
-def read_lesson(path: Path | None) -> str | None:
-    if path is None:
-        return None
-    try:
-        return path.read_text(encoding="utf-8")
-    except (OSError, UnicodeDecodeError) as error:
-        raise OptionError(f"cannot read lesson {path}: {error}") from None
+    parser.add_argument("--lesson", metavar="N|FILE",
+                        help="play the course's lesson N (lessons/NN-*.md) or a lesson file")
+    add_present_argument(parser)
 
 
 def run(args: argparse.Namespace) -> int:
+    if args.lesson is not None:
+        from tui.lesson_app import LessonApp
+
+        lesson = LessonRun(load_lesson(find_lesson(args.lesson)), time_limit=UI_TIME_LIMIT)
+        LessonApp(lesson, present=args.present).run()
+        return 0
     from tui.app import InterceptApp
 
-    app = InterceptApp(scenario_from_args(args), lesson=read_lesson(args.lesson))
-    app.run()
+    InterceptApp(scenario_from_args(args), present=args.present).run()
     return 0

@@ -9,8 +9,8 @@ from pathlib import Path
 import pytest
 
 from intercept.cli import build_parser
-from intercept.serve import build_server, server_command
-from intercept.tui_command import read_lesson
+from intercept.lesson_files import find_lesson
+from intercept.serve import address, build_server, server_command
 
 
 def test_serve_defaults_to_localhost_port_8000() -> None:
@@ -49,7 +49,18 @@ def test_server_command_is_the_tui_command() -> None:
     assert server_command(args).endswith("-m intercept tui --planner astar --epsilon 2.0")
 
 
-def test_unreadable_lesson_is_a_user_error(tmp_path: Path) -> None:
-    with pytest.raises(ValueError, match="cannot read lesson"):
-        read_lesson(tmp_path / "absent.md")
-    assert read_lesson(None) is None
+def test_a_lesson_is_found_by_its_number_or_its_file(tmp_path: Path) -> None:
+    assert find_lesson("3").name.startswith("03-")
+    lesson = tmp_path / "mine.md"
+    lesson.write_text("+++\ntitle = 'mine'\n+++\n## Step\n")
+    assert find_lesson(str(lesson)) == lesson
+    with pytest.raises(ValueError, match="no lesson 42"):
+        find_lesson("42")
+    with pytest.raises(ValueError, match="does not exist"):
+        find_lesson(str(tmp_path / "absent.md"))
+
+
+def test_serve_in_projector_mode_links_to_a_large_font() -> None:
+    args = build_parser("serve").parse_args(["--present", "--lesson", "2"])
+    assert address(args) == "http://127.0.0.1:8000/?fontsize=28"
+    assert "--present" in shlex.split(server_command(args))

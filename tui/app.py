@@ -21,13 +21,14 @@ from textual.widgets import Footer, Header, Markdown
 
 from game.engine.editor import WorldEditor
 from game.engine.episode import Episode
-from game.engine.playback import Playback
+from game.engine.playback import PRESENT_SPEED, Playback
 from game.engine.session import Session
 from planners.maps.scenario import Scenario
 from planners.targets import Steered
 from tui.grid_view import GridView
 from tui.palette_commands import InterceptCommands
 from tui.panels import Legend, SettingsPanel, StatsPanel, planner_explanation
+from tui.present import PRESENT_MAGNIFY, PRESENT_THEME
 from tui.render import TerminalScene
 from tui.screens import ConfirmQuitScreen, HelpScreen, PathScreen
 
@@ -80,11 +81,12 @@ class InterceptApp(App[None]):
     mode: reactive[str] = reactive("watch", bindings=True, init=False)
     playing: reactive[bool] = reactive(False, bindings=True, init=False)
 
-    def __init__(self, scenario: Scenario, lesson: str | None = None) -> None:
+    def __init__(self, scenario: Scenario, present: bool = False) -> None:
+        """``present``: projector mode (high contrast, cells two characters wide, slower)."""
         super().__init__()
         self.session = Session(scenario)
         self.session.planner()  # a bad planner or parameter fails here, before the app runs
-        self.lesson = lesson
+        self.present = present
         self.cursor = scenario.world.robot
         self._stroke_obstacle: bool | None = None
         self._generated = 0
@@ -108,7 +110,8 @@ class InterceptApp(App[None]):
     def _new_episode(self) -> None:
         """A fresh episode on the edited world with the current planner and policy, at the
         speed chosen so far."""
-        speed = self.playback.speed if hasattr(self, "playback") else None
+        speed = self.playback.speed if hasattr(self, "playback") else (
+            PRESENT_SPEED if self.present else None)
         policy = Steered() if self.mode == "evade" else None
         self.playback = Playback(self.session.episode(policy=policy))
         if speed is not None:
@@ -130,13 +133,14 @@ class InterceptApp(App[None]):
 
     def on_mount(self) -> None:
         self._timer = self.set_interval(1 / TICKS_PER_SECOND, self._tick, pause=True)
-        self.query_one("#narration").display = self.lesson is not None
+        self.query_one("#narration").display = False
+        if self.present:
+            self.theme = PRESENT_THEME
+            self.query_one(GridView).magnify = PRESENT_MAGNIFY
         self.query_one(GridView).focus()
         self._refresh_view()
 
     def _narration_text(self) -> str:
-        if self.lesson is not None:
-            return self.lesson
         return planner_explanation(type(self.episode.planner))
 
     # -- drawing -------------------------------------------------------------------------
@@ -326,8 +330,7 @@ class InterceptApp(App[None]):
 
     def _use_session_choice(self) -> None:
         self._new_episode()
-        if self.lesson is None:
-            self.query_one("#narration-text", Markdown).update(self._narration_text())
+        self.query_one("#narration-text", Markdown).update(self._narration_text())
         self._refresh_view()
 
     # -- editing -------------------------------------------------------------------------

@@ -36,11 +36,13 @@ class GridView(Widget, can_focus=True):
     ]
 
     class CellPressed(Message):
-        """A mouse button went down on ``cell`` (button 1 = left)."""
+        """A mouse button went down on ``cell`` (button 1 = left). A character shows two cells,
+        one above the other: ``cell`` is the upper one, ``lower`` the one below it (None when
+        the character is one cell, magnified, or the lower half is off the map)."""
 
-        def __init__(self, cell: Cell, button: int) -> None:
+        def __init__(self, cell: Cell, button: int, lower: Cell | None = None) -> None:
             super().__init__()
-            self.cell, self.button = cell, button
+            self.cell, self.button, self.lower = cell, button, lower
 
     class CellDragged(Message):
         """The mouse moved onto ``cell`` with the left button held."""
@@ -67,12 +69,13 @@ class GridView(Widget, can_focus=True):
         self._strips: list[Strip] | None = None
         self._painting = False
         self._pan_from: tuple[int, int] | None = None
+        self._magnify = 1
 
     # -- drawing ---------------------------------------------------------------------------
 
     def show(self, scene: TerminalScene) -> None:
         """Draw a new scene (follows the robot if following)."""
-        first = self.scene is None
+        first = self.scene is None or self.scene.grid.shape != scene.grid.shape  # a new map
         self.scene = scene
         if first:
             self._place(recentre=True)
@@ -99,9 +102,25 @@ class GridView(Widget, can_focus=True):
     def on_mount(self) -> None:
         self.app.theme_changed_signal.subscribe(self, lambda _theme: self._redraw())
 
+    @property
+    def magnify(self) -> int:
+        """1, or 2 to draw each cell two characters wide and one line high (projector mode)."""
+        return self._magnify
+
+    @magnify.setter
+    def magnify(self, value: int) -> None:
+        if value not in (1, 2):
+            raise ValueError(f"magnify must be 1 or 2, got {value}")
+        self._magnify = value
+        self._fit_to(self.size.width, self.size.height)
+
     def on_resize(self, event: events.Resize) -> None:
+        self._fit_to(event.size.width, event.size.height)
+
+    def _fit_to(self, width: int, height: int) -> None:
         centre = self.viewport.centre()
-        self.viewport.cols, self.viewport.rows = max(1, event.size.width), max(1, event.size.height)
+        m = self._magnify
+        self.viewport.cols, self.viewport.rows = max(1, width // m), max(1, height // m)
         if self.scene is not None and self.following:
             self._place(recentre=True)
         else:
@@ -113,7 +132,7 @@ class GridView(Widget, can_focus=True):
             return Strip.blank(self.size.width)
         if self._strips is None:
             palette = palette_for(self.app.current_theme.dark)
-            self._strips = render_scene(self.scene, self.viewport, palette)
+            self._strips = render_scene(self.scene, self.viewport, palette, self._magnify)
         return self._strips[y] if y < len(self._strips) else Strip.blank(self.size.width)
 
     # -- view actions ----------------------------------------------------------------------
@@ -155,6 +174,8 @@ class GridView(Widget, can_focus=True):
 
     def cell_at(self, x: int, y: int, upper: bool = True) -> Cell | None:
         """The map cell under widget position (x, y), or None outside the map."""
+        if self._magnify == 2:  # a character is one pixel wide, half a pixel high
+            x, y, upper = x // 2, y // 2, y % 2 == 0
         cell = self.viewport.cell_at(x, y, upper)
         if self.scene is None or not self.scene.grid.in_bounds(cell):
             return None
@@ -166,7 +187,8 @@ class GridView(Widget, can_focus=True):
             if cell is not None:
                 self._painting = True
                 self.capture_mouse()
-                self.post_message(self.CellPressed(cell, event.button))
+                lower = self.cell_at(event.x, event.y, upper=False) if self._magnify == 1 else None
+                self.post_message(self.CellPressed(cell, event.button, lower))
         else:
             self._pan_from = (event.x, event.y)
             self.capture_mouse()

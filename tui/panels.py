@@ -22,7 +22,7 @@ from game.engine.playback import Stepper
 from planners.protocol import Planner
 from planners.registry import planner_class, planner_names, planner_parameters
 from planners.targets import POLICIES
-from tui.render import paint_colour, palette_for
+from tui.render import HEAT_BASE, HEAT_LEVELS, HIGHLIGHT, paint_colour, palette_for
 
 #: Policies the picker offers; the keyboard target is evade mode (key v).
 PICKABLE_POLICIES = [name for name in POLICIES if name != "keyboard"]
@@ -171,7 +171,12 @@ def legend_text(palette: str) -> Text:
     for layer, line in reversed(project_palette().legend()):
         text.append("██", style=paint_colour(palette, layer + 1))
         text.append(f" {line}\n")
-    text.rstrip()
+    words = project_palette().mark_words
+    text.append("█", style=paint_colour(palette, HEAT_BASE))
+    text.append("█", style=paint_colour(palette, HEAT_BASE + HEAT_LEVELS - 1))
+    text.append(f" learned h, low to high ({words['heat_low']} to {words['heat_high']})\n")
+    text.append("██", style=paint_colour(palette, HIGHLIGHT))
+    text.append(f" a cell a lesson points at ({words['highlight']})")
     return text
 
 

@@ -7,6 +7,7 @@ Pixels carry a *paint* index: 0 for outside the map, ``layer + 1`` for a Layer c
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass
 from functools import lru_cache
 
@@ -15,6 +16,7 @@ from rich.segment import Segment
 from rich.style import Style
 from textual.strip import Strip
 
+from game.engine.heat import heat_levels, tint_free
 from game.engine.layers import Layer, layer_codes_window
 from game.engine.palette import Theme
 from game.engine.palette import palette as project_palette
@@ -25,10 +27,15 @@ from tui.viewport import Viewport
 HALF_BLOCK = "▀"
 VOID = 0
 CURSOR = len(Layer) + 1
+HIGHLIGHT = CURSOR + 1  # a cell a lesson points at
+HEAT_BASE = HIGHLIGHT + 1  # free cells tinted by learned h, HEAT_LEVELS paints from here
+HEAT_LEVELS = 16
 
 def _hex_colours(theme: Theme) -> dict[str, str]:
     colours = {layer.name: theme.hex(rgb) for layer, rgb in theme.layers.items()}
-    return colours | {mark: theme.hex(rgb) for mark, rgb in theme.marks.items()}
+    heat = {f"heat{i}": theme.hex(tuple(int(v) for v in rgb))
+            for i, rgb in enumerate(theme.heat(HEAT_LEVELS))}
+    return colours | {mark: theme.hex(rgb) for mark, rgb in theme.marks.items()} | heat
 
 
 #: Colours per Layer name (and mark: "void" is outside the map) for the dark and light themes,
@@ -49,6 +56,10 @@ def paint_colour(palette: str, paint: int) -> str:
         return colours["void"]
     if paint == CURSOR:
         return colours["cursor"]
+    if paint == HIGHLIGHT:
+        return colours["highlight"]
+    if paint >= HEAT_BASE:
+        return colours[f"heat{paint - HEAT_BASE}"]
     return colours[Layer(paint - 1).name]
 
 
@@ -60,9 +71,10 @@ def _segment(palette: str, upper: int, lower: int, length: int) -> Segment:
 
 @dataclass
 class TerminalScene(Scene):
-    """What to draw, plus the edit cursor."""
+    """What to draw, plus the edit cursor and the cells a lesson points at."""
 
     cursor: Cell | None = None
+    highlights: Sequence[Cell] = ()
 
 
 def view_paints(scene: TerminalScene, view: Viewport) -> np.ndarray:
@@ -79,12 +91,18 @@ def view_paints(scene: TerminalScene, view: Viewport) -> np.ndarray:
         scene.grid, scene.robot, scene.target, (x0, y0, x1, y1, z), scene.overlay,
         scene.robot_trail, scene.target_trail,
     )
+    if scene.overlay is not None and scene.overlay.learned:
+        cells, levels = heat_levels(scene.overlay.learned, HEAT_LEVELS)
+        tint_free(codes, cells, levels, (x0, y0, x1, y1, z), Layer.FREE, HEAT_BASE - 1)
     px, py = (x0 - ox) // z, (y0 - oy) // z
     paints[px : px + codes.shape[0], py : py + codes.shape[1]] = codes + 1
+    marks = [(cell, HIGHLIGHT) for cell in scene.highlights]
     if scene.cursor is not None:
-        cx, cy = (scene.cursor[0] - ox) // z, (scene.cursor[1] - oy) // z
+        marks.append((scene.cursor, CURSOR))
+    for cell, paint in marks:
+        cx, cy = (cell[0] - ox) // z, (cell[1] - oy) // z
         if 0 <= cx < view.cols and 0 <= cy < view.pixel_rows:
-            paints[cx, cy] = CURSOR
+            paints[cx, cy] = paint
     return paints
 
 
@@ -107,6 +125,11 @@ def paints_to_strips(paints: np.ndarray, palette: str) -> list[Strip]:
     return strips
 
 
-def render_scene(scene: TerminalScene, view: Viewport, palette: str = "dark") -> list[Strip]:
-    return paints_to_strips(view_paints(scene, view), palette)
+def render_scene(scene: TerminalScene, view: Viewport, palette: str = "dark",
+                 magnify: int = 1) -> list[Strip]:
+    """The scene's strips; ``magnify`` draws every pixel as a magnify x magnify square."""
+    paints = view_paints(scene, view)
+    if magnify > 1:
+        paints = np.repeat(np.repeat(paints, magnify, axis=0), magnify, axis=1)
+    return paints_to_strips(paints, palette)
 

@@ -242,15 +242,6 @@ def test_help_and_narration(app: InterceptApp) -> None:
     play(app, script)
 
 
-def test_lesson_text_is_shown(tmp_path: Path) -> None:
-    app = InterceptApp(builtin_scenario(), lesson="# Lesson one\n\nWatch OUTER grow.")
-    async def script(pilot: Pilot) -> None:
-        assert app.query_one("#narration").display
-        assert "Watch OUTER grow." in app.query_one("#narration-text").source
-
-    play(app, script)
-
-
 def test_large_map_zooms_out_and_stays_small_in_time() -> None:
     from planners.maps.grid import Grid
     from planners.maps.world import World

@@ -12,7 +12,7 @@ from game.desktop.keys import Binding, dispatch
 from game.desktop.render import WindowScene
 from game.desktop.viewport import Viewport
 from game.engine.episode import Episode
-from game.engine.playback import Playback
+from game.engine.playback import DEFAULT_SPEED, PRESENT_SPEED, Playback
 from game.engine.session import Session
 from planners.maps.grid import Cell
 
@@ -24,6 +24,7 @@ class UI(Protocol):
     """The services of the app a mode may use."""
 
     view: Viewport
+    present: bool  # projector mode: slower play
 
     def notify(self, text: str, error: bool = False) -> None: ...
 
@@ -94,7 +95,8 @@ class EpisodeMode(Mode):
     def _new_playback(self) -> Playback:
         self._setup = self.session.setup()
         self._reported = False
-        return Playback(self.new_episode())
+        return Playback(self.new_episode(),
+                        PRESENT_SPEED if self.ui.present else DEFAULT_SPEED)
 
     @property
     def episode(self) -> Episode:

@@ -37,12 +37,13 @@ def colour_words() -> dict[str, str]:
     return words
 
 
-def page(run: LessonRun, keys: Keys) -> str:
-    """The panel's Markdown for the step that is open."""
+def page(run: LessonRun, keys: Keys, choices: bool = True) -> str:
+    """The panel's Markdown for the step that is open; ``choices=False`` leaves the choices
+    out, for a front end that shows them as widgets of its own."""
     step = run.step
     parts = [f"**{run.lesson.title}**, step {run.index + 1} of {run.count}", f"## {step.title}",
              run.narration(colour_words())]
-    parts += _question(run)
+    parts += _question(run, choices)
     if run.feedback is not None:
         mark = "Right" if run.feedback.correct else "Not yet"
         text = run.feedback.text.removeprefix("Right.").strip() if run.feedback.correct \
@@ -55,14 +56,15 @@ def page(run: LessonRun, keys: Keys) -> str:
     return "\n\n".join(part for part in parts if part)
 
 
-def _question(run: LessonRun) -> list[str]:
+def _question(run: LessonRun, choices: bool) -> list[str]:
     question = run.step.question
     if question is None or not run.available or not run.reached:
         return []
     solved = run.index in run.progress.solved
     lines = [f"**Question.** {question.ask}"]
     if question.kind == "choice":
-        lines.append("\n".join(f"{i}. {choice}" for i, choice in enumerate(question.choices, 1)))
+        if choices:
+            lines.append("\n".join(f"{i}. {c}" for i, c in enumerate(question.choices, 1)))
         how = "Press the number of your answer, or click it."
     elif question.kind == "number":
         how = "Type the number and press Enter."

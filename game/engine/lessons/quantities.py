@@ -22,6 +22,8 @@ from planners.maps.scenario import Scenario
 from planners.registry import create_planner
 from planners.targets import minimax_step
 
+#: Results of headless runs and oracle searches, shared by every lesson of the process.
+HEADLESS_RESULTS: dict[tuple[Any, ...], Value] = {}
 #: Places a click question or a highlight may name: one cell each, or None when not defined.
 PLACES = ("robot", "target", "frontier", "target_next", "goal")
 #: Sets of cells a click question may name: any cell of the set is right. ``least_f`` is the
@@ -39,14 +41,16 @@ class Facts:
     """The state of a lesson at one point, and the figures read from it.
 
     ``scenario`` is the world the current episode was built from (its starts, planner and
-    policy), ``stepper`` the episode with its overlay. Headless runs are cached in ``cache``,
+    policy), ``stepper`` the episode with its overlay. Headless runs are cached in ``cache``
+    (by default one for the whole process: episodes are deterministic, so a result found once
+    holds for every lesson and front end that asks again),
     shared across the steps of a lesson, so going back and forth never runs them again.
     """
 
     scenario: Scenario
     stepper: Stepper
     make_planner: PlannerFactory = create_planner
-    cache: dict[tuple[Any, ...], Value] = field(default_factory=dict)
+    cache: dict[tuple[Any, ...], Value] = field(default_factory=lambda: HEADLESS_RESULTS)
 
     @property
     def episode(self) -> Episode:
@@ -167,8 +171,9 @@ class Facts:
         policy_params = scenario.policy_params if policy == scenario.target_policy else {}
         max_moves = int(args.pop("max_moves", scenario.max_moves))
         params.update(args)
-        key = ("catch", scenario.world, planner, repr(sorted(params.items())), policy,
-               repr(sorted(policy_params.items())), scenario.seed, max_moves)
+        key = ("catch", self.make_planner, scenario.world, planner, repr(sorted(params.items())),
+               policy, repr(sorted(policy_params.items())), scenario.clock, scenario.seed,
+               max_moves)
         if key not in self.cache:
             variant = replace(scenario, planner=planner, planner_params=params,
                               target_policy=policy, policy_params=policy_params,

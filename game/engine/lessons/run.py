@@ -83,7 +83,6 @@ class LessonRun:
         self.time_limit = time_limit
         self.progress = Progress()
         self.feedback: Verdict | None = None
-        self.cache: dict[tuple[object, ...], Value] = {}
         self.index = 0
         self.scenario: Scenario | None = None
         self.stepper: Stepper | None = None
@@ -130,7 +129,7 @@ class LessonRun:
     @property
     def facts(self) -> Facts:
         assert self.scenario is not None and self.stepper is not None
-        return Facts(self.scenario, self.stepper, self.make_planner, self.cache)
+        return Facts(self.scenario, self.stepper, self.make_planner)
 
     @property
     def episode(self) -> Episode:
@@ -439,6 +438,16 @@ class LessonRun:
             self.goto(self.index + 1)
         self.feedback = verdict
         return verdict
+
+    def accepts(self, given: str | Cell) -> bool:
+        """Whether ``given`` would be right, without counting it as an attempt."""
+        question = self.step.question
+        if not self.asking or question is None:
+            return False
+        try:
+            return answers.is_right(question, given, self.facts)
+        except ValueError:
+            return False
 
     def right_answer(self) -> str | Cell:
         """The answer the question accepts (for a teacher's reveal and for tests)."""

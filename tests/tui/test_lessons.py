@@ -1,0 +1,121 @@
+"""Every lesson played through in the terminal app, headless, by keys and clicks as a learner
+would: each step's world loads, each run reaches its point, each quoted figure is what the
+project computes, each question is answered wrongly once (and hinted) and then rightly."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+from textual.pilot import Pilot
+from tui_helpers import play
+
+from game.engine.lessons.format import load_lesson
+from game.engine.lessons.run import LessonRun
+from tests.lessons.play import evade_moves, race_moves, wrong_answer
+from tui.grid_view import GridView
+from tui.lesson_app import ARROWS, NUMPAD, LessonApp
+
+LESSONS = sorted((Path(__file__).resolve().parents[2] / "lessons").glob("[0-9]*.md"))
+SIZE = (140, 44)
+
+
+def grid_position(app: LessonApp, cell: tuple[int, int]) -> tuple[int, int]:
+    """Where to click, relative to the grid, to hit ``cell`` (the view may be magnified)."""
+    grid = app.query_one(GridView)
+    view, m = grid.viewport, grid.magnify
+    col = (cell[0] - view.origin[0]) // view.zoom
+    pixel = (cell[1] - view.origin[1]) // view.zoom
+    if m == 2:
+        return 2 * col, 2 * view.rows - 1 - pixel
+    return col, view.rows - 1 - pixel // 2
+
+
+async def give(pilot: Pilot, app: LessonApp, run: LessonRun, answer) -> None:
+    question = run.step.question
+    if question.kind == "choice":
+        await pilot.press(str(question.choices.index(answer) + 1))
+    elif question.kind == "number":
+        await pilot.press(*str(answer), "enter")
+    else:
+        await pilot.click(GridView, offset=grid_position(app, answer))
+    await pilot.pause()
+
+
+async def play_step(pilot: Pilot, run: LessonRun) -> None:
+    for _ in range(300):
+        if run.playing == "evade":
+            direction = evade_moves(run)
+            key = "space" if direction is None else next(
+                k for k, d in ARROWS.items() if d == direction)
+            await pilot.press(key)
+        elif run.playing == "race":
+            move = race_moves(run)
+            await pilot.press(next(k for k, d in NUMPAD.items() if d == move))
+        else:
+            return
+
+
+def walk(app: LessonApp, present: bool = False):
+    run = app.run
+
+    async def script(pilot: Pilot) -> None:
+        questions = 0
+        while True:
+            await play_step(pilot, run)
+            if run.running:
+                await pilot.press("pagedown")
+            await pilot.pause()
+            if run.available:
+                assert run.reached, f"step {run.index + 1}: {run.failure}"
+                assert [str(c) for c in run.check_figures() if not c.ok] == []
+            if run.asking:
+                index, questions = run.index, questions + 1
+                await give(pilot, app, run, wrong_answer(run))
+                assert run.index == index and not run.feedback.correct
+                await give(pilot, app, run, run.right_answer())
+                assert index in run.progress.solved
+                if run.index == index:
+                    break
+                continue
+            if run.at_last:
+                break
+            before = run.index
+            await pilot.press("pagedown")
+            assert run.index == before + 1
+        assert questions >= 2
+
+    return script
+
+
+@pytest.mark.parametrize("path", LESSONS, ids=lambda p: p.stem)
+def test_every_lesson_plays_through_in_the_terminal(path):
+    app = LessonApp(LessonRun(load_lesson(path)))
+    play(app, walk(app), size=SIZE)
+
+
+def test_projector_mode_magnifies_the_grid_and_still_takes_clicks():
+    app = LessonApp(LessonRun(load_lesson(LESSONS[2])), present=True)  # lesson 3 asks a click
+
+    async def script(pilot: Pilot) -> None:
+        assert app.query_one(GridView).magnify == 2 and app.theme == "textual-light"
+        await walk(app)(pilot)
+
+    play(app, script, size=SIZE)
+
+
+def test_the_page_shows_the_step_and_the_choices_to_pick():
+    app = LessonApp(LessonRun(load_lesson(LESSONS[1])))
+
+    async def script(pilot: Pilot) -> None:
+        run = app.run
+        await give(pilot, app, run, run.right_answer())  # step 1: click a cell
+        await pilot.press("pagedown")  # step 2 asks a choice once its move is played
+        await pilot.pause()
+        assert run.index == 1 and run.asking
+        page = app.query_one("#lesson-page").source
+        assert run.step.title in page and "step 2 of" in page
+        choices = app.query_one("#lesson-choices")
+        assert choices.display and choices.option_count == len(run.step.question.choices)
+
+    play(app, script, size=SIZE)

@@ -100,7 +100,7 @@ class App:
         self.view = Viewport(session.editor.shape, Rect(0, 0, *WINDOW_SIZE))
         self.lay_out()
         self.text = TextPainter(PRESENT_TEXT_SIZE if present else TEXT_SIZE)
-        self.panel = Panel(self.text, legend=not present or lesson is None)
+        self.panel = Panel(self.text, legend=not present or lesson is None, contrast=present)
         self.renderer = MapRenderer()
         self.modes: list[Mode]
         if lesson is not None:

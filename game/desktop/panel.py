@@ -16,6 +16,12 @@ from game.engine.palette import palette as project_palette
 
 PADDING = 10
 SWATCH = 12
+#: Projector mode: the panel in black with white text, the most contrast a projector shows.
+CONTRAST_BACKGROUND: palette.Colour = (0, 0, 0)
+CONTRAST_STYLES: dict[str, palette.Colour] = {
+    "title": palette.ACCENT, "text": (255, 255, 255), "dim": (215, 215, 215),
+    "warn": (255, 140, 120), "good": (150, 240, 150), "choice": palette.ACCENT,
+}
 STYLES: dict[str, palette.Colour] = {
     "title": palette.ACCENT,
     "text": palette.TEXT,
@@ -27,15 +33,17 @@ STYLES: dict[str, palette.Colour] = {
 
 
 class Panel:
-    def __init__(self, painter: TextPainter, legend: bool = True) -> None:
+    def __init__(self, painter: TextPainter, legend: bool = True, contrast: bool = False) -> None:
         self.text = painter
         self.show_legend = legend
+        self.background = CONTRAST_BACKGROUND if contrast else palette.PANEL
+        self.styles = CONTRAST_STYLES if contrast else STYLES
         #: Where each line was drawn last frame (top, bottom, text), so a click can find it.
         self.drawn: list[tuple[int, int, str]] = []
 
     def draw(self, surface: pygame.Surface, rect: Rect, tabs: Sequence[str], active: int,
              lines: Sequence[Line]) -> None:
-        surface.fill(palette.PANEL, rect.as_tuple())
+        surface.fill(self.background, rect.as_tuple())
         x, y = rect.left + PADDING, rect.top + PADDING
         for index, tab in enumerate(tabs):
             label = f"F{index + 1} {tab}"
@@ -53,7 +61,7 @@ class Panel:
             for part in wrap(text, rect.width - 2 * PADDING, self.text.width):
                 if y + self.text.line_height > bottom:
                     return
-                self.text.draw(surface, part, STYLES[style], rect.left + PADDING, y)
+                self.text.draw(surface, part, self.styles[style], rect.left + PADDING, y)
                 self.drawn.append((y, y + self.text.line_height, text))
                 y += self.text.line_height
 

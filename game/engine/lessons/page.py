@@ -32,7 +32,7 @@ def colour_words() -> dict[str, str]:
     project = palette()
     words = {layer.name.lower(): look.word for layer, look in project.looks.items()}
     heat = project.mark_words
-    words["learned"] = f"from {heat['heat_low']} (low) to {heat['heat_high']} (high)"
+    words["learned"] = f"{heat['heat_low']} (low) to {heat['heat_high']} (high)"
     words["highlight"] = heat["highlight"]
     return words
 

@@ -211,3 +211,22 @@ def test_after_a_race_the_score_table_puts_the_learner_beside_the_planner_and_th
     run.restart_play()
     assert run.episode.moves == 0 and run.playing == "race"
     assert dict(run.score_table()) == {}
+
+
+def test_a_lesson_with_an_unknown_planner_is_refused_when_it_opens(tmp_path):
+    steps = SMALL.replace('## Move on\n```step\nrun = "move 3"',
+                          '## Move on\n```step\nplanner = "nonsense"\nrun = "move 3"')
+    with pytest.raises(LessonError, match="nonsense"):
+        lesson(steps, tmp_path)
+
+
+def test_a_step_that_only_changes_an_absent_world_is_skipped_too(tmp_path):
+    steps = ('## Course\n```step\nmap = "absent.txt.gz"\nrobot = [0, 0]\ntarget = [1, 1]\n'
+             'optional = true\nrun = "end"\n```\nText.\n'
+             '## Larger n\n```step\nparams = { n = 1000 }\nrun = "end"\n```\nMore.\n'
+             '## Back home\n```step\nbuiltin = "arena"\n```\nHome.\n')
+    run = lesson(steps, tmp_path)
+    run.next()
+    assert run.index == 1 and not run.available
+    run.next()
+    assert run.index == 2 and run.available and run.episode.world.grid.width == 40

@@ -112,6 +112,11 @@ class WorldSettings:
     def empty(self) -> bool:
         return self == WorldSettings()
 
+    @property
+    def loads(self) -> bool:
+        """Whether the step loads a world of its own (not only changes the previous one)."""
+        return self.scenario is not None or self.map is not None or self.builtin is not None
+
 
 @dataclass(frozen=True)
 class Step:

@@ -12,6 +12,7 @@ saw before, and no snapshot of a step has to be kept.
 
 from __future__ import annotations
 
+from collections.abc import Iterator
 from dataclasses import dataclass, field
 
 from game.engine.episode import UI_TIME_LIMIT, Episode
@@ -23,7 +24,7 @@ from game.engine.lessons.quantities import Facts, QuantityError
 from game.engine.lessons.worlds import WorldMissing, build_scenario
 from game.engine.playback import Stepper
 from game.engine.players import HumanRobot
-from game.engine.session import PlannerFactory, build_episode, build_planner
+from game.engine.session import PlannerFactory, build_episode, build_planner, build_policy
 from planners.maps.grid import Cell
 from planners.maps.scenario import Scenario
 from planners.registry import create_planner
@@ -89,6 +90,7 @@ class LessonRun:
         self.missing: str | None = None  # why the step's world is absent
         self.started = self.reached = False
         self.failure: str | None = None  # why the run cannot reach its point
+        self._check_worlds()
         self._enter(0)
 
     # -- where we are -----------------------------------------------------------------------
@@ -217,28 +219,46 @@ class LessonRun:
         else:
             self._open_step()
 
-    def _build_world(self, index: int) -> int:
-        """Set up the world of the last step up to ``index`` that set one; returns it."""
+    def _worlds(self, last: int) -> Iterator[tuple[int, Scenario | None, str | None]]:
+        """Each step up to ``last`` that sets the world, with its scenario, or None and why
+        when its world is absent (then so is every change of it until a new world loads)."""
         scenario: Scenario | None = None
-        first = 0
-        for k in range(index + 1):
-            step = self.lesson.steps[k]
+        missing: str | None = None
+        for k, step in enumerate(self.lesson.steps[:last + 1]):
             if k > 0 and step.world.empty:
                 continue
-            first = k
+            if missing is not None and not step.world.loads:
+                yield k, None, missing
+                continue
             try:
-                scenario = build_scenario(step.world, scenario, self.lesson.base)
-                self.missing = None
+                scenario, missing = build_scenario(step.world, scenario, self.lesson.base), None
             except WorldMissing as error:
                 if not step.optional:
                     raise LessonError(f"{self.lesson.path}:{step.line}: {error}") from None
-                scenario, self.missing = None, str(error)
+                scenario, missing = None, str(error)
             except ValueError as error:
                 raise LessonError(f"{self.lesson.path}:{step.line}: {error}") from None
-        self.scenario = scenario
-        if scenario is not None:
-            self.stepper = Stepper(self._episode(scenario, self.lesson.steps[first]))
+            yield k, scenario, missing
+
+    def _build_world(self, index: int) -> int:
+        """Set up the world of the last step up to ``index`` that set one; returns it."""
+        first, self.scenario, self.missing = list(self._worlds(index))[-1]
+        if self.scenario is not None:
+            self.stepper = Stepper(self._episode(self.scenario, self.lesson.steps[first]))
         return first
+
+    def _check_worlds(self) -> None:
+        """Build every step's world, planner and policy once, so that a mistake in the lesson
+        (a missing map, an unknown planner) is reported when it opens, not half-way."""
+        for k, scenario, _ in self._worlds(self.count - 1):
+            if scenario is None:
+                continue
+            try:
+                build_planner(scenario, self.make_planner)
+                build_policy(scenario)
+            except ValueError as error:
+                line = self.lesson.steps[k].line
+                raise LessonError(f"{self.lesson.path}:{line}: {error}") from None
 
     def _episode(self, scenario: Scenario, step: Step) -> Episode:
         play = step.world.play
@@ -248,29 +268,26 @@ class LessonRun:
         return build_episode(scenario, planner=planner, policy=policy,
                              time_limit=self.time_limit)
 
-    def _open_step(self) -> None:
+    def _open_step(self, replaying: bool = False) -> None:
+        """Set the open step's run going; a replay starts at once and keeps the learner's
+        moves, a fresh visit of a play step forgets them."""
         step = self.step
-        self.started = not step.pause
+        self.started = replaying or not step.pause
         self.reached = step.run is None
         self.failure = None
-        if self.available and step.world.play is not None:
+        if not replaying and self.available and step.world.play is not None:
             self.progress.presses[self.index] = []
         self._check_reached(None)
 
     def _replay(self, index: int) -> None:
         """Run step ``index`` to its point at once (its presses again, for a play step)."""
         self.index = index
-        self._open_step_for_replay()
+        self._open_step(replaying=True)
         if self.lesson.steps[index].world.play is not None:
             for direction in self.progress.presses.get(index, []):
                 self._play_move(direction)
         else:
             self.finish()
-
-    def _open_step_for_replay(self) -> None:
-        step = self.step
-        self.started, self.reached, self.failure = True, step.run is None, None
-        self._check_reached(None)
 
     # -- running ----------------------------------------------------------------------------
 

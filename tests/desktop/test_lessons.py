@@ -59,6 +59,9 @@ def test_every_lesson_plays_through_in_the_window(path):
     questions = 0
     while True:
         app.frame(16)
+        if run.available and not run.started:
+            app.handle(key(pygame.K_SPACE))  # a run that waits for the teacher
+            assert run.started
         play(app, run)
         if run.running:
             app.handle(key(pygame.K_PAGEDOWN))  # skip to the end of the run

@@ -49,6 +49,8 @@ def play_step(run: LessonRun, press: Callable[[Cell | None], bool] | None = None
     """Reach the step's point: finish its run, or play it for the learner (``press`` is how
     the front end under test passes a move on; the runner's own by default)."""
     press = press or run.press
+    if not run.started:
+        run.start()
     for _ in range(2000):
         if run.playing is None:
             break

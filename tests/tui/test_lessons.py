@@ -62,6 +62,9 @@ def walk(app: LessonApp, present: bool = False):
     async def script(pilot: Pilot) -> None:
         questions = 0
         while True:
+            if run.available and not run.started:
+                await pilot.press("space")  # a run that waits for the teacher
+                assert run.started
             await play_step(pilot, run)
             if run.running:
                 await pilot.press("pagedown")

@@ -41,8 +41,11 @@ def page(run: LessonRun, keys: Keys, choices: bool = True) -> str:
     """The panel's Markdown for the step that is open; ``choices=False`` leaves the choices
     out, for a front end that shows them as widgets of its own."""
     step = run.step
-    parts = [f"**{run.lesson.title}**, step {run.index + 1} of {run.count}", f"## {step.title}",
-             run.narration(colour_words())]
+    asked = sum(1 for s in run.lesson.steps if s.question is not None)
+    header = f"**{run.lesson.title}**, step {run.index + 1} of {run.count}"
+    if asked:
+        header += f", questions answered {len(run.progress.solved)} of {asked}"
+    parts = [header, f"## {step.title}", run.narration(colour_words())]
     parts += _question(run, choices)
     if run.feedback is not None:
         mark = "Right" if run.feedback.correct else "Not yet"

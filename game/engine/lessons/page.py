@@ -8,6 +8,7 @@ front end names its own keys).
 
 from __future__ import annotations
 
+import re
 from dataclasses import dataclass
 
 from game.engine.lessons.run import LessonRun
@@ -51,7 +52,7 @@ def page(run: LessonRun, keys: Keys, choices: bool = True) -> str:
         mark = "Right" if run.feedback.correct else "Not yet"
         text = run.feedback.text.removeprefix("Right.").strip() if run.feedback.correct \
             else run.feedback.text
-        parts.append(f"> **{mark}.** {text}".rstrip())
+        parts.append(f"> **{mark}.** {_escaped(text)}".rstrip())
     table = run.score_table()
     if table:
         parts.append("| | moves |\n|---|---|\n" + "\n".join(f"| {a} | {b} |" for a, b in table))
@@ -64,10 +65,11 @@ def _question(run: LessonRun, choices: bool) -> list[str]:
     if question is None or not run.available or not run.reached:
         return []
     solved = run.index in run.progress.solved
-    lines = [f"**Question.** {question.ask}"]
+    lines = [f"**Question.** {_escaped(question.ask)}"]
     if question.kind == "choice":
         if choices:
-            lines.append("\n".join(f"{i}. {c}" for i, c in enumerate(question.choices, 1)))
+            lines.append("\n".join(f"{i}. {_escaped(c)}"
+                                    for i, c in enumerate(question.choices, 1)))
         how = "Press the number of your answer, or click it."
     elif question.kind == "number":
         how = "Type the number and press Enter."
@@ -76,6 +78,11 @@ def _question(run: LessonRun, choices: bool) -> list[str]:
     if not solved:
         lines.append(f"*{how}*")
     return lines
+
+
+def _escaped(text: str) -> str:
+    """Plain text from a question (a TOML string) as Markdown: "A*" must not start emphasis."""
+    return re.sub(r"([\\*_`])", r"\\\1", text)
 
 
 def _status(run: LessonRun, keys: Keys) -> str:

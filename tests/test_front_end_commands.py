@@ -64,3 +64,10 @@ def test_serve_in_projector_mode_links_to_a_large_font() -> None:
     args = build_parser("serve").parse_args(["--present", "--lesson", "2"])
     assert address(args) == "http://127.0.0.1:8000/?fontsize=28"
     assert "--present" in shlex.split(server_command(args))
+
+
+def test_lesson_check_plays_a_lesson_without_a_window(capsys) -> None:
+    from intercept.cli import main
+
+    assert main(["lesson", "2", "--check"]) == 0
+    assert "every figure as quoted" in capsys.readouterr().out

@@ -21,8 +21,9 @@ LESSONS = sorted((Path(__file__).resolve().parents[2] / "lessons").glob("[0-9]*.
 FIGURE = re.compile(r"(?<![\w.])(?<!n = )\d+(?:\.\d+)?")
 
 
-def test_there_are_eight_lessons_in_order():
-    assert [p.name[:2] for p in LESSONS] == [f"{i:02d}" for i in range(1, 9)]
+def test_the_course_has_at_least_eight_lessons_numbered_in_order():
+    assert len(LESSONS) >= 8
+    assert [p.name[:2] for p in LESSONS] == [f"{i:02d}" for i in range(1, len(LESSONS) + 1)]
 
 
 def _prose(text: str) -> str:

@@ -5,7 +5,7 @@ from pathlib import Path
 import pytest
 
 from game.engine.episode import Episode
-from game.engine.lessons.format import LessonError, parse_lesson
+from game.engine.lessons.format import LessonError, load_lesson, parse_lesson
 from game.engine.lessons.run import LessonRun
 from planners.events import OuterAdded
 from planners.registry import create_planner
@@ -230,3 +230,16 @@ def test_a_step_that_only_changes_an_absent_world_is_skipped_too(tmp_path):
     assert run.index == 1 and not run.available
     run.next()
     assert run.index == 2 and run.available and run.episode.world.grid.width == 40
+
+
+def test_checking_a_lesson_reports_each_figure_that_differs_with_its_line(tmp_path):
+    from game.engine.lessons.check import check_lesson
+
+    (tmp_path / "open.txt").write_text("\n".join(" ".join("0" * 6) for _ in range(8)))
+    text = '+++\ntitle = "test"\n+++\n' + SMALL.replace("{{moves = 3}}", "{{moves = 4}}")
+    (tmp_path / "lesson.md").write_text(text)
+    problems, notes = check_lesson(load_lesson(tmp_path / "lesson.md"))
+    assert notes == []
+    (problem,) = problems
+    assert problem.step == 3 and problem.line == text.splitlines().index("## Move on") + 1
+    assert "{{moves = 4}}: computed 3" in str(problem)

@@ -1,0 +1,55 @@
+"""Checking a lesson the way a teacher needs before class: every step played to its point,
+every quoted figure recomputed, every question's answer computable. Play steps are the
+learner's to play; they are opened (their world must load) but not played."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from game.engine.lessons.format import Lesson
+from game.engine.lessons.quantities import QuantityError
+from game.engine.lessons.run import LessonRun
+
+
+@dataclass(frozen=True)
+class Problem:
+    step: int  # 1-based, as the learner counts
+    title: str
+    line: int
+    text: str
+
+    def __str__(self) -> str:
+        return f"line {self.line}, step {self.step} ({self.title}): {self.text}"
+
+
+def check_lesson(lesson: Lesson) -> tuple[list[Problem], list[str]]:
+    """The problems found, and notes (steps skipped because their world is absent)."""
+    run = LessonRun(lesson)
+    problems: list[Problem] = []
+    notes: list[str] = []
+    for index, step in enumerate(lesson.steps):
+        run.goto(index)
+        if not run.available:
+            notes.append(f"step {index + 1} ({step.title}) skipped: {run.missing}")
+            continue
+        problems += [Problem(index + 1, step.title, step.line, text)
+                     for text in _step_problems(run)]
+    return problems, notes
+
+
+def _step_problems(run: LessonRun) -> list[str]:
+    """What is wrong with the open step, played to its point."""
+    run.start()
+    run.finish()
+    found = []
+    if run.failure is not None:
+        found.append(run.failure)
+    elif not run.reached and run.playing is None:
+        found.append("its run did not reach its point")
+    found += [f"quotes {figure}" for figure in run.check_figures() if not figure.ok]
+    if run.step.question is not None and run.reached:
+        try:
+            run.right_answer()
+        except (QuantityError, ValueError) as error:
+            found.append(f"its question has no answer here: {error}")
+    return found

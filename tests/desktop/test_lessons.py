@@ -115,3 +115,12 @@ def test_projector_mode_has_large_text_and_a_wide_panel():
     assert app.text.line_height > 1.5 * normal.text.line_height
     assert app.panel_rect.width > normal.panel_rect.width
     assert app.modes[0].pace.rate(run) < normal.modes[0].pace.rate(run)
+
+
+def test_play_in_projector_mode_plays_slower():
+    from game.engine.playback import DEFAULT_SPEED, PRESENT_SPEED
+
+    pygame.display.init()
+    screen = pygame.display.set_mode((1920, 1080))
+    app = App(Session(builtin_scenario()), screen, clock=FakeClock(), present=True)
+    assert app.modes[1].playback.speed == PRESENT_SPEED != DEFAULT_SPEED

@@ -6,19 +6,21 @@ from pathlib import Path
 
 from planners.errors import InterceptError
 
-#: The course's lessons, beside the packages in a clone of the repository.
-LESSONS = Path(__file__).resolve().parents[1] / "lessons"
+#: Where the course's lessons are looked for: beside the packages (a clone or an editable
+#: install), then in the current directory (a clone installed with ``pip install .``).
+PLACES = (Path(__file__).resolve().parents[1] / "lessons", Path("lessons"))
 
 
 def find_lesson(spec: str) -> Path:
     """``3`` is the course's third lesson (lessons/03-*.md); anything else is a file path."""
     if spec.isdigit():
-        found = sorted(LESSONS.glob(f"{int(spec):02d}-*.md"))
-        if not found:
-            numbers = sorted(p.name[:2].lstrip("0") for p in LESSONS.glob("[0-9][0-9]-*.md"))
-            raise InterceptError(f"no lesson {spec} in {LESSONS}; the course has "
-                                 f"{', '.join(numbers) or 'none'}")
-        return found[0]
+        for folder in PLACES:
+            found = sorted(folder.glob(f"{int(spec):02d}-*.md"))
+            if found:
+                return found[0]
+        where = " or ".join(str(folder) for folder in PLACES)
+        raise InterceptError(f"no lesson {spec} in {where}; run from the repository's folder "
+                             "or give the lesson's file")
     path = Path(spec)
     if not path.is_file():
         raise InterceptError(f"lesson file {path} does not exist")

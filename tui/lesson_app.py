@@ -11,7 +11,7 @@ from textual.app import App, ComposeResult
 from textual.binding import Binding
 from textual.containers import Horizontal, VerticalScroll
 from textual.timer import Timer
-from textual.widgets import Footer, Header, Input, Markdown, OptionList
+from textual.widgets import Button, Footer, Header, Input, Markdown, OptionList
 
 from game.engine.lessons.pace import Pace
 from game.engine.lessons.page import Keys, page
@@ -69,6 +69,10 @@ class LessonApp(App[None]):
                 yield OptionList(id="lesson-choices")
                 yield Input(placeholder="your answer, then Enter", id="lesson-answer",
                             restrict=r"-?[0-9]*\.?[0-9]*")
+                with Horizontal(id="lesson-buttons"):
+                    yield Button("< Back", id="lesson-back", compact=True)
+                    yield Button("Next step >", id="lesson-next", variant="primary",
+                                 compact=True)
                 yield Legend(id="legend")
         yield Footer(compact=True)
 
@@ -173,6 +177,14 @@ class LessonApp(App[None]):
     def _answer(self, given: str | Cell) -> None:
         self.run.answer(given)
         self._refresh_view()
+
+    @on(Button.Pressed, "#lesson-next")
+    def next_pressed(self) -> None:
+        self.action_next()
+
+    @on(Button.Pressed, "#lesson-back")
+    def back_pressed(self) -> None:
+        self.action_back()
 
     @on(OptionList.OptionSelected, "#lesson-choices")
     def choice_picked(self, event: OptionList.OptionSelected) -> None:

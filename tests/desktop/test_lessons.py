@@ -124,3 +124,23 @@ def test_play_in_projector_mode_plays_slower():
     screen = pygame.display.set_mode((1920, 1080))
     app = App(Session(builtin_scenario()), screen, clock=FakeClock(), present=True)
     assert app.modes[1].playback.speed == PRESENT_SPEED != DEFAULT_SPEED
+
+
+def test_next_and_back_are_also_clicked():
+    pygame.display.init()
+    screen = pygame.display.set_mode((1280, 800))
+    run = LessonRun(load_lesson(LESSONS[6]))  # lesson 7: its first step runs to the end
+    app = App(Session(builtin_scenario()), screen, clock=FakeClock(), lesson=run)
+    app.frame(16)
+
+    def click(label: str) -> None:
+        y = next(top for top, _, text in app.panel.drawn if text == label)
+        app.handle(mouse(pygame.MOUSEBUTTONDOWN, (app.panel_rect.left + 20, y + 2)))
+        app.frame(16)
+
+    click("[ Next step > ]")  # skips the run shown
+    assert run.reached and run.index == 0
+    run.answer(run.right_answer())
+    assert run.index == 1
+    click("[ < Back ]")
+    assert run.index == 0

@@ -122,3 +122,18 @@ def test_the_page_shows_the_step_and_the_choices_to_pick():
         assert choices.display and choices.option_count == len(run.step.question.choices)
 
     play(app, script, size=SIZE)
+
+
+def test_next_and_back_are_also_buttons():
+    app = LessonApp(LessonRun(load_lesson(LESSONS[6])))  # lesson 7: its first step runs
+
+    async def script(pilot: Pilot) -> None:
+        run = app.run
+        await pilot.click("#lesson-next")  # skips the run shown
+        assert run.reached and run.index == 0
+        await give(pilot, app, run, run.right_answer())
+        assert run.index == 1
+        await pilot.click("#lesson-back")
+        assert run.index == 0
+
+    play(app, script, size=SIZE)

@@ -21,6 +21,9 @@ from planners.maps.grid import Cell, Grid
 KEYS = Keys(next="Right or PageDown", back="Left or PageUp", start="Space",
             evade="arrows or WASD, Space waits", race="Q W E / A S D / Z X C",
             restart="R")
+#: The panel's last lines, which a click on them presses.
+NEXT_LABEL = "[ Next step > ]"
+BACK_LABEL = "[ < Back ]"
 #: The map shown when the lesson's first world is absent.
 EMPTY = (12, 8)
 #: Keys that can be part of a typed number.
@@ -90,10 +93,16 @@ class LessonMode(Mode):
     def handle_mouse(self, event: pygame.event.Event) -> bool:
         if event.type != pygame.MOUSEBUTTONDOWN or event.button != 1:
             return False
+        line = self.ui.panel_line_at(*event.pos)
+        if line == NEXT_LABEL:
+            self.action_next()
+            return True
+        if line == BACK_LABEL:
+            self.action_back()
+            return True
         question = self.run.step.question if self.run.asking else None
         if question is None:
             return False
-        line = self.ui.panel_line_at(*event.pos)
         if line is not None:
             choice = CHOICE.match(line)
             if question.kind == "choice" and choice is not None:
@@ -160,4 +169,4 @@ class LessonMode(Mode):
         if self.run.asking and self.run.step.question is not None \
                 and self.run.step.question.kind == "number":
             lines.append((f"Your answer: {self.typed}_", "title"))
-        return lines
+        return [*lines, ("", "text"), (NEXT_LABEL, "choice"), (BACK_LABEL, "choice")]

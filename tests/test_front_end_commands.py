@@ -71,3 +71,14 @@ def test_lesson_check_plays_a_lesson_without_a_window(capsys) -> None:
 
     assert main(["lesson", "2", "--check"]) == 0
     assert "every figure as quoted" in capsys.readouterr().out
+
+
+def test_tui_lesson_opens_the_lesson_app(monkeypatch) -> None:
+    from tui.lesson_app import LessonApp
+
+    opened = []
+    monkeypatch.setattr(LessonApp, "run", lambda self: opened.append(self))
+    args = build_parser("tui").parse_args(["--lesson", "5", "--present"])
+    assert args.handler(args) == 0
+    (app,) = opened
+    assert app.lesson.lesson.title == "Learning h stops the oscillation" and app.present

@@ -53,7 +53,7 @@ class LessonApp(App[None]):
 
     def __init__(self, run: LessonRun, present: bool = False) -> None:
         super().__init__()
-        self.run = run
+        self.lesson = run
         self.present = present
         self.pace = Pace(present)
         self._timer: Timer | None = None
@@ -81,7 +81,7 @@ class LessonApp(App[None]):
             self.theme = PRESENT_THEME
             self.query_one(GridView).magnify = PRESENT_MAGNIFY
             self.query_one("#lesson").add_class("present")
-        self.sub_title = self.run.lesson.title
+        self.sub_title = self.lesson.lesson.title
         self._timer = self.set_interval(1 / TICKS_PER_SECOND, self._tick)
         self.query_one(GridView).focus()
         self._refresh_view()
@@ -89,7 +89,7 @@ class LessonApp(App[None]):
     # -- drawing -------------------------------------------------------------------------
 
     def _scene(self) -> TerminalScene | None:
-        run = self.run
+        run = self.lesson
         if not run.available:
             return None
         episode = run.episode
@@ -101,7 +101,7 @@ class LessonApp(App[None]):
         scene = self._scene()
         if scene is not None:
             self.query_one(GridView).show(scene)
-        text = page(self.run, KEYS, choices=False)
+        text = page(self.lesson, KEYS, choices=False)
         if text != self._shown_page:  # re-laying out Markdown is slow: only when it changed
             self._shown_page = text
             self.query_one("#lesson-page", Markdown).update(text)
@@ -109,7 +109,7 @@ class LessonApp(App[None]):
 
     def _show_question(self) -> None:
         """The choices as a list to pick from, or the box to type a number in."""
-        run = self.run
+        run = self.lesson
         question = run.step.question if run.asking else None
         shown = (run.index, question is not None)
         choices = self.query_one("#lesson-choices", OptionList)
@@ -131,30 +131,30 @@ class LessonApp(App[None]):
     # -- the lesson ----------------------------------------------------------------------
 
     def _tick(self) -> None:
-        if self.pace.tick(self.run, 1 / TICKS_PER_SECOND):
+        if self.pace.tick(self.lesson, 1 / TICKS_PER_SECOND):
             self._refresh_view()
 
     def action_next(self) -> None:
-        self.run.next()
+        self.lesson.next()
         self._refresh_view()
 
     def action_back(self) -> None:
-        self.run.back()
+        self.lesson.back()
         self._refresh_view()
 
     def action_space(self) -> None:
-        if self.run.playing == "evade":
-            self.run.press(None)
+        if self.lesson.playing == "evade":
+            self.lesson.press(None)
         else:
-            self.run.start()
+            self.lesson.start()
         self._refresh_view()
 
     def action_restart_play(self) -> None:
-        self.run.restart_play()
+        self.lesson.restart_play()
         self._refresh_view()
 
     def action_digit(self, digit: str) -> None:
-        run = self.run
+        run = self.lesson
         if run.playing == "race":
             if not run.press(NUMPAD[digit]):
                 self.notify("That way is blocked", severity="warning")
@@ -168,14 +168,14 @@ class LessonApp(App[None]):
         self._refresh_view()
 
     def action_arrow(self, key: str) -> None:
-        if self.run.playing == "evade":
-            self.run.press(ARROWS[key])
+        if self.lesson.playing == "evade":
+            self.lesson.press(ARROWS[key])
             self._refresh_view()
         else:
             self.query_one(GridView).action_pan(*ARROWS[key])
 
     def _answer(self, given: str | Cell) -> None:
-        self.run.answer(given)
+        self.lesson.answer(given)
         self._refresh_view()
 
     @on(Button.Pressed, "#lesson-next")
@@ -198,15 +198,15 @@ class LessonApp(App[None]):
 
     @on(GridView.CellPressed)
     def cell_pressed(self, event: GridView.CellPressed) -> None:
-        question = self.run.step.question
-        if self.run.asking and question is not None and question.kind == "cell":
+        question = self.lesson.step.question
+        if self.lesson.asking and question is not None and question.kind == "cell":
             # A click cannot tell the two cells of a character apart: either may be meant.
             lower = event.lower
-            meant = lower if lower is not None and self.run.accepts(lower) else event.cell
+            meant = lower if lower is not None and self.lesson.accepts(lower) else event.cell
             self._answer(meant)
 
     def action_help(self) -> None:
-        lines = [f"# {self.run.lesson.title}", "", "| key | what it does |", "|---|---|"]
+        lines = [f"# {self.lesson.lesson.title}", "", "| key | what it does |", "|---|---|"]
         for binding in self.BINDINGS:
             if isinstance(binding, Binding) and binding.description:
                 keys = binding.key.replace(",", ", ")

@@ -57,7 +57,7 @@ async def play_step(pilot: Pilot, run: LessonRun) -> None:
 
 
 def walk(app: LessonApp, present: bool = False):
-    run = app.run
+    run = app.lesson
 
     async def script(pilot: Pilot) -> None:
         questions = 0
@@ -111,7 +111,7 @@ def test_the_page_shows_the_step_and_the_choices_to_pick():
     app = LessonApp(LessonRun(load_lesson(LESSONS[1])))
 
     async def script(pilot: Pilot) -> None:
-        run = app.run
+        run = app.lesson
         await give(pilot, app, run, run.right_answer())  # step 1: click a cell
         await pilot.press("pagedown")  # step 2 asks a choice once its move is played
         await pilot.pause()
@@ -128,7 +128,7 @@ def test_next_and_back_are_also_buttons():
     app = LessonApp(LessonRun(load_lesson(LESSONS[6])))  # lesson 7: its first step runs
 
     async def script(pilot: Pilot) -> None:
-        run = app.run
+        run = app.lesson
         await pilot.click("#lesson-next")  # skips the run shown
         assert run.reached and run.index == 0
         await give(pilot, app, run, run.right_answer())

@@ -59,7 +59,7 @@ class FigureCheck:
                                                                          self.value)
 
     def __str__(self) -> str:
-        found = self.error if self.error is not None else format_value(self.value)  # type: ignore[arg-type]
+        found = format_value(self.value) if self.value is not None else self.error
         return f"{{{{{self.figure.quantity} = {self.figure.quoted}}}}}: computed {found}"
 
 

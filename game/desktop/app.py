@@ -75,7 +75,11 @@ class App:
         Binding((pygame.K_UP,), "pan", "Ctrl+arrows", "pan", ctrl=True, args=(0, PAN_STEP)),
         Binding((pygame.K_DOWN,), "pan", "Ctrl+arrows", "pan", ctrl=True, args=(0, -PAN_STEP)),
         Binding((pygame.K_F5,), "screenshot", "F5", "save a PNG screenshot"),
-        Binding((pygame.K_F6,), "gif", "F6", "save a GIF of the episode"),
+        Binding((pygame.K_F6,), "gif", "Shift+F6", "GIF of the episode with its searches",
+                shift=True, args=(True,)),
+        Binding((pygame.K_F6,), "gif", "F6", "save a GIF of the episode (trails)",
+                args=(False,)),
+        Binding((pygame.K_t,), "theme", "T", "dark / light theme"),
         Binding((pygame.K_q,), "quit", "Ctrl+Q", "quit (asks if edits are unsaved)", ctrl=True),
     )
     mouse_help = (
@@ -156,8 +160,9 @@ class App:
         self.toast = (text, error, self.now + TOAST_MS * (2 if error else 1))
 
     def prompt(self, label: str, text: str, on_submit: Callable[[str], None],
-               choices: Sequence[str] = ()) -> None:
-        self.prompting = Prompt(label, text, on_submit, choices)
+               choices: Sequence[str] = (),
+               alternate: Callable[[str], None] | None = None) -> None:
+        self.prompting = Prompt(label, text, on_submit, choices, alternate)
 
     def panel_line_at(self, x: int, y: int) -> str | None:
         if not self.panel_rect.contains(x, y):
@@ -256,17 +261,22 @@ class App:
     def _screenshot_later(self, path: str) -> None:
         self._screenshot_to = path.strip()  # taken after the next frame, without the prompt
 
-    def action_gif(self) -> None:
+    def action_theme(self) -> None:
+        palette.use_theme(palette.other_theme())
+        self.notify(f"{palette.THEME.name} theme")
+
+    def action_gif(self, searches: bool) -> None:
         mode = self.mode
         if not isinstance(mode, EpisodeMode):
             self.notify("GIFs record an episode: switch to Watch, Evade or Race first")
             return
-        self.prompt("Save GIF of this episode as", "intercept-episode.gif",
-                    lambda path: self._save_gif(mode, path.strip()))
+        label = "with its searches " if searches else ""
+        self.prompt(f"Save GIF of this episode {label}as", "intercept-episode.gif",
+                    lambda path: self._save_gif(mode, path.strip(), searches))
 
-    def _save_gif(self, mode: EpisodeMode, path: str) -> None:
+    def _save_gif(self, mode: EpisodeMode, path: str, searches: bool) -> None:
         try:
-            frames = export.save_gif(mode.episode, path)
+            frames = export.save_gif(mode.episode, path, searches=searches)
         except (OSError, ValueError) as error:
             self.notify(f"cannot save {path}: {error}", error=True)
             return
@@ -335,7 +345,7 @@ class App:
         if self.confirming_quit:
             draw_confirm(self.screen, self.text, "You have unsaved edits. Quit anyway?")
 
-    def outline(self, low: Cell, high: Cell, colour: palette.Colour = palette.ACCENT,
+    def outline(self, low: Cell, high: Cell, colour: palette.Colour | None = None,
                 width: int = 1) -> None:
         """A frame around the cells from ``low`` to ``high`` (the brush under the mouse)."""
         left, top = self.view.to_screen(low[0], high[1] + 1)
@@ -345,7 +355,7 @@ class App:
                            max(1, round(right - left)) + 2 * grow,
                            max(1, round(bottom - top)) + 2 * grow)
         self.screen.set_clip(self.map_rect.as_tuple())
-        pygame.draw.rect(self.screen, colour, area, width)
+        pygame.draw.rect(self.screen, colour or palette.ACCENT, area, width)
         self.screen.set_clip(None)
 
     def _take_screenshot(self, path: str) -> None:

@@ -16,34 +16,35 @@ from game.engine.palette import palette as project_palette
 
 PADDING = 10
 SWATCH = 12
-#: Projector mode: the panel in black with white text, the most contrast a projector shows.
-CONTRAST_BACKGROUND: palette.Colour = (0, 0, 0)
-CONTRAST_STYLES: dict[str, palette.Colour] = {
-    "title": palette.ACCENT, "text": (255, 255, 255), "dim": (215, 215, 215),
-    "warn": (255, 140, 120), "good": (150, 240, 150), "choice": palette.ACCENT,
-}
-STYLES: dict[str, palette.Colour] = {
-    "title": palette.ACCENT,
-    "text": palette.TEXT,
-    "dim": palette.DIM_TEXT,
-    "warn": palette.WARNING,
-    "good": (140, 220, 140),
-    "choice": palette.ACCENT,
-}
+
+
+def style_colour(style: str, contrast: bool = False) -> palette.Colour:
+    """The colour of a panel line's style, in the current theme; with ``contrast`` (projector
+    mode) text is pure black on white, or white on black in the dark theme."""
+    if contrast and style in ("text", "dim"):
+        return (255, 255, 255) if palette.THEME.name == "dark" else (0, 0, 0)
+    return {"title": palette.ACCENT, "text": palette.TEXT, "dim": palette.DIM_TEXT,
+            "warn": palette.WARNING, "good": palette.GOOD, "choice": palette.ACCENT}[style]
+
+
+def background(contrast: bool = False) -> palette.Colour:
+    """The panel's background; the most contrast a projector shows with ``contrast``."""
+    if not contrast:
+        return palette.PANEL
+    return (0, 0, 0) if palette.THEME.name == "dark" else (255, 255, 255)
 
 
 class Panel:
     def __init__(self, painter: TextPainter, legend: bool = True, contrast: bool = False) -> None:
         self.text = painter
         self.show_legend = legend
-        self.background = CONTRAST_BACKGROUND if contrast else palette.PANEL
-        self.styles = CONTRAST_STYLES if contrast else STYLES
+        self.contrast = contrast
         #: Where each line was drawn last frame (top, bottom, text), so a click can find it.
         self.drawn: list[tuple[int, int, str]] = []
 
     def draw(self, surface: pygame.Surface, rect: Rect, tabs: Sequence[str], active: int,
              lines: Sequence[Line]) -> None:
-        surface.fill(self.background, rect.as_tuple())
+        surface.fill(background(self.contrast), rect.as_tuple())
         x, y = rect.left + PADDING, rect.top + PADDING
         for index, tab in enumerate(tabs):
             label = f"F{index + 1} {tab}"
@@ -61,7 +62,8 @@ class Panel:
             for part in wrap(text, rect.width - 2 * PADDING, self.text.width):
                 if y + self.text.line_height > bottom:
                     return
-                self.text.draw(surface, part, self.styles[style], rect.left + PADDING, y)
+                self.text.draw(surface, part, style_colour(style, self.contrast),
+                               rect.left + PADDING, y)
                 self.drawn.append((y, y + self.text.line_height, text))
                 y += self.text.line_height
 

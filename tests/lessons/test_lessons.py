@@ -9,7 +9,7 @@ from pathlib import Path
 
 import pytest
 
-from game.engine.lessons.figures import MARKER, colours
+from game.engine.lessons.figures import MARKER, Quantity, colours, figures
 from game.engine.lessons.format import load_lesson
 from game.engine.lessons.page import colour_words
 from game.engine.lessons.run import LessonRun
@@ -34,13 +34,35 @@ def _prose(text: str) -> str:
     return "\n".join(line for line in text.splitlines() if not line.startswith("#"))
 
 
+def _texts(step) -> str:
+    """Everything of a step the learner reads: narration and question."""
+    question = step.question
+    extra = [] if question is None else [question.ask, question.hint, question.explain,
+                                         *question.choices]
+    return "\n".join([step.narration, *extra])
+
+
 @pytest.mark.parametrize("path", LESSONS, ids=lambda p: p.stem)
 def test_every_figure_in_the_prose_is_marked(path):
     lesson = load_lesson(path)
     for step in lesson.steps:
-        loose = [n for n in FIGURE.findall(_prose(lesson.intro + "\n" + step.narration))
+        loose = [n for n in FIGURE.findall(_prose(lesson.intro + "\n" + _texts(step)))
                  if len(n) > 1]
         assert not loose, f"{path.name}, step {step.title!r}: mark {loose} as {{{{quantity = value}}}}"
+
+
+@pytest.mark.parametrize("path", LESSONS, ids=lambda p: p.stem)
+def test_no_step_gives_its_own_answer_away(path):
+    """The narration a learner reads before answering never quotes the number asked for, and a
+    highlight never marks the cell to click (the explanation shown after may)."""
+    for step in load_lesson(path).steps:
+        question = step.question
+        if question is None or question.kind == "choice":
+            continue
+        asked = Quantity.parse(question.answer)
+        before = step.narration + "\n" + question.ask + "\n" + question.hint
+        assert asked not in [f.quantity for f in figures(before)], (path.name, step.title)
+        assert question.answer not in step.highlight, (path.name, step.title)
 
 
 @pytest.mark.parametrize("path", LESSONS, ids=lambda p: p.stem)

@@ -280,6 +280,8 @@ def _question(table: Any) -> Question:
         raise ValueError("question needs exactly one of choices, number and cell")
     common = {"tolerance": float(table.get("tolerance", 0)), "hint": str(table.get("hint", "")),
               "explain": str(table.get("explain", ""))}
+    for text in (ask, common["hint"], common["explain"]):
+        markers(text)  # a malformed figure is reported with the step's line
     if given == ["choices"]:
         choices = tuple(str(c) for c in table["choices"])
         answer = str(table.get("answer", ""))

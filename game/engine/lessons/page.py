@@ -11,6 +11,7 @@ from __future__ import annotations
 import re
 from dataclasses import dataclass
 
+from game.engine.lessons.figures import render
 from game.engine.lessons.run import LessonRun
 from game.engine.palette import palette
 
@@ -46,13 +47,14 @@ def page(run: LessonRun, keys: Keys, choices: bool = True) -> str:
     header = f"**{run.lesson.title}**, step {run.index + 1} of {run.count}"
     if asked:
         header += f", questions answered {len(run.progress.solved)} of {asked}"
-    parts = [header, f"## {step.title}", run.narration(colour_words())]
-    parts += _question(run, choices)
+    words = colour_words()
+    parts = [header, f"## {step.title}", run.narration(words)]
+    parts += _question(run, choices, words)
     if run.feedback is not None:
         mark = "Right" if run.feedback.correct else "Not yet"
         text = run.feedback.text.removeprefix("Right.").strip() if run.feedback.correct \
             else run.feedback.text
-        parts.append(f"> **{mark}.** {_escaped(text)}".rstrip())
+        parts.append(f"> **{mark}.** {_escaped(render(text, words))}".rstrip())
     table = run.score_table()
     if table:
         parts.append("| | moves |\n|---|---|\n" + "\n".join(f"| {a} | {b} |" for a, b in table))
@@ -60,12 +62,12 @@ def page(run: LessonRun, keys: Keys, choices: bool = True) -> str:
     return "\n\n".join(part for part in parts if part)
 
 
-def _question(run: LessonRun, choices: bool) -> list[str]:
+def _question(run: LessonRun, choices: bool, words: dict[str, str]) -> list[str]:
     question = run.step.question
     if question is None or not run.available or not run.reached:
         return []
     solved = run.index in run.progress.solved
-    lines = [f"**Question.** {_escaped(question.ask)}"]
+    lines = [f"**Question.** {_escaped(render(question.ask, words))}"]
     if question.kind == "choice":
         if choices:
             lines.append("\n".join(f"{i}. {_escaped(c)}"

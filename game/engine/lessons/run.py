@@ -159,10 +159,14 @@ class LessonRun:
         return cells
 
     def check_figures(self) -> list[FigureCheck]:
-        """Every figure quoted in the step's text against what the project computes here."""
+        """Every figure quoted in the step's text (its narration, and its question's ask, hint
+        and explanation) against what the project computes here."""
         text = self.step.narration
         if self.index == 0:
             text = self.lesson.intro + "\n" + text
+        question = self.step.question
+        if question is not None:
+            text += "\n".join(("", question.ask, question.hint, question.explain))
         checks = []
         for figure in figures(text):
             try:

@@ -9,9 +9,15 @@ from pathlib import Path
 from typing import Any
 
 from game.engine.episode import UI_TIME_LIMIT
+from game.engine.guard import planner_factory
 from game.engine.scores import ScoreBook
 from game.engine.session import Session, build_planner
-from intercept.options import add_world_arguments, scenario_from_args
+from intercept.options import (
+    add_limit_arguments,
+    add_world_arguments,
+    limits_from_args,
+    scenario_from_args,
+)
 
 MODES = ("edit", "watch", "evade", "race")
 #: SDL drivers that draw nowhere. SDL falls back to "offscreen" when it finds no display; only
@@ -24,9 +30,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--mode", choices=MODES, default="watch", help="mode to open in")
     parser.add_argument("--scores", type=Path, metavar="FILE",
                         help="best-scores file (default $INTERCEPT_SCORES or the data directory)")
-    parser.add_argument("--time-limit", type=float, default=UI_TIME_LIMIT,
-                        metavar="SECONDS",
-                        help="end the episode when one planning call takes longer (%(default)s)")
+    add_limit_arguments(parser, seconds=UI_TIME_LIMIT)
     add_present_argument(parser)
 
 
@@ -37,8 +41,11 @@ def add_present_argument(parser: argparse.ArgumentParser) -> None:
 
 def run(args: argparse.Namespace) -> int:
     scenario = scenario_from_args(args)  # bad files and options are reported before a window opens
-    build_planner(scenario)  # an unknown planner or bad parameter fails here, in one line
-    session = Session(scenario, ScoreBook(args.scores), time_limit=args.time_limit)
+    limits = limits_from_args(args)
+    make_planner = planner_factory(limits)
+    build_planner(scenario, make_planner)  # a bad planner or parameter fails here, in one line
+    session = Session(scenario, ScoreBook(args.scores), make_planner=make_planner,
+                      time_limit=limits.seconds)
     return open_app(session, args.present, start_mode=MODES.index(args.mode))
 
 

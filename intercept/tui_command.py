@@ -3,23 +3,36 @@
 from __future__ import annotations
 
 import argparse
+from pathlib import Path
 
 from game.engine.episode import UI_TIME_LIMIT
 from game.engine.lessons.format import load_lesson
 from game.engine.lessons.run import LessonRun
 from intercept.lesson_files import find_lesson
-from intercept.options import add_world_arguments, scenario_from_args
+from intercept.options import (
+    OptionError,
+    add_limit_arguments,
+    add_world_arguments,
+    limits_from_args,
+    scenario_from_args,
+)
 from intercept.play import add_present_argument
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     add_world_arguments(parser)
+    add_limit_arguments(parser, seconds=UI_TIME_LIMIT)
     parser.add_argument("--lesson", metavar="N|FILE",
                         help="play the course's lesson N (lessons/NN-*.md) or a lesson file")
+    parser.add_argument("--root", type=Path, metavar="DIR",
+                        help="load and save only inside DIR, never run a scenario's code and "
+                        "show no file contents in errors (what intercept serve uses)")
     add_present_argument(parser)
 
 
 def run(args: argparse.Namespace) -> int:
+    if args.root is not None and not args.root.is_dir():
+        raise OptionError(f"--root {args.root}: not a folder")
     if args.lesson is not None:
         from tui.lesson_app import LessonApp
 
@@ -28,5 +41,6 @@ def run(args: argparse.Namespace) -> int:
         return 0
     from tui.app import InterceptApp
 
-    InterceptApp(scenario_from_args(args), present=args.present).run()
+    InterceptApp(scenario_from_args(args), limits=limits_from_args(args), root=args.root,
+                 present=args.present).run()
     return 0

@@ -72,6 +72,7 @@ def test_an_event_kind_may_be_a_class_name():
     (("{{outer = 1}}", "{{outer=1}}"), "neither"),
     (("params = { n = 6 }", "params = { n = 6"), "not valid TOML"),
     (("title = \"A tiny lesson\"", "name = 1"), "needs title"),
+    (("planner = \"limited-astar\"", "planner = \"evil.py:Planner\""), "would run code"),
 ])
 def test_mistakes_are_reported_with_the_line(change, message):
     with pytest.raises(LessonError, match=message) as raised:

@@ -10,8 +10,9 @@ import pygame
 from game.desktop.keys import Binding
 from game.desktop.modes.base import CANCEL, EpisodeMode, Line
 from game.engine.episode import Episode
+from game.engine.guard import planner_info
 from planners.maps.grid import Cell
-from planners.registry import planner_class, planner_names, planner_parameters
+from planners.registry import planner_names, planner_parameters
 
 N_FACTOR = 1.25
 
@@ -95,7 +96,7 @@ class WatchMode(EpisodeMode):
 
     def action_edit_planner(self) -> None:
         """A prompt with every registered planner (Up/Down) and its parameters as text."""
-        params = planner_parameters(planner_class(self.session.planner_name))
+        params = planner_parameters(planner_info(self.session.planner_name, self.session.limits))
         types = ", ".join(f"{p.name}: {p.kind.__name__}" for p in params) or "no parameters"
         self.ui.prompt(
             f"Planner ({types}; Enter restarts, Shift+Enter goes on from here)",

@@ -231,6 +231,9 @@ def _build_step(title: str, narration: str, line: int, settings: dict[str, Any])
         raise ValueError("give one of scenario, map and builtin")
     if world.map is not None and (world.robot is None or world.target is None):
         raise ValueError("a map needs robot = [x, y] and target = [x, y]")
+    if world.planner is not None and ".py:" in world.planner:
+        raise ValueError(f"planner = {world.planner!r} would run code from a file: a lesson "
+                         "names registered planners only (intercept planners lists them)")
     if world.play is not None and world.play not in PLAY_KINDS:
         raise ValueError(f"play must be one of {', '.join(PLAY_KINDS)}, got {world.play!r}")
     run = RunPoint.parse(str(settings["run"])) if "run" in settings else None

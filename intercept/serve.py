@@ -20,7 +20,9 @@ from textual_serve.server import Server
 from game.engine.guard import planner_factory
 from game.engine.session import build_planner
 from intercept import tui_command
+from intercept.lesson_files import find_lesson
 from intercept.options import OptionError, limits_from_args, scenario_from_args
+from tui.present import PRESENT_FONT_SIZE
 
 DEFAULT_HOST = "127.0.0.1"
 DEFAULT_PORT = 8000
@@ -87,10 +89,16 @@ def build_server(args: argparse.Namespace) -> Server:
     return Server(server_command(args), host=args.host, port=args.port, title="Intercept")
 
 
+def address(args: argparse.Namespace) -> str:
+    """The page to open; in projector mode it asks textual-serve for a large font."""
+    query = f"?fontsize={PRESENT_FONT_SIZE}" if args.present else ""
+    return f"http://{args.host}:{args.port}/{query}"
+
+
 def check(args: argparse.Namespace) -> None:
     """Everything each tab would fail on, once, before serving."""
     if args.lesson is not None:
-        tui_command.read_lesson(args.lesson)
+        args.lesson = str(find_lesson(args.lesson).resolve())  # each session finds it again
     args.root = (args.root or Path.cwd()).resolve()
     if not args.root.is_dir():
         raise OptionError(f"--root {args.root}: not a folder")
@@ -115,6 +123,6 @@ def run(args: argparse.Namespace) -> int:
     if not is_loopback(args.host):
         print(f"intercept serve: warning: --host {args.host} serves the app to anyone who can "
               f"reach this machine; they can load and save files in {args.root}", file=sys.stderr)
-    print(f"Serving Intercept on http://{args.host}:{args.port} (Ctrl+C stops)")
+    print(f"Serving Intercept on {address(args)} (Ctrl+C stops)")
     build_server(args).serve()
     return 0

@@ -1,4 +1,4 @@
-"""``intercept tui``: the terminal app on a world from the usual options."""
+"""``intercept tui``: the terminal app on a world from the usual options, or a guided lesson."""
 
 from __future__ import annotations
 
@@ -6,6 +6,9 @@ import argparse
 from pathlib import Path
 
 from game.engine.episode import UI_TIME_LIMIT
+from game.engine.lessons.format import load_lesson
+from game.engine.lessons.run import LessonRun
+from intercept.lesson_files import find_lesson
 from intercept.options import (
     OptionError,
     add_limit_arguments,
@@ -13,33 +16,31 @@ from intercept.options import (
     limits_from_args,
     scenario_from_args,
 )
+from intercept.play import add_present_argument
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     add_world_arguments(parser)
     add_limit_arguments(parser, seconds=UI_TIME_LIMIT)
-    parser.add_argument("--lesson", type=Path, metavar="FILE.md",
-                        help="Markdown shown in the narration pane (n toggles it)")
+    parser.add_argument("--lesson", metavar="N|FILE",
+                        help="play the course's lesson N (lessons/NN-*.md) or a lesson file")
     parser.add_argument("--root", type=Path, metavar="DIR",
                         help="load and save only inside DIR, never run a scenario's code and "
                         "show no file contents in errors (what intercept serve uses)")
-
-
-def read_lesson(path: Path | None) -> str | None:
-    if path is None:
-        return None
-    try:
-        return path.read_text(encoding="utf-8")
-    except (OSError, UnicodeDecodeError) as error:
-        raise OptionError(f"cannot read lesson {path}: {error}") from None
+    add_present_argument(parser)
 
 
 def run(args: argparse.Namespace) -> int:
-    from tui.app import InterceptApp
-
     if args.root is not None and not args.root.is_dir():
         raise OptionError(f"--root {args.root}: not a folder")
-    app = InterceptApp(scenario_from_args(args), lesson=read_lesson(args.lesson),
-                       limits=limits_from_args(args), root=args.root)
-    app.run()
+    if args.lesson is not None:
+        from tui.lesson_app import LessonApp
+
+        lesson = LessonRun(load_lesson(find_lesson(args.lesson)), time_limit=UI_TIME_LIMIT)
+        LessonApp(lesson, present=args.present).run()
+        return 0
+    from tui.app import InterceptApp
+
+    InterceptApp(scenario_from_args(args), limits=limits_from_args(args), root=args.root,
+                 present=args.present).run()
     return 0

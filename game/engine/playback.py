@@ -81,6 +81,13 @@ class Stepper:
         """The search of the move being planned, once started."""
         return self._search
 
+    @property
+    def all_shown(self) -> bool:
+        """Every event of the expansions taken from the search so far is shown: after
+        ``step_event`` reached into an expansion, the overlay holds it and all the children it
+        generated."""
+        return self._search is None or self._search.step_shown
+
     def planning(self) -> tuple[int, float] | None:
         """Expansions and planning seconds of the move being planned, as far as its search is
         shown (the worker may have run ahead); None when no move is being planned."""

@@ -1,0 +1,480 @@
+"""A lesson being played: which step is open, its episode, how far it has run, the answers.
+
+:class:`LessonRun` is the one state machine both front ends drive: they draw its episode
+through its :class:`Stepper` like any other, show its narration, call :meth:`advance` on their
+timer, and pass on Next, Back, answers, clicks and (in play steps) the learner's moves. It
+imports no UI library, so a test can play a whole lesson without a window.
+
+Going back (or to any step) rebuilds the episode from the last step that set the world and
+replays the runs in between: episodes are deterministic, so the learner sees exactly what they
+saw before, and no snapshot of a step has to be kept.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterator
+from dataclasses import dataclass, field
+
+from game.engine.episode import UI_TIME_LIMIT, Episode
+from game.engine.lessons import answers
+from game.engine.lessons.figures import Figure, Quantity, Value, figures, format_value, matches
+from game.engine.lessons.figures import render as render_markers
+from game.engine.lessons.format import Lesson, LessonError, Step
+from game.engine.lessons.quantities import Facts, QuantityError
+from game.engine.lessons.worlds import WorldMissing, build_scenario
+from game.engine.playback import Stepper
+from game.engine.players import HumanRobot
+from game.engine.session import PlannerFactory, build_episode, build_planner, build_policy
+from planners.maps.grid import Cell
+from planners.maps.scenario import Scenario
+from planners.registry import create_planner
+from planners.targets import Steered
+
+
+@dataclass(frozen=True)
+class Verdict:
+    """What the learner is told after an answer."""
+
+    correct: bool
+    text: str
+
+
+@dataclass(frozen=True)
+class Attempt:
+    answer: str
+    correct: bool
+
+
+@dataclass(frozen=True)
+class FigureCheck:
+    """A quoted figure beside what the project computes at that point of the lesson."""
+
+    figure: Figure
+    value: Value | None
+    error: str | None = None
+
+    @property
+    def ok(self) -> bool:
+        return self.error is None and self.value is not None and matches(self.figure.quoted,
+                                                                         self.value)
+
+    def __str__(self) -> str:
+        found = format_value(self.value) if self.value is not None else self.error
+        return f"{{{{{self.figure.quantity} = {self.figure.quoted}}}}}: computed {found}"
+
+
+@dataclass
+class Progress:
+    """What the learner has done while the lesson is open."""
+
+    attempts: dict[int, list[Attempt]] = field(default_factory=dict)
+    solved: set[int] = field(default_factory=set)
+    visited: set[int] = field(default_factory=set)
+    presses: dict[int, list[Cell | None]] = field(default_factory=dict)  # play steps' moves
+    best: dict[int, int] = field(default_factory=dict)  # play steps: the learner's best score
+
+
+class LessonRun:
+    """Plays a :class:`Lesson` step by step over the engine's own Episode and Stepper."""
+
+    def __init__(self, lesson: Lesson, make_planner: PlannerFactory = create_planner,
+                 time_limit: float | None = UI_TIME_LIMIT) -> None:
+        self.lesson = lesson
+        self.make_planner = make_planner
+        self.time_limit = time_limit
+        self.progress = Progress()
+        self.feedback: Verdict | None = None
+        self.index = 0
+        self.scenario: Scenario | None = None
+        self.stepper: Stepper | None = None
+        self.missing: str | None = None  # why the step's world is absent
+        self.started = self.reached = False
+        self.failure: str | None = None  # why the run cannot reach its point
+        self._check_worlds()
+        self._enter(0)
+
+    # -- where we are -----------------------------------------------------------------------
+
+    @property
+    def step(self) -> Step:
+        return self.lesson.steps[self.index]
+
+    @property
+    def count(self) -> int:
+        return len(self.lesson.steps)
+
+    @property
+    def at_last(self) -> bool:
+        return self.index == self.count - 1
+
+    @property
+    def available(self) -> bool:
+        """False when the step's world is absent (an optional course map): it is skipped."""
+        return self.stepper is not None
+
+    @property
+    def running(self) -> bool:
+        """The step's run has started and its point is not reached yet."""
+        return self.available and self.started and not self.reached and self.failure is None
+
+    @property
+    def asking(self) -> bool:
+        """The step's question waits for a right answer."""
+        return (self.available and self.reached and self.step.question is not None
+                and self.index not in self.progress.solved)
+
+    @property
+    def playing(self) -> str | None:
+        """"evade" or "race" while the learner plays this step's episode."""
+        return self.step.world.play if self.available and not self.reached else None
+
+    @property
+    def facts(self) -> Facts:
+        assert self.scenario is not None and self.stepper is not None
+        return Facts(self.scenario, self.stepper, self.make_planner)
+
+    @property
+    def episode(self) -> Episode:
+        assert self.stepper is not None
+        return self.stepper.episode
+
+    # -- what to show -----------------------------------------------------------------------
+
+    def narration(self, colour_word: dict[str, str] | None = None) -> str:
+        """The step's Markdown as the learner reads it (the introduction with the first)."""
+        colour_word = colour_word or {}
+        parts = [self.lesson.intro] if self.index == 0 and self.lesson.intro else []
+        parts.append(self.step.narration)
+        if self.missing is not None:
+            parts.append(f"*This step is skipped here: {self.missing}.*")
+        return render_markers("\n\n".join(parts), colour_word)
+
+    def highlights(self) -> list[Cell]:
+        """The cells the step asks the front end to mark."""
+        if not self.available:
+            return []
+        cells: list[Cell] = []
+        for item in self.step.highlight:
+            cells += [item] if isinstance(item, tuple) else list(self.facts.cells(item))
+        return cells
+
+    def check_figures(self) -> list[FigureCheck]:
+        """Every figure quoted in the step's text (its narration, and its question's ask, hint
+        and explanation) against what the project computes here."""
+        text = self.step.narration
+        if self.index == 0:
+            text = self.lesson.intro + "\n" + text
+        question = self.step.question
+        if question is not None:
+            text += "\n".join(("", question.ask, question.hint, question.explain))
+        checks = []
+        for figure in figures(text):
+            try:
+                checks.append(FigureCheck(figure, self.facts.value(figure.quantity)))
+            except (QuantityError, ValueError) as error:
+                checks.append(FigureCheck(figure, None, str(error)))
+        return checks
+
+    # -- moving through the lesson ----------------------------------------------------------
+
+    def start(self) -> None:
+        """Start a run that waits (``pause = true``)."""
+        self.started = True
+
+    def next(self) -> bool:
+        """Go on: first to the end of an unfinished run, then (once a question is answered)
+        to the next step. Returns whether anything changed."""
+        if self.running and self.step.world.play is None:
+            self.finish()
+            return True
+        if self.asking:
+            self.feedback = Verdict(False, "Answer the question first.")
+            return False
+        if self.at_last:
+            return False
+        self.goto(self.index + 1)
+        return True
+
+    def back(self) -> bool:
+        if self.index == 0:
+            return False
+        self.goto(self.index - 1, reached=True)
+        return True
+
+    def goto(self, index: int, reached: bool = False) -> None:
+        """Open step ``index``, replaying the steps before it from their world; ``reached``
+        opens it as it was at the end of its run (going back)."""
+        if not 0 <= index < self.count:
+            raise IndexError(f"the lesson has steps 1 to {self.count}")
+        self.feedback = None
+        self._enter(index, reached)
+
+    def _enter(self, index: int, reached: bool = False) -> None:
+        self.index = index
+        self.progress.visited.add(index)
+        self.scenario, self.stepper, self.missing = None, None, None
+        first = self._build_world(index)
+        if self.stepper is not None:
+            for earlier in range(first, index):
+                self._replay(earlier)
+        self.index = index
+        if reached and self.available:
+            self._replay(index)
+        else:
+            self._open_step()
+
+    def _worlds(self, last: int) -> Iterator[tuple[int, Scenario | None, str | None]]:
+        """Each step up to ``last`` that sets the world, with its scenario, or None and why
+        when its world is absent (then so is every change of it until a new world loads)."""
+        scenario: Scenario | None = None
+        missing: str | None = None
+        for k, step in enumerate(self.lesson.steps[:last + 1]):
+            if k > 0 and step.world.empty:
+                continue
+            if missing is not None and not step.world.loads:
+                yield k, None, missing
+                continue
+            try:
+                scenario, missing = build_scenario(step.world, scenario, self.lesson.base), None
+            except WorldMissing as error:
+                if not step.optional:
+                    raise LessonError(f"{self.lesson.path}:{step.line}: {error}") from None
+                scenario, missing = None, str(error)
+            except ValueError as error:
+                raise LessonError(f"{self.lesson.path}:{step.line}: {error}") from None
+            yield k, scenario, missing
+
+    def _build_world(self, index: int) -> int:
+        """Set up the world of the last step up to ``index`` that set one; returns it."""
+        first, self.scenario, self.missing = list(self._worlds(index))[-1]
+        if self.scenario is not None:
+            self.stepper = Stepper(self._episode(self.scenario, self.lesson.steps[first]))
+        return first
+
+    def _check_worlds(self) -> None:
+        """Build every step's world, planner and policy once, so that a mistake in the lesson
+        (a missing map, an unknown planner) is reported when it opens, not half-way."""
+        for k, scenario, _ in self._worlds(self.count - 1):
+            if scenario is None:
+                continue
+            try:
+                build_planner(scenario, self.make_planner)
+                build_policy(scenario)
+            except ValueError as error:
+                line = self.lesson.steps[k].line
+                raise LessonError(f"{self.lesson.path}:{line}: {error}") from None
+
+    def _episode(self, scenario: Scenario, step: Step) -> Episode:
+        play = step.world.play
+        planner = (HumanRobot() if play == "race"
+                   else build_planner(scenario, self.make_planner))
+        policy = Steered() if play == "evade" else None
+        return build_episode(scenario, planner=planner, policy=policy,
+                             time_limit=self.time_limit)
+
+    def _open_step(self, replaying: bool = False) -> None:
+        """Set the open step's run going; a replay starts at once and keeps the learner's
+        moves, a fresh visit of a play step forgets them."""
+        step = self.step
+        self.started = replaying or not step.pause
+        self.reached = step.run is None
+        self.failure = None
+        if not replaying and self.available and step.world.play is not None:
+            self.progress.presses[self.index] = []
+        self._check_reached(None)
+
+    def _replay(self, index: int) -> None:
+        """Run step ``index`` to its point at once (its presses again, for a play step)."""
+        self.index = index
+        self._open_step(replaying=True)
+        if self.lesson.steps[index].world.play is not None:
+            for direction in self.progress.presses.get(index, []):
+                self._play_move(direction)
+        else:
+            self.finish()
+
+    # -- running ----------------------------------------------------------------------------
+
+    def advance(self, budget: int = 1) -> bool:
+        """Run towards the step's point by up to ``budget`` search events (or whole moves, for
+        "move N" and "end"); returns whether anything was shown."""
+        if not self.running or self.step.world.play is not None:
+            return False
+        assert self.stepper is not None and self.step.run is not None
+        by_moves = self.step.run.kind in ("move", "end")
+        for _ in range(budget):
+            result = self.stepper.step_move() if by_moves else self.stepper.step_event()
+            self._check_reached(result)
+            if not self.running:
+                break
+        return True
+
+    def finish(self) -> None:
+        """Reach the step's point now (Next while a run is shown, and every replay)."""
+        if not self.running or self.step.world.play is not None:
+            return
+        assert self.stepper is not None and self.step.run is not None
+        point = self.step.run
+        if point.kind not in ("move", "end"):
+            while self.running:
+                self._check_reached(self.stepper.step_event())
+            return
+        episode = self.episode
+        if episode.pending is not None:
+            self._check_reached(self.stepper.step_move())
+        played = False
+        while self.running and not episode.finished and (
+                point.kind == "end" or episode.moves < point.count):
+            episode.play_round()  # unwatched: fast
+            played = True
+        if played:
+            # Show the last move's search, and learned h values in step with the planner.
+            self.stepper.back()
+            self.stepper.step_move()
+        self._check_reached(None)
+
+    def _check_reached(self, result: object) -> None:
+        """Update ``reached``/``failure`` after one event or move (``result``) of the run."""
+        point = self.step.run
+        if point is None or self.stepper is None or self.reached:
+            return
+        episode = self.episode
+        if point.kind == "next" and point.event is not None and isinstance(result, point.event):
+            self.reached = True
+        elif point.kind == "expansions":
+            self.reached = (episode.pending is not None and self.stepper.all_shown
+                            and len(self.stepper.overlay.expanded) >= point.count)
+        elif point.kind == "move":
+            self.reached = episode.moves >= point.count
+        elif point.kind == "end":
+            self.reached = episode.finished
+        if not self.reached and episode.finished:
+            assert episode.ending is not None
+            self.failure = f"the episode ended ({episode.ending.reason}) before {self._goal()}"
+
+    def _goal(self) -> str:
+        point = self.step.run
+        assert point is not None
+        if point.kind == "next":
+            assert point.event is not None
+            return f"the next {point.event.__name__} event"
+        return f"{point.count} {'expansions' if point.kind == 'expansions' else 'moves'}"
+
+    # -- the learner plays ------------------------------------------------------------------
+
+    def press(self, direction: Cell | None) -> bool:
+        """One move of the learner in a play step: the target's step (evade; None waits) or
+        the robot's (race). Returns False when the move is not allowed."""
+        if self.playing is None or self.failure is not None:
+            return False
+        if self.playing == "race" and direction is None:
+            direction = (0, 0)
+        if not self._play_move(direction):
+            return False
+        self.progress.presses[self.index].append(direction)
+        return True
+
+    def _play_move(self, direction: Cell | None) -> bool:
+        episode = self.episode
+        if episode.finished:
+            return False
+        if isinstance(episode.planner, HumanRobot):
+            assert direction is not None
+            robot = episode.robot
+            if not episode.world.grid.is_legal_robot_move(
+                    robot, (robot[0] + direction[0], robot[1] + direction[1])):
+                return False
+            episode.planner.direction = direction
+        elif isinstance(episode.policy, Steered) and direction is not None:
+            episode.policy.press(direction)
+        assert self.stepper is not None
+        self._check_reached(self.stepper.step_move())
+        self._record_score()
+        return True
+
+    def restart_play(self) -> None:
+        """Play the step again from its start (the best score so far is kept)."""
+        if self.step.world.play is not None and self.available:
+            self.goto(self.index)
+
+    def _record_score(self) -> None:
+        episode = self.episode
+        if episode.ending is None:
+            return
+        if isinstance(episode.planner, HumanRobot):  # race: fewer is better
+            if episode.ending.caught:
+                best = self.progress.best.get(self.index, episode.moves)
+                self.progress.best[self.index] = min(best, episode.moves)
+        else:  # evade: more is better
+            best = self.progress.best.get(self.index, episode.moves)
+            self.progress.best[self.index] = max(best, episode.moves)
+
+    def score_table(self) -> list[tuple[str, str]]:
+        """After a play step: the learner beside the project's own players on the same world
+        (empty while playing, and outside play)."""
+        if not self.available or self.episode.ending is None:
+            return []
+        episode, facts = self.episode, self.facts
+        play = next((self.lesson.steps[k].world.play for k in range(self.index, -1, -1)
+                     if not self.lesson.steps[k].world.empty), None)
+        ending = episode.ending
+        best = next((self.progress.best[k] for k in range(self.index, -1, -1)
+                     if k in self.progress.best), None)
+        if play == "evade":
+            caught = f"{episode.moves} moves" + ("" if ending.caught else " (never caught)")
+            rows = [("you survived", caught),
+                    ("the minimax rule survives", _moves(facts.value(Quantity("catch"))))]
+        elif play == "race":
+            rows = [("you", f"{episode.moves} moves" if ending.caught
+                     else f"not caught in {episode.moves} moves"),
+                    (self.scenario.planner if self.scenario else "planner",
+                     _moves(facts.value(Quantity("catch")))),
+                    ("optimum (oracle)", _moves(facts.value(Quantity("optimum"))))]
+        else:
+            return []
+        if best is not None:
+            rows.append(("your best in this lesson", f"{best} moves"))
+        return rows
+
+    # -- questions --------------------------------------------------------------------------
+
+    def answer(self, given: str | Cell) -> Verdict:
+        """Check an answer to the step's question: a choice (its text, number or letter), a
+        number, or a cell (clicked, or typed X,Y). Right moves on to the next step."""
+        question = self.step.question
+        if not self.asking or question is None:
+            return Verdict(False, "There is no question to answer here.")
+        try:
+            correct = answers.is_right(question, given, self.facts)
+        except ValueError as error:
+            self.feedback = Verdict(False, str(error))
+            return self.feedback
+        self.progress.attempts.setdefault(self.index, []).append(Attempt(str(given), correct))
+        if not correct:
+            self.feedback = Verdict(False, question.hint or answers.TRY_AGAIN)
+            return self.feedback
+        self.progress.solved.add(self.index)
+        verdict = Verdict(True, "Right. " + question.explain if question.explain else "Right.")
+        if not self.at_last:
+            self.goto(self.index + 1)
+        self.feedback = verdict
+        return verdict
+
+    def accepts(self, given: str | Cell) -> bool:
+        """Whether ``given`` would be right, without counting it as an attempt."""
+        question = self.step.question
+        if not self.asking or question is None:
+            return False
+        try:
+            return answers.is_right(question, given, self.facts)
+        except ValueError:
+            return False
+
+    def right_answer(self) -> str | Cell:
+        """The answer the question accepts (for a teacher's reveal and for tests)."""
+        assert self.step.question is not None
+        return answers.right_answer(self.step.question, self.facts)
+
+
+def _moves(value: Value) -> str:
+    return "never caught" if value == "never" else f"{format_value(value)} moves"

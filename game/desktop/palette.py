@@ -52,6 +52,7 @@ THEME: Theme = palette().themes["light"]
 LAYER_COLOURS: dict[Layer, Colour]
 LOOKUP: np.ndarray  # code -> RGB for every code a frame can contain
 CROSS: Colour  # the x over EXPANDED cells
+HIGHLIGHT: Colour  # the frame round the cells a lesson points at
 BACKGROUND: Colour  # around the map and under the status bar: the palette's void
 GRID_LINE: Colour
 RACE_TRAIL: Colour
@@ -79,7 +80,8 @@ def use_theme(name: str) -> None:
     theme, chrome = palette().themes[name], CHROME[name]
     globals().update(
         THEME=theme, LAYER_COLOURS=theme.layers, LOOKUP=_lookup(theme),
-        CROSS=theme.marks["cross"], BACKGROUND=theme.marks["void"],
+        CROSS=theme.marks["cross"], HIGHLIGHT=theme.marks["highlight"],
+        BACKGROUND=theme.marks["void"],
         GRID_LINE=chrome.grid_line, RACE_TRAIL=chrome.race_trail, PANEL=chrome.panel,
         TEXT=chrome.text, DIM_TEXT=chrome.dim_text, ACCENT=chrome.accent,
         WARNING=chrome.warning, GOOD=chrome.good, SHADE=chrome.shade,

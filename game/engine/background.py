@@ -147,6 +147,11 @@ class BackgroundSearch:
         return self._ended and not self._events and not self._steps
 
     @property
+    def step_shown(self) -> bool:
+        """Every event of the last expansion taken has been taken too."""
+        return not self._events
+
+    @property
     def running(self) -> bool:
         """The worker is still stepping (or stopping) the search."""
         return self._thread.is_alive()

@@ -44,8 +44,9 @@ def add_run_arguments(parser: argparse.ArgumentParser) -> None:
                       "one target move per started 2 s of planning")
     runs.add_argument("--max-moves", type=positive_int, default=MOVE_LIMIT,
                       help="move limit per episode (%(default)s)")
-    runs.add_argument("--time-budget", type=positive_float, metavar="SECONDS",
-                      help="end an episode after this much time, reported as gave up")
+    runs.add_argument("--time-budget", type=positive_float, default=600.0, metavar="SECONDS",
+                      help="end an episode after this much time, reported as gave up "
+                      "(default 600: A* on map7 takes about a minute per move)")
     runs.add_argument("--workers", type=positive_int, default=1, help="episodes run in parallel")
     runs.add_argument("--out", type=Path, metavar="DIR", help="write the results here")
     add_limit_arguments(parser)

@@ -62,6 +62,13 @@ def test_course_suite_columns(tmp_path: Path, course_maps: Path) -> None:
     assert figures == ["map0-limited-astar.png", "map4-limited-astar.png"]
 
 
+def test_map7_plays_from_its_wall_start_for_every_planner_it_can_afford(course_maps: Path) -> None:
+    scene = course_scenes(course_maps, ["map7"])[0]
+    for planner in ("greedy", "limited-astar", "rtaa", "desized"):
+        result = run_episode(EpisodeTask(scene, planner, max_moves=2, time_budget=600))
+        assert (result.moves, result.reason) == (2, "move limit of 2 reached")
+
+
 def test_course_scenes_come_from_scenes_md(course_maps: Path) -> None:
     scenes = course_scenes(course_maps)
     assert len(scenes) == 11
@@ -77,6 +84,23 @@ def test_sweep_writes_csv_and_png(tmp_path: Path) -> None:
         ("random0", "5"), ("random0", "50"), ("random1", "5"), ("random1", "50"),
     ]
     assert (tmp_path / "sweep-n.png").read_bytes().startswith(b"\x89PNG")
+
+
+def test_sweep_compares_planners_with_other_parameters_held(tmp_path: Path) -> None:
+    assert main(["sweep", *RANDOM, "--scenes", "random0", "--planner", "desized",
+                 "--param", "m", "--values", "2,3", "--set", "inner=rtaa",
+                 "--set", "blocked=passable", "--out", str(tmp_path)]) == 0
+    with open(tmp_path / "sweep-m.csv", encoding="utf-8", newline="") as handle:
+        rows = list(csv.DictReader(handle))
+    assert [(r["planner"], r["fixed"], r["value"]) for r in rows] == [
+        ("desized", "inner=rtaa blocked=passable", "2"),
+        ("desized", "inner=rtaa blocked=passable", "3"),
+    ]
+    assert main(["sweep", *RANDOM, "--planner", "limited-astar,rtaa", "--values", "5",
+                 "--out", str(tmp_path)]) == 0
+    with open(tmp_path / "sweep-n.csv", encoding="utf-8", newline="") as handle:
+        assert [r["planner"] for r in csv.DictReader(handle)] == [
+            "limited-astar", "rtaa", "limited-astar", "rtaa"]
 
 
 def test_random_scenes_are_seeded_and_connected() -> None:
@@ -115,8 +139,9 @@ def test_bad_options_are_one_line_errors(capsys: pytest.CaptureFixture[str]) -> 
 
 def test_an_unplayable_scene_is_a_row_not_a_crash() -> None:
     blocked = np.zeros((5, 5), dtype=bool)
-    blocked[0, 0] = True
+    blocked[4, 4] = True
     scene = BenchScene("walled", (0, 0), (4, 4), blocked=blocked)
     result = run_episode(EpisodeTask(scene, "greedy"))
     assert not result.caught and result.moves == 0
-    assert result.reason == "scene not playable: robot start (0, 0) is on an obstacle"
+    assert result.reason == ("scene not playable: target start (4, 4) is on an obstacle "
+                             "(only the robot may start on one)")

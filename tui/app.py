@@ -145,6 +145,8 @@ class InterceptApp(App[None]):
             self.query_one(GridView).magnify = PRESENT_MAGNIFY
         self.query_one(GridView).focus()
         self._refresh_view()
+        for notice in self.scenario.world.notices:
+            self.notify(notice, title="Intercept")
 
     def _narration_text(self) -> str:
         # By name: a plug-in's planner object is a proxy to its worker process.
@@ -479,7 +481,7 @@ class InterceptApp(App[None]):
         self.cursor = self.editor.robot
         self._use_session_choice()
         self._show_settings()
-        self.notify(f"Loaded {Path(path).name}")
+        self.notify("; ".join((f"Loaded {Path(path).name}", *self.scenario.world.notices)))
 
     def _ask_to_run(self, path: str, refused: CodeNotAllowed) -> None:
         """A scenario that names planner code: ask the user (never a browser's visitor)."""

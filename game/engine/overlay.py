@@ -8,13 +8,18 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
+import numpy as np
+
 from game.engine.cell_sets import CellSet
 from planners.events import (
+    CoarseMap,
+    CoarsePath,
     Event,
     FrontierChosen,
     HeuristicUpdated,
     NodeExpanded,
     NodeOpened,
+    OpenFull,
     OuterAdded,
     PathPlanned,
     SearchStarted,
@@ -35,6 +40,13 @@ class SearchOverlay:
     h: dict[Cell, float] = field(default_factory=dict)
     learned: dict[Cell, float] = field(default_factory=dict)
     goal: Cell | None = None
+    #: Expansions done when the paper's OPEN became full (None: not full, or no such cap).
+    full_after: int | None = None
+    #: The de-sized planner's small map (one cell per ``coarse_block`` x ``coarse_block``
+    #: cells) and its path there, in small-map cells.
+    coarse_block: int = 0
+    coarse_blocked: np.ndarray | None = None
+    coarse_path: tuple[Cell, ...] = ()
 
     def clear_search(self) -> None:
         """Forget the search but keep learned h values (they persist across moves)."""
@@ -46,6 +58,8 @@ class SearchOverlay:
         self.frontier = None
         self.path = ()
         self.goal = None
+        self.full_after = None
+        self.coarse_block, self.coarse_blocked, self.coarse_path = 0, None, ()
 
     def clear(self) -> None:
         self.clear_search()
@@ -66,12 +80,18 @@ class SearchOverlay:
             case OuterAdded(cell=cell, g=g, f=f):
                 self.outer.add(cell)
                 self.g[cell], self.h[cell] = g, f - g
+            case OpenFull(expanded=expanded):
+                self.full_after = expanded
             case FrontierChosen(cell=cell):
                 self.frontier = cell
             case PathPlanned(cells=cells):
                 self.path = cells
             case HeuristicUpdated(cell=cell, h=h):
                 self.learned[cell] = h
+            case CoarseMap(block=block, blocked=blocked):
+                self.coarse_block, self.coarse_blocked = block, blocked
+            case CoarsePath(cells=cells):
+                self.coarse_path = cells
 
     def sizes(self) -> dict[str, int]:
         return {"open": len(self.open), "expanded": len(self.expanded), "outer": len(self.outer)}

@@ -50,7 +50,7 @@ ask = "How many cells did it expand?"
 number = "expanded"
 hint = "Count the expanded cells."
 ```
-It expanded {{expanded = 6}} cells and put {{outer = 6}} into OUTER.
+It expanded {{expanded = 9}} cells and put {{outer = 9}} into OUTER.
 
 ## Move on
 ```step

@@ -10,8 +10,7 @@ process's whole peak resident set, the map included. "first" is the first call, 
 95th percentile of the later calls.
 
 map7's listed robot start (0, 0) is on the map's border wall, which the course allows (only the
-cells a move lands on are checked). The episode is built with that start, bypassing the World
-check that still rejects it; --robot-start 1,1 starts from a free cell instead.
+cells a move lands on are checked); --robot-start 1,1 starts from a free cell instead.
 """
 
 from __future__ import annotations
@@ -49,15 +48,7 @@ def _world(scene, robot_start: tuple[int, int] | None):
     from planners.maps.grid import Grid
     from planners.maps.world import World
 
-    grid = Grid(read_map(scene.map_path))
-    robot = robot_start or scene.robot
-    if grid.is_free(robot):
-        return World(grid, robot, scene.target)
-    # The course allows a start on a wall; World does not (yet): build it without the check.
-    world = object.__new__(World)
-    for name, value in (("grid", grid), ("robot", robot), ("target", scene.target)):
-        object.__setattr__(world, name, value)
-    return world
+    return World(Grid(read_map(scene.map_path)), robot_start or scene.robot, scene.target)
 
 
 def measure(args: tuple) -> Measured:

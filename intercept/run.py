@@ -8,20 +8,28 @@ import sys
 from dataclasses import replace
 from pathlib import Path
 
+from game.engine.guard import planner_factory
 from game.engine.session import build_episode
 from game.engine.stats import EpisodeStats
-from intercept.options import add_world_arguments, scenario_from_args
+from intercept.options import (
+    add_limit_arguments,
+    add_world_arguments,
+    limits_from_args,
+    positive_int,
+    scenario_from_args,
+)
 from intercept.progress import episode_progress
 from planners.course_rules import MOVE_LIMIT
-from planners.registry import warm_up
+from planners.registry import is_builtin, warm_up
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     add_world_arguments(parser, require_world=True)
+    add_limit_arguments(parser)
     parser.add_argument("--clock", choices=("logical", "realtime"),
                         help="logical: one target move per robot move (default); realtime: the "
                         "course's clock, one target move per started 2 s of planning")
-    parser.add_argument("--max-moves", type=int,
+    parser.add_argument("--max-moves", type=positive_int,
                         help=f"give up after this many moves ({MOVE_LIMIT})")
     parser.add_argument("--plot", type=Path, metavar="OUT.png",
                         help="write the final map and both trails as a PNG")
@@ -34,8 +42,11 @@ def run(args: argparse.Namespace) -> int:
         scenario = replace(scenario, clock=args.clock)
     if args.max_moves is not None:
         scenario = replace(scenario, max_moves=args.max_moves)
-    warm_up(scenario.planner, **scenario.planner_params)  # not timed as the first move
-    episode = build_episode(scenario, rewindable=False)
+    limits = limits_from_args(args)
+    if is_builtin(scenario.planner):
+        warm_up(scenario.planner, **scenario.planner_params)  # not timed as the first move
+    episode = build_episode(scenario, rewindable=False, time_limit=limits.seconds,
+                            make_planner=planner_factory(limits))
     with episode_progress(episode, enabled=not args.json and sys.stderr.isatty()) as on_round:
         episode.run(on_round)
     stats = EpisodeStats.of(episode)

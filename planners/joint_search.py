@@ -101,6 +101,7 @@ class JointSearch:
         self.bounds = [0, 1]  # level k is states[bounds[k]:bounds[k + 1]]
         self.index = 0  # next state to expand
         self.status = SEARCHING
+        self.out_of_memory = False  # why it GAVE_UP, if not at max_states
         self._catch: tuple[int, int] | None = None  # (state index, robot cell) of the catch
         if preferred is not None:
             self._expand_root(preferred)
@@ -189,7 +190,11 @@ class JointSearch:
                     return
                 if limit is not None and self.count + k.MAX_SUCCESSORS > limit:
                     return
-                self._grow()
+                try:
+                    self._grow()
+                except MemoryError:
+                    self.status, self.out_of_memory = GAVE_UP, True
+                    return
                 continue
             self.bounds.append(self.count)
             if self.count == self.bounds[-2]:

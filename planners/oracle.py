@@ -10,6 +10,8 @@ time limit says so and keeps a proven lower bound, never a guess.
 from __future__ import annotations
 
 import math
+import os
+import resource
 import time
 from collections.abc import Generator
 from dataclasses import dataclass, field
@@ -22,6 +24,11 @@ from planners.protocol import Planner, SearchSteps, immediate
 
 __all__ = ["GAVE_UP", "OPTIMAL", "UNCATCHABLE", "Oracle", "OracleError", "OracleResult", "solve",
            "solve_steps", "warm_up"]
+
+#: Peak bytes per visited state: two int32 cells, the int64 hash table at half load, and the
+#: copies made while an array doubles (map7 measured 44).
+BYTES_PER_STATE = 50
+
 
 class OracleError(InterceptError):
     """The oracle cannot give a move: it gave up, or the target cannot be caught."""
@@ -49,6 +56,28 @@ class OracleResult:
         return self.lower_bound if self.status == OPTIMAL else None
 
 
+def memory_state_limit() -> int:
+    """As many states as fit in half the memory available now (and under this process's
+    address-space limit), so a search without ``max_states`` gives up with its bounds instead
+    of dying of MemoryError."""
+    available = _available_bytes()
+    soft, _ = resource.getrlimit(resource.RLIMIT_AS)
+    if soft != resource.RLIM_INFINITY:
+        available = min(available, soft)
+    return max(1, available // 2 // BYTES_PER_STATE)
+
+
+def _available_bytes() -> int:
+    try:
+        with open("/proc/meminfo", encoding="ascii") as meminfo:
+            for line in meminfo:
+                if line.startswith("MemAvailable:"):
+                    return int(line.split()[1]) * 1024
+    except OSError:
+        pass
+    return os.sysconf("SC_AVPHYS_PAGES") * os.sysconf("SC_PAGE_SIZE")
+
+
 def solve_steps(
     grid: Grid,
     robot: Cell,
@@ -56,10 +85,19 @@ def solve_steps(
     max_states: int | None = None,
     max_seconds: float | None = None,
 ) -> Generator[int, None, OracleResult]:
-    """The search as a generator: yields the depth after each BFS level, returns the result."""
-    for who, cell in (("robot", robot), ("target", target)):
-        if not grid.is_free(cell):
-            raise OracleError(f"{who} cell {cell} is not a free cell of the map")
+    """The search as a generator: yields the depth after each BFS level, returns the result.
+
+    ``max_states`` is capped by :func:`memory_state_limit`; reaching either limit, or running
+    out of memory anyway, gives up with the proven lower bound.
+    """
+    memory_limit = memory_state_limit()
+    why = ""
+    if max_states is None or max_states > memory_limit:
+        max_states, why = memory_limit, " (as many as fit in half the available memory)"
+    if not grid.in_bounds(robot):
+        raise OracleError(f"robot cell {robot} is outside the map")
+    if not grid.is_free(target):  # the robot may start on a wall (map7); its moves are checked
+        raise OracleError(f"target cell {target} is not a free cell of the map")
     try:
         search = JointSearch(grid, robot, target, "minimax", max_states)
     except ValueError as error:
@@ -80,8 +118,9 @@ def solve_steps(
             return OracleResult(UNCATCHABLE, search.lower_bound, None, search.count, seconds,
                                 reason)
         if search.status == GAVE_UP:
-            return OracleResult(GAVE_UP, search.lower_bound, None, search.count, seconds,
-                                f"state limit of {max_states} reached")
+            reason = (f"out of memory at {search.count} states" if search.out_of_memory
+                      else f"state limit of {max_states} reached{why}")
+            return OracleResult(GAVE_UP, search.lower_bound, None, search.count, seconds, reason)
         yield search.depth
         if max_seconds is not None and seconds > max_seconds:
             return OracleResult(GAVE_UP, search.lower_bound, None, search.count, seconds,

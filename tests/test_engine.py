@@ -51,7 +51,7 @@ def test_the_target_sees_the_robot_before_its_move():
     assert seen == [(0, 0), (1, 0)]
 
 
-@pytest.mark.parametrize(("move", "why"), [((2, 0), "illegal"), ((-1, 0), "illegal"), ("up", "illegal")])
+@pytest.mark.parametrize(("move", "why"), [((2, 0), "illegal"), ((-1, 0), "illegal"), ("up", "answered 'up', not a cell")])
 def test_an_illegal_move_ends_the_episode_with_its_reason(move, why):
     episode = Episode(world(), Scripted_Robot([move]), Stationary())
     ending = episode.run()
@@ -136,6 +136,9 @@ def test_world_rejects_bad_starts():
         World(grid, (5, 0), (1, 1))
     with pytest.raises(WorldError, match=r"target start \(0, 1\) is on an obstacle"):
         World(grid, (0, 0), (0, 1))
+    on_wall = World(grid, (0, 1), (1, 1))  # the course never checks starts (its map7)
+    assert on_wall.robot_on_obstacle and "(0, 1) is on an obstacle" in on_wall.notices[0]
+    assert World(grid, (0, 0), (1, 1)).notices == ()
     with pytest.raises(WorldError, match="both start on"):
         World(grid, (1, 1), (1, 1))
 
@@ -171,7 +174,7 @@ def test_a_time_limit_stops_a_search_that_never_ends(whole):
     while not pending.done:
         pending.step(None if whole else 1000)
     episode.commit()
-    assert episode.ending.reason == "planner went over the 0.05 s limit for one move"
+    assert episode.ending.reason == "too slow: over the 0.05 s limit for one move"
     assert episode.moves == 0
 
 

@@ -9,8 +9,8 @@ from pathlib import Path
 import pytest
 
 from intercept.cli import build_parser
-from intercept.serve import build_server, server_command
-from intercept.tui_command import read_lesson
+from intercept.lesson_files import find_lesson
+from intercept.serve import address, build_server, server_command
 
 
 def test_serve_defaults_to_localhost_port_8000() -> None:
@@ -24,7 +24,7 @@ def test_serve_forwards_the_world_options_to_each_session(tmp_path: Path) -> Non
     lesson = tmp_path / "lesson.md"
     args = build_parser("serve").parse_args([
         "--port", "8123", "--host", "0.0.0.0", "--map", "maps/a.txt", "--robot", "1,2",
-        "--target", "3,4", "--n", "50", "--param", "goal_radius=1", "--no-corner-cutting",
+        "--target", "3,4", "--n", "50", "--param", "goal_test=target-cell", "--no-corner-cutting",
         "--lesson", str(lesson),
     ])
     server = build_server(args)
@@ -36,7 +36,7 @@ def test_serve_forwards_the_world_options_to_each_session(tmp_path: Path) -> Non
     assert rest[rest.index("--robot") + 1] == "1,2"
     assert rest[rest.index("--target") + 1] == "3,4"
     assert rest[rest.index("--n") + 1] == "50"
-    assert rest[rest.index("--param") + 1] == "goal_radius=1"
+    assert rest[rest.index("--param") + 1] == "goal_test=target-cell"
     assert rest[rest.index("--lesson") + 1] == str(lesson.resolve())
     assert "--no-corner-cutting" in rest and "--port" not in rest and "--host" not in rest
     # The forwarded options parse back to the same world options.
@@ -49,7 +49,59 @@ def test_server_command_is_the_tui_command() -> None:
     assert server_command(args).endswith("-m intercept tui --planner astar --epsilon 2.0")
 
 
-def test_unreadable_lesson_is_a_user_error(tmp_path: Path) -> None:
-    with pytest.raises(ValueError, match="cannot read lesson"):
-        read_lesson(tmp_path / "absent.md")
-    assert read_lesson(None) is None
+def test_a_lesson_is_found_by_its_number_or_its_file(tmp_path: Path) -> None:
+    assert find_lesson("3").name.startswith("03-")
+    lesson = tmp_path / "mine.md"
+    lesson.write_text("+++\ntitle = 'mine'\n+++\n## Step\n")
+    assert find_lesson(str(lesson)) == lesson
+    with pytest.raises(ValueError, match="no lesson 42"):
+        find_lesson("42")
+    with pytest.raises(ValueError, match="does not exist"):
+        find_lesson(str(tmp_path / "absent.md"))
+
+
+def test_serve_in_projector_mode_links_to_a_large_font() -> None:
+    args = build_parser("serve").parse_args(["--present", "--lesson", "2"])
+    assert address(args) == "http://127.0.0.1:8000/?fontsize=28"
+    assert "--present" in shlex.split(server_command(args))
+
+
+def test_lesson_check_plays_a_lesson_without_a_window(capsys) -> None:
+    from intercept.cli import main
+
+    assert main(["lesson", "2", "--check"]) == 0
+    assert "every figure as quoted" in capsys.readouterr().out
+
+
+def test_tui_lesson_opens_the_lesson_app(monkeypatch) -> None:
+    from tui.lesson_app import LessonApp
+
+    opened = []
+    monkeypatch.setattr(LessonApp, "run", lambda self: opened.append(self))
+    args = build_parser("tui").parse_args(["--lesson", "5", "--present"])
+    assert args.handler(args) == 0
+    (app,) = opened
+    assert app.lesson.lesson.title == "Learning h stops the oscillation" and app.present
+
+
+def test_serve_checks_its_options_before_serving(tmp_path: Path, capsys, monkeypatch) -> None:
+    from intercept.cli import main
+
+    served = []
+    monkeypatch.setattr("intercept.serve.Server.serve", lambda self: served.append(self))
+    monkeypatch.chdir(tmp_path)
+    for argv, message in [
+        (["--port", "70000"], "a port is 1 to 65535, got 70000"),
+        (["--planner", "nope"], "unknown planner 'nope'"),
+        (["--map", "absent.txt", "--robot", "0,0", "--target", "1,1"], "absent.txt: no such file"),
+        (["--root", "nowhere"], "--root"),
+    ]:
+        assert main(["serve", *argv]) == 2
+        (line,) = capsys.readouterr().err.splitlines()
+        assert message in line
+    assert not served
+    assert main(["serve", "--host", "0.0.0.0"]) == 0
+    out, err = capsys.readouterr()
+    assert "warning: --host 0.0.0.0 serves the app to anyone" in err
+    (server,) = served
+    assert f"--root {tmp_path}" in server.command  # each tab stays in the working directory

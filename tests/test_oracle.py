@@ -131,11 +131,15 @@ def test_the_planner_reports_a_search_that_gave_up() -> None:
     assert not ending.caught and "state limit of 50" in ending.reason
 
 
-def test_starts_on_obstacles_are_rejected() -> None:
+def test_a_target_on_an_obstacle_is_rejected_and_a_robot_on_one_is_solved() -> None:
     blocked = np.zeros((4, 4), dtype=bool)
     blocked[2, 2] = True
     with pytest.raises(OracleError, match="not a free cell"):
-        solve(Grid(blocked), (2, 2), (0, 0))
+        solve(Grid(blocked), (0, 0), (2, 2))
+    result = solve(Grid(blocked), (2, 2), (0, 0))
+    assert result.status == OPTIMAL and result.optimal_moves is not None
+    episode = Episode(World(Grid(blocked), (2, 2), (0, 0)), create_planner("oracle"), Minimax())
+    assert episode.run().caught and episode.moves == result.optimal_moves
 
 
 @pytest.mark.parametrize(
@@ -185,3 +189,25 @@ def test_registering_the_oracle_loads_no_numba_and_no_ui() -> None:
     done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
                           cwd=root, env={**os.environ, "PYTHONPATH": str(root)}, check=True)
     assert done.stdout.strip() == "[]"
+
+
+def test_without_a_state_limit_the_search_gives_up_within_memory(monkeypatch):
+    # As if little memory were available: the search stops with its bounds, not MemoryError.
+    from planners import oracle
+
+    monkeypatch.setattr(oracle, "_available_bytes", lambda: 2 * oracle.BYTES_PER_STATE * 5000)
+    result = oracle.solve(Grid.empty(200, 200), (0, 0), (199, 199))
+    assert result.status == oracle.GAVE_UP and "half the available memory" in result.reason
+    assert result.lower_bound > 0 and result.states <= 5000
+
+
+def test_running_out_of_memory_while_growing_gives_up(monkeypatch):
+    from planners import joint_search, oracle
+
+    def no_memory(self):
+        raise MemoryError
+
+    oracle.warm_up()  # the warm-up search grows its tables too
+    monkeypatch.setattr(joint_search.JointSearch, "_grow", no_memory)
+    result = oracle.solve(Grid.empty(200, 200), (0, 0), (199, 199))
+    assert result.status == oracle.GAVE_UP and result.reason.startswith("out of memory at")

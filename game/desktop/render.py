@@ -14,6 +14,7 @@ import pygame
 
 from game.desktop import palette
 from game.desktop.viewport import Rect, Viewport
+from game.engine.heat import heat_levels, tint_free
 from game.engine.layers import Layer, Window, layer_codes_window
 from game.engine.pyramid import ObstaclePyramid
 from game.engine.scene import Scene
@@ -51,6 +52,7 @@ class MapRenderer:
     def __init__(self) -> None:
         self._arrays = _Arrays()
         self._image: pygame.Surface | None = None
+        self._image_lookup: np.ndarray | None = None  # the colour table the image has
         self._pyramid: tuple[Grid, ObstaclePyramid] | None = None
         self._last_grid: Grid | None = None
 
@@ -72,7 +74,10 @@ class MapRenderer:
         """The codes as an 8-bit image, y flipped so the top row is the largest y."""
         if self._image is None or self._image.get_size() != codes.shape:
             self._image = pygame.Surface(codes.shape, depth=8)
+            self._image_lookup = None
+        if self._image_lookup is not palette.LOOKUP:  # new, or the theme changed
             self._image.set_palette([tuple(int(v) for v in rgb) for rgb in palette.LOOKUP])
+            self._image_lookup = palette.LOOKUP
         pygame.surfarray.blit_array(self._image, codes[:, ::-1])
         return self._image
 
@@ -80,15 +85,9 @@ class MapRenderer:
         learned = scene.overlay.learned if scene.overlay is not None else {}
         key = (scene.version, len(learned))
         if self._arrays.key != key:
-            values = np.fromiter(learned.values(), dtype=float, count=len(learned))
-            levels = np.empty(0, np.uint8)
-            if len(values):
-                span = max(float(values.max() - values.min()), 1e-9)
-                scaled = (values - values.min()) / span * (palette.HEAT_LEVELS - 1)
-                levels = np.rint(scaled).astype(np.uint8)
+            cells, levels = heat_levels(learned, palette.HEAT_LEVELS)
             self._arrays = _Arrays(
-                key, _cells(scene.robot_trail), _cells(scene.target_trail),
-                _cells(learned), levels,
+                key, _cells(scene.robot_trail), _cells(scene.target_trail), cells, levels,
             )
         return self._arrays
 
@@ -99,13 +98,8 @@ class MapRenderer:
             scene.grid, scene.robot, scene.target, window, scene.overlay,
             arrays.robot_trail, arrays.target_trail, self._pooled(scene.grid, window[4]),
         )
-        if len(arrays.learned_levels):
-            x0, y0, x1, y1, step = window
-            xs, ys = arrays.learned_cells[:, 0], arrays.learned_cells[:, 1]
-            inside = (xs >= x0) & (xs < x1) & (ys >= y0) & (ys < y1)
-            sx, sy = (xs[inside] - x0) // step, (ys[inside] - y0) // step
-            free = codes[sx, sy] == Layer.FREE
-            codes[sx[free], sy[free]] = palette.HEAT_BASE + arrays.learned_levels[inside][free]
+        tint_free(codes, arrays.learned_cells, arrays.learned_levels, window, Layer.FREE,
+                  palette.HEAT_BASE)
         return codes
 
     def draw(self, target: pygame.Surface, view: Viewport, scene: WindowScene) -> None:

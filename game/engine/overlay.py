@@ -8,14 +8,19 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
+import numpy as np
+
 from game.engine.cell_sets import CellSet
 from planners.events import (
+    CoarseMap,
+    CoarsePath,
     Event,
     FrontierChosen,
     HeuristicUpdated,
     InterceptionPlanned,
     NodeExpanded,
     NodeOpened,
+    OpenFull,
     OuterAdded,
     PathPlanned,
     SearchStarted,
@@ -37,6 +42,13 @@ class SearchOverlay:
     h: dict[Cell, float] = field(default_factory=dict)
     learned: dict[Cell, float] = field(default_factory=dict)
     goal: Cell | None = None
+    #: Expansions done when the paper's OPEN became full (None: not full, or no such cap).
+    full_after: int | None = None
+    #: The de-sized planner's small map (one cell per ``coarse_block`` x ``coarse_block``
+    #: cells) and its path there, in small-map cells.
+    coarse_block: int = 0
+    coarse_blocked: np.ndarray | None = None
+    coarse_path: tuple[Cell, ...] = ()
     #: The target's predicted cells (the interceptor's model), its current cell first.
     predicted: tuple[Cell, ...] = ()
     #: Where the robot plans to catch the target, and in how many moves.
@@ -53,6 +65,8 @@ class SearchOverlay:
         self.frontier = None
         self.path = ()
         self.goal = None
+        self.full_after = None
+        self.coarse_block, self.coarse_blocked, self.coarse_path = 0, None, ()
         self.predicted = ()
         self.interception = None
         self.interception_moves = None
@@ -76,12 +90,18 @@ class SearchOverlay:
             case OuterAdded(cell=cell, g=g, f=f):
                 self.outer.add(cell)
                 self.g[cell], self.h[cell] = g, f - g
+            case OpenFull(expanded=expanded):
+                self.full_after = expanded
             case FrontierChosen(cell=cell):
                 self.frontier = cell
             case PathPlanned(cells=cells):
                 self.path = cells
             case HeuristicUpdated(cell=cell, h=h):
                 self.learned[cell] = h
+            case CoarseMap(block=block, blocked=blocked):
+                self.coarse_block, self.coarse_blocked = block, blocked
+            case CoarsePath(cells=cells):
+                self.coarse_path = cells
             case TargetPredicted(cells=cells):
                 self.predicted = cells
             case InterceptionPlanned(cell=cell, moves=moves):

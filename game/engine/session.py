@@ -10,6 +10,7 @@ user switches away and back) and the best scores. No pygame, no Textual.
 
 from __future__ import annotations
 
+import tomllib
 from collections.abc import Callable, Hashable
 from dataclasses import replace
 from pathlib import Path
@@ -17,20 +18,27 @@ from typing import Any
 
 from game.engine.editor import WorldEditor
 from game.engine.episode import UI_TIME_LIMIT, Episode, make_clock
+from game.engine.guard import Limits, planner_factory, planner_info
 from game.engine.scores import ScoreBook, map_key
+from planners.errors import InterceptError
+from planners.maps.files import MAX_BYTES, read_limited
+from planners.maps.grid import Cell
 from planners.maps.scenario import Scenario
 from planners.maps.world import World
 from planners.protocol import Planner
 from planners.registry import (
     convert_parameter,
     create_planner,
-    planner_class,
     planner_names,
     planner_parameters,
 )
 from planners.targets import TargetPolicy, create_policy
 
 PlannerFactory = Callable[..., Planner]
+
+
+class OutsideRoot(InterceptError):
+    """A path a served session may not open or save (outside its folder, or hidden)."""
 #: Planners a user does not switch to by cycling (the oracle is a yardstick, not a chaser).
 NOT_CYCLED = ("oracle",)
 
@@ -52,12 +60,13 @@ def build_episode(
     policy: TargetPolicy | None = None,
     rewindable: bool = True,
     time_limit: float | None = None,
+    make_planner: PlannerFactory = create_planner,
 ) -> Episode:
     """An episode of the scenario by the course protocol: its world, clock, move limit and
     seed. Headless runs pass ``rewindable=False`` (no snapshots for a UI to rewind to)."""
     return Episode(
         scenario.world,
-        planner if planner is not None else build_planner(scenario),
+        planner if planner is not None else build_planner(scenario, make_planner),
         policy if policy is not None else build_policy(scenario),
         clock=make_clock(scenario.clock),
         max_moves=scenario.max_moves,
@@ -78,13 +87,19 @@ class Session:
         self,
         scenario: Scenario,
         scores: ScoreBook | None = None,
-        make_planner: PlannerFactory = create_planner,
+        make_planner: PlannerFactory | None = None,
         time_limit: float | None = UI_TIME_LIMIT,
+        root: Path | None = None,
     ) -> None:
+        """``make_planner`` defaults to built-ins in-process and plug-ins in a worker stopped
+        past ``time_limit`` (game.engine.guard). With ``root``, files are loaded and saved only
+        inside that folder (``intercept serve``: whoever reaches the page is not trusted)."""
         self.editor = WorldEditor(scenario.world, scenario.map_path)
         self.scores = scores
-        self.make_planner = make_planner
+        self.make_planner = make_planner or planner_factory(Limits(seconds=time_limit))
         self.time_limit = time_limit
+        self.limits = Limits(seconds=time_limit)
+        self.root = root.resolve() if root is not None else None
         self._chosen = scenario  # its world is the editor's starting point, not kept in step
         self._params_by_planner: dict[str, dict[str, Any]] = {
             scenario.planner: dict(scenario.planner_params)
@@ -130,9 +145,13 @@ class Session:
             self._world = self.editor.world()
         return self._world
 
-    def load(self, path: str | Path) -> None:
-        """Load a map (the planner stays) or a scenario (its planner and target are taken)."""
-        loaded = self.editor.load(path)
+    def load(self, path: str | Path, allow_code: bool = False) -> None:
+        """Load a map (the planner stays) or a scenario (its planner and target are taken).
+        A scenario naming planner code raises CodeNotAllowed unless ``allow_code``."""
+        path = self.inside_root(path)
+        if self.root is not None:
+            self._check_scenario_map(path)
+        loaded = self.editor.load(path, allow_code=allow_code)
         if loaded is not None:
             self._chosen = loaded
             self._params_by_planner[loaded.planner] = dict(loaded.planner_params)
@@ -140,7 +159,32 @@ class Session:
 
     def save(self, path: str | Path) -> None:
         """Save the map, or the whole scenario for ``.toml``."""
-        self.editor.save(path, self.scenario)
+        self.editor.save(self.inside_root(path), self.scenario)
+
+    def inside_root(self, path: str | Path) -> Path:
+        """``path`` itself, or with a root: resolved, and refused (OutsideRoot) unless it is
+        inside the root and not hidden, so no one saves over a dotfile or reads /etc."""
+        path = Path(path)
+        if self.root is None:
+            return path
+        resolved = (self.root / path).resolve()
+        if not resolved.is_relative_to(self.root):
+            raise OutsideRoot(f"{path}: only files inside {self.root} can be opened or saved here")
+        if any(part.startswith(".") for part in resolved.relative_to(self.root).parts):
+            raise OutsideRoot(f"{path}: hidden files cannot be opened or saved here")
+        return resolved
+
+    def _check_scenario_map(self, path: Path) -> None:
+        """A scenario's map file must be inside the root too (checked before it is read)."""
+        if path.suffix.lower() != ".toml":
+            return
+        try:
+            tables = tomllib.loads(read_limited(path, MAX_BYTES, ValueError).decode("utf-8"))
+        except (tomllib.TOMLDecodeError, UnicodeDecodeError):
+            return  # the loader reports it
+        table = tables.get("map")
+        if isinstance(table, dict) and isinstance(table.get("path"), str):
+            self.inside_root(path.parent / table["path"])
 
     @property
     def map_name(self) -> str:
@@ -165,9 +209,9 @@ class Session:
         A planner chosen again gets back the parameters it had (``params`` updates them)."""
         name = planner if planner is not None else self._chosen.planner
         remembered = self._params_by_planner.get(name, {})
-        cls = planner_class(name)
+        info = planner_info(name, self.limits)
         merged = {**remembered, **(params or {})}
-        converted = {key: convert_parameter(cls, key, value) for key, value in merged.items()}
+        converted = {key: convert_parameter(info, key, value) for key, value in merged.items()}
         policy_name = policy if policy is not None else self._chosen.target_policy
         if policy_params is None:  # the scenario's own policy keeps its settings (a script)
             same = policy_name == self._chosen.target_policy
@@ -178,6 +222,12 @@ class Session:
         build_policy(candidate)
         self._chosen = candidate
         self._params_by_planner[name] = converted
+
+    def parameters_of(self, name: str) -> dict[str, Any]:
+        """Every parameter of planner ``name``: the values set so far, else its defaults."""
+        remembered = self._params_by_planner.get(name, {})
+        return {p.name: remembered.get(p.name, p.default)
+                for p in planner_parameters(planner_info(name, self.limits))}
 
     def choices(self) -> list[str]:
         """Planners a user can cycle through."""
@@ -190,7 +240,8 @@ class Session:
 
     def node_limit(self) -> int | None:
         """The planner's n, if it has one."""
-        defaults = {p.name: p.default for p in planner_parameters(planner_class(self.planner_name))}
+        info = planner_info(self.planner_name, self.limits)
+        defaults = {p.name: p.default for p in planner_parameters(info)}
         if "n" not in defaults:
             return None
         return int(self._chosen.planner_params.get("n", defaults["n"]))
@@ -207,10 +258,14 @@ class Session:
         return build_policy(self._chosen)
 
     def episode(self, planner: Planner | None = None, policy: TargetPolicy | None = None,
-                max_moves: int | None = None) -> Episode:
-        """A fresh episode on the edited world (the planner and target chosen, unless given)."""
+                max_moves: int | None = None, start: tuple[Cell, Cell] | None = None) -> Episode:
+        """A fresh episode on the edited world (the planner and target chosen, unless given).
+        ``start`` (robot, target) begins it from other cells, to continue a chase from where
+        it stands with another planner or parameters (a blocked cell raises WorldError)."""
         scenario = self.scenario
         if max_moves is not None:
             scenario = replace(scenario, max_moves=max_moves)
+        if start is not None:
+            scenario = replace(scenario, world=scenario.world.moved(*start))
         return build_episode(scenario, planner=planner or self.planner(),
                              policy=policy or self.policy(), time_limit=self.time_limit)

@@ -242,15 +242,6 @@ def test_help_and_narration(app: InterceptApp) -> None:
     play(app, script)
 
 
-def test_lesson_text_is_shown(tmp_path: Path) -> None:
-    app = InterceptApp(builtin_scenario(), lesson="# Lesson one\n\nWatch OUTER grow.")
-    async def script(pilot: Pilot) -> None:
-        assert app.query_one("#narration").display
-        assert "Watch OUTER grow." in app.query_one("#narration-text").source
-
-    play(app, script)
-
-
 def test_large_map_zooms_out_and_stays_small_in_time() -> None:
     from planners.maps.grid import Grid
     from planners.maps.world import World
@@ -366,5 +357,22 @@ def test_loading_a_scenario_shows_its_planner_and_target(app: InterceptApp, tmp_
         assert app.query_one("#planner").value == "astar"
         assert app.query_one("#policy").value == "stationary"
         assert app.query_one("#param-epsilon").value == "2.0"
+
+    play(app, script)
+
+
+def test_a_robot_start_on_a_wall_is_a_notice_not_an_error() -> None:
+    from planners.maps.grid import Grid
+    from planners.maps.world import World
+
+    blocked = np.zeros((8, 8), dtype=bool)
+    blocked[0, 0] = True
+    app = InterceptApp(Scenario(world=World(Grid(blocked), (0, 0), (7, 7))))
+
+    async def script(pilot: Pilot) -> None:
+        messages = [n.message for n in app._notifications]
+        assert any("is on an obstacle" in m for m in messages) and not error_messages(app)
+        await pilot.press("m")
+        assert app.episode.moves == 1 and app.episode.world.grid.is_free(app.episode.robot)
 
     play(app, script)

@@ -3,38 +3,24 @@ are shown beside the planner's on the same scene, and the optimum's when an orac
 
 from __future__ import annotations
 
+import threading
 from dataclasses import dataclass
 
 import pygame
 
 from game.desktop.keys import ROBOT_KEYS, Binding, direction_of
-from game.desktop.modes.base import EpisodeMode, Line
+from game.desktop.modes.base import CANCEL, EpisodeMode, Line
 from game.desktop.render import WindowScene
+from game.engine.background import BackgroundCall
 from game.engine.episode import Episode
-from planners.events import Emit
+from game.engine.players import HumanRobot
 from planners.maps.grid import Cell
-from planners.protocol import Planner, SearchSteps, immediate
 from planners.registry import create_planner, planner_names
 from planners.targets import Minimax
 
 ORACLE = "oracle"  # the optimum shown beside the player's result
 
 COMPARE_MOVE_FACTOR = 10  # the planner gets this many times the player's moves to catch
-
-
-class HumanRobot(Planner):
-    """A planner whose every decision is the key the player pressed: the engine then applies
-    its usual rules (timing, the target's reply, capture) to the player exactly as to a planner."""
-
-    name = "you"
-    summary = "the player at the keyboard"
-
-    def __init__(self) -> None:
-        super().__init__()
-        self.direction: Cell = (0, 0)
-
-    def plan(self, robot: Cell, target: Cell, emit: Emit) -> SearchSteps:
-        return (yield from immediate((robot[0] + self.direction[0], robot[1] + self.direction[1])))
 
 
 @dataclass(frozen=True)
@@ -48,21 +34,32 @@ class Result:
     trail: tuple[Cell, ...] = ()
 
 
-def chase(label: str, episode: Episode) -> Result:
-    ending = episode.run()
-    return Result(label, episode.moves, ending.caught, ending.reason, tuple(episode.trail("robot")))
+def chase(label: str, episode: Episode, stop: threading.Event) -> Result | None:
+    """Play ``episode`` to its end (None if asked to stop first)."""
+    while not episode.finished:
+        if stop.is_set():
+            return None
+        episode.play_round()
+    assert episode.ending is not None
+    return Result(label, episode.moves, episode.ending.caught, episode.ending.reason,
+                  tuple(episode.trail("robot")))
 
 
 class RaceMode(EpisodeMode):
     name = "Race"
     hint = "QWE/AD/ZXC or numpad move, S stay, R restart: catch the target in fewer moves"
-    bindings = (Binding((pygame.K_r,), "restart", "R", "race again"),)
+    bindings = (CANCEL, Binding((pygame.K_r,), "restart", "R", "race again"))
     extra_help = (("Q W E / A S D / Z X C", "move your robot (S or numpad 5 stays)"),
                   ("Numpad 1-9", "move your robot"))
 
-    def new_episode(self) -> Episode:
+    def new_episode(self, start: tuple[Cell, Cell] | None = None) -> Episode:
         self.results: list[Result] = []  # filled when the race ends
-        return self.session.episode(HumanRobot(), Minimax())
+        comparison = getattr(self, "comparison", None)
+        if comparison is not None:
+            comparison.stop()
+        #: The planner's (and the optimum's) runs on the race's scene, in a worker thread.
+        self.comparison: BackgroundCall | None = None
+        return self.session.episode(HumanRobot(), Minimax(), start=start)
 
     def handle(self, event: pygame.event.Event) -> bool:
         direction = direction_of(event, ROBOT_KEYS)
@@ -91,18 +88,32 @@ class RaceMode(EpisodeMode):
         self.rebuild()
 
     def finished(self) -> None:
+        """Say why, and start the planner's and the optimum's runs on the same scene."""
         super().finished()
         limit = max(1000, COMPARE_MOVE_FACTOR * self.episode.moves)
         session = self.session
-        self.results = [chase(session.planner_name,
-                              session.episode(session.planner(), Minimax(), max_moves=limit))]
+        runs = [(session.planner_name,
+                 session.episode(session.planner(), Minimax(), max_moves=limit))]
         if ORACLE in planner_names():
             try:
-                oracle = create_planner(ORACLE)
-                self.results.append(chase("optimum (oracle)",
-                                          session.episode(oracle, Minimax(), max_moves=limit)))
+                runs.append(("optimum (oracle)",
+                             session.episode(create_planner(ORACLE), Minimax(), max_moves=limit)))
             except Exception as error:  # another engineer's code: report, keep the window
                 self.ui.notify(f"oracle failed: {type(error).__name__}: {error}", error=True)
+        self.comparison = BackgroundCall(
+            lambda stop: [chase(label, episode, stop) for label, episode in runs])
+
+    def update(self, elapsed_ms: float) -> None:
+        super().update(elapsed_ms)
+        comparison = self.comparison
+        if comparison is None or not comparison.done:
+            return
+        self.comparison = None
+        if comparison.error is not None:
+            error = comparison.error
+            self.ui.notify(f"comparison failed: {type(error).__name__}: {error}", error=True)
+        else:
+            self.results = [result for result in comparison.result if result is not None]
 
     def scene(self) -> WindowScene:
         scene = super().scene()
@@ -113,6 +124,8 @@ class RaceMode(EpisodeMode):
 
     def panel(self) -> list[Line]:
         lines: list[Line] = [("You are the robot", "title"), *self.status_lines()]
+        if self.comparison is not None:
+            lines.append(("Playing the planner on the same scene...", "dim"))
         if not self.results:
             return lines
         lines.append(("Same scene, minimax target:", "title"))

@@ -20,8 +20,10 @@ fewest moves to catch it. Such a search can take millions of states, too many fo
 
 Models the compiled search cannot predict (flee, random) are played with the chase alone; their
 predicted trajectory is still shown. The planner never reads the episode's target: it sees only
-(grid, robot, target) on each call. Budgets are counts of states and cells, not seconds, so it
-decides the same way on every run and replays exactly when an episode is rewound.
+(grid, robot, target) on each call. Budgets are counts of states and cells, not seconds; only
+the first call's is sized at reset from the machine's current speed (so that it answers within
+the course's 2 s on a loaded machine). An episode therefore replays exactly when rewound, while
+two runs on differently loaded machines may search differently on their first move.
 """
 
 from __future__ import annotations

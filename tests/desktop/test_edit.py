@@ -4,7 +4,8 @@ import numpy as np
 import pygame
 
 from game.desktop import palette
-from game.desktop.modes.edit import EditMode, line_cells
+from game.desktop.modes.edit import EditMode
+from game.engine.editor import line_cells
 from tests.desktop.helpers import key, mouse, type_text
 
 CTRL = pygame.KMOD_LCTRL

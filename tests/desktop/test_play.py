@@ -2,9 +2,9 @@
 
 import pygame
 
-from game.desktop.modes import race
 from game.desktop.modes.evade import EvadeMode
 from game.desktop.modes.race import RaceMode
+from game.engine import race
 from planners.astar import AStar
 from tests.desktop.helpers import key, small_scenario
 

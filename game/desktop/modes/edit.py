@@ -12,24 +12,13 @@ import pygame
 from game.desktop.keys import Binding
 from game.desktop.modes.base import UI, Line, Mode
 from game.desktop.render import WindowScene
-from game.engine.editor import WorldEditor
+from game.engine.editor import WorldEditor, line_cells, parse_size
 from game.engine.session import Session
 from planners.maps.grid import Cell
 
 BRUSHES = (1, 2, 3, 5, 9, 15, 25, 51)
 DENSITY_STEP = 0.05
 SAVE_FORMATS = ".txt .txt.gz .map .png, or .toml for a scenario"
-
-
-def line_cells(a: Cell, b: Cell) -> list[Cell]:
-    """Cells on the segment from a to b, so a fast drag leaves no gaps."""
-    steps = max(abs(b[0] - a[0]), abs(b[1] - a[1]))
-    if steps == 0:
-        return [a]
-    return [
-        (round(a[0] + (b[0] - a[0]) * i / steps), round(a[1] + (b[1] - a[1]) * i / steps))
-        for i in range(steps + 1)
-    ]
 
 
 class EditMode(Mode):
@@ -186,7 +175,7 @@ class EditMode(Mode):
 
     def resize(self, text: str) -> None:
         try:
-            width, height = (int(v) for v in text.lower().replace(" ", "").split("x"))
+            width, height = parse_size(text)
             self.editor.resize(width, height)
         except ValueError as error:
             self.ui.notify(f"cannot resize to {text!r}: {error}", error=True)

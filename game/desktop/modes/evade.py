@@ -7,6 +7,7 @@ import pygame
 from game.desktop.keys import TARGET_KEYS, Binding, direction_of
 from game.desktop.modes.base import EpisodeMode, Line
 from game.engine.episode import Episode
+from game.engine.evade import best_evade, evade_score, record_evade
 from planners.maps.grid import Cell
 from planners.targets import Steered
 
@@ -50,20 +51,18 @@ class EvadeMode(EpisodeMode):
 
     @property
     def score(self) -> int:
-        return self.episode.moves
+        return evade_score(self.episode)
 
     def finished(self) -> None:
-        ending = self.episode.ending
-        assert ending is not None
-        if not ending.caught and "move limit" not in ending.reason:
+        result = record_evade(self.session, self.episode)
+        if result is None:
             super().finished()  # the planner failed: no score
             return
-        scores, key = self.session.scores, self.session.score_key()
-        news = "a new best!" if scores.record(key, self.score) else f"best {scores.best_for(key)}"
-        self.ui.notify(f"Caught after {self.score} moves: {news}  (R to play again)")
+        news = "a new best!" if result.new_best else f"best {result.best}"
+        self.ui.notify(f"Caught after {result.score} moves: {news}  (R to play again)")
 
     def panel(self) -> list[Line]:
-        best = self.session.scores.best_for(self.session.score_key())
+        best = best_evade(self.session)
         return [
             ("You are the target", "title"),
             (f"Chased by: {self.session.planner_name}", "text"),

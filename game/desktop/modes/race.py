@@ -3,54 +3,14 @@ are shown beside the planner's on the same scene, and the optimum's when an orac
 
 from __future__ import annotations
 
-from dataclasses import dataclass
-
 import pygame
 
 from game.desktop.keys import ROBOT_KEYS, Binding, direction_of
 from game.desktop.modes.base import EpisodeMode, Line
 from game.desktop.render import WindowScene
 from game.engine.episode import Episode
-from planners.events import Emit
+from game.engine.race import Result, compare, player_move, race_episode
 from planners.maps.grid import Cell
-from planners.protocol import Planner, SearchSteps, immediate
-from planners.registry import create_planner, planner_names
-from planners.targets import Minimax
-
-ORACLE = "oracle"  # the optimum shown beside the player's result
-
-COMPARE_MOVE_FACTOR = 10  # the planner gets this many times the player's moves to catch
-
-
-class HumanRobot(Planner):
-    """A planner whose every decision is the key the player pressed: the engine then applies
-    its usual rules (timing, the target's reply, capture) to the player exactly as to a planner."""
-
-    name = "you"
-    summary = "the player at the keyboard"
-
-    def __init__(self) -> None:
-        super().__init__()
-        self.direction: Cell = (0, 0)
-
-    def plan(self, robot: Cell, target: Cell, emit: Emit) -> SearchSteps:
-        return (yield from immediate((robot[0] + self.direction[0], robot[1] + self.direction[1])))
-
-
-@dataclass(frozen=True)
-class Result:
-    """One chaser's run on the race's scene."""
-
-    label: str
-    moves: int
-    caught: bool
-    reason: str
-    trail: tuple[Cell, ...] = ()
-
-
-def chase(label: str, episode: Episode) -> Result:
-    ending = episode.run()
-    return Result(label, episode.moves, ending.caught, ending.reason, tuple(episode.trail("robot")))
 
 
 class RaceMode(EpisodeMode):
@@ -62,7 +22,7 @@ class RaceMode(EpisodeMode):
 
     def new_episode(self) -> Episode:
         self.results: list[Result] = []  # filled when the race ends
-        return self.session.episode(HumanRobot(), Minimax())
+        return race_episode(self.session)
 
     def handle(self, event: pygame.event.Event) -> bool:
         direction = direction_of(event, ROBOT_KEYS)
@@ -76,14 +36,9 @@ class RaceMode(EpisodeMode):
         if episode.finished:
             self.ui.notify("The race is over: press R to race again")
             return
-        robot = episode.robot
-        if not episode.world.grid.is_legal_robot_move(robot, (robot[0] + direction[0],
-                                                              robot[1] + direction[1])):
+        if not player_move(episode, direction):
             self.ui.notify("That way is blocked")
             return
-        player = episode.planner
-        assert isinstance(player, HumanRobot)
-        player.direction = direction
         self.playback.step_move()
         self.changed()
 
@@ -92,17 +47,8 @@ class RaceMode(EpisodeMode):
 
     def finished(self) -> None:
         super().finished()
-        limit = max(1000, COMPARE_MOVE_FACTOR * self.episode.moves)
-        session = self.session
-        self.results = [chase(session.planner_name,
-                              session.episode(session.planner(), Minimax(), max_moves=limit))]
-        if ORACLE in planner_names():
-            try:
-                oracle = create_planner(ORACLE)
-                self.results.append(chase("optimum (oracle)",
-                                          session.episode(oracle, Minimax(), max_moves=limit)))
-            except Exception as error:  # another engineer's code: report, keep the window
-                self.ui.notify(f"oracle failed: {type(error).__name__}: {error}", error=True)
+        self.results = compare(self.session, self.episode.moves,
+                               lambda text: self.ui.notify(text, error=True))
 
     def scene(self) -> WindowScene:
         scene = super().scene()
@@ -118,7 +64,6 @@ class RaceMode(EpisodeMode):
         lines.append(("Same scene, minimax target:", "title"))
         lines.append((f"  you: {self.episode.moves} moves", "good"))
         for result in self.results:
-            outcome = f"{result.moves} moves" if result.caught else result.reason
-            lines.append((f"  {result.label}: {outcome}", "text"))
+            lines.append((f"  {result.label}: {result.outcome}", "text"))
         lines.append(("  (green line: the planner's route)", "dim"))
         return lines

@@ -1,0 +1,92 @@
+"""Race rules shared by both front ends: the player drives the robot against the minimax
+target, and afterwards the planner (and the optimum, when an oracle is registered) run the same
+scene, so the player's moves can be set beside theirs."""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from dataclasses import dataclass
+
+from game.engine.episode import Episode
+from game.engine.session import Session
+from planners.events import Emit
+from planners.maps.grid import Cell
+from planners.protocol import Planner, SearchSteps, immediate
+from planners.registry import create_planner, planner_names
+from planners.targets import Minimax
+
+ORACLE = "oracle"  # the optimum shown beside the player's result
+ORACLE_LABEL = "optimum (oracle)"
+COMPARE_MOVE_FACTOR = 10  # the planner gets this many times the player's moves to catch
+MIN_COMPARE_MOVES = 1000
+
+
+class HumanRobot(Planner):
+    """A planner whose every decision is the key the player pressed: the engine then applies
+    its usual rules (timing, the target's reply, capture) to the player exactly as to a planner."""
+
+    name = "you"
+    summary = "the player at the keyboard"
+
+    def __init__(self) -> None:
+        super().__init__()
+        self.direction: Cell = (0, 0)
+
+    def plan(self, robot: Cell, target: Cell, emit: Emit) -> SearchSteps:
+        return (yield from immediate((robot[0] + self.direction[0], robot[1] + self.direction[1])))
+
+
+@dataclass(frozen=True)
+class Result:
+    """One chaser's run on the race's scene."""
+
+    label: str
+    moves: int
+    caught: bool
+    reason: str
+    trail: tuple[Cell, ...] = ()
+
+    @property
+    def outcome(self) -> str:
+        return f"{self.moves} moves" if self.caught else self.reason
+
+
+def race_episode(session: Session) -> Episode:
+    """The player's episode: a keyboard-driven robot against the minimax target."""
+    return session.episode(HumanRobot(), Minimax())
+
+
+def player_move(episode: Episode, direction: Cell) -> bool:
+    """Set the player's next move; False (nothing set) when it would leave the free cells."""
+    robot = episode.robot
+    if not episode.world.grid.is_legal_robot_move(robot, (robot[0] + direction[0],
+                                                          robot[1] + direction[1])):
+        return False
+    player = episode.planner
+    assert isinstance(player, HumanRobot)
+    player.direction = direction
+    return True
+
+
+def chase(label: str, episode: Episode) -> Result:
+    ending = episode.run()
+    return Result(label, episode.moves, ending.caught, ending.reason, tuple(episode.trail("robot")))
+
+
+def compare(session: Session, player_moves: int,
+            report: Callable[[str], None] = lambda _text: None) -> list[Result]:
+    """The planner's run on the race's scene, then the optimum's when an oracle exists.
+
+    Each gets ``COMPARE_MOVE_FACTOR`` times the player's moves (at least
+    ``MIN_COMPARE_MOVES``). A failing oracle (another engineer's plug-in) is ``report``-ed and
+    left out instead of ending the race screen."""
+    limit = max(MIN_COMPARE_MOVES, COMPARE_MOVE_FACTOR * player_moves)
+    results = [chase(session.planner_name,
+                     session.episode(session.planner(), Minimax(), max_moves=limit))]
+    if ORACLE in planner_names():
+        try:
+            oracle = create_planner(ORACLE)
+            results.append(chase(ORACLE_LABEL, session.episode(oracle, Minimax(), max_moves=limit)))
+        except Exception as error:  # a plug-in's fault must not take the front end down
+            report(f"oracle failed: {type(error).__name__}: {error}")
+    return results

@@ -29,12 +29,18 @@ def test_the_legend_is_generated_from_the_palette():
 
 def test_both_front_ends_draw_with_the_palette():
     from game.desktop import palette as desktop
-    from tui.render import PALETTES
+    from tui.render import HEAT_BASE, paint_colour
 
+    light = palette().themes["light"]
     for layer in Layer:
-        assert desktop.LAYER_COLOURS[layer] == palette().themes["light"].layers[layer]
-        dark = palette().themes["dark"]
-        assert PALETTES["dark"][layer.name] == dark.hex(dark.layers[layer])
+        assert desktop.LAYER_COLOURS[layer] == light.layers[layer]
+        assert paint_colour("light", layer + 1) == light.hex(desktop.LAYER_COLOURS[layer])
+        for name in THEMES:
+            theme = palette().themes[name]
+            assert paint_colour(name, layer + 1) == theme.hex(theme.layers[layer])
+    for level in (0, desktop.HEAT_LEVELS - 1):  # the learned-h scale, both ends
+        rgb = tuple(int(v) for v in desktop.LOOKUP[desktop.HEAT_BASE + level])
+        assert paint_colour("light", HEAT_BASE + level) == light.hex(rgb)
 
 
 def test_a_palette_missing_a_layer_is_refused():

@@ -14,7 +14,7 @@ import pygame
 
 from game.desktop import palette
 from game.desktop.viewport import Rect, Viewport
-from game.engine.layers import Layer, Window, layer_codes_window
+from game.engine.layers import Layer, Window, heat_levels, layer_codes_window, tint_free
 from game.engine.pyramid import ObstaclePyramid
 from game.engine.scene import Scene
 from planners.maps.grid import Cell, Grid
@@ -80,15 +80,9 @@ class MapRenderer:
         learned = scene.overlay.learned if scene.overlay is not None else {}
         key = (scene.version, len(learned))
         if self._arrays.key != key:
-            values = np.fromiter(learned.values(), dtype=float, count=len(learned))
-            levels = np.empty(0, np.uint8)
-            if len(values):
-                span = max(float(values.max() - values.min()), 1e-9)
-                scaled = (values - values.min()) / span * (palette.HEAT_LEVELS - 1)
-                levels = np.rint(scaled).astype(np.uint8)
+            cells, levels = heat_levels(learned, palette.HEAT_LEVELS)
             self._arrays = _Arrays(
-                key, _cells(scene.robot_trail), _cells(scene.target_trail),
-                _cells(learned), levels,
+                key, _cells(scene.robot_trail), _cells(scene.target_trail), cells, levels,
             )
         return self._arrays
 
@@ -99,13 +93,7 @@ class MapRenderer:
             scene.grid, scene.robot, scene.target, window, scene.overlay,
             arrays.robot_trail, arrays.target_trail, self._pooled(scene.grid, window[4]),
         )
-        if len(arrays.learned_levels):
-            x0, y0, x1, y1, step = window
-            xs, ys = arrays.learned_cells[:, 0], arrays.learned_cells[:, 1]
-            inside = (xs >= x0) & (xs < x1) & (ys >= y0) & (ys < y1)
-            sx, sy = (xs[inside] - x0) // step, (ys[inside] - y0) // step
-            free = codes[sx, sy] == Layer.FREE
-            codes[sx[free], sy[free]] = palette.HEAT_BASE + arrays.learned_levels[inside][free]
+        tint_free(codes, window, arrays.learned_cells, arrays.learned_levels, palette.HEAT_BASE)
         return codes
 
     def draw(self, target: pygame.Surface, view: Viewport, scene: WindowScene) -> None:

@@ -18,7 +18,7 @@ from game.engine.layers import Layer
 
 RGB = tuple[int, int, int]
 THEMES = ("light", "dark")
-MARKS = ("void", "cursor", "cross", "heat_low", "heat_high")
+MARKS = ("void", "cursor", "cross", "heat_low", "heat_high", "route")
 HEAT_LEVELS = 32
 
 
@@ -43,6 +43,12 @@ class Theme:
         t = np.linspace(0.0, 1.0, levels)[:, None]
         low, high = np.array(self.marks["heat_low"]), np.array(self.marks["heat_high"])
         return np.rint(low * (1 - t) + high * t).astype(np.uint8)
+
+    def shades(self, levels: int) -> np.ndarray:
+        """``levels`` colours from free to obstacle, for zoomed-out blocks partly blocked."""
+        t = np.linspace(0.0, 1.0, levels)[:, None]
+        free, wall = np.array(self.layers[Layer.FREE]), np.array(self.layers[Layer.OBSTACLE])
+        return np.rint(free * (1 - t) + wall * t).astype(np.uint8)
 
 
 @dataclass(frozen=True)

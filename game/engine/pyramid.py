@@ -24,3 +24,34 @@ class ObstaclePyramid:
         if step not in self.levels:
             self.levels[step] = pool_window(self.level(step // 2), 2)
         return self.levels[step]
+
+
+class BlockCounts:
+    """``level(k)[i, j]`` is how many cells of block [k*i, k*i+k) x [k*j, k*j+k) are blocked,
+    so a zoomed-out view can shade a block by how blocked it is instead of calling a block with
+    one wall a wall. Built level by level like :class:`ObstaclePyramid`, once per grid."""
+
+    def __init__(self, blocked: np.ndarray) -> None:
+        self.shape = blocked.shape
+        self.levels: dict[int, np.ndarray] = {1: blocked.astype(np.int32)}
+
+    def level(self, step: int) -> np.ndarray:
+        if step < 1 or step & (step - 1):
+            raise ValueError(f"block counts are kept for powers of two, got {step}")
+        if step not in self.levels:
+            finer = self.level(step // 2)
+            width, height = -(-finer.shape[0] // 2), -(-finer.shape[1] // 2)
+            padded = np.zeros((2 * width, 2 * height), dtype=np.int32)
+            padded[: finer.shape[0], : finer.shape[1]] = finer
+            self.levels[step] = padded.reshape(width, 2, 2 * height).sum(axis=1).reshape(
+                width, height, 2).sum(axis=2)
+        return self.levels[step]
+
+    def fraction(self, x0: int, y0: int, x1: int, y1: int, step: int) -> np.ndarray:
+        """The blocked share of each step x step block of the window (x0, y0 multiples of
+        step); blocks cut by the map's far edge count only their cells inside it."""
+        x1, y1 = min(x1, self.shape[0]), min(y1, self.shape[1])
+        counts = self.level(step)[x0 // step:-(-x1 // step), y0 // step:-(-y1 // step)]
+        xs = np.minimum(np.arange(x0, x1, step) + step, x1) - np.arange(x0, x1, step)
+        ys = np.minimum(np.arange(y0, y1, step) + step, y1) - np.arange(y0, y1, step)
+        return counts / np.outer(xs, ys)

@@ -1,0 +1,92 @@
+"""Pictures of a world without any UI library: layer codes through the palette into RGB
+arrays, for PNG and GIF files (the terminal app exports with these; no pygame needed).
+
+A picture shows the whole map: a big map is pooled into blocks (as the views are zoomed out),
+a small one is scaled up so each cell is several pixels, and then EXPANDED cells get the
+paper's x as in the desktop view.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Iterator, Sequence
+from pathlib import Path
+
+import numpy as np
+
+from game.engine.layers import Layer, heat_levels, layer_codes_window, tint_free
+from game.engine.palette import HEAT_LEVELS, Theme
+from game.engine.scene import Scene
+from planners.maps.grid import Cell, Grid
+
+SIDE = 640  # pixels of a picture's longer side, at most
+MAX_CELL_PIXELS = 16
+CROSS_PIXELS = 8  # from this many pixels per cell EXPANDED cells get an x
+GIF_FRAMES = 200  # at most; long episodes skip moves between frames
+GIF_FRAME_MS = 80
+HEAT_BASE = len(Layer)  # codes from here up are free cells tinted by learned h
+
+
+def colour_table(theme: Theme) -> np.ndarray:
+    """Code -> RGB for every code a picture holds."""
+    table = np.zeros((256, 3), dtype=np.uint8)
+    for layer, rgb in theme.layers.items():
+        table[layer] = rgb
+    table[HEAT_BASE:HEAT_BASE + HEAT_LEVELS] = theme.heat(HEAT_LEVELS)
+    return table
+
+
+def _layout(grid: Grid, side: int) -> tuple[int, int]:
+    """(cells per block, pixels per block) so the whole map fits in ``side`` pixels."""
+    step = 1
+    while max(grid.width, grid.height) > side * step:
+        step *= 2
+    if step > 1:
+        return step, 1
+    return 1, max(1, min(MAX_CELL_PIXELS, side // max(grid.width, grid.height)))
+
+
+def _cross_tile(pixels: int) -> np.ndarray:
+    inset = max(2, round(pixels * 0.25))
+    tile = np.zeros((pixels, pixels), dtype=bool)
+    for i in range(inset, pixels - inset):
+        tile[i, i] = tile[i, pixels - 1 - i] = True
+    return tile
+
+
+def scene_image(scene: Scene, theme: Theme, side: int = SIDE) -> np.ndarray:
+    """The scene as an RGB array (height, width, 3), top row the largest y."""
+    grid = scene.grid
+    step, pixels = _layout(grid, side)
+    window = (0, 0, grid.width, grid.height, step)
+    codes = layer_codes_window(grid, scene.robot, scene.target, window, scene.overlay,
+                               scene.robot_trail, scene.target_trail)
+    if scene.overlay is not None:
+        tint_free(codes, window, *heat_levels(scene.overlay.learned, HEAT_LEVELS), HEAT_BASE)
+    rgb = colour_table(theme)[np.kron(codes, np.ones((pixels, pixels), dtype=np.uint8))]
+    if pixels >= CROSS_PIXELS:
+        crosses = np.kron(codes == Layer.EXPANDED, _cross_tile(pixels))
+        rgb[crosses] = theme.marks["cross"]
+    return np.ascontiguousarray(rgb[:, ::-1].transpose(1, 0, 2))
+
+
+def episode_images(grid: Grid, robots: Sequence[Cell], targets: Sequence[Cell], theme: Theme,
+                   max_frames: int = GIF_FRAMES) -> Iterator[np.ndarray]:
+    """One picture per move of an episode's trails, the first and the last always included."""
+    every = max(1, math.ceil(len(robots) / max_frames))
+    for number in sorted(set(range(0, len(robots), every)) | {len(robots) - 1}):
+        yield scene_image(Scene(grid, robots[number], targets[number],
+                                robot_trail=robots[:number + 1],
+                                target_trail=targets[:number + 1]), theme)
+
+
+def save_png(image: np.ndarray, path: Path) -> None:
+    import imageio.v3 as iio  # only when exporting: the engine stays light to import
+
+    iio.imwrite(path, image, extension=".png")
+
+
+def save_gif(images: Sequence[np.ndarray], path: Path) -> None:
+    import imageio.v3 as iio
+
+    iio.imwrite(path, list(images), extension=".gif", duration=GIF_FRAME_MS, loop=0)

@@ -1,4 +1,5 @@
-"""The Intercept terminal app: watch a planner chase the target, edit the world, or evade.
+"""The Intercept terminal app: watch a planner chase the target, edit the world, evade the
+planner as the target or race it as the robot.
 
 The engine's :class:`Session` owns what is played (the edited world, the planner and target
 chosen) and a :class:`Playback` paces its episode; the app turns keys, clicks and timer ticks
@@ -11,7 +12,7 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Any
 
-from textual import on
+from textual import on, work
 from textual.app import App, ComposeResult
 from textual.binding import Binding
 from textual.containers import Horizontal, VerticalScroll
@@ -19,13 +20,23 @@ from textual.reactive import reactive
 from textual.timer import Timer
 from textual.widgets import Footer, Header, Markdown
 
-from game.engine.editor import WorldEditor
+from game.engine.editor import WorldEditor, parse_size
 from game.engine.episode import Episode
 from game.engine.playback import Playback
+from game.engine.race import Result, compare, player_move
+from game.engine.scores import ScoreBook
 from game.engine.session import Session
 from planners.maps.scenario import Scenario
 from planners.targets import Steered
+from tui.editing import Gesture
+from tui.export import (
+    export_path,
+    save_episode_gif,
+    save_scene_png,
+    screenshot_directory,
+)
 from tui.grid_view import GridView
+from tui.modes import ROBOT_KEYS, evade_ending, mode_rows, new_episode
 from tui.palette_commands import InterceptCommands
 from tui.panels import Legend, SettingsPanel, StatsPanel, planner_explanation
 from tui.render import TerminalScene
@@ -33,12 +44,19 @@ from tui.screens import ConfirmQuitScreen, HelpScreen, PathScreen
 
 TICKS_PER_SECOND = 20
 
-WATCH_ACTIONS = {"play", "step_event", "step_move", "back", "slower", "faster", "restart"}
-EDIT_ACTIONS = {"toggle_wall", "place_robot", "place_target", "generate", "clear", "undo", "redo"}
+#: Actions by the modes they make sense in (everything else works everywhere).
+PACED_ACTIONS = {"play", "step_event", "step_move", "slower", "faster"}  # watch, evade
+EPISODE_ACTIONS = {"back", "restart", "export_gif"}  # watch, evade, race
+PLAYER_ACTIONS = {"player"}  # evade, race
+EDIT_ACTIONS = {"toggle_wall", "place_robot", "place_target", "generate", "clear", "undo", "redo",
+                "resize"}
 
 ARROWS = [
     Binding(key, f"arrow({dx}, {dy})", "", show=False)
     for key, dx, dy in (("up", 0, 1), ("down", 0, -1), ("left", -1, 0), ("right", 1, 0))
+]
+PLAYER_KEYS = [
+    Binding(key, f"player({dx}, {dy})", "", show=False) for key, (dx, dy) in ROBOT_KEYS.items()
 ]
 
 
@@ -62,11 +80,19 @@ class InterceptApp(App[None]):
         Binding("t", "place_target", "Target", tooltip="Put the target at the cursor"),
         Binding("g", "generate('random')", "Random", tooltip="Random obstacles"),
         Binding("z", "generate('maze')", "Maze", tooltip="Generate a maze"),
+        Binding("o", "generate('rooms')", "Rooms", tooltip="Generate rooms and doors"),
         Binding("x", "clear", "Clear map", show=False),
         Binding("u", "undo", "Undo", show=False),
         Binding("y", "redo", "Redo", show=False),
+        Binding("ctrl+r", "resize", "Resize", show=False, tooltip="Resize the map"),
         Binding("e", "toggle_edit", "Edit", tooltip="Edit the world / back to watching"),
         Binding("v", "toggle_evade", "Evade", tooltip="You are the target: steer with arrows"),
+        Binding("c", "toggle_race", "Race",
+                tooltip="You are the robot: arrows or the numpad (1-9) against the minimax target"),
+        Binding("f5,p", "export_png", "PNG", show=False,
+                tooltip="Save a PNG of the whole map in the working directory"),
+        Binding("f6,P", "export_gif", "GIF", show=False,
+                tooltip="Save a GIF of the episode in the working directory"),
         Binding("n", "toggle_narration", "Narration", show=False),
         Binding("ctrl+s", "save", "Save", show=False),
         Binding("ctrl+o", "load", "Load", show=False),
@@ -75,20 +101,24 @@ class InterceptApp(App[None]):
         Binding("question_mark,f1", "help", "Help"),
         Binding("q", "quit", "Quit"),
         *ARROWS,
+        *PLAYER_KEYS,
     ]
 
     mode: reactive[str] = reactive("watch", bindings=True, init=False)
     playing: reactive[bool] = reactive(False, bindings=True, init=False)
 
-    def __init__(self, scenario: Scenario, lesson: str | None = None) -> None:
+    def __init__(self, scenario: Scenario, lesson: str | None = None,
+                 scores: ScoreBook | None = None) -> None:
         super().__init__()
-        self.session = Session(scenario)
+        self.session = Session(scenario, scores if scores is not None else ScoreBook())
         self.session.planner()  # a bad planner or parameter fails here, before the app runs
         self.lesson = lesson
         self.cursor = scenario.world.robot
-        self._stroke_obstacle: bool | None = None
+        self._gesture: Gesture | None = None
         self._generated = 0
         self._timer: Timer | None = None
+        #: After a race: the planner's (and the optimum's) runs on its scene; None while running.
+        self.race_results: list[Result] | None = None
         self._new_episode()
 
     # -- the episode ---------------------------------------------------------------------
@@ -109,11 +139,11 @@ class InterceptApp(App[None]):
         """A fresh episode on the edited world with the current planner and policy, at the
         speed chosen so far."""
         speed = self.playback.speed if hasattr(self, "playback") else None
-        policy = Steered() if self.mode == "evade" else None
-        self.playback = Playback(self.session.episode(policy=policy))
+        self.playback = Playback(new_episode(self.mode, self.session))
         if speed is not None:
             self.playback.speed = speed
         self._announced = None
+        self.race_results = None
 
     def compose(self) -> ComposeResult:
         yield Header()
@@ -145,13 +175,21 @@ class InterceptApp(App[None]):
         episode = self.episode
         if self.mode == "edit":  # the world being edited: its starts, no search
             world = episode.world
-            return TerminalScene(world.grid, world.robot, world.target, cursor=self.cursor)
-        return TerminalScene(episode.world.grid, episode.robot, episode.target,
-                             self.playback.overlay, episode.trail("robot"), episode.trail("target"))
+            robot, target = world.robot, world.target
+            gesture = self._gesture
+            if gesture is not None and gesture.carrying and world.grid.is_free(gesture.last):
+                robot, target = ((gesture.last, target) if gesture.carrying == "robot"
+                                 else (robot, gesture.last))
+            return TerminalScene(world.grid, robot, target, cursor=self.cursor)
+        overlay = None if self.mode == "race" else self.playback.overlay
+        route = self.race_results[0].trail if self.race_results else ()
+        return TerminalScene(episode.world.grid, episode.robot, episode.target, overlay,
+                             episode.trail("robot"), episode.trail("target"), route=route)
 
     def _refresh_view(self) -> None:
         self.query_one(GridView).show(self._scene())
-        self.query_one(StatsPanel).show(self.playback.stepper, self.mode, self._speed_text())
+        rows = mode_rows(self.mode, self.session, self.episode, self.race_results)
+        self.query_one(StatsPanel).show(self.playback.stepper, self.mode, self._speed_text(), rows)
         self.sub_title = self._title()
         self._announce_if_ended()
 
@@ -164,26 +202,55 @@ class InterceptApp(App[None]):
     def _announce_if_ended(self) -> None:
         """Tell the user once how the episode ended (a planner error included) and stop."""
         ending = self.episode.ending
-        if ending is not None and ending is not self._announced:
-            self._announced = ending
-            self.playing = False
-            if ending.caught:
-                self.notify(f"Caught! {ending.reason}", title="Intercept")
-            else:
-                self.notify(ending.reason, title="Episode ended", severity="error")
+        if ending is None or ending is self._announced:
+            return
+        self._announced = ending
+        self.playing = False
+        if self.mode == "race":
+            self._compare_race(self.episode)
+        said = evade_ending(self.session, self.episode) if self.mode == "evade" else None
+        if said is not None:
+            self.notify(said[0], title="Evade")
+        elif ending.caught:
+            self.notify(f"Caught! {ending.reason}", title="Intercept")
+        else:
+            self.notify(ending.reason, title="Episode ended", severity="error")
+
+    @work(thread=True, exclusive=True, group="race")
+    def _compare_race(self, episode: Episode) -> None:
+        """Run the planner (and the oracle) on the race's scene off the UI thread: on a big map
+        that takes a while, and the app keeps answering meanwhile."""
+        def report(text: str) -> None:
+            self.call_from_thread(self.notify, text, severity="error")
+
+        try:
+            results = compare(self.session, episode.moves, report)
+        except Exception as error:  # a plug-in planner's fault must not crash the app
+            report(f"the comparison failed: {type(error).__name__}: {error}")
+            results = []
+        self.call_from_thread(self._race_compared, episode, results)
+
+    def _race_compared(self, episode: Episode, results: list[Result]) -> None:
+        if episode is self.episode and self.mode == "race":
+            self.race_results = results
+            self._refresh_view()
 
     # -- modes ---------------------------------------------------------------------------
 
     def check_action(self, action: str, parameters: tuple[object, ...]) -> bool | None:
-        if action in WATCH_ACTIONS:
+        if action in PACED_ACTIONS:
+            return self.mode in ("watch", "evade")
+        if action in EPISODE_ACTIONS:
             return self.mode != "edit"
+        if action in PLAYER_ACTIONS:
+            return self.mode in ("evade", "race")
         if action in EDIT_ACTIONS:
             return self.mode == "edit"
         return True
 
     def watch_mode(self, old: str, new: str) -> None:
         self.playing = False
-        if "evade" in (old, new):
+        if {"evade", "race"} & {old, new}:
             self._new_episode()
             self._show_settings()
         if new == "edit":
@@ -210,6 +277,12 @@ class InterceptApp(App[None]):
         if self.mode == "evade":
             self.notify("You are the target: arrow keys move it, the robot replies.")
 
+    def action_toggle_race(self) -> None:
+        self.mode = "watch" if self.mode == "race" else "race"
+        if self.mode == "race":
+            self.notify("You are the robot: arrows or 1-9 (numpad) move, 5 stays. Catch the "
+                        "target, then see how the planner did on the same scene.")
+
     def action_toggle_narration(self) -> None:
         pane = self.query_one("#narration")
         pane.display = not pane.display
@@ -229,13 +302,18 @@ class InterceptApp(App[None]):
                  "| key | action | when |", "|---|---|---|"]
         for binding in self.BINDINGS:
             if isinstance(binding, Binding) and binding.description:
-                keys = binding.key.replace(",", ", ")
+                keys = ", ".join(f"`{key_display(self, binding, key)}`"
+                                 for key in binding.key.split(","))
                 name = binding.action.partition("(")[0]
-                when = ("watch, evade" if name in WATCH_ACTIONS
+                when = ("watch, evade" if name in PACED_ACTIONS
+                        else "watch, evade, race" if name in EPISODE_ACTIONS
                         else "edit" if name in EDIT_ACTIONS else "always")
-                lines.append(f"| `{keys}` | {binding.tooltip or binding.description} | {when} |")
-        lines += ["", "Arrows: pan (watch), steer the target (evade), move the cursor (edit).",
-                  "In edit mode a click toggles a wall and a drag paints (or erases) a stroke."]
+                lines.append(f"| {keys} | {binding.tooltip or binding.description} | {when} |")
+        lines += ["", "Arrows: pan (watch), steer the target (evade), move the robot (race), "
+                  "move the cursor (edit). In a race 1-9 move like the numpad (5 stays); in evade "
+                  "5 waits.",
+                  "In edit mode a click toggles a wall and a drag paints (or erases) a line; "
+                  "dragging the robot or the target moves it."]
         return "\n".join(lines)
 
     # -- watching ------------------------------------------------------------------------
@@ -288,15 +366,33 @@ class InterceptApp(App[None]):
                 self.cursor = (x, y)
                 grid.reveal(self.cursor)
                 self._refresh_view()
-        elif self.mode == "evade":
-            policy = self.episode.policy
-            assert isinstance(policy, Steered)
-            policy.press((dx, dy))
-            if not self.playing:
-                self.playback.step_move()
-                self._refresh_view()
+        elif self.mode in ("evade", "race"):
+            self.action_player(dx, dy)
         else:
             grid.action_pan(dx, dy)
+
+    def action_player(self, dx: int, dy: int) -> None:
+        """The player's move: the target's in evade (4 directions or stay), the robot's in a
+        race (8 directions or stay); the other side replies."""
+        episode = self.episode
+        if episode.finished:
+            self.notify("The episode has ended: r plays again.", severity="warning")
+            return
+        if self.mode == "evade":
+            if dx and dy:
+                self.notify("The target moves in 4 directions only.", severity="warning")
+                return
+            policy = episode.policy
+            assert isinstance(policy, Steered)
+            if dx or dy:
+                policy.press((dx, dy))
+            if self.playing:  # playing on: the key steers the next move
+                return
+        elif not player_move(episode, (dx, dy)):
+            self.notify("That way is blocked.", severity="warning")
+            return
+        self.playback.step_move()
+        self._refresh_view()
 
     # -- settings ------------------------------------------------------------------------
 
@@ -306,6 +402,8 @@ class InterceptApp(App[None]):
             self._apply_settings(event.planner, event.params, event.policy)
         except ValueError as error:
             self.notify(str(error), title="Settings not applied", severity="error")
+            return
+        self.action_focus_grid()  # so space plays again instead of reopening the drop-down
 
     def _apply_settings(self, name: str, params: dict[str, Any], policy_name: str) -> None:
         """The session builds the new planner and policy first, so a bad value changes nothing.
@@ -314,13 +412,14 @@ class InterceptApp(App[None]):
         self.session.choose(planner=name, params=params, policy=policy)
         if policy_name == "keyboard":
             self.mode = "evade"
-        elif self.mode == "evade":
+        elif self.mode in ("evade", "race"):
             self.mode = "watch"
         self._use_session_choice()
 
     def _show_settings(self) -> None:
         """Bring the settings panel in line with choices made elsewhere (a file, evade mode)."""
-        policy = "keyboard" if self.mode == "evade" else self.session.target_policy
+        policy = {"evade": "keyboard", "race": "minimax"}.get(self.mode,
+                                                              self.session.target_policy)
         self.run_worker(self.query_one(SettingsPanel).show(
             self.session.planner_name, self.session.planner_params, policy))
 
@@ -372,30 +471,53 @@ class InterceptApp(App[None]):
         if self.editor.redo():
             self._edited()
 
+    def action_resize(self) -> None:
+        width, height = self.editor.shape
+        self.push_screen(PathScreen("Resize the map to WIDTHxHEIGHT:", f"{width}x{height}",
+                                    placeholder="WIDTHxHEIGHT"), self.resize_to)
+
+    def resize_to(self, text: str | None) -> None:
+        if text is None:
+            return
+        try:
+            width, height = parse_size(text)
+            self.editor.resize(width, height)
+        except ValueError as error:
+            self.notify(f"Cannot resize to {text!r}: {error}", severity="error")
+            return
+        self.cursor = self.editor.robot
+        self._edited()
+        self.query_one(GridView).action_follow()
+        self.notify(f"Resized to {width}x{height}")
+
     @on(GridView.CellPressed)
     def cell_pressed(self, event: GridView.CellPressed) -> None:
         if self.mode != "edit":
             return
         self.cursor = event.cell
-        self._stroke_obstacle = not bool(self.editor.blocked[event.cell])
-        self.editor.begin_stroke()
-        self._paint_stroke(event.cell)
+        self._gesture = Gesture(self.editor, event.cell)
+        self._after_gesture(self._gesture.start())
 
     @on(GridView.CellDragged)
     def cell_dragged(self, event: GridView.CellDragged) -> None:
-        if self.mode == "edit" and self._stroke_obstacle is not None:
+        if self.mode == "edit" and self._gesture is not None:
             self.cursor = event.cell
-            self._paint_stroke(event.cell)
+            self._after_gesture(self._gesture.drag_to(event.cell))
 
     @on(GridView.DragEnded)
     def drag_ended(self) -> None:
-        if self._stroke_obstacle is not None:
-            self.editor.end_stroke()
-            self._stroke_obstacle = None
+        gesture, self._gesture = self._gesture, None
+        if gesture is None:
+            return
+        changed = gesture.release()
+        if gesture.carrying and not changed and gesture.last not in (self.editor.robot,
+                                                                     self.editor.target):
+            self.notify(f"The {gesture.carrying} needs a free cell apart from the other one.",
+                        severity="warning")
+        self._after_gesture(changed)
 
-    def _paint_stroke(self, cell: tuple[int, int]) -> None:
-        assert self._stroke_obstacle is not None
-        if self.editor.paint([cell], obstacle=self._stroke_obstacle):
+    def _after_gesture(self, changed: bool) -> None:
+        if changed:
             self._edited()
         else:
             self._refresh_view()
@@ -455,6 +577,41 @@ class InterceptApp(App[None]):
         self._show_settings()
         self.notify(f"Loaded {Path(path).name}")
 
+    # -- pictures ------------------------------------------------------------------------
+
+    def _dark(self) -> bool:
+        return self.current_theme.dark
+
+    def action_export_png(self) -> None:
+        try:
+            path = save_scene_png(self._scene(), self._dark(),
+                                  export_path(self.session.map_name, ".png"))
+        except (OSError, ValueError) as error:
+            self.notify(str(error), title="PNG not saved", severity="error")
+            return
+        self.notify(f"Saved {path}", title="PNG")
+
+    def action_export_gif(self) -> None:
+        self.notify("Writing the GIF...", title="GIF")
+        self._write_gif(self.episode, export_path(self.session.map_name, ".gif"), self._dark())
+
+    @work(thread=True, group="export")
+    def _write_gif(self, episode: Episode, path: Path, dark: bool) -> None:
+        """Off the UI thread: a long episode makes up to a couple of hundred pictures."""
+        try:
+            frames = save_episode_gif(episode, dark, path)
+        except (OSError, ValueError) as error:
+            self.call_from_thread(self.notify, str(error), title="GIF not saved",
+                                  severity="error")
+            return
+        self.call_from_thread(self.notify, f"Saved {path} ({frames} frames)", title="GIF")
+
+    def deliver_screenshot(self, filename: str | None = None, path: str | None = None,
+                           time_format: str | None = None) -> str | None:
+        """Textual's SVG screenshot, saved in the working directory like the other pictures
+        (its default, ~/Downloads, fails when that folder does not exist)."""
+        return super().deliver_screenshot(filename, path or screenshot_directory(), time_format)
+
     # -- quitting ------------------------------------------------------------------------
 
     async def action_quit(self) -> None:
@@ -462,3 +619,8 @@ class InterceptApp(App[None]):
             self.exit()
             return
         self.push_screen(ConfirmQuitScreen(), lambda quit_: self.exit() if quit_ else None)
+
+
+def key_display(app: App[Any], binding: Binding, key: str) -> str:
+    """A key as a person types it ("[", "?", "ctrl+s"), not Textual's name for it."""
+    return app.get_key_display(Binding(key, binding.action))

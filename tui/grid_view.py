@@ -14,9 +14,10 @@ from textual.message import Message
 from textual.strip import Strip
 from textual.widget import Widget
 
-from planners.maps.grid import Cell
+from game.engine.pyramid import BlockCounts
+from planners.maps.grid import Cell, Grid
 from tui.render import TerminalScene, palette_for, render_scene
-from tui.viewport import ZOOMS, Viewport
+from tui.viewport import LEVELS, Viewport
 
 PAN_STEP = 4
 
@@ -65,6 +66,7 @@ class GridView(Widget, can_focus=True):
         self.following = True
         self.scene: TerminalScene | None = None
         self._strips: list[Strip] | None = None
+        self._counts: tuple[Grid, BlockCounts] | None = None
         self._painting = False
         self._pan_from: tuple[int, int] | None = None
 
@@ -113,8 +115,18 @@ class GridView(Widget, can_focus=True):
             return Strip.blank(self.size.width)
         if self._strips is None:
             palette = palette_for(self.app.current_theme.dark)
-            self._strips = render_scene(self.scene, self.viewport, palette)
+            self._strips = render_scene(self.scene, self.viewport, palette, self._block_counts())
         return self._strips[y] if y < len(self._strips) else Strip.blank(self.size.width)
+
+    def _block_counts(self) -> BlockCounts | None:
+        """Blocked counts per block of the current grid, kept while the grid stays the same."""
+        assert self.scene is not None
+        if self.viewport.zoom == 1:
+            return None
+        grid = self.scene.grid
+        if self._counts is None or self._counts[0] is not grid:
+            self._counts = (grid, BlockCounts(grid.blocked))
+        return self._counts[1]
 
     # -- view actions ----------------------------------------------------------------------
 
@@ -124,10 +136,12 @@ class GridView(Widget, can_focus=True):
         self._redraw()
 
     def action_zoom(self, direction: int) -> None:
-        index = ZOOMS.index(self.viewport.zoom) + direction
-        if 0 <= index < len(ZOOMS):
+        """One level closer (-1: a cell over more characters) or farther (+1)."""
+        index = LEVELS.index(self.viewport.level) + direction
+        if 0 <= index < len(LEVELS):
             keep = self.scene.robot if self.scene and self.following else self.viewport.centre()
-            self.viewport.set_zoom(ZOOMS[index], keep)
+            zoom, magnify = LEVELS[index]
+            self.viewport.set_zoom(zoom, keep, magnify)
             self._redraw()
 
     def action_fit(self) -> None:

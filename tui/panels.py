@@ -7,14 +7,17 @@ the episode themselves.
 from __future__ import annotations
 
 import inspect
+from collections.abc import Sequence
 from typing import Any
 
 from rich.table import Table
 from rich.text import Text
+from textual import events
 from textual.app import ComposeResult
 from textual.containers import Vertical
 from textual.message import Message
 from textual.widgets import Input, Label, Select, Static
+from textual.widgets.input import Selection
 
 from game.engine.layers import Layer
 from game.engine.palette import palette as project_palette
@@ -26,6 +29,21 @@ from tui.render import paint_colour, palette_for
 
 #: Policies the picker offers; the keyboard target is evade mode (key v).
 PICKABLE_POLICIES = [name for name in POLICIES if name != "keyboard"]
+
+
+class ParamInput(Input):
+    """A parameter box whose text a first click selects, so typing replaces the value (a
+    plain Input puts the cursor where it was clicked and keeps the old text)."""
+
+    _select_on_click = True
+
+    def on_blur(self) -> None:
+        self._select_on_click = True
+
+    def on_mouse_up(self, event: events.MouseUp) -> None:
+        if self._select_on_click and self.selection.is_empty:
+            self.selection = Selection(0, len(self.value))
+        self._select_on_click = False
 
 
 class SettingsPanel(Vertical):
@@ -84,7 +102,7 @@ class SettingsPanel(Vertical):
         for p in parameters:
             value = self._params.get(p.name, p.default)
             widgets += [Label(p.name),
-                        Input(str(value), id=f"param-{p.name}", compact=True, select_on_focus=True)]
+                        ParamInput(str(value), id=f"param-{p.name}", compact=True)]
         await box.mount_all(widgets)
 
     def _values(self) -> dict[str, str]:
@@ -118,8 +136,10 @@ class SettingsPanel(Vertical):
         self._report()
 
 
-def stats_table(stepper: Stepper, mode: str, speed: str) -> Table:
-    """The numbers a student watches: this move's cost, the set sizes, the outcome."""
+def stats_table(stepper: Stepper, mode: str, speed: str,
+                extra: Sequence[tuple[str, str]] = ()) -> Table:
+    """The numbers a student watches: this move's cost, the set sizes, the outcome, and the
+    mode's own rows (``extra``: the evade score, the race's comparison)."""
     episode = stepper.episode
     pending = episode.pending
     if pending is not None:
@@ -155,14 +175,17 @@ def stats_table(stepper: Stepper, mode: str, speed: str) -> Table:
         table.add_row("status", Text("CAUGHT", style="bold green") if ending.caught
                       else Text("ENDED", style="bold red"))
         table.add_row("", ending.reason)
+    for name, value in extra:
+        table.add_row(name, value)
     return table
 
 
 class StatsPanel(Static):
     """Live figures of the episode, redrawn after every step."""
 
-    def show(self, stepper: Stepper, mode: str, speed: str) -> None:
-        self.update(stats_table(stepper, mode, speed))
+    def show(self, stepper: Stepper, mode: str, speed: str,
+             extra: Sequence[tuple[str, str]] = ()) -> None:
+        self.update(stats_table(stepper, mode, speed, extra))
 
 
 def legend_text(palette: str) -> Text:

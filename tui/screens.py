@@ -25,18 +25,20 @@ class HelpScreen(ModalScreen[None]):
 
 
 class PathScreen(ModalScreen[str | None]):
-    """Asks for a file path; dismisses with the text, or None when cancelled."""
+    """Asks for a file path (or another line of text); dismisses with the text, or None when
+    cancelled."""
 
     BINDINGS = [Binding("escape", "dismiss(None)", "Cancel")]
 
-    def __init__(self, prompt: str, value: str = "") -> None:
+    def __init__(self, prompt: str, value: str = "",
+                 placeholder: str = "path/to/map.txt or scenario.toml") -> None:
         super().__init__()
-        self._prompt, self._value = prompt, value
+        self._prompt, self._value, self._placeholder = prompt, value, placeholder
 
     def compose(self) -> ComposeResult:
         with Vertical(id="path-box", classes="dialog"):
             yield Label(self._prompt)
-            yield Input(self._value, placeholder="path/to/map.txt or scenario.toml", id="path")
+            yield Input(self._value, placeholder=self._placeholder, id="path")
             yield Label("Enter to confirm, Esc to cancel.", classes="hint")
 
     def on_input_submitted(self, event: Input.Submitted) -> None:

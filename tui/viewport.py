@@ -1,9 +1,10 @@
 """Which cells the grid view shows: pure arithmetic between screen positions and cells.
 
-The view is ``cols`` characters by ``rows`` lines; each character holds two cells stacked (half
+The view is ``cols`` characters by ``rows`` lines; each character holds two pixels stacked (half
 blocks), so it shows ``cols`` x ``2 * rows`` pixels. Zoomed out, one pixel stands for a
-``zoom`` x ``zoom`` block of cells. ``origin`` is the cell at the bottom-left pixel; it is kept
-a multiple of ``zoom`` so blocks stay put while panning and the map's edge starts a block.
+``zoom`` x ``zoom`` block of cells; zoomed in, one cell takes ``magnify`` x ``magnify`` pixels
+(room for the x on EXPANDED cells). ``origin`` is the cell at the bottom-left pixel; it is kept a
+multiple of ``zoom`` so blocks stay put while panning and the map's edge starts a block.
 """
 
 from __future__ import annotations
@@ -12,7 +13,12 @@ from dataclasses import dataclass
 
 from planners.maps.grid import Cell
 
-ZOOMS = (1, 2, 4, 8, 16, 32, 64, 128)
+#: Zoom levels as (cells per pixel, pixels per cell), from the closest to the farthest. Pixels
+#: per cell stay even so a cell never splits a character.
+LEVELS: tuple[tuple[int, int], ...] = (
+    (1, 4), (1, 2), *((zoom, 1) for zoom in (1, 2, 4, 8, 16, 32, 64, 128)),
+)
+ZOOMS = tuple(zoom for zoom, magnify in LEVELS if magnify == 1)
 
 
 @dataclass
@@ -21,15 +27,21 @@ class Viewport:
     rows: int = 1
     zoom: int = 1
     origin: Cell = (0, 0)
+    magnify: int = 1
 
     @property
     def pixel_rows(self) -> int:
         return 2 * self.rows
 
     @property
+    def level(self) -> tuple[int, int]:
+        return (self.zoom, self.magnify)
+
+    @property
     def span(self) -> tuple[int, int]:
-        """How many cells the view covers along x and y."""
-        return (self.cols * self.zoom, self.pixel_rows * self.zoom)
+        """How many cells the view covers along x and y (a partly shown cell included)."""
+        return (-(-self.cols * self.zoom // self.magnify),
+                -(-self.pixel_rows * self.zoom // self.magnify))
 
     def _snapped(self, x: int, y: int) -> Cell:
         return (x // self.zoom * self.zoom, y // self.zoom * self.zoom)
@@ -37,10 +49,11 @@ class Viewport:
     def cell_at(self, col: int, row: int, upper: bool = True) -> Cell:
         """The cell under character (col, row), row 0 at the top; ``upper`` half or lower."""
         pixel_y = self.pixel_rows - 1 - 2 * row - (0 if upper else 1)
-        return (self.origin[0] + col * self.zoom, self.origin[1] + pixel_y * self.zoom)
+        return (self.origin[0] + col * self.zoom // self.magnify,
+                self.origin[1] + pixel_y * self.zoom // self.magnify)
 
     def pan(self, dx: int, dy: int) -> None:
-        """Move by (dx, dy) pixels: cells at zoom 1, blocks when zoomed out."""
+        """Move by (dx, dy) steps: a cell zoomed in or at zoom 1, a block when zoomed out."""
         self.origin = (self.origin[0] + dx * self.zoom, self.origin[1] + dy * self.zoom)
 
     def centre_on(self, cell: Cell) -> None:
@@ -64,9 +77,10 @@ class Viewport:
                 return zoom
         return ZOOMS[-1]
 
-    def set_zoom(self, zoom: int, keep: Cell) -> None:
-        """Zoom to ``zoom`` keeping cell ``keep`` at the centre."""
-        self.zoom = zoom
+    def set_zoom(self, zoom: int, keep: Cell, magnify: int = 1) -> None:
+        """Zoom to ``zoom`` cells per pixel (or ``magnify`` pixels per cell) keeping cell
+        ``keep`` at the centre."""
+        self.zoom, self.magnify = zoom, magnify
         self.centre_on(keep)
 
     def centre(self) -> Cell:

@@ -22,6 +22,18 @@ def frozen_planning_time(monkeypatch: pytest.MonkeyPatch) -> None:
     monkeypatch.setattr("game.engine.episode.time", FrozenTime)
 
 
+@pytest.fixture(autouse=True)
+def scores_in_tmp(monkeypatch: pytest.MonkeyPatch, tmp_path) -> None:
+    """Best scores go to a file of the test's own, never the user's."""
+    monkeypatch.setenv("INTERCEPT_SCORES", str(tmp_path / "scores.json"))
+
+
+@pytest.fixture(autouse=True)
+def exports_in_tmp(monkeypatch: pytest.MonkeyPatch, tmp_path) -> None:
+    """The app saves pictures in the working directory: make it the test's own."""
+    monkeypatch.chdir(tmp_path)
+
+
 @pytest.fixture
 def app() -> InterceptApp:
     return InterceptApp(builtin_scenario())

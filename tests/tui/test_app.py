@@ -13,7 +13,7 @@ from planners.maps.builtin import builtin_scenario
 from planners.maps.scenario import Scenario
 from tui.app import InterceptApp
 from tui.grid_view import GridView
-from tui.render import PALETTES
+from tui.render import PAINTS
 from tui.screens import ConfirmQuitScreen, HelpScreen, PathScreen
 
 
@@ -316,11 +316,11 @@ def test_light_theme_redraws_the_grid_in_light_colours(app: InterceptApp) -> Non
         def colours() -> set[str]:
             return {segment.style.color.name for segment in view.render_line(0)}
 
-        assert colours() <= set(PALETTES["dark"].values())
+        assert colours() <= set(PAINTS["dark"])
         app.theme = "textual-light"
         await pilot.pause()
-        assert colours() <= set(PALETTES["light"].values())
-        assert not colours() & set(PALETTES["dark"].values())
+        assert colours() <= set(PAINTS["light"])
+        assert not colours() & set(PAINTS["dark"])
 
     play(app, script)
 

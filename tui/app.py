@@ -16,6 +16,7 @@ from textual import on, work
 from textual.app import App, ComposeResult
 from textual.binding import Binding
 from textual.containers import Horizontal, VerticalScroll
+from textual.keys import KEY_DISPLAY_ALIASES, format_key
 from textual.reactive import reactive
 from textual.timer import Timer
 from textual.widgets import Footer, Header, Markdown
@@ -302,7 +303,7 @@ class InterceptApp(App[None]):
                  "| key | action | when |", "|---|---|---|"]
         for binding in self.BINDINGS:
             if isinstance(binding, Binding) and binding.description:
-                keys = ", ".join(f"`{key_display(self, binding, key)}`"
+                keys = ", ".join(f"`{key_display(key)}`"
                                  for key in binding.key.split(","))
                 name = binding.action.partition("(")[0]
                 when = ("watch, evade" if name in PACED_ACTIONS
@@ -344,10 +345,16 @@ class InterceptApp(App[None]):
 
     def action_back(self) -> None:
         self.playback.back()
+        self.race_results = None  # the race goes on: it is compared again when it ends
         self._after_key()
 
     def action_restart(self) -> None:
-        self.playback.restart()
+        """Watching replays the same episode; a player's episode starts afresh (a new
+        keyboard target, so old key presses are not replayed)."""
+        if self.mode in ("evade", "race"):
+            self._new_episode()
+        else:
+            self.playback.restart()
         self._after_key()
 
     def action_slower(self) -> None:
@@ -621,6 +628,9 @@ class InterceptApp(App[None]):
         self.push_screen(ConfirmQuitScreen(), lambda quit_: self.exit() if quit_ else None)
 
 
-def key_display(app: App[Any], binding: Binding, key: str) -> str:
-    """A key as a person types it ("[", "?", "ctrl+s"), not Textual's name for it."""
-    return app.get_key_display(Binding(key, binding.action))
+def key_display(key: str) -> str:
+    """A key as a person types it ("[", "?", "ctrl+s", "shift+left"), not Textual's name for
+    it (``left_square_bracket``) nor its footer shorthand (``^s``)."""
+    *modifiers, name = key.split("+")
+    shown = name if name in KEY_DISPLAY_ALIASES else format_key(name)  # "backspace", not "⌫"
+    return "+".join([*modifiers, shown.lower() if len(shown) > 1 else shown])

@@ -177,6 +177,9 @@ class GridView(Widget, can_focus=True):
     def on_mouse_down(self, event: events.MouseDown) -> None:
         if event.button == 1:
             cell = self.cell_at(event.x, event.y)
+            lower = self.cell_at(event.x, event.y, upper=False)
+            if self.scene is not None and lower in (self.scene.robot, self.scene.target):
+                cell = lower  # a character holds two cells: a press on it picks up the robot
             if cell is not None:
                 self._painting = True
                 self.capture_mouse()

@@ -41,10 +41,9 @@ def line_cells(a: Cell, b: Cell) -> list[Cell]:
 def parse_size(text: str) -> tuple[int, int]:
     """``"WIDTHxHEIGHT"`` (spaces allowed) as two ints; ValueError otherwise."""
     parts = text.lower().replace(" ", "").split("x")
-    if len(parts) != 2:
-        raise ValueError(f"expected WIDTHxHEIGHT, got {text!r}")
-    width, height = (int(v) for v in parts)
-    return width, height
+    if len(parts) != 2 or not all(part.isdigit() for part in parts):
+        raise ValueError(f"expected WIDTHxHEIGHT such as 64x48, got {text!r}")
+    return int(parts[0]), int(parts[1])
 
 
 @dataclass

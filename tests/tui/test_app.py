@@ -6,7 +6,7 @@ from pathlib import Path
 
 import numpy as np
 from textual.pilot import Pilot
-from tui_helpers import error_messages, play
+from tui_helpers import error_messages, grid_position, play
 
 from game.engine.playback import SPEEDS, Speed
 from planners.maps.builtin import builtin_scenario
@@ -15,14 +15,6 @@ from tui.app import InterceptApp
 from tui.grid_view import GridView
 from tui.render import PAINTS
 from tui.screens import ConfirmQuitScreen, HelpScreen, PathScreen
-
-
-def grid_position(app: InterceptApp, cell: tuple[int, int]) -> tuple[int, int]:
-    """Where to click (relative to the grid widget) to hit ``cell``'s upper or lower half."""
-    view = app.query_one(GridView).viewport
-    col = (cell[0] - view.origin[0]) // view.zoom
-    pixel = (cell[1] - view.origin[1]) // view.zoom
-    return col, view.rows - 1 - pixel // 2
 
 
 def test_move_key_plays_one_move(app: InterceptApp) -> None:

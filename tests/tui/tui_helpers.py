@@ -6,8 +6,13 @@ import asyncio
 from collections.abc import Awaitable, Callable
 
 from textual.pilot import Pilot
+from textual.widget import Widget
 
+from planners.maps.grid import Grid
+from planners.maps.scenario import Scenario, parse_inline_map
+from planners.maps.world import World
 from tui.app import InterceptApp
+from tui.grid_view import GridView
 
 SIZE = (100, 34)
 
@@ -22,6 +27,29 @@ def play(app: InterceptApp, script: Callable[[Pilot], Awaitable[None]],
             await script(pilot)
 
     asyncio.run(main())
+
+
+def grid_position(app: InterceptApp, cell: tuple[int, int]) -> tuple[int, int]:
+    """Where to click (relative to the grid widget) to hit ``cell`` (its upper half when a
+    character holds two cells)."""
+    view = app.query_one(GridView).viewport
+    col = (cell[0] - view.origin[0]) * view.magnify // view.zoom
+    pixel = (cell[1] - view.origin[1]) * view.magnify // view.zoom
+    return col, view.rows - 1 - pixel // 2
+
+
+def widget_text(widget: Widget) -> str:
+    """What a widget shows on screen, line by line."""
+    return "\n".join(widget.render_line(y).text for y in range(widget.size.height))
+
+
+def messages(app: InterceptApp) -> list[str]:
+    return [n.message for n in app._notifications]
+
+
+def small_scenario(picture: str, robot: tuple[int, int], target: tuple[int, int],
+                   **kwargs: object) -> Scenario:
+    return Scenario(world=World(Grid(parse_inline_map(picture)), robot, target), **kwargs)
 
 
 def error_messages(app: InterceptApp) -> list[str]:

@@ -1,0 +1,95 @@
+"""Editing in the terminal app: rooms, resize, dragging the starts, gap-free painted lines."""
+
+from __future__ import annotations
+
+import numpy as np
+from textual.pilot import Pilot
+from tui_helpers import error_messages, grid_position, play
+
+from planners.maps.generators import generate
+from tui.app import InterceptApp
+from tui.grid_view import GridView
+from tui.screens import PathScreen
+
+
+def test_rooms_generator(app: InterceptApp) -> None:
+    async def script(pilot: Pilot) -> None:
+        await pilot.press("e", "o")
+        expected = generate("rooms", *app.editor.shape, seed=app.scenario.seed + 1)
+        expected[app.editor.robot] = expected[app.editor.target] = False
+        assert np.array_equal(app.editor.blocked, expected)
+        assert app.episode.world.grid.blocked.sum() == expected.sum()
+
+    play(app, script)
+
+
+async def _resize(pilot: Pilot, app: InterceptApp, text: str) -> None:
+    await pilot.press("ctrl+r")
+    assert isinstance(app.screen, PathScreen)
+    app.screen.query_one("Input").value = text
+    await pilot.press("enter")
+    await pilot.pause()
+
+
+def test_resize_grows_the_map_and_refuses_a_huge_one(app: InterceptApp) -> None:
+    async def script(pilot: Pilot) -> None:
+        await pilot.press("e")
+        await _resize(pilot, app, "60x30")
+        assert app.editor.shape == (60, 30) and app.episode.world.grid.shape == (60, 30)
+        await _resize(pilot, app, "60000x60000")
+        assert app.editor.shape == (60, 30)
+        assert any("too big" in m for m in error_messages(app))
+        await _resize(pilot, app, "sixty")
+        assert any("WIDTHxHEIGHT" in m for m in error_messages(app))
+
+    play(app, script)
+
+
+def test_dragging_the_robot_moves_it(app: InterceptApp) -> None:
+    async def script(pilot: Pilot) -> None:
+        await pilot.press("e")
+        robot = app.editor.robot
+        view = app.query_one(GridView).viewport  # a character holds two cells: the drop
+        goal = view.cell_at(*grid_position(app, (robot[0] + 3, robot[1])))  # takes the upper
+        assert not app.editor.blocked[goal]
+        await pilot.mouse_down(GridView, offset=grid_position(app, robot))
+        await pilot.hover(GridView, offset=grid_position(app, goal))
+        assert not app.editor.blocked[goal]  # carrying the robot paints nothing
+        await pilot.mouse_up(GridView, offset=grid_position(app, goal))
+        assert app.editor.robot == goal and app.episode.world.robot == goal
+        await pilot.press("u")
+        assert app.editor.robot == robot
+
+    play(app, script)
+
+
+def test_dragging_the_target_onto_a_wall_keeps_it_and_says_why(app: InterceptApp) -> None:
+    async def script(pilot: Pilot) -> None:
+        await pilot.press("e")
+        target = app.editor.target
+        wall = tuple(int(v) for v in np.argwhere(app.editor.blocked)[0])
+        await pilot.mouse_down(GridView, offset=grid_position(app, target))
+        await pilot.hover(GridView, offset=grid_position(app, wall))
+        await pilot.mouse_up(GridView, offset=grid_position(app, wall))
+        assert app.editor.target == target
+        assert any("needs a free cell" in n.message for n in app._notifications)
+
+    play(app, script)
+
+
+def test_a_fast_drag_paints_every_cell_between_its_points(app: InterceptApp) -> None:
+    async def script(pilot: Pilot) -> None:
+        await pilot.press("e")
+        start, end = (5, 2), (15, 6)
+        await pilot.mouse_down(GridView, offset=grid_position(app, start))
+        await pilot.hover(GridView, offset=grid_position(app, end))  # one jump, no cells between
+        await pilot.mouse_up(GridView, offset=grid_position(app, end))
+        view = app.query_one(GridView).viewport
+        first = view.cell_at(*grid_position(app, start))
+        last = view.cell_at(*grid_position(app, end))
+        from game.engine.editor import line_cells
+
+        line = [c for c in line_cells(first, last) if c not in (app.editor.robot, app.editor.target)]
+        assert len(line) > 5 and all(app.editor.blocked[c] for c in line)
+
+    play(app, script)

@@ -360,3 +360,35 @@ def test_loading_a_scenario_shows_its_planner_and_target(app: InterceptApp, tmp_
         assert app.query_one("#param-epsilon").value == "2.0"
 
     play(app, script)
+
+
+def test_help_names_keys_as_they_are_typed(app: InterceptApp) -> None:
+    text = app.help_markdown()
+    assert "`[`" in text and "`?`" in text and "`ctrl+s`" in text
+    assert "square_bracket" not in text and "question_mark" not in text and "^s" not in text
+
+
+def test_after_the_planner_drop_down_space_plays(app: InterceptApp) -> None:
+    async def script(pilot: Pilot) -> None:
+        await pilot.click("#planner")
+        await pilot.pause()
+        await pilot.press("down", "enter")  # the next planner in the list
+        await pilot.pause()
+        assert app.session.planner_name != "limited-astar"
+        await pilot.press("space")
+        assert app.playing
+
+    play(app, script)
+
+
+def test_clicking_a_parameter_box_selects_its_text(app: InterceptApp) -> None:
+    async def script(pilot: Pilot) -> None:
+        box = app.query_one("#param-n")
+        await pilot.click("#param-n")
+        await pilot.pause()
+        assert box.has_focus and box.selection == (0, len(box.value))
+        await pilot.press(*"40", "enter")
+        await pilot.pause()
+        assert app.episode.planner.parameters()["n"] == 40
+
+    play(app, script)

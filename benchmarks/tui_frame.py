@@ -16,6 +16,7 @@ from pathlib import Path
 
 from game.engine.episode import Episode
 from game.engine.playback import Stepper
+from game.engine.pyramid import BlockCounts
 from planners.maps.files import read_map
 from planners.maps.grid import Grid
 from planners.maps.world import World
@@ -34,8 +35,10 @@ def stepper_on(grid: Grid, planner: str, **params: int) -> Stepper:
     return Stepper(episode)
 
 
-def time_frames(stepper: Stepper, view: Viewport, repeats: int) -> list[float]:
-    """Milliseconds per frame, a few search events apart as while playing."""
+def time_frames(stepper: Stepper, view: Viewport, repeats: int,
+                counts: BlockCounts) -> list[float]:
+    """Milliseconds per frame, a few search events apart as while playing (the blocked counts
+    per block are kept across frames, as the grid widget keeps them)."""
     episode = stepper.episode
     times = []
     for _ in range(repeats):
@@ -43,7 +46,7 @@ def time_frames(stepper: Stepper, view: Viewport, repeats: int) -> list[float]:
         scene = TerminalScene(episode.world.grid, episode.robot, episode.target, stepper.overlay,
                       episode.trail("robot"), episode.trail("target"))
         started = time.perf_counter()
-        render_scene(scene, view)
+        render_scene(scene, view, counts=counts)
         times.append((time.perf_counter() - started) * 1000.0)
     return times
 
@@ -60,6 +63,7 @@ def main() -> None:
     grid = Grid(read_map(args.map))
     print(f"loaded {args.map.name} {grid.width}x{grid.height} in "
           f"{time.perf_counter() - started:.1f} s")
+    counts = BlockCounts(grid.blocked)
     paper = stepper_on(grid, "limited-astar", n=300)
     for _ in range(20):
         paper.step_move()
@@ -73,7 +77,7 @@ def main() -> None:
             view.set_zoom(zoom or view.fit_zoom(grid.width, grid.height), stepper.episode.robot)
             if zoom == 0:
                 view.origin = (0, 0)
-            times = time_frames(stepper, view, args.repeats)
+            times = time_frames(stepper, view, args.repeats, counts)
             print(f"  {cols}x{rows} {label:28s} (zoom {view.zoom:2d}): median "
                   f"{statistics.median(times):6.2f} ms, max {max(times):6.2f} ms "
                   f"over {args.repeats} frames")

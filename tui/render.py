@@ -104,14 +104,16 @@ def _cell_paints(scene: TerminalScene, window: tuple[int, int, int, int, int],
     """Paint indices per block of the window: layers, learned h, shades, route and cursor."""
     x0, y0, x1, y1, step = window
     learned = scene.overlay.learned if scene.overlay is not None else {}
+    if step > 1 and counts is None:
+        counts = BlockCounts(scene.grid.blocked)
+    pooled = counts.level(step) > 0 if counts is not None and step > 1 else None
     codes = layer_codes_window(
         scene.grid, scene.robot, scene.target, window, scene.overlay,
-        scene.robot_trail, scene.target_trail,
+        scene.robot_trail, scene.target_trail, pooled,
     )
     cells, levels = heat_levels(learned, HEAT_LEVELS)
     tint_free(codes, window, cells, levels, HEAT_BASE - 1)
-    if step > 1:
-        counts = counts if counts is not None else BlockCounts(scene.grid.blocked)
+    if counts is not None and step > 1:
         share = counts.fraction(x0, y0, x1, y1, step)
         walls = (codes <= Layer.OBSTACLE) & (share > 0)
         codes[walls] = SHADE_BASE - 1 + np.ceil(share[walls] * (SHADES - 1)).astype(np.uint8)

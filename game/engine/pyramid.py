@@ -33,18 +33,19 @@ class BlockCounts:
 
     def __init__(self, blocked: np.ndarray) -> None:
         self.shape = blocked.shape
-        self.levels: dict[int, np.ndarray] = {1: blocked.astype(np.int32)}
+        self.levels: dict[int, np.ndarray] = {1: blocked}  # not copied: map7 is 25 MB as bool
 
     def level(self, step: int) -> np.ndarray:
         if step < 1 or step & (step - 1):
             raise ValueError(f"block counts are kept for powers of two, got {step}")
         if step not in self.levels:
             finer = self.level(step // 2)
-            width, height = -(-finer.shape[0] // 2), -(-finer.shape[1] // 2)
-            padded = np.zeros((2 * width, 2 * height), dtype=np.int32)
-            padded[: finer.shape[0], : finer.shape[1]] = finer
-            self.levels[step] = padded.reshape(width, 2, 2 * height).sum(axis=1).reshape(
-                width, height, 2).sum(axis=2)
+            source = finer.view(np.uint8) if finer.dtype == bool else finer
+            if source.shape[0] % 2 or source.shape[1] % 2:  # a free half block at the far edges
+                source = np.pad(source, ((0, source.shape[0] % 2), (0, source.shape[1] % 2)))
+            # Four strided adds: far quicker than reshaping and summing a map7-sized array.
+            self.levels[step] = (source[0::2, 0::2].astype(np.int32) + source[1::2, 0::2]
+                                 + source[0::2, 1::2] + source[1::2, 1::2])
         return self.levels[step]
 
     def fraction(self, x0: int, y0: int, x1: int, y1: int, step: int) -> np.ndarray:

@@ -392,3 +392,23 @@ def test_clicking_a_parameter_box_selects_its_text(app: InterceptApp) -> None:
         assert app.episode.planner.parameters()["n"] == 40
 
     play(app, script)
+
+
+def test_an_illegal_move_ends_the_episode_with_the_reason(tmp_path: Path) -> None:
+    plugin = tmp_path / "jump.py"
+    plugin.write_text(
+        "from planners.protocol import Planner, immediate\n"
+        "class Jump(Planner):\n"
+        "    name = 'jump'\n"
+        "    def plan(self, robot, target, emit):\n"
+        "        return (yield from immediate((robot[0] + 5, robot[1])))\n"
+    )
+    app = InterceptApp(builtin_scenario().with_planner(f"{plugin}:Jump"))
+
+    async def script(pilot: Pilot) -> None:
+        await pilot.press("m")
+        ending = app.episode.ending
+        assert ending is not None and not ending.caught and "illegal" in ending.reason
+        assert any(ending.reason in m for m in error_messages(app))
+
+    play(app, script)

@@ -93,3 +93,20 @@ def test_a_fast_drag_paints_every_cell_between_its_points(app: InterceptApp) -> 
         assert len(line) > 5 and all(app.editor.blocked[c] for c in line)
 
     play(app, script)
+
+
+def test_a_drag_that_starts_on_a_wall_erases(app: InterceptApp) -> None:
+    async def script(pilot: Pilot) -> None:
+        await pilot.press("e", "x")  # a clear map, then a wall line, then erase part of it
+        view = app.query_one(GridView).viewport
+        cells = [view.cell_at(*grid_position(app, (x, 6))) for x in range(4, 12)]
+        await pilot.mouse_down(GridView, offset=grid_position(app, cells[0]))
+        await pilot.hover(GridView, offset=grid_position(app, cells[-1]))
+        await pilot.mouse_up(GridView, offset=grid_position(app, cells[-1]))
+        assert all(app.editor.blocked[c] for c in cells)
+        await pilot.mouse_down(GridView, offset=grid_position(app, cells[2]))
+        await pilot.hover(GridView, offset=grid_position(app, cells[5]))
+        await pilot.mouse_up(GridView, offset=grid_position(app, cells[5]))
+        assert [bool(app.editor.blocked[c]) for c in cells] == [True] * 2 + [False] * 4 + [True] * 2
+
+    play(app, script)

@@ -387,7 +387,8 @@ class InterceptApp(App[None]):
             return
         if self.mode == "evade":
             if dx and dy:
-                self.notify("The target moves in 4 directions only.", severity="warning")
+                self.notify("The target moves in 4 directions only.", severity="warning",
+                            timeout=1.5)
                 return
             policy = episode.policy
             assert isinstance(policy, Steered)
@@ -396,7 +397,7 @@ class InterceptApp(App[None]):
             if self.playing:  # playing on: the key steers the next move
                 return
         elif not player_move(episode, (dx, dy)):
-            self.notify("That way is blocked.", severity="warning")
+            self.notify("That way is blocked.", severity="warning", timeout=1.5)
             return
         self.playback.step_move()
         self._refresh_view()

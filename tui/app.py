@@ -44,6 +44,7 @@ from tui.render import TerminalScene
 from tui.screens import ConfirmQuitScreen, HelpScreen, PathScreen
 
 TICKS_PER_SECOND = 20
+RACE_POLICY = "minimax"  # what the settings panel shows as the target during a race
 
 #: Actions by the modes they make sense in (everything else works everywhere).
 PACED_ACTIONS = {"play", "step_event", "step_move", "slower", "faster"}  # watch, evade
@@ -415,19 +416,22 @@ class InterceptApp(App[None]):
 
     def _apply_settings(self, name: str, params: dict[str, Any], policy_name: str) -> None:
         """The session builds the new planner and policy first, so a bad value changes nothing.
-        The keyboard policy means evade mode; the chosen policy waits for its return."""
-        policy = None if policy_name == "keyboard" else policy_name
+        The keyboard policy means evade mode; the chosen policy waits for its return. A race is
+        always against the minimax target: a new planner races on (it is the one compared),
+        another target policy goes back to watching."""
+        racing_on = self.mode == "race" and policy_name == RACE_POLICY
+        policy = None if policy_name == "keyboard" or racing_on else policy_name
         self.session.choose(planner=name, params=params, policy=policy)
         if policy_name == "keyboard":
             self.mode = "evade"
-        elif self.mode in ("evade", "race"):
+        elif self.mode == "evade" or (self.mode == "race" and not racing_on):
             self.mode = "watch"
         self._use_session_choice()
 
     def _show_settings(self) -> None:
         """Bring the settings panel in line with choices made elsewhere (a file, evade mode)."""
-        policy = {"evade": "keyboard", "race": "minimax"}.get(self.mode,
-                                                              self.session.target_policy)
+        policy = {"evade": "keyboard", "race": RACE_POLICY}.get(self.mode,
+                                                                self.session.target_policy)
         self.run_worker(self.query_one(SettingsPanel).show(
             self.session.planner_name, self.session.planner_params, policy))
 

@@ -412,3 +412,15 @@ def test_an_illegal_move_ends_the_episode_with_the_reason(tmp_path: Path) -> Non
         assert any(ending.reason in m for m in error_messages(app))
 
     play(app, script)
+
+
+def test_the_file_prompt_offers_the_last_file_used(app: InterceptApp, tmp_path: Path) -> None:
+    path = tmp_path / "recent.txt"
+
+    async def script(pilot: Pilot) -> None:
+        app.save_to(str(path))
+        await pilot.press("ctrl+o")
+        assert isinstance(app.screen, PathScreen)
+        assert app.screen.query_one("Input").value == str(path.resolve())
+
+    play(app, script)

@@ -118,3 +118,20 @@ def test_evade_scores_the_moves_survived_and_keeps_the_best(tmp_path: Path) -> N
         assert any(f"best on this map {score}" in m for m in messages(app))
 
     play(app, script)
+
+
+def test_a_new_planner_during_a_race_races_on_and_keeps_the_watch_target(app) -> None:
+    async def script(pilot: Pilot) -> None:
+        app.query_one("#policy").value = "random"
+        await pilot.pause()
+        await pilot.press("c")
+        await pilot.pause()
+        assert app.query_one("#policy").value == "minimax"  # a race is against minimax
+        app.query_one("#planner").value = "astar"
+        await pilot.pause()
+        assert app.mode == "race" and app.session.planner_name == "astar"
+        await pilot.press("c")
+        await pilot.pause()
+        assert app.episode.policy.name == "random"
+
+    play(app, script)

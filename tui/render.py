@@ -18,7 +18,8 @@ from rich.segment import Segment
 from rich.style import Style
 from textual.strip import Strip
 
-from game.engine.layers import Layer, heat_levels, layer_codes_window, tint_free
+from game.engine.heat import heat_levels, tint_free
+from game.engine.layers import Layer, layer_codes_window
 from game.engine.palette import HEAT_LEVELS, Theme
 from game.engine.palette import palette as project_palette
 from game.engine.pyramid import BlockCounts
@@ -112,7 +113,7 @@ def _cell_paints(scene: TerminalScene, window: tuple[int, int, int, int, int],
         scene.robot_trail, scene.target_trail, pooled,
     )
     cells, levels = heat_levels(learned, HEAT_LEVELS)
-    tint_free(codes, window, cells, levels, HEAT_BASE - 1)
+    tint_free(codes, cells, levels, window, Layer.FREE, HEAT_BASE - 1)
     if counts is not None and step > 1:
         share = counts.fraction(x0, y0, x1, y1, step)
         walls = (codes <= Layer.OBSTACLE) & (share > 0)

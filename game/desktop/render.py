@@ -14,7 +14,8 @@ import pygame
 
 from game.desktop import palette
 from game.desktop.viewport import Rect, Viewport
-from game.engine.layers import Layer, Window, heat_levels, layer_codes_window, tint_free
+from game.engine.heat import heat_levels, tint_free
+from game.engine.layers import Layer, Window, layer_codes_window
 from game.engine.pyramid import ObstaclePyramid
 from game.engine.scene import Scene
 from planners.maps.grid import Cell, Grid
@@ -93,7 +94,8 @@ class MapRenderer:
             scene.grid, scene.robot, scene.target, window, scene.overlay,
             arrays.robot_trail, arrays.target_trail, self._pooled(scene.grid, window[4]),
         )
-        tint_free(codes, window, arrays.learned_cells, arrays.learned_levels, palette.HEAT_BASE)
+        tint_free(codes, arrays.learned_cells, arrays.learned_levels, window, Layer.FREE,
+                  palette.HEAT_BASE)
         return codes
 
     def draw(self, target: pygame.Surface, view: Viewport, scene: WindowScene) -> None:

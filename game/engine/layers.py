@@ -114,32 +114,6 @@ def layer_codes_window(
     return codes
 
 
-def heat_levels(learned: dict[Cell, float], levels: int) -> tuple[np.ndarray, np.ndarray]:
-    """Learned h (RTAA*, LSS-LRTA*) as cells (N, 2) and a level 0..levels-1 each, scaled from
-    the lowest to the highest value learned so far, so the picture shows where the planner has
-    raised h most, whatever the map's distances."""
-    cells = np.array(list(learned), dtype=np.int64).reshape(-1, 2)
-    values = np.fromiter(learned.values(), dtype=float, count=len(learned))
-    if not len(values):
-        return cells, np.empty(0, np.uint8)
-    span = max(float(values.max() - values.min()), 1e-9)
-    return cells, np.rint((values - values.min()) / span * (levels - 1)).astype(np.uint8)
-
-
-def tint_free(codes: np.ndarray, window: Window, cells: np.ndarray, values: np.ndarray,
-              base: int) -> None:
-    """Blocks of ``codes`` still FREE that hold one of ``cells`` become ``base + value``:
-    learned h shows on empty ground, under every mark of the search."""
-    x0, y0, x1, y1, step = window
-    if not len(cells):
-        return
-    xs, ys = cells[:, 0], cells[:, 1]
-    inside = (xs >= x0) & (xs < x1) & (ys >= y0) & (ys < y1)
-    sx, sy = (xs[inside] - x0) // step, (ys[inside] - y0) // step
-    free = codes[sx, sy] == Layer.FREE
-    codes[sx[free], sy[free]] = base + values[inside][free]
-
-
 def layer_codes(
     grid: Grid,
     robot: Cell,

@@ -8,10 +8,9 @@ from collections.abc import Callable
 from dataclasses import dataclass
 
 from game.engine.episode import Episode
+from game.engine.players import HumanRobot
 from game.engine.session import Session
-from planners.events import Emit
 from planners.maps.grid import Cell
-from planners.protocol import Planner, SearchSteps, immediate
 from planners.registry import create_planner, planner_names
 from planners.targets import Minimax
 
@@ -19,21 +18,6 @@ ORACLE = "oracle"  # the optimum shown beside the player's result
 ORACLE_LABEL = "optimum (oracle)"
 COMPARE_MOVE_FACTOR = 10  # the planner gets this many times the player's moves to catch
 MIN_COMPARE_MOVES = 1000
-
-
-class HumanRobot(Planner):
-    """A planner whose every decision is the key the player pressed: the engine then applies
-    its usual rules (timing, the target's reply, capture) to the player exactly as to a planner."""
-
-    name = "you"
-    summary = "the player at the keyboard"
-
-    def __init__(self) -> None:
-        super().__init__()
-        self.direction: Cell = (0, 0)
-
-    def plan(self, robot: Cell, target: Cell, emit: Emit) -> SearchSteps:
-        return (yield from immediate((robot[0] + self.direction[0], robot[1] + self.direction[1])))
 
 
 @dataclass(frozen=True)

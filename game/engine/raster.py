@@ -14,7 +14,8 @@ from pathlib import Path
 
 import numpy as np
 
-from game.engine.layers import Layer, heat_levels, layer_codes_window, tint_free
+from game.engine.heat import heat_levels, tint_free
+from game.engine.layers import Layer, layer_codes_window
 from game.engine.palette import HEAT_LEVELS, Theme
 from game.engine.scene import Scene
 from planners.maps.grid import Cell, Grid
@@ -62,7 +63,8 @@ def scene_image(scene: Scene, theme: Theme, side: int = SIDE) -> np.ndarray:
     codes = layer_codes_window(grid, scene.robot, scene.target, window, scene.overlay,
                                scene.robot_trail, scene.target_trail)
     if scene.overlay is not None:
-        tint_free(codes, window, *heat_levels(scene.overlay.learned, HEAT_LEVELS), HEAT_BASE)
+        cells, levels = heat_levels(scene.overlay.learned, HEAT_LEVELS)
+        tint_free(codes, cells, levels, window, Layer.FREE, HEAT_BASE)
     rgb = colour_table(theme)[np.kron(codes, np.ones((pixels, pixels), dtype=np.uint8))]
     if pixels >= CROSS_PIXELS:
         crosses = np.kron(codes == Layer.EXPANDED, _cross_tile(pixels))

@@ -9,6 +9,7 @@ plug-in planners become notifications.
 
 from __future__ import annotations
 
+import threading
 from pathlib import Path
 from typing import Any
 
@@ -24,7 +25,7 @@ from textual.widgets import Footer, Header, Markdown
 from game.engine.editor import WorldEditor, parse_size
 from game.engine.episode import Episode
 from game.engine.playback import Playback
-from game.engine.race import Result, compare, player_move
+from game.engine.race import Result, chase, comparison_runs, player_move
 from game.engine.scores import ScoreBook
 from game.engine.session import Session
 from planners.maps.scenario import Scenario
@@ -121,6 +122,7 @@ class InterceptApp(App[None]):
         self._timer: Timer | None = None
         #: After a race: the planner's (and the optimum's) runs on its scene; None while running.
         self.race_results: list[Result] | None = None
+        self._race_stop = threading.Event()  # set: the running comparison stops
         self._new_episode()
 
     # -- the episode ---------------------------------------------------------------------
@@ -146,6 +148,7 @@ class InterceptApp(App[None]):
             self.playback.speed = speed
         self._announced = None
         self.race_results = None
+        self._race_stop.set()
 
     def compose(self) -> ComposeResult:
         yield Header()
@@ -218,18 +221,37 @@ class InterceptApp(App[None]):
         else:
             self.notify(ending.reason, title="Episode ended", severity="error")
 
-    @work(thread=True, exclusive=True, group="race")
     def _compare_race(self, episode: Episode) -> None:
-        """Run the planner (and the oracle) on the race's scene off the UI thread: on a big map
-        that takes a while, and the app keeps answering meanwhile."""
+        """Build the planner's (and the oracle's) runs of the race's scene here, then play
+        them off the UI thread: on a big map that takes a while and the app keeps answering.
+        A new race stops a comparison still running."""
         def report(text: str) -> None:
-            self.call_from_thread(self.notify, text, severity="error")
+            self.notify(text, severity="error")
 
         try:
-            results = compare(self.session, episode.moves, report)
-        except Exception as error:  # a plug-in planner's fault must not crash the app
-            report(f"the comparison failed: {type(error).__name__}: {error}")
-            results = []
+            runs = comparison_runs(self.session, episode.moves, report)
+        except ValueError as error:  # the chosen planner cannot be built
+            report(f"the comparison failed: {error}")
+            self._race_compared(episode, [])
+            return
+        self._race_stop.set()
+        self._race_stop = threading.Event()
+        self._chase_runs(episode, runs, self._race_stop)
+
+    @work(thread=True, group="race")
+    def _chase_runs(self, episode: Episode, runs: list[tuple[str, Episode]],
+                    stop: threading.Event) -> None:
+        results: list[Result] = []
+        for label, run in runs:
+            try:
+                result = chase(label, run, stop)
+            except Exception as error:  # a plug-in planner's fault must not crash the app
+                self.call_from_thread(self.notify, f"{label} failed: {type(error).__name__}: "
+                                      f"{error}", severity="error")
+                continue
+            if result is None:  # stopped: a new race began
+                return
+            results.append(result)
         self.call_from_thread(self._race_compared, episode, results)
 
     def _race_compared(self, episode: Episode, results: list[Result]) -> None:

@@ -21,29 +21,10 @@ from planners.maps.scenario import Scenario, load_scenario, save_scenario
 from planners.maps.world import World
 
 UNDO_LIMIT = 200
-#: The most cells a resize may make: the course's largest map (map7, 5000 x 5000). Beyond it
-#: the obstacle array, the undo copies and a watched search no longer fit in memory.
+#: The largest map an editor makes: the largest course map (map7, 5000 x 5000). Its layers,
+#: pyramid and undo copies already take hundreds of megabytes; 60000 x 60000 would need
+#: tens of gigabytes and failed inside the drawing code.
 MAX_CELLS = 5000 * 5000
-
-
-def line_cells(a: Cell, b: Cell) -> list[Cell]:
-    """Cells on the segment from a to b, so a fast drag (the mouse skips cells between two
-    motion events) paints a line without gaps."""
-    steps = max(abs(b[0] - a[0]), abs(b[1] - a[1]))
-    if steps == 0:
-        return [a]
-    return [
-        (round(a[0] + (b[0] - a[0]) * i / steps), round(a[1] + (b[1] - a[1]) * i / steps))
-        for i in range(steps + 1)
-    ]
-
-
-def parse_size(text: str) -> tuple[int, int]:
-    """``"WIDTHxHEIGHT"`` (spaces allowed) as two ints; ValueError otherwise."""
-    parts = text.lower().replace(" ", "").split("x")
-    if len(parts) != 2 or not all(part.isdigit() for part in parts):
-        raise ValueError(f"expected WIDTHxHEIGHT such as 64x48, got {text!r}")
-    return int(parts[0]), int(parts[1])
 
 
 @dataclass
@@ -173,8 +154,9 @@ class WorldEditor:
             raise InterceptError(f"a map needs at least 2x2 cells, got {width}x{height}")
         if width * height > MAX_CELLS:
             raise InterceptError(
-                f"{width}x{height} is too big: at most {MAX_CELLS:,} cells (the size of the "
-                "course's largest map), beyond which the map and its search do not fit in memory")
+                f"{width}x{height} is {width * height:,} cells; at most {MAX_CELLS:,} (the "
+                "largest course map, 5000x5000): a bigger one would not fit in memory to draw"
+            )
         self._remember()
         resized = np.zeros((width, height), dtype=bool)
         w, h = min(width, self.shape[0]), min(height, self.shape[1])
@@ -248,3 +230,22 @@ class WorldEditor:
         target = keep[1] if len(keep) == 2 else options[1]
         return robot, target
 
+
+def line_cells(a: Cell, b: Cell) -> list[Cell]:
+    """Cells on the segment from a to b, so a fast drag (the mouse skips cells between two
+    motion events) paints a line without gaps."""
+    steps = max(abs(b[0] - a[0]), abs(b[1] - a[1]))
+    if steps == 0:
+        return [a]
+    return [
+        (round(a[0] + (b[0] - a[0]) * i / steps), round(a[1] + (b[1] - a[1]) * i / steps))
+        for i in range(steps + 1)
+    ]
+
+
+def parse_size(text: str) -> tuple[int, int]:
+    """``"WIDTHxHEIGHT"`` (spaces allowed) as two ints; ValueError otherwise."""
+    parts = text.lower().replace(" ", "").split("x")
+    if len(parts) != 2 or not all(part.isdigit() for part in parts):
+        raise ValueError(f"expected WIDTHxHEIGHT such as 64x48, got {text!r}")
+    return int(parts[0]), int(parts[1])

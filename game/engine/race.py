@@ -4,6 +4,7 @@ scene, so the player's moves can be set beside theirs."""
 
 from __future__ import annotations
 
+import threading
 from collections.abc import Callable
 from dataclasses import dataclass
 
@@ -52,25 +53,42 @@ def player_move(episode: Episode, direction: Cell) -> bool:
     return True
 
 
-def chase(label: str, episode: Episode) -> Result:
-    ending = episode.run()
-    return Result(label, episode.moves, ending.caught, ending.reason, tuple(episode.trail("robot")))
+def chase(label: str, episode: Episode, stop: threading.Event | None = None) -> Result | None:
+    """Play ``episode`` to its end (None if ``stop`` is set first: a race restarted while
+    the comparison runs in a worker thread)."""
+    while not episode.finished:
+        if stop is not None and stop.is_set():
+            return None
+        episode.play_round()
+    assert episode.ending is not None
+    return Result(label, episode.moves, episode.ending.caught, episode.ending.reason,
+                  tuple(episode.trail("robot")))
+
+
+def comparison_runs(session: Session, player_moves: int,
+                    report: Callable[[str], None] = lambda _text: None,
+                    ) -> list[tuple[str, Episode]]:
+    """The episodes to set beside the player's: the planner's on the race's scene, then the
+    optimum's when an oracle exists. Built on the caller's thread (they read the session);
+    :func:`chase` may then play them anywhere.
+
+    Each gets ``COMPARE_MOVE_FACTOR`` times the player's moves (at least
+    ``MIN_COMPARE_MOVES``). An oracle that cannot be built (another engineer's plug-in) is
+    ``report``-ed and left out instead of ending the race screen."""
+    limit = max(MIN_COMPARE_MOVES, COMPARE_MOVE_FACTOR * player_moves)
+    runs = [(session.planner_name,
+             session.episode(session.planner(), Minimax(), max_moves=limit))]
+    if ORACLE in planner_names():
+        try:
+            runs.append((ORACLE_LABEL,
+                         session.episode(create_planner(ORACLE), Minimax(), max_moves=limit)))
+        except Exception as error:  # a plug-in's fault must not take the front end down
+            report(f"oracle failed: {type(error).__name__}: {error}")
+    return runs
 
 
 def compare(session: Session, player_moves: int,
             report: Callable[[str], None] = lambda _text: None) -> list[Result]:
-    """The planner's run on the race's scene, then the optimum's when an oracle exists.
-
-    Each gets ``COMPARE_MOVE_FACTOR`` times the player's moves (at least
-    ``MIN_COMPARE_MOVES``). A failing oracle (another engineer's plug-in) is ``report``-ed and
-    left out instead of ending the race screen."""
-    limit = max(MIN_COMPARE_MOVES, COMPARE_MOVE_FACTOR * player_moves)
-    results = [chase(session.planner_name,
-                     session.episode(session.planner(), Minimax(), max_moves=limit))]
-    if ORACLE in planner_names():
-        try:
-            oracle = create_planner(ORACLE)
-            results.append(chase(ORACLE_LABEL, session.episode(oracle, Minimax(), max_moves=limit)))
-        except Exception as error:  # a plug-in's fault must not take the front end down
-            report(f"oracle failed: {type(error).__name__}: {error}")
-    return results
+    """The comparison played at once, on the caller's thread."""
+    return [result for label, episode in comparison_runs(session, player_moves, report)
+            if (result := chase(label, episode)) is not None]

@@ -38,7 +38,7 @@ def test_resize_grows_the_map_and_refuses_a_huge_one(app: InterceptApp) -> None:
         assert app.editor.shape == (60, 30) and app.episode.world.grid.shape == (60, 30)
         await _resize(pilot, app, "60000x60000")
         assert app.editor.shape == (60, 30)
-        assert any("too big" in m for m in error_messages(app))
+        assert any("at most 25,000,000" in m for m in error_messages(app))
         await _resize(pilot, app, "sixty")
         assert any("WIDTHxHEIGHT" in m for m in error_messages(app))
 

@@ -110,3 +110,16 @@ def test_a_drag_that_starts_on_a_wall_erases(app: InterceptApp) -> None:
         assert [bool(app.editor.blocked[c]) for c in cells] == [True] * 2 + [False] * 4 + [True] * 2
 
     play(app, script)
+
+
+def test_zoomed_in_a_click_paints_the_cell_under_it(app: InterceptApp) -> None:
+    async def script(pilot: Pilot) -> None:
+        await pilot.press("e", "x", "plus", "plus")
+        assert app.query_one(GridView).viewport.magnify == 4
+        robot = app.editor.robot
+        cell = (robot[0] + 2, robot[1] + 1)
+        col, row = grid_position(app, cell)
+        await pilot.click(GridView, offset=(col + 3, row))  # the cell's last character column
+        assert app.editor.blocked.sum() == 1 and app.editor.blocked[cell]
+
+    play(app, script)

@@ -623,7 +623,7 @@ class InterceptApp(App[None]):
         except (OSError, ValueError) as error:
             self.notify(str(error), title="PNG not saved", severity="error")
             return
-        self.notify(f"Saved {path}", title="PNG")
+        self._saved(path, "PNG")
 
     def action_export_gif(self) -> None:
         self.notify("Writing the GIF...", title="GIF")
@@ -638,7 +638,14 @@ class InterceptApp(App[None]):
             self.call_from_thread(self.notify, str(error), title="GIF not saved",
                                   severity="error")
             return
-        self.call_from_thread(self.notify, f"Saved {path} ({frames} frames)", title="GIF")
+        self.call_from_thread(self._saved, path, "GIF", f" ({frames} frames)")
+
+    def _saved(self, path: Path, kind: str, detail: str = "") -> None:
+        """Say where the picture went; in a browser (``intercept serve``) the user is not at
+        the server's folder, so the browser downloads a copy too."""
+        self.notify(f"Saved {path}{detail}", title=kind)
+        if self.is_web:
+            self.deliver_binary(path, save_filename=path.name)
 
     def deliver_screenshot(self, filename: str | None = None, path: str | None = None,
                            time_format: str | None = None) -> str | None:

@@ -62,3 +62,17 @@ def test_svg_screenshot_goes_to_the_working_directory_without_downloads(
         assert not any(n.severity == "error" for n in app._notifications)
 
     play(app, script)
+
+
+def test_in_a_browser_the_picture_is_also_downloaded(app: InterceptApp, tmp_path: Path,
+                                                     monkeypatch) -> None:
+    sent: list[Path] = []
+    monkeypatch.setattr(InterceptApp, "is_web", property(lambda self: True))
+    monkeypatch.setattr(InterceptApp, "deliver_binary",
+                        lambda self, path, **options: sent.append(path))
+
+    async def script(pilot: Pilot) -> None:
+        await pilot.press("p")
+        assert sent == list(tmp_path.glob("intercept-*.png"))
+
+    play(app, script)

@@ -169,6 +169,9 @@ class InterceptApp(App[None]):
         self.query_one(GridView).focus()
         self._refresh_view()
 
+    def on_unmount(self) -> None:
+        self._race_stop.set()  # a race comparison still running ends with the app
+
     def _narration_text(self) -> str:
         if self.lesson is not None:
             return self.lesson

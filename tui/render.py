@@ -170,11 +170,6 @@ def _cross_glyphs(glyphs: np.ndarray, paints: np.ndarray, view: Viewport,
     glyphs[cols, rows] = pattern[local_row, local_x]
 
 
-def view_paints(scene: TerminalScene, view: Viewport) -> np.ndarray:
-    """Paint indices of every pixel, indexed [col, pixel row] with pixel row 0 at the bottom."""
-    return view_frame(scene, view).paints
-
-
 def frame_to_strips(frame: Frame, palette: str) -> list[Strip]:
     """One Strip per character row from the top; runs of equal characters share a Segment."""
     paints, glyphs = frame.paints, frame.glyphs

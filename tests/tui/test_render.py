@@ -5,7 +5,7 @@ from hypothesis import strategies as st
 from game.engine.layers import Layer, layer_codes, layer_codes_window
 from game.engine.overlay import SearchOverlay
 from planners.maps.grid import Grid
-from tui.render import HALF_BLOCK, TerminalScene, paint_colour, render_scene, view_paints
+from tui.render import HALF_BLOCK, TerminalScene, paint_colour, render_scene, view_frame
 from tui.viewport import Viewport
 
 
@@ -53,7 +53,7 @@ def test_upper_half_is_the_larger_y() -> None:
 def test_outside_the_map_is_void_and_runs_share_segments() -> None:
     grid = Grid(np.zeros((4, 4), dtype=bool))
     view = Viewport(cols=8, rows=2, origin=(-2, 0))
-    paints = view_paints(TerminalScene(grid, (3, 3), (0, 3)), view)
+    paints = view_frame(TerminalScene(grid, (3, 3), (0, 3)), view).paints
     assert (paints[:2] == 0).all() and (paints[6:] == 0).all()
     strips = render_scene(TerminalScene(grid, (3, 3), (0, 3)), view)
     assert len(strips) == 2 and all(s.cell_length == 8 for s in strips)

@@ -30,7 +30,7 @@ from game.engine.scores import ScoreBook
 from game.engine.session import Session
 from planners.maps.scenario import Scenario
 from planners.targets import Steered
-from tui.editing import Gesture
+from tui.editing import Gesture, Tools
 from tui.export import (
     export_path,
     save_episode_gif,
@@ -52,7 +52,7 @@ PACED_ACTIONS = {"play", "step_event", "step_move", "slower", "faster"}  # watch
 EPISODE_ACTIONS = {"back", "restart", "export_gif"}  # watch, evade, race
 PLAYER_ACTIONS = {"player"}  # evade, race
 EDIT_ACTIONS = {"toggle_wall", "place_robot", "place_target", "generate", "clear", "undo", "redo",
-                "resize"}
+                "resize", "brush", "density"}
 
 ARROWS = [
     Binding(key, f"arrow({dx}, {dy})", "", show=False)
@@ -84,6 +84,10 @@ class InterceptApp(App[None]):
         Binding("g", "generate('random')", "Random", tooltip="Random obstacles"),
         Binding("z", "generate('maze')", "Maze", tooltip="Generate a maze"),
         Binding("o", "generate('rooms')", "Rooms", tooltip="Generate rooms and doors"),
+        Binding("left_square_bracket", "brush(-1)", "Smaller brush", show=False),
+        Binding("right_square_bracket", "brush(1)", "Bigger brush", show=False),
+        Binding("comma", "density(-1)", "Fewer random obstacles", show=False),
+        Binding("full_stop", "density(1)", "More random obstacles", show=False),
         Binding("x", "clear", "Clear map", show=False),
         Binding("u", "undo", "Undo", show=False),
         Binding("y", "redo", "Redo", show=False),
@@ -118,6 +122,7 @@ class InterceptApp(App[None]):
         self.lesson = lesson
         self.cursor = scenario.world.robot
         self._gesture: Gesture | None = None
+        self.tools = Tools()
         self._generated = 0
         self._timer: Timer | None = None
         #: After a race: the planner's (and the optimum's) runs on its scene; None while running.
@@ -196,7 +201,8 @@ class InterceptApp(App[None]):
 
     def _refresh_view(self) -> None:
         self.query_one(GridView).show(self._scene())
-        rows = mode_rows(self.mode, self.session, self.episode, self.race_results)
+        rows = (self.tools.rows() if self.mode == "edit"
+                else mode_rows(self.mode, self.session, self.episode, self.race_results))
         self.query_one(StatsPanel).show(self.playback.stepper, self.mode, self._speed_text(), rows)
         self.sub_title = self._title()
         self._announce_if_ended()
@@ -493,8 +499,17 @@ class InterceptApp(App[None]):
 
     def action_generate(self, kind: str) -> None:
         self._generated += 1  # each press a new map, the same ones every session
-        self.editor.generate(kind, seed=self.scenario.seed + self._generated)
+        self.editor.generate(kind, seed=self.scenario.seed + self._generated,
+                             density=self.tools.density)
         self._edited()
+
+    def action_brush(self, step: int) -> None:
+        self.tools.change_brush(step)
+        self._refresh_view()
+
+    def action_density(self, steps: int) -> None:
+        self.tools.change_density(steps)
+        self._refresh_view()
 
     def action_clear(self) -> None:
         self.editor.clear()
@@ -532,7 +547,7 @@ class InterceptApp(App[None]):
         if self.mode != "edit":
             return
         self.cursor = event.cell
-        self._gesture = Gesture(self.editor, event.cell)
+        self._gesture = Gesture(self.editor, event.cell, self.tools.brush_size)
         self._after_gesture(self._gesture.start())
 
     @on(GridView.CellDragged)

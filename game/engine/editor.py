@@ -231,6 +231,12 @@ class WorldEditor:
         return robot, target
 
 
+#: Square brush sides both editors offer, smallest first.
+BRUSHES = (1, 2, 3, 5, 9, 15, 25, 51)
+#: How much one key press changes the density of random obstacles.
+DENSITY_STEP = 0.05
+
+
 def line_cells(a: Cell, b: Cell) -> list[Cell]:
     """Cells on the segment from a to b, so a fast drag (the mouse skips cells between two
     motion events) paints a line without gaps."""

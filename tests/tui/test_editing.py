@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 from textual.pilot import Pilot
-from tui_helpers import error_messages, grid_position, play
+from tui_helpers import error_messages, grid_position, play, widget_text
 
 from planners.maps.generators import generate
 from tui.app import InterceptApp
@@ -121,5 +121,25 @@ def test_zoomed_in_a_click_paints_the_cell_under_it(app: InterceptApp) -> None:
         col, row = grid_position(app, cell)
         await pilot.click(GridView, offset=(col + 3, row))  # the cell's last character column
         assert app.editor.blocked.sum() == 1 and app.editor.blocked[cell]
+
+    play(app, script)
+
+
+def test_a_bigger_brush_paints_squares_and_density_sets_the_random_map(app: InterceptApp) -> None:
+    async def script(pilot: Pilot) -> None:
+        await pilot.press("e", "x", "right_square_bracket", "right_square_bracket")
+        assert app.tools.brush_size == 3
+        view = app.query_one(GridView).viewport
+        cell = view.cell_at(*grid_position(app, (10, 8)))
+        await pilot.click(GridView, offset=grid_position(app, cell))
+        square = app.editor.brush_cells(cell, 3)
+        assert len(square) == 9 and all(app.editor.blocked[c] for c in square)
+        assert app.editor.blocked.sum() == 9
+        assert "3 x 3" in widget_text(app.query_one("#stats"))
+        await pilot.press("full_stop", "full_stop", "g")  # density 0.30
+        assert app.tools.density == 0.3
+        expected = generate("random", *app.editor.shape, seed=app.scenario.seed + 1, density=0.3)
+        expected[app.editor.robot] = expected[app.editor.target] = False
+        assert np.array_equal(app.editor.blocked, expected)
 
     play(app, script)

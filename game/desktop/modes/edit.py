@@ -12,12 +12,10 @@ import pygame
 from game.desktop.keys import Binding
 from game.desktop.modes.base import UI, Line, Mode
 from game.desktop.render import WindowScene
-from game.engine.editor import WorldEditor, line_cells, parse_size
+from game.engine.editor import BRUSHES, DENSITY_STEP, WorldEditor, line_cells, parse_size
 from game.engine.session import Session
 from planners.maps.grid import Cell
 
-BRUSHES = (1, 2, 3, 5, 9, 15, 25, 51)
-DENSITY_STEP = 0.05
 SAVE_FORMATS = ".txt .txt.gz .map .png, or .toml for a scenario"
 
 

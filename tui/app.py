@@ -359,6 +359,8 @@ class InterceptApp(App[None]):
         self.playing = self.playback.playing
 
     def _tick(self) -> None:
+        if not self.query(GridView):  # a last tick while the app closes: nothing to draw on
+            return
         if self.playback.advance(1 / TICKS_PER_SECOND):
             self._refresh_view()
         self.playing = self.playback.playing

@@ -6,7 +6,7 @@ from pathlib import Path
 
 import numpy as np
 from textual.pilot import Pilot
-from tui_helpers import error_messages, grid_position, play
+from tui_helpers import error_messages, grid_position, play, until
 
 from game.engine.playback import SPEEDS, Speed
 from planners.maps.builtin import builtin_scenario
@@ -370,11 +370,12 @@ def test_help_names_keys_as_they_are_typed(app: InterceptApp) -> None:
 
 def test_after_the_planner_drop_down_space_plays(app: InterceptApp) -> None:
     async def script(pilot: Pilot) -> None:
+        picker = app.query_one("#planner")
         await pilot.click("#planner")
-        await pilot.pause()
+        await until(pilot, lambda: picker.expanded)
         await pilot.press("down", "enter")  # the next planner in the list
-        await pilot.pause()
-        assert app.session.planner_name != "limited-astar"
+        await until(pilot, lambda: app.session.planner_name != "limited-astar")
+        await until(pilot, lambda: app.query_one(GridView).has_focus)
         await pilot.press("space")
         assert app.playing
 

@@ -38,6 +38,16 @@ def grid_position(app: InterceptApp, cell: tuple[int, int]) -> tuple[int, int]:
     return col, view.rows - 1 - pixel // 2
 
 
+async def until(pilot: Pilot, condition: Callable[[], bool], pauses: int = 200) -> None:
+    """Let the app run until ``condition`` holds (a busy machine may need several turns of the
+    event loop for a drop-down to open or a choice to arrive); fail if it never does."""
+    for _ in range(pauses):
+        if condition():
+            return
+        await pilot.pause(0.01)
+    raise AssertionError("the app never got there")
+
+
 def widget_text(widget: Widget) -> str:
     """What a widget shows on screen, line by line."""
     return "\n".join(widget.render_line(y).text for y in range(widget.size.height))

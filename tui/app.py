@@ -24,11 +24,12 @@ from textual.widgets import Footer, Header, Markdown
 
 from game.engine.editor import WorldEditor, parse_size
 from game.engine.episode import Episode
+from game.engine.guard import UI_LIMITS, Limits, planner_factory, planner_info
 from game.engine.playback import Playback
 from game.engine.race import Result, chase, comparison_runs, player_move
 from game.engine.scores import ScoreBook
-from game.engine.session import Session
-from planners.maps.scenario import Scenario
+from game.engine.session import OutsideRoot, Session
+from planners.maps.scenario import CodeNotAllowed, Scenario
 from planners.targets import Steered
 from tui.editing import Gesture, Tools
 from tui.export import (
@@ -42,7 +43,7 @@ from tui.modes import ROBOT_KEYS, evade_ending, mode_rows, new_episode
 from tui.palette_commands import InterceptCommands
 from tui.panels import Legend, SettingsPanel, StatsPanel, planner_explanation
 from tui.render import TerminalScene
-from tui.screens import ConfirmQuitScreen, HelpScreen, PathScreen
+from tui.screens import ConfirmQuitScreen, ConfirmScreen, HelpScreen, PathScreen
 
 TICKS_PER_SECOND = 20
 RACE_POLICY = "minimax"  # what the settings panel shows as the target during a race
@@ -115,9 +116,16 @@ class InterceptApp(App[None]):
     playing: reactive[bool] = reactive(False, bindings=True, init=False)
 
     def __init__(self, scenario: Scenario, lesson: str | None = None,
+                 limits: Limits = UI_LIMITS, root: Path | None = None,
                  scores: ScoreBook | None = None) -> None:
+        """``root``: served to a browser (``intercept serve``): files only inside that folder
+        (pictures are saved there too), no file contents in messages, overwrites and nothing
+        run from a scenario's code. ``scores``: the best evade scores (default: the user's)."""
         super().__init__()
-        self.session = Session(scenario, scores if scores is not None else ScoreBook())
+        self.serving = root is not None
+        self.session = Session(scenario, scores if scores is not None else ScoreBook(),
+                               make_planner=planner_factory(limits), time_limit=limits.seconds,
+                               root=root)
         self.session.planner()  # a bad planner or parameter fails here, before the app runs
         self.lesson = lesson
         self.cursor = scenario.world.robot
@@ -180,7 +188,8 @@ class InterceptApp(App[None]):
     def _narration_text(self) -> str:
         if self.lesson is not None:
             return self.lesson
-        return planner_explanation(type(self.episode.planner))
+        # By name: a plug-in's planner object is a proxy to its worker process.
+        return planner_explanation(planner_info(self.session.planner_name, self.session.limits))
 
     # -- drawing -------------------------------------------------------------------------
 
@@ -224,7 +233,7 @@ class InterceptApp(App[None]):
             self._compare_race(self.episode)
         said = evade_ending(self.session, self.episode) if self.mode == "evade" else None
         if said is not None:
-            self.notify(said[0], title="Evade")
+            self.notify(said[0], title="Evade", severity=said[1])
         elif ending.caught:
             self.notify(f"Caught! {ending.reason}", title="Intercept")
         else:
@@ -363,10 +372,10 @@ class InterceptApp(App[None]):
             return
         if self.playback.advance(1 / TICKS_PER_SECOND):
             self._refresh_view()
-        self.playing = self.playback.playing
+        self.playing = self.playback.busy  # a move's search going on in the background too
 
     def _after_key(self) -> None:
-        self.playing = self.playback.playing
+        self.playing = self.playback.busy
         self._refresh_view()
 
     def action_step_event(self) -> None:
@@ -604,32 +613,68 @@ class InterceptApp(App[None]):
         if path is None:
             return
         try:
+            target = self.session.inside_root(path)
+        except ValueError as error:
+            self.notify(str(error), title="Not saved", severity="error")
+            return
+        if self.serving and target.exists():
+            self.push_screen(ConfirmScreen(f"{path} exists. Overwrite it?", "Overwrite", "Keep"),
+                             lambda yes: self._save(path) if yes else None)
+        else:
+            self._save(path)
+
+    def _save(self, path: str) -> None:
+        try:
             self.session.save(path)
         except (ValueError, OSError) as error:
-            self.notify(str(error), title="Not saved", severity="error")
+            self.notify(self._error_text(error, path), title="Not saved", severity="error")
             return
         self.notify(f"Saved {path}")
 
-    def load_from(self, path: str | None) -> None:
+    def load_from(self, path: str | None, allow_code: bool = False) -> None:
         if path is None:
             return
         before = self.session.scenario
         try:
-            self.session.load(path)
+            self.session.load(path, allow_code=allow_code)
             self.session.planner()
             self.session.policy()
+        except CodeNotAllowed as refused:
+            self._ask_to_run(path, refused)
+            return
         except (ValueError, OSError) as error:
+            message = self._error_text(error, path)
             if self.session.scenario.world is not before.world:  # the world came, the planner not
                 self.session.choose(before.planner, before.planner_params,
                                     before.target_policy, before.policy_params)
-                self.notify(f"{error}; keeping the current planner and target", severity="error")
+                self.notify(f"{message}; keeping the current planner and target", severity="error")
             else:
-                self.notify(str(error), title="Not loaded", severity="error")
+                self.notify(message, title="Not loaded", severity="error")
                 return
         self.cursor = self.editor.robot
         self._use_session_choice()
         self._show_settings()
         self.notify(f"Loaded {Path(path).name}")
+
+    def _ask_to_run(self, path: str, refused: CodeNotAllowed) -> None:
+        """A scenario that names planner code: ask the user (never a browser's visitor)."""
+        if self.serving:
+            self.notify(f"{Path(path).name} names planner code ({refused.code.name}), which is "
+                        "not run here", title="Not loaded", severity="error")
+            return
+        self.push_screen(
+            ConfirmScreen(f"{Path(path).name} runs the Python file {refused.code}. "
+                          "Run it? Only if you trust it.", "Run it", "Cancel"),
+            lambda yes: self.load_from(path, allow_code=True) if yes else None)
+
+    def _error_text(self, error: Exception, path: str) -> str:
+        """The error for the user; when served, without anything read from the file (a
+        message may quote the line it could not read)."""
+        if not self.serving:
+            return str(error)
+        if isinstance(error, OutsideRoot):
+            return str(error)
+        return f"{Path(path).name}: not a map or scenario this app can use"
 
     # -- pictures ------------------------------------------------------------------------
 
@@ -639,7 +684,7 @@ class InterceptApp(App[None]):
     def action_export_png(self) -> None:
         try:
             path = save_scene_png(self._scene(), self._dark(),
-                                  export_path(self.session.map_name, ".png"))
+                                  export_path(self.session.map_name, ".png", self.session.root))
         except (OSError, ValueError) as error:
             self.notify(str(error), title="PNG not saved", severity="error")
             return
@@ -647,7 +692,8 @@ class InterceptApp(App[None]):
 
     def action_export_gif(self) -> None:
         self.notify("Writing the GIF...", title="GIF")
-        self._write_gif(self.episode, export_path(self.session.map_name, ".gif"), self._dark())
+        self._write_gif(self.episode, export_path(self.session.map_name, ".gif", self.session.root),
+                        self._dark())
 
     @work(thread=True, group="export")
     def _write_gif(self, episode: Episode, path: Path, dark: bool) -> None:

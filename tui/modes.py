@@ -43,6 +43,8 @@ def evade_ending(session: Session, episode: Episode) -> tuple[str, str] | None:
     result = record_evade(session, episode)
     if result is None:
         return None
+    if result.notice is not None:  # the scores file was unusable: say so, keep playing
+        return f"Caught after {result.score} moves. {result.notice}", "error"
     news = "a new best!" if result.new_best else f"best on this map {result.best}"
     return f"Caught after {result.score} moves: {news}  (r plays again)", "information"
 

@@ -18,6 +18,7 @@ class EvadeResult:
     score: int
     best: int | None  # the best on this map before or including this score
     new_best: bool
+    notice: str | None = None  # the scores file was unusable (ScoreBook.notice): say so
 
 
 def evade_score(episode: Episode) -> int:
@@ -38,7 +39,7 @@ def record_evade(session: Session, episode: Episode) -> EvadeResult | None:
     key = session.score_key()
     score = evade_score(episode)
     new_best = session.scores.record(key, score)
-    return EvadeResult(score, session.scores.best_for(key), new_best)
+    return EvadeResult(score, session.scores.best_for(key), new_best, session.scores.notice)
 
 
 def best_evade(session: Session) -> int | None:

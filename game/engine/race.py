@@ -36,9 +36,10 @@ class Result:
         return f"{self.moves} moves" if self.caught else self.reason
 
 
-def race_episode(session: Session) -> Episode:
-    """The player's episode: a keyboard-driven robot against the minimax target."""
-    return session.episode(HumanRobot(), Minimax())
+def race_episode(session: Session, start: tuple[Cell, Cell] | None = None) -> Episode:
+    """The player's episode: a keyboard-driven robot against the minimax target (from
+    ``start``, the robot's and the target's cells, when given)."""
+    return session.episode(HumanRobot(), Minimax(), start=start)
 
 
 def player_move(episode: Episode, direction: Cell) -> bool:

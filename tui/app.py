@@ -105,7 +105,8 @@ class InterceptApp(App[None]):
         Binding("ctrl+s", "save", "Save", show=False),
         Binding("ctrl+o", "load", "Load", show=False),
         Binding("ctrl+t", "change_theme", "Theme", show=False),
-        Binding("escape", "focus_grid", "Focus grid", show=False),
+        Binding("escape", "escape", "Stop search", show=False,
+                tooltip="Stop the search being planned (else give the grid the keys)"),
         Binding("question_mark,f1", "help", "Help"),
         Binding("q", "quit", "Quit"),
         *ARROWS,
@@ -210,8 +211,10 @@ class InterceptApp(App[None]):
 
     def _refresh_view(self) -> None:
         self.query_one(GridView).show(self._scene())
+        progress = self.playback.progress()  # a search running in the background
         rows = (self.tools.rows() if self.mode == "edit"
-                else mode_rows(self.mode, self.session, self.episode, self.race_results))
+                else [*([("search", progress)] if progress else []),
+                      *mode_rows(self.mode, self.session, self.episode, self.race_results)])
         self.query_one(StatsPanel).show(self.playback.stepper, self.mode, self._speed_text(), rows)
         self.sub_title = self._title()
         self._announce_if_ended()
@@ -328,6 +331,13 @@ class InterceptApp(App[None]):
     def action_toggle_narration(self) -> None:
         pane = self.query_one("#narration")
         pane.display = not pane.display
+
+    def action_escape(self) -> None:
+        if self.playback.cancel():
+            self.notify("Search stopped: this move will be planned again")
+            self._after_key()
+        else:
+            self.action_focus_grid()
 
     def action_focus_grid(self) -> None:
         self.query_one(GridView).focus()

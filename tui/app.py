@@ -29,6 +29,7 @@ from game.engine.playback import Playback
 from game.engine.race import Result, chase, comparison_runs, player_move
 from game.engine.scores import ScoreBook
 from game.engine.session import OutsideRoot, Session
+from planners.maps.grid import Cell
 from planners.maps.scenario import CodeNotAllowed, Scenario
 from planners.targets import Steered
 from tui.editing import Gesture, Tools
@@ -50,7 +51,7 @@ RACE_POLICY = "minimax"  # what the settings panel shows as the target during a 
 
 #: Actions by the modes they make sense in (everything else works everywhere).
 PACED_ACTIONS = {"play", "step_event", "step_move", "slower", "faster"}  # watch, evade
-EPISODE_ACTIONS = {"back", "restart", "export_gif"}  # watch, evade, race
+EPISODE_ACTIONS = {"back", "restart", "export_gif", "resume"}  # watch, evade, race
 PLAYER_ACTIONS = {"player"}  # evade, race
 EDIT_ACTIONS = {"toggle_wall", "place_robot", "place_target", "generate", "clear", "undo", "redo",
                 "resize", "brush", "density"}
@@ -79,6 +80,9 @@ class InterceptApp(App[None]):
         Binding("left_square_bracket", "slower", "Slower", show=False),
         Binding("right_square_bracket", "faster", "Faster", show=False),
         Binding("r", "restart", "Restart", show=False),
+        Binding("k", "resume", "Go on", show=False,
+                tooltip="After a change of planner or parameters: go on from where the chase "
+                        "stood, not from the start"),
         Binding("space", "toggle_wall", "Wall", tooltip="Toggle the obstacle under the cursor"),
         Binding("r", "place_robot", "Robot", tooltip="Put the robot at the cursor"),
         Binding("t", "place_target", "Target", tooltip="Put the target at the cursor"),
@@ -137,6 +141,8 @@ class InterceptApp(App[None]):
         #: After a race: the planner's (and the optimum's) runs on its scene; None while running.
         self.race_results: list[Result] | None = None
         self._race_stop = threading.Event()  # set: the running comparison stops
+        #: Where the chase stood before the last change of planner (k goes on from there).
+        self._resume: tuple[Cell, Cell] | None = None
         self._new_episode()
 
     # -- the episode ---------------------------------------------------------------------
@@ -153,11 +159,13 @@ class InterceptApp(App[None]):
     def episode(self) -> Episode:
         return self.playback.episode
 
-    def _new_episode(self) -> None:
-        """A fresh episode on the edited world with the current planner and policy, at the
-        speed chosen so far."""
+    def _new_episode(self, start: tuple[Cell, Cell] | None = None) -> None:
+        """A fresh episode on the edited world with the current planner and policy (from
+        ``start`` when given), at the speed chosen so far; a search still running stops."""
         speed = self.playback.speed if hasattr(self, "playback") else None
-        self.playback = Playback(new_episode(self.mode, self.session))
+        if hasattr(self, "playback"):
+            self.playback.cancel()
+        self.playback = Playback(new_episode(self.mode, self.session, start))
         if speed is not None:
             self.playback.speed = speed
         self._announced = None
@@ -488,9 +496,31 @@ class InterceptApp(App[None]):
             self.session.planner_name, self.session.planner_params, policy))
 
     def _use_session_choice(self) -> None:
+        """Restart with the new choice; a chase under way can go on from where it stood (k)."""
+        episode = self.episode
+        self._resume = ((episode.robot, episode.target)
+                        if episode.moves and not episode.finished and self.mode != "edit"
+                        else None)
         self._new_episode()
         if self.lesson is None:
             self.query_one("#narration-text", Markdown).update(self._narration_text())
+        self._refresh_view()
+        if self._resume is not None:
+            self.notify(f"Restarted with {self.session.planner_name}; k goes on from where "
+                        f"the chase stood instead (robot {self._resume[0]}, target "
+                        f"{self._resume[1]}).")
+
+    def action_resume(self) -> None:
+        if self._resume is None:
+            self.notify("Nothing to go on from: k follows a change of planner or parameters "
+                        "made during a chase.", severity="warning")
+            return
+        start, self._resume = self._resume, None
+        try:
+            self._new_episode(start)
+        except ValueError as error:  # the cells are no longer free (the world was edited)
+            self.notify(str(error), severity="error")
+            return
         self._refresh_view()
 
     # -- editing -------------------------------------------------------------------------

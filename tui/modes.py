@@ -28,13 +28,14 @@ ROBOT_KEYS: dict[str, Cell] = {
 }
 
 
-def new_episode(mode: str, session: Session) -> Episode:
-    """The episode a mode plays on the session's world."""
+def new_episode(mode: str, session: Session, start: tuple[Cell, Cell] | None = None) -> Episode:
+    """The episode a mode plays on the session's world, from the world's starts or from
+    ``start`` (the robot's and the target's cells: going on after a change of planner)."""
     if mode == "evade":
-        return session.episode(policy=Steered())
+        return session.episode(policy=Steered(), start=start)
     if mode == "race":
-        return race_episode(session)
-    return session.episode()
+        return race_episode(session, start)
+    return session.episode(start=start)
 
 
 def evade_ending(session: Session, episode: Episode) -> tuple[str, str] | None:

@@ -425,3 +425,20 @@ def test_the_file_prompt_offers_the_last_file_used(app: InterceptApp, tmp_path: 
         assert app.screen.query_one("Input").value == str(path.resolve())
 
     play(app, script)
+
+
+def test_after_a_change_of_planner_k_goes_on_from_where_the_chase_stood(app: InterceptApp) -> None:
+    async def script(pilot: Pilot) -> None:
+        await pilot.press("m", "m", "m")
+        stood = (app.episode.robot, app.episode.target)
+        app.query_one("#planner").value = "astar"
+        await pilot.pause()
+        assert app.session.planner_name == "astar"
+        assert app.episode.moves == 0 and app.episode.robot == app.scenario.world.robot
+        await pilot.press("k")
+        assert (app.episode.robot, app.episode.target) == stood
+        assert app.episode.planner.name == "astar" and app.episode.moves == 0
+        await pilot.press("m")
+        assert app.episode.moves == 1
+
+    play(app, script)

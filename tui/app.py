@@ -472,6 +472,8 @@ class InterceptApp(App[None]):
         except ValueError as error:
             self.notify(str(error), title="Settings not applied", severity="error")
             return
+        finally:
+            self._show_settings()  # the session's choice, with each planner's own values
         self.action_focus_grid()  # so space plays again instead of reopening the drop-down
 
     def _apply_settings(self, name: str, params: dict[str, Any], policy_name: str) -> None:

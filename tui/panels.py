@@ -108,10 +108,12 @@ class SettingsPanel(Vertical):
         inputs = self.query("#params Input").results(Input)
         return {i.id.removeprefix("param-"): i.value for i in inputs if i.id is not None}
 
-    def _report(self) -> None:
+    def _report(self, params: dict[str, str] | None = None) -> None:
+        """Report the choice; ``params`` None: the values in the boxes."""
         policy = self.query_one("#policy", Select).value
         self.post_message(self.Changed(
-            str(self.query_one("#planner", Select).value), self._values(),
+            str(self.query_one("#planner", Select).value),
+            self._values() if params is None else params,
             "keyboard" if policy is Select.NULL else str(policy),
         ))
 
@@ -122,13 +124,13 @@ class SettingsPanel(Vertical):
         if event.select.id == "planner":
             if value == self._planner:
                 return
-            self._planner, self._params = value, {}
-            await self._show_parameters()
-        elif value == self._policy:
+            # No values: the planner gets back those set for it before (the app shows them).
+            self._planner = value
+            self._report(params={})
             return
-        else:
+        if value != self._policy:
             self._policy = value
-        self._report()
+            self._report()
 
     def on_input_submitted(self, event: Input.Submitted) -> None:
         event.stop()

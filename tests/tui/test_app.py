@@ -442,3 +442,20 @@ def test_after_a_change_of_planner_k_goes_on_from_where_the_chase_stood(app: Int
         assert app.episode.moves == 1
 
     play(app, script)
+
+
+def test_switching_planner_and_back_keeps_the_values_set_for_each(app: InterceptApp) -> None:
+    async def script(pilot: Pilot) -> None:
+        box = app.query_one("#param-n")
+        box.value = "40"
+        box.focus()
+        await pilot.press("enter")
+        await pilot.pause()
+        app.query_one("#planner").value = "astar"
+        await until(pilot, lambda: bool(app.query("#param-epsilon")))
+        app.query_one("#planner").value = "limited-astar"
+        await until(pilot, lambda: bool(app.query("#param-n")))
+        assert app.query_one("#param-n").value == "40"
+        assert app.episode.planner.parameters()["n"] == 40
+
+    play(app, script)

@@ -27,6 +27,7 @@ from game.engine.episode import Episode
 from game.engine.guard import UI_LIMITS, Limits, planner_factory, planner_info
 from game.engine.playback import Playback
 from game.engine.race import Result, chase, comparison_runs, player_move
+from game.engine.replay import Replay
 from game.engine.scores import ScoreBook
 from game.engine.session import OutsideRoot, Session
 from planners.maps.grid import Cell
@@ -104,7 +105,9 @@ class InterceptApp(App[None]):
         Binding("f5,p", "export_png", "PNG", show=False,
                 tooltip="Save a PNG of the whole map in the working directory"),
         Binding("f6,P", "export_gif", "GIF", show=False,
-                tooltip="Save a GIF of the episode in the working directory"),
+                tooltip="Save a GIF of the episode (trails) in the working directory"),
+        Binding("shift+f6,G", "export_gif(True)", "GIF with searches", show=False,
+                tooltip="Save a GIF of the episode with the search that decided each move"),
         Binding("n", "toggle_narration", "Narration", show=False),
         Binding("ctrl+s", "save", "Save", show=False),
         Binding("ctrl+o", "load", "Load", show=False),
@@ -732,16 +735,23 @@ class InterceptApp(App[None]):
             return
         self._saved(path, "PNG")
 
-    def action_export_gif(self) -> None:
-        self.notify("Writing the GIF...", title="GIF")
-        self._write_gif(self.episode, export_path(self.session.map_name, ".gif", self.session.root),
+    def action_export_gif(self, searches: bool = False) -> None:
+        try:
+            replay = Replay.of(self.episode, searches)
+        except (RuntimeError, ValueError) as error:
+            self.notify(str(error), title="GIF not saved", severity="error")
+            return
+        self.notify("Writing the GIF" + (" with each move's search" if searches else "") + "...",
+                    title="GIF")
+        self._write_gif(replay, export_path(self.session.map_name, ".gif", self.session.root),
                         self._dark())
 
     @work(thread=True, group="export")
-    def _write_gif(self, episode: Episode, path: Path, dark: bool) -> None:
-        """Off the UI thread: a long episode makes up to a couple of hundred pictures."""
+    def _write_gif(self, replay: Replay, path: Path, dark: bool) -> None:
+        """Off the UI thread: a long episode makes up to a couple of hundred pictures (and
+        runs its searches again for the searches' GIF)."""
         try:
-            frames = save_episode_gif(episode, dark, path)
+            frames = save_episode_gif(replay, dark, path)
         except (OSError, ValueError) as error:
             self.call_from_thread(self.notify, str(error), title="GIF not saved",
                                   severity="error")

@@ -10,9 +10,9 @@ from __future__ import annotations
 import time
 from pathlib import Path
 
-from game.engine.episode import Episode
 from game.engine.palette import palette
 from game.engine.raster import episode_images, save_gif, save_png, scene_image
+from game.engine.replay import Replay
 from game.engine.scene import Scene
 
 
@@ -38,11 +38,10 @@ def save_scene_png(scene: Scene, dark: bool, path: Path) -> Path:
     return path
 
 
-def save_episode_gif(episode: Episode, dark: bool, path: Path) -> int:
-    """The episode's moves so far, replayed from its rounds; returns the number of frames.
-
-    The trails are copied first, so the app may go on playing while the file is written."""
-    robots, targets = list(episode.trail("robot")), list(episode.trail("target"))
-    images = list(episode_images(episode.world.grid, robots, targets, palette().theme(dark)))
+def save_episode_gif(replay: Replay, dark: bool, path: Path) -> int:
+    """The episode's moves (taken as a :class:`Replay` on the app's thread, so the app may go
+    on playing while this runs elsewhere), with each move's search when the replay has a
+    planner; returns the number of frames."""
+    images = list(episode_images(replay, palette().theme(dark)))
     save_gif(images, path)
     return len(images)

@@ -17,7 +17,7 @@ import pygame
 from game.desktop.render import MapRenderer, WindowScene
 from game.desktop.viewport import Rect, Viewport
 from game.engine.episode import Episode
-from game.engine.overlay import SearchOverlay
+from game.engine.replay import Replay, replay_scenes
 
 GIF_SIDE = 640  # pixels of the longer side, at most
 GIF_MAX_ZOOM = 16.0
@@ -39,29 +39,10 @@ def episode_frames(episode: Episode, max_frames: int = GIF_FRAMES,
     view = Viewport(grid.shape, Rect(0, 0, *size))
     canvas = pygame.Surface(size)
     renderer = MapRenderer()
-    robots, targets = episode.trail("robot"), episode.trail("target")
-    every = max(1, math.ceil(len(robots) / max_frames))
-    shown = set(range(0, len(robots), every)) | {len(robots) - 1}
-    planner = episode.planner_at_start() if searches else None
-    overlay = SearchOverlay() if searches else None
-    for number in range(len(robots)):
-        if planner is not None and overlay is not None and number > 0:
-            played = episode.rounds[number - 1]  # every move is searched again: the planner's
-            search = planner.search(played.robot_before, played.target_before,  # state
-                                    record=number in shown)                     # depends on all
-            try:
-                search.run()
-            except Exception as error:  # plug-in code: the export fails, not the window
-                raise ValueError(f"the planner failed when its searches were run again: "
-                                 f"{type(error).__name__}: {error}") from error
-            for event in search.take_events():
-                overlay.apply(event)
-        if number not in shown:
-            continue
-        scene = WindowScene(grid, robots[number], targets[number], overlay,
-                            robot_trail=robots[:number + 1], target_trail=targets[:number + 1],
-                            version=number)
-        renderer.draw(canvas, view, scene)
+    for number, scene in replay_scenes(Replay.of(episode, searches), max_frames):
+        renderer.draw(canvas, view, WindowScene(
+            scene.grid, scene.robot, scene.target, scene.overlay, scene.robot_trail,
+            scene.target_trail, version=number))
         yield pygame.surfarray.array3d(canvas).transpose(1, 0, 2)
 
 

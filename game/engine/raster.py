@@ -8,7 +8,6 @@ paper's x as in the desktop view.
 
 from __future__ import annotations
 
-import math
 from collections.abc import Iterator, Sequence
 from pathlib import Path
 
@@ -17,8 +16,9 @@ import numpy as np
 from game.engine.heat import heat_levels, tint_free
 from game.engine.layers import Layer, layer_codes_window
 from game.engine.palette import HEAT_LEVELS, Theme
+from game.engine.replay import Replay, replay_scenes
 from game.engine.scene import Scene
-from planners.maps.grid import Cell, Grid
+from planners.maps.grid import Grid
 
 SIDE = 640  # pixels of a picture's longer side, at most
 MAX_CELL_PIXELS = 16
@@ -72,14 +72,12 @@ def scene_image(scene: Scene, theme: Theme, side: int = SIDE) -> np.ndarray:
     return np.ascontiguousarray(rgb[:, ::-1].transpose(1, 0, 2))
 
 
-def episode_images(grid: Grid, robots: Sequence[Cell], targets: Sequence[Cell], theme: Theme,
+def episode_images(replay: Replay, theme: Theme,
                    max_frames: int = GIF_FRAMES) -> Iterator[np.ndarray]:
-    """One picture per move of an episode's trails, the first and the last always included."""
-    every = max(1, math.ceil(len(robots) / max_frames))
-    for number in sorted(set(range(0, len(robots), every)) | {len(robots) - 1}):
-        yield scene_image(Scene(grid, robots[number], targets[number],
-                                robot_trail=robots[:number + 1],
-                                target_trail=targets[:number + 1]), theme)
+    """One picture per move of a replayed episode (with each move's search when the replay
+    has a planner), the first and the last always included."""
+    for _number, scene in replay_scenes(replay, max_frames):
+        yield scene_image(scene, theme)
 
 
 def save_png(image: np.ndarray, path: Path) -> None:

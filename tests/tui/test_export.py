@@ -76,3 +76,22 @@ def test_in_a_browser_the_picture_is_also_downloaded(app: InterceptApp, tmp_path
         assert sent == list(tmp_path.glob("intercept-*.png"))
 
     play(app, script)
+
+
+def test_gif_with_searches_shows_the_search_of_each_move(app: InterceptApp,
+                                                         tmp_path: Path) -> None:
+    async def script(pilot: Pilot) -> None:
+        await pilot.press("m", "m", "G")
+        await app.workers.wait_for_complete()
+        await pilot.pause()
+        [path] = list(tmp_path.glob("intercept-*.gif"))
+        frames = iio.imread(path, index=None)
+        assert len(frames) == 3
+        expanded = palette().theme(True).layers[Layer.EXPANDED]
+        def has(frame, rgb) -> bool:
+            return bool((frame.reshape(-1, 3) == rgb).all(axis=1).any())
+        assert not has(frames[0], expanded)  # the start: no search yet
+        assert has(frames[1], expanded) and has(frames[2], expanded)
+        assert any("Saved" in m and str(path) in m for m in messages(app))
+
+    play(app, script)

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import argparse
 import math
+import sys
 from dataclasses import replace
 from pathlib import Path
 from typing import Any
@@ -125,6 +126,8 @@ def scenario_from_args(args: argparse.Namespace) -> Scenario:
         scenario = replace(scenario, target_policy=args.target_policy, policy_params={})
     if args.seed is not None:
         scenario = replace(scenario, seed=args.seed)
+    for notice in scenario.world.notices:
+        print(f"intercept: notice: {notice}", file=sys.stderr)
     return scenario
 
 

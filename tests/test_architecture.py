@@ -60,9 +60,11 @@ def test_planners_import_no_front_end():
 
 def test_imports_go_one_way_in_planners():
     """The registry finds the planners by name; planners never import the registry (only the
-    course-function adapter built on top of it does)."""
+    two built on top of it do: the course-function adapter, and the de-sized planner, which
+    finds its inner planner by name)."""
+    on_top = {"planners/to_course.py", "planners/desized.py"}
     assert not {(f, m) for f, m in imports_of("planners")
-                if m == "planners.registry" and f != "planners/to_course.py"}
+                if m == "planners.registry" and f not in on_top}
     registry = {m for f, m in imports_of("planners") if f == "planners/registry.py"}
     assert registry <= {"__future__", "contextlib", "importlib", "importlib.util", "inspect",
                         "dataclasses", "sys",

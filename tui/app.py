@@ -25,7 +25,7 @@ from textual.widgets import Footer, Header, Markdown
 from game.engine.editor import WorldEditor, parse_size
 from game.engine.episode import Episode
 from game.engine.guard import UI_LIMITS, Limits, planner_factory, planner_info
-from game.engine.playback import Playback
+from game.engine.playback import PRESENT_SPEED, Playback
 from game.engine.race import Result, chase, comparison_runs, player_move
 from game.engine.replay import Replay
 from game.engine.scores import ScoreBook
@@ -44,6 +44,7 @@ from tui.grid_view import GridView
 from tui.modes import ROBOT_KEYS, evade_ending, mode_rows, new_episode
 from tui.palette_commands import InterceptCommands
 from tui.panels import Legend, SettingsPanel, StatsPanel, planner_explanation
+from tui.present import PRESENT_MAGNIFY, PRESENT_THEME
 from tui.render import TerminalScene
 from tui.screens import ConfirmQuitScreen, ConfirmScreen, HelpScreen, PathScreen
 
@@ -123,19 +124,19 @@ class InterceptApp(App[None]):
     mode: reactive[str] = reactive("watch", bindings=True, init=False)
     playing: reactive[bool] = reactive(False, bindings=True, init=False)
 
-    def __init__(self, scenario: Scenario, lesson: str | None = None,
-                 limits: Limits = UI_LIMITS, root: Path | None = None,
-                 scores: ScoreBook | None = None) -> None:
+    def __init__(self, scenario: Scenario, limits: Limits = UI_LIMITS, root: Path | None = None,
+                 present: bool = False, scores: ScoreBook | None = None) -> None:
         """``root``: served to a browser (``intercept serve``): files only inside that folder
         (pictures are saved there too), no file contents in messages, overwrites and nothing
-        run from a scenario's code. ``scores``: the best evade scores (default: the user's)."""
+        run from a scenario's code. ``present``: projector mode (high contrast, cells two
+        characters wide, slower). ``scores``: the best evade scores (default: the user's)."""
         super().__init__()
         self.serving = root is not None
         self.session = Session(scenario, scores if scores is not None else ScoreBook(),
                                make_planner=planner_factory(limits), time_limit=limits.seconds,
                                root=root)
         self.session.planner()  # a bad planner or parameter fails here, before the app runs
-        self.lesson = lesson
+        self.present = present
         self.cursor = scenario.world.robot
         self._gesture: Gesture | None = None
         self.tools = Tools()
@@ -165,7 +166,8 @@ class InterceptApp(App[None]):
     def _new_episode(self, start: tuple[Cell, Cell] | None = None) -> None:
         """A fresh episode on the edited world with the current planner and policy (from
         ``start`` when given), at the speed chosen so far; a search still running stops."""
-        speed = self.playback.speed if hasattr(self, "playback") else None
+        speed = self.playback.speed if hasattr(self, "playback") else (
+            PRESENT_SPEED if self.present else None)
         if hasattr(self, "playback"):
             self.playback.cancel()
         self.playback = Playback(new_episode(self.mode, self.session, start))
@@ -190,16 +192,19 @@ class InterceptApp(App[None]):
 
     def on_mount(self) -> None:
         self._timer = self.set_interval(1 / TICKS_PER_SECOND, self._tick, pause=True)
-        self.query_one("#narration").display = self.lesson is not None
+        self.query_one("#narration").display = False
+        if self.present:
+            self.theme = PRESENT_THEME
+            self.query_one(GridView).magnify = PRESENT_MAGNIFY
         self.query_one(GridView).focus()
         self._refresh_view()
+        for notice in self.scenario.world.notices:
+            self.notify(notice, title="Intercept")
 
     def on_unmount(self) -> None:
         self._race_stop.set()  # a race comparison still running ends with the app
 
     def _narration_text(self) -> str:
-        if self.lesson is not None:
-            return self.lesson
         # By name: a plug-in's planner object is a proxy to its worker process.
         return planner_explanation(planner_info(self.session.planner_name, self.session.limits))
 
@@ -507,8 +512,7 @@ class InterceptApp(App[None]):
                         if episode.moves and not episode.finished and self.mode != "edit"
                         else None)
         self._new_episode()
-        if self.lesson is None:
-            self.query_one("#narration-text", Markdown).update(self._narration_text())
+        self.query_one("#narration-text", Markdown).update(self._narration_text())
         self._refresh_view()
         if self._resume is not None:
             self.notify(f"Restarted with {self.session.planner_name}; k goes on from where "
@@ -699,7 +703,7 @@ class InterceptApp(App[None]):
         self.cursor = self.editor.robot
         self._use_session_choice()
         self._show_settings()
-        self.notify(f"Loaded {Path(path).name}")
+        self.notify("; ".join((f"Loaded {Path(path).name}", *self.scenario.world.notices)))
 
     def _ask_to_run(self, path: str, refused: CodeNotAllowed) -> None:
         """A scenario that names planner code: ask the user (never a browser's visitor)."""

@@ -37,11 +37,14 @@ class GridView(Widget, can_focus=True):
     ]
 
     class CellPressed(Message):
-        """A mouse button went down on ``cell`` (button 1 = left)."""
+        """A mouse button went down on ``cell`` (button 1 = left). A character shows two cells,
+        one above the other: ``cell`` is the upper one (the robot's or the target's when either
+        half holds it), ``lower`` the other (None when the character is one cell, magnified,
+        or the other half is off the map)."""
 
-        def __init__(self, cell: Cell, button: int) -> None:
+        def __init__(self, cell: Cell, button: int, lower: Cell | None = None) -> None:
             super().__init__()
-            self.cell, self.button = cell, button
+            self.cell, self.button, self.lower = cell, button, lower
 
     class CellDragged(Message):
         """The mouse moved onto ``cell`` with the left button held."""
@@ -74,7 +77,7 @@ class GridView(Widget, can_focus=True):
 
     def show(self, scene: TerminalScene) -> None:
         """Draw a new scene (follows the robot if following)."""
-        first = self.scene is None
+        first = self.scene is None or self.scene.grid.shape != scene.grid.shape  # a new map
         self.scene = scene
         if first:
             self._place(recentre=True)
@@ -100,6 +103,21 @@ class GridView(Widget, can_focus=True):
 
     def on_mount(self) -> None:
         self.app.theme_changed_signal.subscribe(self, lambda _theme: self._redraw())
+
+    @property
+    def magnify(self) -> int:
+        """Characters per cell across (1: two cells per character, half blocks)."""
+        return self.viewport.magnify
+
+    @magnify.setter
+    def magnify(self, value: int) -> None:
+        """Projector mode sets 2: each cell two characters wide and one line high (the zoom
+        keys still work from there)."""
+        if value not in (1, 2):
+            raise ValueError(f"magnify must be 1 or 2, got {value}")
+        keep = self.scene.robot if self.scene and self.following else self.viewport.centre()
+        self.viewport.set_zoom(1, keep, magnify=value)
+        self._redraw()
 
     def on_resize(self, event: events.Resize) -> None:
         centre = self.viewport.centre()
@@ -177,13 +195,13 @@ class GridView(Widget, can_focus=True):
     def on_mouse_down(self, event: events.MouseDown) -> None:
         if event.button == 1:
             cell = self.cell_at(event.x, event.y)
-            lower = self.cell_at(event.x, event.y, upper=False)
+            lower = self.cell_at(event.x, event.y, upper=False) if self.magnify == 1 else None
             if self.scene is not None and lower in (self.scene.robot, self.scene.target):
-                cell = lower  # a character holds two cells: a press on it picks up the robot
+                cell, lower = lower, cell  # a press on a character holding the robot takes it
             if cell is not None:
                 self._painting = True
                 self.capture_mouse()
-                self.post_message(self.CellPressed(cell, event.button))
+                self.post_message(self.CellPressed(cell, event.button, lower))
         else:
             self._pan_from = (event.x, event.y)
             self.capture_mouse()

@@ -2,7 +2,8 @@
 
 Each character shows two pixels with ``▀``: foreground = upper pixel, background = lower one.
 Pixels carry a *paint* index: 0 for outside the map, ``layer + 1`` for a Layer code, then the
-edit cursor, the planner's route after a race, the heat scale of learned h and the shades of
+edit cursor, a lesson's highlight, the planner's route after a race, the heat scale of learned
+h and the shades of
 partly blocked blocks (zoomed out). Zoomed in, a cell spans several characters and EXPANDED
 cells get the paper's x as box-drawing glyphs. Styles are built once per palette and pair.
 """
@@ -30,7 +31,8 @@ from tui.viewport import Viewport
 HALF_BLOCK = "▀"
 VOID = 0
 CURSOR = len(Layer) + 1
-ROUTE = CURSOR + 1
+HIGHLIGHT = CURSOR + 1  # a cell a lesson points at
+ROUTE = HIGHLIGHT + 1
 HEAT_BASE = ROUTE + 1
 #: Zoomed out, a block a share s of whose cells are blocked gets shade ceil(s * (SHADES - 1)):
 #: 0 is free ground, the last is a solid wall, and one wall in a block still shows faintly.
@@ -51,7 +53,7 @@ def _paint_table(theme: Theme) -> list[str]:
     """The hex colour of every paint index, in the theme's colours."""
     table = [theme.hex(theme.marks["void"])]
     table += [theme.hex(theme.layers[layer]) for layer in Layer]
-    table += [theme.hex(theme.marks["cursor"]), theme.hex(theme.marks["route"])]
+    table += [theme.hex(theme.marks[mark]) for mark in ("cursor", "highlight", "route")]
     table += [theme.hex(tuple(int(v) for v in rgb)) for rgb in theme.heat(HEAT_LEVELS)]
     table += [theme.hex(tuple(int(v) for v in rgb)) for rgb in theme.shades(SHADES)]
     return table
@@ -85,9 +87,11 @@ def _segment(palette: str, upper: int, lower: int, glyph: int, length: int) -> S
 
 @dataclass
 class TerminalScene(Scene):
-    """What to draw, plus the edit cursor and, after a race, the planner's route."""
+    """What to draw, plus the edit cursor, the cells a lesson points at and, after a race,
+    the planner's route."""
 
     cursor: Cell | None = None
+    highlights: Sequence[Cell] = ()
     route: Sequence[Cell] = ()
 
 
@@ -102,7 +106,8 @@ class Frame:
 
 def _cell_paints(scene: TerminalScene, window: tuple[int, int, int, int, int],
                  counts: BlockCounts | None) -> np.ndarray:
-    """Paint indices per block of the window: layers, learned h, shades, route and cursor."""
+    """Paint indices per block of the window: layers, learned h, shades, the route, a
+    lesson's highlights and the cursor."""
     x0, y0, x1, y1, step = window
     learned = scene.overlay.learned if scene.overlay is not None else {}
     if step > 1 and counts is None:
@@ -120,6 +125,7 @@ def _cell_paints(scene: TerminalScene, window: tuple[int, int, int, int, int],
         codes[walls] = SHADE_BASE - 1 + np.ceil(share[walls] * (SHADES - 1)).astype(np.uint8)
     paints = codes + 1
     _mark(paints, window, scene.route, ROUTE, spare=(Layer.ROBOT + 1, Layer.TARGET + 1))
+    _mark(paints, window, scene.highlights, HIGHLIGHT)
     if scene.cursor is not None:
         _mark(paints, window, [scene.cursor], CURSOR)
     return paints

@@ -197,3 +197,15 @@ def test_shift_f6_gifs_show_each_moves_search(make_app, tmp_path):
     assert len(trails) == len(searches) == 3
     assert _count(trails[1], expanded) == 0
     assert _count(searches[1], expanded) > 0  # move 1's search, drawn in the palette's blue
+
+
+def test_a_robot_start_on_a_wall_is_a_notice_not_an_error(make_app):
+    from planners.maps.grid import Grid
+    from planners.maps.scenario import Scenario
+    from planners.maps.world import World
+
+    blocked = np.zeros((8, 8), dtype=bool)
+    blocked[0, 0] = True
+    app = make_app(Scenario(world=World(Grid(blocked), (0, 0), (7, 7))))
+    assert app.toast is not None and "is on an obstacle" in app.toast[0]
+    assert app.run(frames=3) == 0

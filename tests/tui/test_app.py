@@ -234,15 +234,6 @@ def test_help_and_narration(app: InterceptApp) -> None:
     play(app, script)
 
 
-def test_lesson_text_is_shown(tmp_path: Path) -> None:
-    app = InterceptApp(builtin_scenario(), lesson="# Lesson one\n\nWatch OUTER grow.")
-    async def script(pilot: Pilot) -> None:
-        assert app.query_one("#narration").display
-        assert "Watch OUTER grow." in app.query_one("#narration-text").source
-
-    play(app, script)
-
-
 def test_large_map_zooms_out_and_stays_small_in_time() -> None:
     from planners.maps.grid import Grid
     from planners.maps.world import World
@@ -457,5 +448,22 @@ def test_switching_planner_and_back_keeps_the_values_set_for_each(app: Intercept
         await until(pilot, lambda: bool(app.query("#param-n")))
         assert app.query_one("#param-n").value == "40"
         assert app.episode.planner.parameters()["n"] == 40
+
+    play(app, script)
+
+
+def test_a_robot_start_on_a_wall_is_a_notice_not_an_error() -> None:
+    from planners.maps.grid import Grid
+    from planners.maps.world import World
+
+    blocked = np.zeros((8, 8), dtype=bool)
+    blocked[0, 0] = True
+    app = InterceptApp(Scenario(world=World(Grid(blocked), (0, 0), (7, 7))))
+
+    async def script(pilot: Pilot) -> None:
+        messages = [n.message for n in app._notifications]
+        assert any("is on an obstacle" in m for m in messages) and not error_messages(app)
+        await pilot.press("m")
+        assert app.episode.moves == 1 and app.episode.world.grid.is_free(app.episode.robot)
 
     play(app, script)

@@ -12,7 +12,7 @@ from game.desktop.keys import Binding, dispatch
 from game.desktop.render import WindowScene
 from game.desktop.viewport import Viewport
 from game.engine.episode import Episode
-from game.engine.playback import Playback
+from game.engine.playback import DEFAULT_SPEED, PRESENT_SPEED, Playback
 from game.engine.session import Session
 from planners.maps.grid import Cell
 
@@ -24,12 +24,17 @@ class UI(Protocol):
     """The services of the app a mode may use."""
 
     view: Viewport
+    present: bool  # projector mode: slower play
 
     def notify(self, text: str, error: bool = False) -> None: ...
 
     def prompt(self, label: str, text: str, on_submit: Callable[[str], None],
                choices: Sequence[str] = (),
                alternate: Callable[[str], None] | None = None) -> None: ...
+
+    def panel_line_at(self, x: int, y: int) -> str | None:
+        """The text of the panel line at a screen point (None outside the panel's lines)."""
+        ...
 
 
 class Mode(ABC):
@@ -63,6 +68,10 @@ class Mode(ABC):
     def brush_at(self, cell: Cell) -> tuple[Cell, Cell] | None:
         """The lowest and highest cell a click at ``cell`` would change, for an outline."""
         return None
+
+    def highlights(self) -> list[Cell]:
+        """Cells to mark on the map (a lesson points at them)."""
+        return []
 
     @abstractmethod
     def scene(self) -> WindowScene: ...
@@ -98,7 +107,9 @@ class EpisodeMode(Mode):
             old.cancel()  # its worker must not go on searching for an episode nobody shows
         self._setup = self.session.setup()
         self._reported = False
-        return Playback(episode, old.speed) if old is not None else Playback(episode)
+        if old is not None:
+            return Playback(episode, old.speed)
+        return Playback(episode, PRESENT_SPEED if self.ui.present else DEFAULT_SPEED)
 
     def update(self, elapsed_ms: float) -> None:
         if self.playback.advance(elapsed_ms / 1000.0):

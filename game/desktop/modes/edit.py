@@ -172,7 +172,7 @@ class EditMode(Mode):
         except (ValueError, OSError) as error:  # the current world stays
             self.ui.notify(str(error), error=True)
             return
-        self.edited(f"loaded {path.strip()}")
+        self.edited("; ".join((f"loaded {path.strip()}", *self.editor.world().notices)))
 
     def _run_code_if_yes(self, path: str, answer: str) -> None:
         if answer.strip().lower() in ("y", "yes"):

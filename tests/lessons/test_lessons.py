@@ -1,0 +1,104 @@
+"""Every lesson under lessons/, played through headlessly: each world loads, each run reaches
+its point, each quoted figure is what the project computes, each question takes a wrong answer
+(with a hint) and then the right one."""
+
+from __future__ import annotations
+
+import re
+from pathlib import Path
+
+import pytest
+
+from game.engine.lessons.figures import MARKER, Quantity, colours, figures
+from game.engine.lessons.format import load_lesson
+from game.engine.lessons.page import colour_words
+from game.engine.lessons.run import LessonRun
+from tests.lessons.play import play_step, wrong_answer
+
+LESSONS = sorted((Path(__file__).resolve().parents[2] / "lessons").glob("[0-9]*.md"))
+#: A number in prose outside a marker. Single digits of the rules, a setting the text gives
+#: (``n = 300``) and map names (``map5``) are allowed unmarked; every other number is a figure.
+FIGURE = re.compile(r"(?<![\w.])(?<!n = )\d+(?:\.\d+)?")
+
+
+def test_the_course_has_at_least_eight_lessons_numbered_in_order():
+    assert len(LESSONS) >= 8
+    assert [p.name[:2] for p in LESSONS] == [f"{i:02d}" for i in range(1, len(LESSONS) + 1)]
+
+
+def _prose(text: str) -> str:
+    """Narration without markers, inline code, code blocks and headings."""
+    text = re.sub(r"```.*?```", "", text, flags=re.DOTALL)
+    text = re.sub(r"`[^`]*`", "", text)
+    text = MARKER.sub("", text)
+    return "\n".join(line for line in text.splitlines() if not line.startswith("#"))
+
+
+def _texts(step) -> str:
+    """Everything of a step the learner reads: narration and question."""
+    question = step.question
+    extra = [] if question is None else [question.ask, question.hint, question.explain,
+                                         *question.choices]
+    return "\n".join([step.narration, *extra])
+
+
+@pytest.mark.parametrize("path", LESSONS, ids=lambda p: p.stem)
+def test_every_figure_in_the_prose_is_marked(path):
+    lesson = load_lesson(path)
+    for step in lesson.steps:
+        loose = [n for n in FIGURE.findall(_prose(lesson.intro + "\n" + _texts(step)))
+                 if len(n) > 1]
+        assert not loose, f"{path.name}, step {step.title!r}: mark {loose} as {{{{quantity = value}}}}"
+
+
+@pytest.mark.parametrize("path", LESSONS, ids=lambda p: p.stem)
+def test_no_step_gives_its_own_answer_away(path):
+    """The narration a learner reads before answering never quotes the number asked for, and a
+    highlight never marks the cell to click (the explanation shown after may)."""
+    for step in load_lesson(path).steps:
+        question = step.question
+        if question is None or question.kind == "choice":
+            continue
+        asked = Quantity.parse(question.answer)
+        before = step.narration + "\n" + question.ask + "\n" + question.hint
+        assert asked not in [f.quantity for f in figures(before)], (path.name, step.title)
+        assert question.answer not in step.highlight, (path.name, step.title)
+
+
+@pytest.mark.parametrize("path", LESSONS, ids=lambda p: p.stem)
+def test_every_colour_named_is_one_the_front_ends_draw(path):
+    lesson = load_lesson(path)
+    named = {c.name for step in lesson.steps for c in colours(lesson.intro + step.narration)}
+    assert named <= set(colour_words()), named - set(colour_words())
+
+
+@pytest.mark.parametrize("path", LESSONS, ids=lambda p: p.stem)
+def test_every_lesson_plays_through(path):
+    run = LessonRun(load_lesson(path))
+    questions = 0
+    while True:
+        if not run.available:
+            if run.at_last:
+                break
+            run.next()
+            continue
+        play_step(run)
+        assert run.reached, f"{path.name}, step {run.index + 1}: {run.failure}"
+        bad = [str(c) for c in run.check_figures() if not c.ok]
+        assert not bad, f"{path.name}, step {run.index + 1} {run.step.title!r}: {bad}"
+        last = run.at_last
+        if run.asking:
+            questions += 1
+            index = run.index
+            assert not run.answer(wrong_answer(run)).correct and run.index == index
+            assert run.feedback is not None and run.feedback.text
+            assert run.answer(run.right_answer()).correct
+            assert run.index == index + (0 if last else 1)
+            if last:
+                break
+            continue
+        if last:
+            break
+        assert run.next()
+    assert questions >= 2 or run.lesson.steps[0].optional
+    assert len(run.progress.solved) == questions

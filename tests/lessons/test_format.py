@@ -6,7 +6,7 @@ import pytest
 
 from game.engine.lessons.figures import Colour, Figure, Quantity, markers, matches, render
 from game.engine.lessons.format import LessonError, RunPoint, parse_lesson
-from planners.events import NodeExpanded, OuterAdded
+from planners.events import CoarsePath, NodeExpanded, OpenFull, OuterAdded
 
 LESSON = '''+++
 title = "A tiny lesson"
@@ -63,6 +63,12 @@ def test_run_points(text, kind, count):
 
 def test_an_event_kind_may_be_a_class_name():
     assert RunPoint.parse("next NodeExpanded").event is NodeExpanded
+
+
+def test_open_full_and_the_coarse_path_have_short_names():
+    assert RunPoint.parse("next full").event is OpenFull
+    assert RunPoint.parse("next OpenFull").event is OpenFull
+    assert RunPoint.parse("next coarse").event is CoarsePath
 
 
 @pytest.mark.parametrize(("change", "message"), [

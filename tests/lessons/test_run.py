@@ -195,6 +195,16 @@ def test_a_search_event_run_point_by_class_name(tmp_path):
     assert run.reached and run.step.run.event is OuterAdded
 
 
+def test_a_run_stops_where_open_becomes_full(tmp_path):
+    run = lesson(SMALL.replace('"next outer"', '"next full"').replace(
+        "The first OUTER cell.", "Full after {{full_after = 2}} expansions, {{outer = 0}} OUTER."),
+        tmp_path)
+    assert run.stepper.overlay.full_after is None
+    run.finish()
+    assert run.reached and run.stepper.overlay.full_after == 2
+    assert all(check.ok for check in run.check_figures()), run.check_figures()
+
+
 def test_after_a_race_the_score_table_puts_the_learner_beside_the_planner_and_the_optimum(tmp_path):
     steps = ('## Race\n```step\nmap = "open.txt"\nrobot = [0, 0]\ntarget = [3, 3]\n'
              'planner = "astar"\nplay = "race"\nrun = "end"\n```\nGo!\n')

@@ -27,9 +27,11 @@ EVENT_KINDS: dict[str, type] = {
     "opened": events.NodeOpened,
     "expanded": events.NodeExpanded,
     "outer": events.OuterAdded,
+    "full": events.OpenFull,
     "frontier": events.FrontierChosen,
     "path": events.PathPlanned,
     "learned": events.HeuristicUpdated,
+    "coarse": events.CoarsePath,
 }
 WORLD_KEYS = ("scenario", "map", "builtin", "robot", "target", "planner", "params", "policy",
               "seed", "max_moves", "play")

@@ -145,6 +145,9 @@ def stats_table(stepper: Stepper, mode: str, speed: str) -> Table:
         ("EXPANDED", str(sizes["expanded"])),
         ("OUTER", str(sizes["outer"])),
     ]
+    full_after = stepper.overlay.full_after
+    if full_after is not None:  # the paper's flag Full: OPEN only drains from here on
+        rows.append(("OPEN full", f"after {full_after} expansion{'' if full_after == 1 else 's'}"))
     for name, value in rows:
         table.add_row(name, value)
     ending = episode.ending

@@ -122,3 +122,18 @@ def test_a_slow_planner_hits_the_time_limit(make_app):
     app, watch = _watch(make_app, time_limit=0.0)
     app.handle(key(pygame.K_n))
     assert "limit" in watch.episode.ending.reason
+
+
+def test_the_panel_says_when_open_became_full(make_app):
+    from pathlib import Path
+
+    from planners.maps.scenario import load_scenario
+
+    scenario = load_scenario(Path(__file__).parents[2] / "maps" / "node-limit.toml")
+    app, watch = _watch(make_app, scenario=scenario)
+    app.handle(key(pygame.K_RIGHT))
+    assert not any(text.startswith("OPEN full") for text, _ in watch.panel())
+    while watch.playback.overlay.full_after is None:
+        app.handle(key(pygame.K_RIGHT))
+    assert ("OPEN full after 1 expansion", "text") in watch.panel()
+    app.frame(16)

@@ -376,3 +376,30 @@ def test_a_robot_start_on_a_wall_is_a_notice_not_an_error() -> None:
         assert app.episode.moves == 1 and app.episode.world.grid.is_free(app.episode.robot)
 
     play(app, script)
+
+
+def test_the_stats_say_when_open_became_full() -> None:
+    import io
+
+    from rich.console import Console
+
+    from planners.maps.scenario import load_scenario
+    from tui.panels import StatsPanel
+
+    app = InterceptApp(load_scenario(Path(__file__).parents[2] / "maps" / "node-limit.toml"))
+
+    def stats() -> str:
+        console = Console(width=60, file=io.StringIO())
+        console.print(app.query_one(StatsPanel).content)
+        return console.file.getvalue()
+
+    async def script(pilot: Pilot) -> None:
+        await pilot.press("s")  # the search started: OPEN is not full yet
+        await pilot.pause()
+        assert app.playback.overlay.full_after is None and "OPEN full" not in stats()
+        while app.playback.overlay.full_after is None:
+            await pilot.press("s")
+        await pilot.pause()
+        assert "OPEN full after 1 expansion" in " ".join(stats().split())
+
+    play(app, script)

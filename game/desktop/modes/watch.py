@@ -167,6 +167,13 @@ class WatchMode(EpisodeMode):
             (f"OPEN {sizes['open']}   EXPANDED {sizes['expanded']}   OUTER {sizes['outer']}",
              "text"),
         ]
+        full_after = self.playback.overlay.full_after
+        if full_after is not None:
+            lines.append((f"OPEN full after {_expansions(full_after)}", "text"))
         if self.playback.overlay.learned:
             lines.append((f"Learned h values: {len(self.playback.overlay.learned)}", "text"))
         return lines
+
+
+def _expansions(count: int) -> str:
+    return f"{count} expansion" if count == 1 else f"{count} expansions"

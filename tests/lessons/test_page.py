@@ -26,6 +26,14 @@ def test_the_page_says_where_the_learner_is_and_what_to_press():
     assert "questions answered 1 of 4" in text and "> **Right.**" in text
 
 
+def test_the_page_shows_the_figures_a_question_asks_about():
+    run = LessonRun(load_lesson(LESSONS / "01-astar.md"))
+    run.finish()
+    sizes = run.stepper.overlay.sizes()
+    assert (f"Moves: 0 · EXPANDED {sizes['expanded']} · OPEN {sizes['open']} · "
+            f"OUTER {sizes['outer']}") in page(run, KEYS)
+
+
 def test_choices_are_listed_unless_the_front_end_shows_its_own():
     run = LessonRun(load_lesson(LESSONS / "02-replan.md"))
     target_next: Cell = run.right_answer()

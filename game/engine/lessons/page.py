@@ -48,7 +48,7 @@ def page(run: LessonRun, keys: Keys, choices: bool = True) -> str:
     if asked:
         header += f", questions answered {len(run.progress.solved)} of {asked}"
     words = colour_words()
-    parts = [header, f"## {step.title}", run.narration(words)]
+    parts = [header, f"## {step.title}", run.narration(words), _figures(run)]
     parts += _question(run, choices, words)
     if run.feedback is not None:
         mark = "Right" if run.feedback.correct else "Not yet"
@@ -60,6 +60,16 @@ def page(run: LessonRun, keys: Keys, choices: bool = True) -> str:
         parts.append("| | moves |\n|---|---|\n" + "\n".join(f"| {a} | {b} |" for a, b in table))
     parts.append(f"*{_status(run, keys)}*")
     return "\n\n".join(part for part in parts if part)
+
+
+def _figures(run: LessonRun) -> str:
+    """What the watch panel would show: moves so far and the sizes of the drawn search, so a
+    learner can read what a question asks about."""
+    if run.stepper is None:  # the step's world is absent: it is skipped
+        return ""
+    sizes = run.stepper.overlay.sizes()
+    return (f"Moves: {run.episode.moves} · EXPANDED {sizes['expanded']} · "
+            f"OPEN {sizes['open']} · OUTER {sizes['outer']}")
 
 
 def _question(run: LessonRun, choices: bool, words: dict[str, str]) -> list[str]:

@@ -6,14 +6,17 @@ the episode themselves.
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from typing import Any
 
 from rich.table import Table
 from rich.text import Text
+from textual import events
 from textual.app import ComposeResult
 from textual.containers import Vertical
 from textual.message import Message
 from textual.widgets import Input, Label, Select, Static
+from textual.widgets.input import Selection
 
 from game.engine.guard import UI_LIMITS, planner_info
 from game.engine.layers import Layer
@@ -25,6 +28,21 @@ from tui.render import HEAT_BASE, HEAT_LEVELS, HIGHLIGHT, paint_colour, palette_
 
 #: Policies the picker offers; the keyboard target is evade mode (key v).
 PICKABLE_POLICIES = [name for name in POLICIES if name != "keyboard"]
+
+
+class ParamInput(Input):
+    """A parameter box whose text a first click selects, so typing replaces the value (a
+    plain Input puts the cursor where it was clicked and keeps the old text)."""
+
+    _select_on_click = True
+
+    def on_blur(self) -> None:
+        self._select_on_click = True
+
+    def on_mouse_up(self, event: events.MouseUp) -> None:
+        if self._select_on_click and self.selection.is_empty:
+            self.selection = Selection(0, len(self.value))
+        self._select_on_click = False
 
 
 class SettingsPanel(Vertical):
@@ -83,17 +101,19 @@ class SettingsPanel(Vertical):
         for p in parameters:
             value = self._params.get(p.name, p.default)
             widgets += [Label(p.name),
-                        Input(str(value), id=f"param-{p.name}", compact=True, select_on_focus=True)]
+                        ParamInput(str(value), id=f"param-{p.name}", compact=True)]
         await box.mount_all(widgets)
 
     def _values(self) -> dict[str, str]:
         inputs = self.query("#params Input").results(Input)
         return {i.id.removeprefix("param-"): i.value for i in inputs if i.id is not None}
 
-    def _report(self) -> None:
+    def _report(self, params: dict[str, str] | None = None) -> None:
+        """Report the choice; ``params`` None: the values in the boxes."""
         policy = self.query_one("#policy", Select).value
         self.post_message(self.Changed(
-            str(self.query_one("#planner", Select).value), self._values(),
+            str(self.query_one("#planner", Select).value),
+            self._values() if params is None else params,
             "keyboard" if policy is Select.NULL else str(policy),
         ))
 
@@ -104,21 +124,23 @@ class SettingsPanel(Vertical):
         if event.select.id == "planner":
             if value == self._planner:
                 return
-            self._planner, self._params = value, {}
-            await self._show_parameters()
-        elif value == self._policy:
+            # No values: the planner gets back those set for it before (the app shows them).
+            self._planner = value
+            self._report(params={})
             return
-        else:
+        if value != self._policy:
             self._policy = value
-        self._report()
+            self._report()
 
     def on_input_submitted(self, event: Input.Submitted) -> None:
         event.stop()
         self._report()
 
 
-def stats_table(stepper: Stepper, mode: str, speed: str) -> Table:
-    """The numbers a student watches: this move's cost, the set sizes, the outcome."""
+def stats_table(stepper: Stepper, mode: str, speed: str,
+                extra: Sequence[tuple[str, str]] = ()) -> Table:
+    """The numbers a student watches: this move's cost, the set sizes, the outcome, and the
+    mode's own rows (``extra``: the evade score, the race's comparison)."""
     episode = stepper.episode
     planning = stepper.planning()  # as far as shown: the background search runs ahead
     if planning is not None:
@@ -157,14 +179,17 @@ def stats_table(stepper: Stepper, mode: str, speed: str) -> Table:
         table.add_row("status", Text("CAUGHT", style="bold green") if ending.caught
                       else Text("ENDED", style="bold red"))
         table.add_row("", ending.reason)
+    for name, value in extra:
+        table.add_row(name, value)
     return table
 
 
 class StatsPanel(Static):
     """Live figures of the episode, redrawn after every step."""
 
-    def show(self, stepper: Stepper, mode: str, speed: str) -> None:
-        self.update(stats_table(stepper, mode, speed))
+    def show(self, stepper: Stepper, mode: str, speed: str,
+             extra: Sequence[tuple[str, str]] = ()) -> None:
+        self.update(stats_table(stepper, mode, speed, extra))
 
 
 def legend_text(palette: str) -> Text:

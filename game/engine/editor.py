@@ -232,3 +232,28 @@ class WorldEditor:
         target = keep[1] if len(keep) == 2 else options[1]
         return robot, target
 
+
+#: Square brush sides both editors offer, smallest first.
+BRUSHES = (1, 2, 3, 5, 9, 15, 25, 51)
+#: How much one key press changes the density of random obstacles.
+DENSITY_STEP = 0.05
+
+
+def line_cells(a: Cell, b: Cell) -> list[Cell]:
+    """Cells on the segment from a to b, so a fast drag (the mouse skips cells between two
+    motion events) paints a line without gaps."""
+    steps = max(abs(b[0] - a[0]), abs(b[1] - a[1]))
+    if steps == 0:
+        return [a]
+    return [
+        (round(a[0] + (b[0] - a[0]) * i / steps), round(a[1] + (b[1] - a[1]) * i / steps))
+        for i in range(steps + 1)
+    ]
+
+
+def parse_size(text: str) -> tuple[int, int]:
+    """``"WIDTHxHEIGHT"`` (spaces allowed) as two ints; ValueError otherwise."""
+    parts = text.lower().replace(" ", "").split("x")
+    if len(parts) != 2 or not all(part.isdigit() for part in parts):
+        raise ValueError(f"expected WIDTHxHEIGHT such as 64x48, got {text!r}")
+    return int(parts[0]), int(parts[1])

@@ -24,3 +24,35 @@ class ObstaclePyramid:
         if step not in self.levels:
             self.levels[step] = pool_window(self.level(step // 2), 2)
         return self.levels[step]
+
+
+class BlockCounts:
+    """``level(k)[i, j]`` is how many cells of block [k*i, k*i+k) x [k*j, k*j+k) are blocked,
+    so a zoomed-out view can shade a block by how blocked it is instead of calling a block with
+    one wall a wall. Built level by level like :class:`ObstaclePyramid`, once per grid."""
+
+    def __init__(self, blocked: np.ndarray) -> None:
+        self.shape = blocked.shape
+        self.levels: dict[int, np.ndarray] = {1: blocked}  # not copied: map7 is 25 MB as bool
+
+    def level(self, step: int) -> np.ndarray:
+        if step < 1 or step & (step - 1):
+            raise ValueError(f"block counts are kept for powers of two, got {step}")
+        if step not in self.levels:
+            finer = self.level(step // 2)
+            source = finer.view(np.uint8) if finer.dtype == bool else finer
+            if source.shape[0] % 2 or source.shape[1] % 2:  # a free half block at the far edges
+                source = np.pad(source, ((0, source.shape[0] % 2), (0, source.shape[1] % 2)))
+            # Four strided adds: far quicker than reshaping and summing a map7-sized array.
+            self.levels[step] = (source[0::2, 0::2].astype(np.int32) + source[1::2, 0::2]
+                                 + source[0::2, 1::2] + source[1::2, 1::2])
+        return self.levels[step]
+
+    def fraction(self, x0: int, y0: int, x1: int, y1: int, step: int) -> np.ndarray:
+        """The blocked share of each step x step block of the window (x0, y0 multiples of
+        step); blocks cut by the map's far edge count only their cells inside it."""
+        x1, y1 = min(x1, self.shape[0]), min(y1, self.shape[1])
+        counts = self.level(step)[x0 // step:-(-x1 // step), y0 // step:-(-y1 // step)]
+        xs = np.minimum(np.arange(x0, x1, step) + step, x1) - np.arange(x0, x1, step)
+        ys = np.minimum(np.arange(y0, y1, step) + step, y1) - np.arange(y0, y1, step)
+        return counts / np.outer(xs, ys)

@@ -6,23 +6,15 @@ from pathlib import Path
 
 import numpy as np
 from textual.pilot import Pilot
-from tui_helpers import error_messages, play
+from tui_helpers import error_messages, grid_position, play, until
 
 from game.engine.playback import SPEEDS, Speed
 from planners.maps.builtin import builtin_scenario
 from planners.maps.scenario import Scenario
 from tui.app import InterceptApp
 from tui.grid_view import GridView
-from tui.render import PALETTES
+from tui.render import PAINTS
 from tui.screens import ConfirmQuitScreen, HelpScreen, PathScreen
-
-
-def grid_position(app: InterceptApp, cell: tuple[int, int]) -> tuple[int, int]:
-    """Where to click (relative to the grid widget) to hit ``cell``'s upper or lower half."""
-    view = app.query_one(GridView).viewport
-    col = (cell[0] - view.origin[0]) // view.zoom
-    pixel = (cell[1] - view.origin[1]) // view.zoom
-    return col, view.rows - 1 - pixel // 2
 
 
 def test_move_key_plays_one_move(app: InterceptApp) -> None:
@@ -307,11 +299,11 @@ def test_light_theme_redraws_the_grid_in_light_colours(app: InterceptApp) -> Non
         def colours() -> set[str]:
             return {segment.style.color.name for segment in view.render_line(0)}
 
-        assert colours() <= set(PALETTES["dark"].values())
+        assert colours() <= set(PAINTS["dark"])
         app.theme = "textual-light"
         await pilot.pause()
-        assert colours() <= set(PALETTES["light"].values())
-        assert not colours() & set(PALETTES["dark"].values())
+        assert colours() <= set(PAINTS["light"])
+        assert not colours() & set(PAINTS["dark"])
 
     play(app, script)
 
@@ -357,6 +349,105 @@ def test_loading_a_scenario_shows_its_planner_and_target(app: InterceptApp, tmp_
         assert app.query_one("#planner").value == "astar"
         assert app.query_one("#policy").value == "stationary"
         assert app.query_one("#param-epsilon").value == "2.0"
+
+    play(app, script)
+
+
+def test_help_names_keys_as_they_are_typed(app: InterceptApp) -> None:
+    text = app.help_markdown()
+    assert "`[`" in text and "`?`" in text and "`ctrl+s`" in text
+    assert "square_bracket" not in text and "question_mark" not in text and "^s" not in text
+
+
+def test_after_the_planner_drop_down_space_plays(app: InterceptApp) -> None:
+    async def script(pilot: Pilot) -> None:
+        picker = app.query_one("#planner")
+        await pilot.click("#planner")
+        await until(pilot, lambda: picker.expanded)
+        await pilot.press("down", "enter")  # the next planner in the list
+        await until(pilot, lambda: app.session.planner_name != "limited-astar")
+        await until(pilot, lambda: app.query_one(GridView).has_focus)
+        await pilot.press("space")
+        assert app.playing
+
+    play(app, script)
+
+
+def test_clicking_a_parameter_box_selects_its_text(app: InterceptApp) -> None:
+    async def script(pilot: Pilot) -> None:
+        box = app.query_one("#param-n")
+        await pilot.click("#param-n")
+        await pilot.pause()
+        assert box.has_focus and box.selection == (0, len(box.value))
+        await pilot.press(*"40", "enter")
+        await pilot.pause()
+        assert app.episode.planner.parameters()["n"] == 40
+
+    play(app, script)
+
+
+def test_an_illegal_move_ends_the_episode_with_the_reason(tmp_path: Path) -> None:
+    plugin = tmp_path / "jump.py"
+    plugin.write_text(
+        "from planners.protocol import Planner, immediate\n"
+        "class Jump(Planner):\n"
+        "    name = 'jump'\n"
+        "    def plan(self, robot, target, emit):\n"
+        "        return (yield from immediate((robot[0] + 5, robot[1])))\n"
+    )
+    app = InterceptApp(builtin_scenario().with_planner(f"{plugin}:Jump"))
+
+    async def script(pilot: Pilot) -> None:
+        await pilot.press("m")
+        ending = app.episode.ending
+        assert ending is not None and not ending.caught and "illegal" in ending.reason
+        assert any(ending.reason in m for m in error_messages(app))
+
+    play(app, script)
+
+
+def test_the_file_prompt_offers_the_last_file_used(app: InterceptApp, tmp_path: Path) -> None:
+    path = tmp_path / "recent.txt"
+
+    async def script(pilot: Pilot) -> None:
+        app.save_to(str(path))
+        await pilot.press("ctrl+o")
+        assert isinstance(app.screen, PathScreen)
+        assert app.screen.query_one("Input").value == str(path.resolve())
+
+    play(app, script)
+
+
+def test_after_a_change_of_planner_k_goes_on_from_where_the_chase_stood(app: InterceptApp) -> None:
+    async def script(pilot: Pilot) -> None:
+        await pilot.press("m", "m", "m")
+        stood = (app.episode.robot, app.episode.target)
+        app.query_one("#planner").value = "astar"
+        await pilot.pause()
+        assert app.session.planner_name == "astar"
+        assert app.episode.moves == 0 and app.episode.robot == app.scenario.world.robot
+        await pilot.press("k")
+        assert (app.episode.robot, app.episode.target) == stood
+        assert app.episode.planner.name == "astar" and app.episode.moves == 0
+        await pilot.press("m")
+        assert app.episode.moves == 1
+
+    play(app, script)
+
+
+def test_switching_planner_and_back_keeps_the_values_set_for_each(app: InterceptApp) -> None:
+    async def script(pilot: Pilot) -> None:
+        box = app.query_one("#param-n")
+        box.value = "40"
+        box.focus()
+        await pilot.press("enter")
+        await pilot.pause()
+        app.query_one("#planner").value = "astar"
+        await until(pilot, lambda: bool(app.query("#param-epsilon")))
+        app.query_one("#planner").value = "limited-astar"
+        await until(pilot, lambda: bool(app.query("#param-n")))
+        assert app.query_one("#param-n").value == "40"
+        assert app.episode.planner.parameters()["n"] == 40
 
     play(app, script)
 

@@ -22,12 +22,9 @@ SIZE = (140, 44)
 
 def grid_position(app: LessonApp, cell: tuple[int, int]) -> tuple[int, int]:
     """Where to click, relative to the grid, to hit ``cell`` (the view may be magnified)."""
-    grid = app.query_one(GridView)
-    view, m = grid.viewport, grid.magnify
-    col = (cell[0] - view.origin[0]) // view.zoom
-    pixel = (cell[1] - view.origin[1]) // view.zoom
-    if m == 2:
-        return 2 * col, 2 * view.rows - 1 - pixel
+    view = app.query_one(GridView).viewport
+    col = (cell[0] - view.origin[0]) * view.magnify // view.zoom
+    pixel = (cell[1] - view.origin[1]) * view.magnify // view.zoom
     return col, view.rows - 1 - pixel // 2
 
 

@@ -3,9 +3,6 @@ are shown beside the planner's on the same scene, and the optimum's when an orac
 
 from __future__ import annotations
 
-import threading
-from dataclasses import dataclass
-
 import pygame
 
 from game.desktop.keys import ROBOT_KEYS, Binding, direction_of
@@ -13,36 +10,8 @@ from game.desktop.modes.base import CANCEL, EpisodeMode, Line
 from game.desktop.render import WindowScene
 from game.engine.background import BackgroundCall
 from game.engine.episode import Episode
-from game.engine.players import HumanRobot
+from game.engine.race import Result, chase, comparison_runs, player_move, race_episode
 from planners.maps.grid import Cell
-from planners.registry import create_planner, planner_names
-from planners.targets import Minimax
-
-ORACLE = "oracle"  # the optimum shown beside the player's result
-
-COMPARE_MOVE_FACTOR = 10  # the planner gets this many times the player's moves to catch
-
-
-@dataclass(frozen=True)
-class Result:
-    """One chaser's run on the race's scene."""
-
-    label: str
-    moves: int
-    caught: bool
-    reason: str
-    trail: tuple[Cell, ...] = ()
-
-
-def chase(label: str, episode: Episode, stop: threading.Event) -> Result | None:
-    """Play ``episode`` to its end (None if asked to stop first)."""
-    while not episode.finished:
-        if stop.is_set():
-            return None
-        episode.play_round()
-    assert episode.ending is not None
-    return Result(label, episode.moves, episode.ending.caught, episode.ending.reason,
-                  tuple(episode.trail("robot")))
 
 
 class RaceMode(EpisodeMode):
@@ -59,7 +28,7 @@ class RaceMode(EpisodeMode):
             comparison.stop()
         #: The planner's (and the optimum's) runs on the race's scene, in a worker thread.
         self.comparison: BackgroundCall | None = None
-        return self.session.episode(HumanRobot(), Minimax(), start=start)
+        return race_episode(self.session, start)
 
     def handle(self, event: pygame.event.Event) -> bool:
         direction = direction_of(event, ROBOT_KEYS)
@@ -73,14 +42,9 @@ class RaceMode(EpisodeMode):
         if episode.finished:
             self.ui.notify("The race is over: press R to race again")
             return
-        robot = episode.robot
-        if not episode.world.grid.is_legal_robot_move(robot, (robot[0] + direction[0],
-                                                              robot[1] + direction[1])):
+        if not player_move(episode, direction):
             self.ui.notify("That way is blocked")
             return
-        player = episode.planner
-        assert isinstance(player, HumanRobot)
-        player.direction = direction
         self.playback.step_move()
         self.changed()
 
@@ -90,16 +54,8 @@ class RaceMode(EpisodeMode):
     def finished(self) -> None:
         """Say why, and start the planner's and the optimum's runs on the same scene."""
         super().finished()
-        limit = max(1000, COMPARE_MOVE_FACTOR * self.episode.moves)
-        session = self.session
-        runs = [(session.planner_name,
-                 session.episode(session.planner(), Minimax(), max_moves=limit))]
-        if ORACLE in planner_names():
-            try:
-                runs.append(("optimum (oracle)",
-                             session.episode(create_planner(ORACLE), Minimax(), max_moves=limit)))
-            except Exception as error:  # another engineer's code: report, keep the window
-                self.ui.notify(f"oracle failed: {type(error).__name__}: {error}", error=True)
+        runs = comparison_runs(self.session, self.episode.moves,
+                               lambda text: self.ui.notify(text, error=True))
         self.comparison = BackgroundCall(
             lambda stop: [chase(label, episode, stop) for label, episode in runs])
 
@@ -131,7 +87,6 @@ class RaceMode(EpisodeMode):
         lines.append(("Same scene, minimax target:", "title"))
         lines.append((f"  you: {self.episode.moves} moves", "good"))
         for result in self.results:
-            outcome = f"{result.moves} moves" if result.caught else result.reason
-            lines.append((f"  {result.label}: {outcome}", "text"))
+            lines.append((f"  {result.label}: {result.outcome}", "text"))
         lines.append(("  (green line: the planner's route)", "dim"))
         return lines

@@ -14,9 +14,10 @@ from textual.message import Message
 from textual.strip import Strip
 from textual.widget import Widget
 
-from planners.maps.grid import Cell
+from game.engine.pyramid import BlockCounts
+from planners.maps.grid import Cell, Grid
 from tui.render import TerminalScene, palette_for, render_scene
-from tui.viewport import ZOOMS, Viewport
+from tui.viewport import LEVELS, Viewport
 
 PAN_STEP = 4
 
@@ -37,8 +38,9 @@ class GridView(Widget, can_focus=True):
 
     class CellPressed(Message):
         """A mouse button went down on ``cell`` (button 1 = left). A character shows two cells,
-        one above the other: ``cell`` is the upper one, ``lower`` the one below it (None when
-        the character is one cell, magnified, or the lower half is off the map)."""
+        one above the other: ``cell`` is the upper one (the robot's or the target's when either
+        half holds it), ``lower`` the other (None when the character is one cell, magnified,
+        or the other half is off the map)."""
 
         def __init__(self, cell: Cell, button: int, lower: Cell | None = None) -> None:
             super().__init__()
@@ -67,9 +69,9 @@ class GridView(Widget, can_focus=True):
         self.following = True
         self.scene: TerminalScene | None = None
         self._strips: list[Strip] | None = None
+        self._counts: tuple[Grid, BlockCounts] | None = None
         self._painting = False
         self._pan_from: tuple[int, int] | None = None
-        self._magnify = 1
 
     # -- drawing ---------------------------------------------------------------------------
 
@@ -104,23 +106,22 @@ class GridView(Widget, can_focus=True):
 
     @property
     def magnify(self) -> int:
-        """1, or 2 to draw each cell two characters wide and one line high (projector mode)."""
-        return self._magnify
+        """Characters per cell across (1: two cells per character, half blocks)."""
+        return self.viewport.magnify
 
     @magnify.setter
     def magnify(self, value: int) -> None:
+        """Projector mode sets 2: each cell two characters wide and one line high (the zoom
+        keys still work from there)."""
         if value not in (1, 2):
             raise ValueError(f"magnify must be 1 or 2, got {value}")
-        self._magnify = value
-        self._fit_to(self.size.width, self.size.height)
+        keep = self.scene.robot if self.scene and self.following else self.viewport.centre()
+        self.viewport.set_zoom(1, keep, magnify=value)
+        self._redraw()
 
     def on_resize(self, event: events.Resize) -> None:
-        self._fit_to(event.size.width, event.size.height)
-
-    def _fit_to(self, width: int, height: int) -> None:
         centre = self.viewport.centre()
-        m = self._magnify
-        self.viewport.cols, self.viewport.rows = max(1, width // m), max(1, height // m)
+        self.viewport.cols, self.viewport.rows = max(1, event.size.width), max(1, event.size.height)
         if self.scene is not None and self.following:
             self._place(recentre=True)
         else:
@@ -132,8 +133,18 @@ class GridView(Widget, can_focus=True):
             return Strip.blank(self.size.width)
         if self._strips is None:
             palette = palette_for(self.app.current_theme.dark)
-            self._strips = render_scene(self.scene, self.viewport, palette, self._magnify)
+            self._strips = render_scene(self.scene, self.viewport, palette, self._block_counts())
         return self._strips[y] if y < len(self._strips) else Strip.blank(self.size.width)
+
+    def _block_counts(self) -> BlockCounts | None:
+        """Blocked counts per block of the current grid, kept while the grid stays the same."""
+        assert self.scene is not None
+        if self.viewport.zoom == 1:
+            return None
+        grid = self.scene.grid
+        if self._counts is None or self._counts[0] is not grid:
+            self._counts = (grid, BlockCounts(grid.blocked))
+        return self._counts[1]
 
     # -- view actions ----------------------------------------------------------------------
 
@@ -143,10 +154,12 @@ class GridView(Widget, can_focus=True):
         self._redraw()
 
     def action_zoom(self, direction: int) -> None:
-        index = ZOOMS.index(self.viewport.zoom) + direction
-        if 0 <= index < len(ZOOMS):
+        """One level closer (-1: a cell over more characters) or farther (+1)."""
+        index = LEVELS.index(self.viewport.level) + direction
+        if 0 <= index < len(LEVELS):
             keep = self.scene.robot if self.scene and self.following else self.viewport.centre()
-            self.viewport.set_zoom(ZOOMS[index], keep)
+            zoom, magnify = LEVELS[index]
+            self.viewport.set_zoom(zoom, keep, magnify)
             self._redraw()
 
     def action_fit(self) -> None:
@@ -174,8 +187,6 @@ class GridView(Widget, can_focus=True):
 
     def cell_at(self, x: int, y: int, upper: bool = True) -> Cell | None:
         """The map cell under widget position (x, y), or None outside the map."""
-        if self._magnify == 2:  # a character is one pixel wide, half a pixel high
-            x, y, upper = x // 2, y // 2, y % 2 == 0
         cell = self.viewport.cell_at(x, y, upper)
         if self.scene is None or not self.scene.grid.in_bounds(cell):
             return None
@@ -184,10 +195,12 @@ class GridView(Widget, can_focus=True):
     def on_mouse_down(self, event: events.MouseDown) -> None:
         if event.button == 1:
             cell = self.cell_at(event.x, event.y)
+            lower = self.cell_at(event.x, event.y, upper=False) if self.magnify == 1 else None
+            if self.scene is not None and lower in (self.scene.robot, self.scene.target):
+                cell, lower = lower, cell  # a press on a character holding the robot takes it
             if cell is not None:
                 self._painting = True
                 self.capture_mouse()
-                lower = self.cell_at(event.x, event.y, upper=False) if self._magnify == 1 else None
                 self.post_message(self.CellPressed(cell, event.button, lower))
         else:
             self._pan_from = (event.x, event.y)

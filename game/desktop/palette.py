@@ -14,6 +14,7 @@ import numpy as np
 
 from game.engine.layers import Layer
 from game.engine.palette import THEMES, Theme, palette
+from game.engine.raster import colour_table
 
 Colour = tuple[int, int, int]
 
@@ -44,8 +45,6 @@ CHROME = {
                    shade=(10, 12, 16, 238)),
 }
 
-HEAT_LEVELS = 32
-HEAT_BASE = len(Layer)  # codes from here up are free cells tinted by a learned h value
 
 # Set by use_theme below.
 THEME: Theme = palette().themes["light"]
@@ -65,21 +64,13 @@ GOOD: Colour
 SHADE: tuple[int, int, int, int]
 
 
-def _lookup(theme: Theme) -> np.ndarray:
-    table = np.zeros((256, 3), dtype=np.uint8)
-    for layer, colour in theme.layers.items():
-        table[layer] = colour
-    table[HEAT_BASE:HEAT_BASE + HEAT_LEVELS] = theme.heat(HEAT_LEVELS)
-    return table
-
-
 def use_theme(name: str) -> None:
     """Draw from now on in theme ``name`` ("light" or "dark")."""
     if name not in THEMES:
         raise ValueError(f"unknown theme {name!r}; choose {' or '.join(THEMES)}")
     theme, chrome = palette().themes[name], CHROME[name]
     globals().update(
-        THEME=theme, LAYER_COLOURS=theme.layers, LOOKUP=_lookup(theme),
+        THEME=theme, LAYER_COLOURS=theme.layers, LOOKUP=colour_table(theme),
         CROSS=theme.marks["cross"], HIGHLIGHT=theme.marks["highlight"],
         BACKGROUND=theme.marks["void"],
         GRID_LINE=chrome.grid_line, RACE_TRAIL=chrome.race_trail, PANEL=chrome.panel,

@@ -12,6 +12,7 @@ from game.desktop.modes.base import Line
 from game.desktop.text import TextPainter
 from game.desktop.viewport import Rect
 from game.engine.layers import Layer
+from game.engine.palette import HEAT_LEVELS
 from game.engine.palette import palette as project_palette
 
 PADDING = 10
@@ -90,7 +91,7 @@ class Panel:
         pygame.draw.line(surface, palette.CROSS, (x + low, y + high), (x + high, y + low), 2)
         self.text.draw(surface, "x: expanded (when zoomed in)", palette.TEXT, x + SWATCH + 8, y)
         y += step
-        heat = palette.THEME.heat(palette.HEAT_LEVELS)
+        heat = palette.THEME.heat(HEAT_LEVELS)
         for i in range(SWATCH):
             colour = tuple(int(c) for c in heat[i * (len(heat) - 1) // (SWATCH - 1)])
             pygame.draw.line(surface, colour, (x + i, y), (x + i, y + SWATCH - 1))

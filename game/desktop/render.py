@@ -16,7 +16,9 @@ from game.desktop import palette
 from game.desktop.viewport import Rect, Viewport
 from game.engine.heat import heat_levels, tint_free
 from game.engine.layers import Layer, Window, layer_codes_window
+from game.engine.palette import HEAT_LEVELS
 from game.engine.pyramid import ObstaclePyramid
+from game.engine.raster import HEAT_BASE
 from game.engine.scene import Scene
 from planners.maps.grid import Cell, Grid
 
@@ -85,7 +87,7 @@ class MapRenderer:
         learned = scene.overlay.learned if scene.overlay is not None else {}
         key = (scene.version, len(learned))
         if self._arrays.key != key:
-            cells, levels = heat_levels(learned, palette.HEAT_LEVELS)
+            cells, levels = heat_levels(learned, HEAT_LEVELS)
             self._arrays = _Arrays(
                 key, _cells(scene.robot_trail), _cells(scene.target_trail), cells, levels,
             )
@@ -99,7 +101,7 @@ class MapRenderer:
             arrays.robot_trail, arrays.target_trail, self._pooled(scene.grid, window[4]),
         )
         tint_free(codes, arrays.learned_cells, arrays.learned_levels, window, Layer.FREE,
-                  palette.HEAT_BASE)
+                  HEAT_BASE)
         return codes
 
     def draw(self, target: pygame.Surface, view: Viewport, scene: WindowScene) -> None:

@@ -7,6 +7,7 @@ from game.desktop.render import MapRenderer, WindowScene
 from game.desktop.viewport import Rect, Viewport
 from game.engine.layers import Layer
 from game.engine.overlay import SearchOverlay
+from game.engine.palette import HEAT_LEVELS
 from planners.maps.grid import Grid
 
 COLOURS = palette.LAYER_COLOURS
@@ -66,7 +67,7 @@ def test_learned_values_tint_free_cells_only():
     assert scene.overlay is not None
     scene.overlay.learned = {(7, 7): 1.0, (8, 7): 9.0, (5, 2): 5.0}
     surface, view = _draw(scene, Rect(0, 0, 60, 60))
-    heat = palette.THEME.heat(palette.HEAT_LEVELS)
+    heat = palette.THEME.heat(HEAT_LEVELS)
     assert _at(surface, view, (7, 7)) == tuple(heat[0])
     assert _at(surface, view, (8, 7)) == tuple(heat[-1])
     assert _at(surface, view, (5, 2)) == COLOURS[Layer.OBSTACLE]

@@ -2,8 +2,9 @@
 
 import pytest
 
+from game.engine import raster
 from game.engine.layers import Layer
-from game.engine.palette import THEMES, palette, parse_palette
+from game.engine.palette import HEAT_LEVELS, THEMES, palette, parse_palette
 
 
 def test_every_layer_has_a_colour_in_both_themes_and_they_differ():
@@ -39,8 +40,8 @@ def test_both_front_ends_draw_with_the_palette():
             theme = palette().themes[name]
             assert paint_colour(name, layer + 1) == theme.hex(theme.layers[layer])
     assert paint_colour("light", ROUTE) == light.hex(desktop.RACE_TRAIL)  # a race's route
-    for level in (0, desktop.HEAT_LEVELS - 1):  # the learned-h scale, both ends
-        rgb = tuple(int(v) for v in desktop.LOOKUP[desktop.HEAT_BASE + level])
+    for level in (0, HEAT_LEVELS - 1):  # the learned-h scale, both ends
+        rgb = tuple(int(v) for v in desktop.LOOKUP[raster.HEAT_BASE + level])
         assert paint_colour("light", HEAT_BASE + level) == light.hex(rgb)
 
 

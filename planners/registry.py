@@ -33,9 +33,11 @@ class PlannerError(InterceptError):
 # so listing names costs nothing and the planners do not import the registry.
 BUILTIN: dict[str, str] = {
     "astar": "planners.astar:AStar",
+    "chase": "planners.chase:Chase",
     "desized": "planners.desized:Desized",
     "dijkstra": "planners.astar:Dijkstra",
     "greedy": "planners.greedy:Greedy",
+    "interceptor": "planners.interceptor:Interceptor",
     "limited-astar": "planners.astar:LimitedAStar",
     "lrta": "planners.learning:LSSLRTAStar",
     "oracle": "planners.oracle:Oracle",

@@ -202,11 +202,12 @@ def test_without_a_state_limit_the_search_gives_up_within_memory(monkeypatch):
 
 
 def test_running_out_of_memory_while_growing_gives_up(monkeypatch):
-    from planners import oracle
+    from planners import joint_search, oracle
 
     def no_memory(self):
         raise MemoryError
 
-    monkeypatch.setattr(oracle._States, "grow", no_memory)
+    oracle.warm_up()  # the warm-up search grows its tables too
+    monkeypatch.setattr(joint_search.JointSearch, "_grow", no_memory)
     result = oracle.solve(Grid.empty(200, 200), (0, 0), (199, 199))
     assert result.status == oracle.GAVE_UP and result.reason.startswith("out of memory at")

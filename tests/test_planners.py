@@ -20,7 +20,8 @@ from planners.registry import create_planner, planner_names
 from planners.targets import RandomWalk, Stationary
 from tests.strategies import worlds
 
-BUILTIN = ["greedy", "astar", "dijkstra", "limited-astar", "rtaa", "lrta", "desized"]
+BUILTIN = ["greedy", "astar", "dijkstra", "limited-astar", "rtaa", "lrta", "desized", "chase",
+           "interceptor"]
 BUDGETED = {"limited-astar": 20, "rtaa": 20, "lrta": 20}
 SMALL_BLOCKS = {"desized": {"m": 3, "inner": "limited-astar"}}  # several blocks on small worlds
 
@@ -62,7 +63,9 @@ def test_stepping_gives_the_same_move_and_events_as_running(name, world):
         paced_events += paced.step(1)
     assert paced.move == move and paced_events == events
     shown = sum(isinstance(e, NodeExpanded) for e in events)
-    if name == "desized":  # its expansions on the small map are shown as a path, not cells
+    if name in ("desized", "interceptor"):
+        # desized shows its expansions on the small map as a path, not cells; the interceptor
+        # counts joint states and shows their robot cells, each once
         assert paced.expansions >= shown
     else:
         assert paced.expansions == shown

@@ -17,12 +17,14 @@ from planners.events import (
     Event,
     FrontierChosen,
     HeuristicUpdated,
+    InterceptionPlanned,
     NodeExpanded,
     NodeOpened,
     OpenFull,
     OuterAdded,
     PathPlanned,
     SearchStarted,
+    TargetPredicted,
 )
 from planners.maps.grid import Cell
 
@@ -47,6 +49,11 @@ class SearchOverlay:
     coarse_block: int = 0
     coarse_blocked: np.ndarray | None = None
     coarse_path: tuple[Cell, ...] = ()
+    #: The target's predicted cells (the interceptor's model), its current cell first.
+    predicted: tuple[Cell, ...] = ()
+    #: Where the robot plans to catch the target, and in how many moves.
+    interception: Cell | None = None
+    interception_moves: int | None = None
 
     def clear_search(self) -> None:
         """Forget the search but keep learned h values (they persist across moves)."""
@@ -60,6 +67,9 @@ class SearchOverlay:
         self.goal = None
         self.full_after = None
         self.coarse_block, self.coarse_blocked, self.coarse_path = 0, None, ()
+        self.predicted = ()
+        self.interception = None
+        self.interception_moves = None
 
     def clear(self) -> None:
         self.clear_search()
@@ -92,6 +102,10 @@ class SearchOverlay:
                 self.coarse_block, self.coarse_blocked = block, blocked
             case CoarsePath(cells=cells):
                 self.coarse_path = cells
+            case TargetPredicted(cells=cells):
+                self.predicted = cells
+            case InterceptionPlanned(cell=cell, moves=moves):
+                self.interception, self.interception_moves = cell, moves
 
     def sizes(self) -> dict[str, int]:
         return {"open": len(self.open), "expanded": len(self.expanded), "outer": len(self.outer)}

@@ -1,0 +1,332 @@
+"""The interceptor: real-time play that catches a predictable target in the fewest moves.
+
+The planner models the target with a :class:`planners.targets.TargetPolicy` (the course's
+minimax rule unless told otherwise). Under a deterministic model the target's next cell depends
+only on the (robot, target) pair before the move, so the robot can simulate the target's answer
+to any path and a breadth-first search over joint states (planners.joint_search) finds the
+fewest moves to catch it. Such a search can take millions of states, too many for one move, so:
+
+- The first call searches from the start with a large budget: most scenes are solved there
+  and the robot follows the optimal joint trajectory.
+- Otherwise the robot plays the breadth-first chase (planners.target_field) for k moves, which
+  it can predict exactly under the model, while a joint search rooted at the state those k moves
+  lead to runs ``budget`` states per move. If the search is done when the robot arrives there,
+  the robot follows its optimal trajectory; if not, it looks 2k moves ahead and tries again. As
+  the catch comes nearer the searches get smaller, so the end of the chase is played exactly.
+- Each call checks that the target is where the model said. When it is not, the plan and the
+  pending search are dropped and planning starts again from the state seen (it re-roots). A
+  model that was wrong is not trusted again until it has predicted ``trust`` moves in a row;
+  until then the robot plays the chase, so a wrong model costs no more than chasing.
+
+Models the compiled search cannot predict (flee, random) are played with the chase alone; their
+predicted trajectory is still shown. The planner never reads the episode's target: it sees only
+(grid, robot, target) on each call. Budgets are counts of states and cells, not seconds; only
+the first call's is sized at reset from the machine's current speed (so that it answers within
+the course's 2 s on a loaded machine). An episode therefore replays exactly when rewound, while
+two runs on differently loaded machines may search differently on their first move.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from planners import distances, joint_search
+from planners.chase import chase_step
+from planners.events import (
+    Emit,
+    FrontierChosen,
+    InterceptionPlanned,
+    NodeExpanded,
+    NodeOpened,
+    PathPlanned,
+    SearchStarted,
+    TargetPredicted,
+)
+from planners.joint_search import MODELS, OPTIMAL, SEARCHING, JointSearch
+from planners.maps.grid import Cell, Grid, chebyshev, is_caught
+from planners.protocol import Planner, SearchSteps
+from planners.target_field import TargetField
+from planners.targets import POLICIES, TargetPolicy, create_policy
+
+#: A joint state costs about as much time as this many cells of a distance field.
+_CELLS_PER_STATE = 6
+#: Cells of the first distance field built per call: a whole 5000 x 5000 map takes over a
+#: second, so on the largest maps the first moves are straight-line steps while it is built.
+_FIELD_CELLS_PER_CALL = 4_000_000
+#: The longest look-ahead of a pending search, in moves.
+_MAX_AHEAD = 1 << 10
+#: The seed of the random stream a random model predicts with (predictions only).
+_MODEL_SEED = 0
+
+
+class _Progress:
+    """What one call did to a joint search: the states it reached and expanded."""
+
+    def __init__(self, search: JointSearch) -> None:
+        self.search = search
+        self.count, self.index = search.count, search.index
+
+    def expanded(self) -> int:
+        return self.search.index - self.index
+
+    def reached_cells(self) -> list[Cell]:
+        return self.search.robot_cells(self.count, self.search.count)
+
+    def expanded_cells(self) -> list[Cell]:
+        return self.search.robot_cells(self.index, self.search.index)
+
+
+@dataclass
+class _Plan:
+    """A predicted joint trajectory from the current state; ``index`` is where we are on it."""
+
+    robots: list[Cell]
+    targets: list[Cell]
+    index: int = 0
+
+    @property
+    def state(self) -> tuple[Cell, Cell]:
+        return self.robots[self.index], self.targets[self.index]
+
+    @property
+    def catches(self) -> bool:
+        return is_caught(self.robots[-1], self.targets[-1])
+
+    @property
+    def at_end(self) -> bool:
+        return self.index == len(self.robots) - 1
+
+
+class Interceptor(Planner):
+    """Fewest moves against a modelled target, in real time: an exact joint-state search spread
+    over the moves while a predictable chase plays, re-rooted when the target surprises it."""
+
+    name = "interceptor"
+    summary = "exact joint-state search against a model of the target, spread over the moves"
+
+    def __init__(self, model: str = "minimax", budget: int = 1000,
+                 first_budget: int = 1_500_000, first_seconds: float = 0.6,
+                 lookahead: int = 8,
+                 max_states: int = 2_000_000, near: int = 16,
+                 rebuild_cells: int = 8192, trust: int = 16) -> None:
+        """``model``: the target policy predicted. ``budget``: joint states searched per move;
+        ``first_budget`` on the first call (less the cost of a distance field when the map
+        needs one), and no more than this machine searches in ``first_seconds`` (measured at
+        reset, outside the timed moves, so that a loaded machine still moves within the
+        course's 2 s; 0: no such cap). ``lookahead``: moves ahead the first pending search
+        is rooted (doubling while searches do not finish, up to ``max_states`` states each).
+        ``near``: within this many cells of the target chase steps use exact distances;
+        farther, a field rebuilt ``rebuild_cells`` cells per move. ``trust``: after the target
+        surprised it, the planner only chases until the model has predicted this many moves in
+        a row."""
+        super().__init__()
+        if model not in POLICIES:
+            raise ValueError(f"model must be one of {', '.join(POLICIES)}, got {model!r}")
+        for label, value in (("budget", budget), ("first_budget", first_budget),
+                             ("lookahead", lookahead), ("max_states", max_states),
+                             ("near", near), ("rebuild_cells", rebuild_cells),
+                             ("trust", trust)):
+            if value <= 0:
+                raise ValueError(f"{label} must be positive, got {value}")
+        self.model = model
+        self.budget = int(budget)
+        self.first_budget = int(first_budget)
+        if first_seconds < 0:
+            raise ValueError(f"first_seconds must not be negative, got {first_seconds}")
+        self.first_seconds = float(first_seconds)
+        self._first_states = self.first_budget
+        self.lookahead = int(lookahead)
+        self.max_states = int(max_states)
+        self.near = int(near)
+        self.rebuild_cells = int(rebuild_cells)
+        self.trust = int(trust)
+        self._searchable = model in MODELS
+        self._policy: TargetPolicy = create_policy(model)
+        self._chase: TargetField | None = None
+        self._plan: _Plan | None = None
+        self._pending: JointSearch | None = None
+        self._ahead = self.lookahead
+        self._calls = 0
+        self.surprises = 0  # times the target was not where the model said
+        self._streak = 0  # moves the model has predicted in a row
+
+    def reset(self, grid: Grid, robot: Cell, target: Cell) -> None:
+        super().reset(grid, robot, target)
+        distances.warm_up()
+        if self._searchable:
+            joint_search.warm_up()
+            self._first_states = self.first_budget
+            if self.first_seconds > 0:
+                rate = joint_search.states_per_second()
+                self._first_states = min(self.first_budget, int(rate * self.first_seconds))
+        self._chase = TargetField(grid, self.near, self.rebuild_cells)
+        self._policy = create_policy(self.model)
+        self._policy.reset(grid, target, robot)
+        self._plan, self._pending = None, None
+        self._ahead = self.lookahead
+        self._calls = 0
+        self.surprises = self._streak = 0
+
+    # -- one call ---------------------------------------------------------------------------
+
+    def plan(self, robot: Cell, target: Cell, emit: Emit) -> SearchSteps:
+        assert self.grid is not None and self._chase is not None
+        if emit is not None:
+            emit(SearchStarted(robot, target, self.budget))
+        state = (robot, target)
+        searched: list[_Progress] = []
+        self._observe(state)
+        if not self._chase.prepare(robot, target, _FIELD_CELLS_PER_CALL):
+            plan = self._plan = self._greedy(robot, target)
+        elif self.surprises and self._streak < self.trust:
+            plan = self._plan = self._predicted_chase(robot, target, 1)
+        else:
+            plan = self._follow(state) or self._replan(state, searched, record=emit is not None)
+        pending = self._pending
+        if pending is not None and pending.status == SEARCHING and pending.root != state:
+            searched.append(_Progress(pending))
+            pending.advance(self.budget)
+        if not plan.catches:  # an exact plan to the catch needs no chase steps
+            self._chase.refresh(robot, target)
+        self._calls += 1
+        if emit is not None:
+            self._emit_plan(plan, emit, searched)
+        yield sum(progress.expanded() for progress in searched)
+        plan.index += 1
+        return plan.robots[plan.index]
+
+    def _observe(self, state: tuple[Cell, Cell]) -> None:
+        """Check the model's prediction of this state; on a surprise drop what was predicted
+        (the plan, the search rooted ahead) so that planning starts again from here."""
+        plan = self._plan
+        if plan is None:
+            return
+        if plan.state == state:
+            self._streak += 1
+            return
+        self.surprises += 1
+        self._streak = 0
+        self._plan, self._pending = None, None
+        self._ahead = self.lookahead
+
+    def _follow(self, state: tuple[Cell, Cell]) -> _Plan | None:
+        """The current plan if it goes on from here, or the pending search's if it is done."""
+        plan = self._plan
+        if plan is None:
+            return None
+        if not plan.at_end:
+            return plan
+        pending = self._pending
+        if pending is not None and pending.root == state and pending.status == OPTIMAL:
+            return self._adopt(pending)
+        return None
+
+    def _replan(self, state: tuple[Cell, Cell], searched: list[_Progress],
+                record: bool) -> _Plan:
+        """A plan from ``state``: an exact search if it finishes within this call's budget,
+        else a predicted chase of the next moves with a search rooted where it leads."""
+        assert self.grid is not None
+        robot, target = state
+        pending = self._plan_end_search(state)
+        self._pending = None
+        if self._searchable:
+            if pending is not None:  # arrived before it finished: look further ahead next
+                self._ahead = min(2 * self._ahead, _MAX_AHEAD)
+            search = pending or self._search_from(robot, target)
+            searched.append(_Progress(search))
+            search.advance(self._call_budget(robot, target))
+            if search.status == OPTIMAL:
+                return self._adopt(search)
+        # Unsearchable models play the chase whatever is predicted: predict only what is shown.
+        ahead = self._ahead if self._searchable or record else 1
+        plan = self._predicted_chase(robot, target, ahead, to_root=self._searchable)
+        self._plan = plan
+        if self._searchable:
+            root = len(plan.robots) - (2 if plan.catches else 1)
+            if root >= 1:
+                del plan.robots[root + 1:], plan.targets[root + 1:]
+                self._pending = self._search_from(plan.robots[root], plan.targets[root])
+        return plan
+
+    def _search_from(self, robot: Cell, target: Cell) -> JointSearch:
+        """A joint search that prefers the chase's move among equally fast ones: when the
+        model is wrong, the chase's move is the one that holds up (a random target does not
+        run from the robot)."""
+        assert self.grid is not None and self._chase is not None
+        preferred = self._chase.step(robot, target)
+        return JointSearch(self.grid, robot, target, self.model, self.max_states, preferred)
+
+    def _plan_end_search(self, state: tuple[Cell, Cell]) -> JointSearch | None:
+        """The search rooted where the robot now is, if one was started there and can go on."""
+        pending = self._pending
+        if pending is not None and pending.root == state and pending.status == SEARCHING:
+            return pending
+        return None
+
+    def _call_budget(self, robot: Cell, target: Cell) -> int:
+        """This call's joint states: the per-move budget, or on the first call the large one
+        less what the distance field will cost if the map is too large for local searches."""
+        if self._calls:
+            return self.budget
+        free_cells = int(self.grid.width * self.grid.height - self.grid.blocked.sum())
+        field_cost = free_cells // _CELLS_PER_STATE if free_cells > (2 * self.near + 3) ** 2 else 0
+        return max(self.budget, self._first_states - field_cost)
+
+    def _adopt(self, search: JointSearch) -> _Plan:
+        robots, targets = search.trajectory()
+        self._plan = _Plan(robots, targets)
+        self._pending = None
+        self._ahead = self.lookahead
+        return self._plan
+
+    def _greedy(self, robot: Cell, target: Cell) -> _Plan:
+        """The straight-line step (the course baseline's), while the first field is built."""
+        assert self.grid is not None
+        step = chase_step(self.grid, robot, target, lambda cell: 0)
+        rng = np.random.default_rng(_MODEL_SEED)
+        return _Plan([robot, step], [target, self._policy.next_cell(self.grid, target, robot, rng)])
+
+    def _predicted_chase(self, robot: Cell, target: Cell, moves: int,
+                         to_root: bool = False) -> _Plan:
+        """The chase's next ``moves`` moves against the model, fewer if it catches or, with
+        ``to_root``, once it reaches a state a search could finish from in time.
+
+        A search of d levels visits about (2d + 1)^2 states (the robot's cells within d moves
+        of a cornered target), with d at least the Chebyshev distance between robot and target;
+        a search rooted k moves ahead gets k budgets."""
+        assert self.grid is not None and self._chase is not None
+        robots, targets = [robot], [target]
+        rng = np.random.default_rng(_MODEL_SEED)
+        policy = self._policy
+        for k in range(1, moves + 1):
+            step = self._chase.step(robot, target)
+            target = policy.next_cell(self.grid, target, robot, rng)
+            robot = step
+            robots.append(robot)
+            targets.append(target)
+            if is_caught(robot, target):
+                break
+            if to_root and (2 * chebyshev(robot, target) + 1) ** 2 <= k * self.budget:
+                break
+        return _Plan(robots, targets)
+
+    # -- events -----------------------------------------------------------------------------
+
+    def _emit_plan(self, plan: _Plan, emit: Emit, searched: list[_Progress]) -> None:
+        """The robot cells of the joint states reached and expanded this call (each once, in
+        search order), the predicted target, the path, and the planned catch."""
+        assert emit is not None
+        for progress in searched:
+            depth = float(progress.search.depth)
+            for cell in progress.reached_cells():
+                emit(NodeOpened(cell, depth, 0.0, None))
+            for cell in progress.expanded_cells():
+                emit(NodeExpanded(cell, depth))
+        emit(TargetPredicted(tuple(plan.targets[plan.index:])))
+        emit(PathPlanned(tuple(plan.robots[plan.index:])))
+        end = len(plan.robots) - 1 - plan.index
+        emit(FrontierChosen(plan.robots[-1], float(end)))
+        if plan.catches:
+            emit(InterceptionPlanned(plan.robots[-1], end))

@@ -1,0 +1,239 @@
+"""Breadth-first search over joint (robot cell, target cell) states against a modelled target.
+
+A deterministic target's next cell depends only on the (robot, target) pair before the robot's
+move, so the chase is a graph over joint states: the first level at which the robot can move
+next to the target's reply gives the fewest moves to catch it. The search can be run a budget of
+states at a time (the interceptor spreads one over many moves) or level by level (the oracle);
+the loops are compiled (planners.oracle_kernel). Cells may be blocked at the root: the course
+lets the robot start on a wall, and its moves are checked where they land.
+"""
+
+from __future__ import annotations
+
+import time
+from types import ModuleType
+
+import numpy as np
+
+from planners.maps.grid import Cell, Grid, is_caught
+
+SEARCHING, OPTIMAL, UNCATCHABLE, GAVE_UP = "searching", "optimal", "uncatchable", "gave up"
+#: Models the compiled search can predict, by target policy name.
+MODELS = ("minimax", "stationary")
+#: Levels whose states put the children nearest the target first. The trajectory rebuilt is
+#: the first optimal one in search order, which its first moves decide: ordered, they lean
+#: towards the target as a chase does (what holds up when the model is wrong); later levels
+#: keep the kernel's faster order.
+ORDERED_LEVELS = 32
+_FIRST_CAPACITY = 1 << 12
+_FIRST_TABLE_BITS = 13
+
+_warmed_up = False
+
+
+def warm_up() -> None:
+    """Load the compiled kernels (from numba's disk cache, or compile them) by one small search
+    that grows the tables once, so that no timed search pays for it."""
+    global _warmed_up
+    if not _warmed_up:
+        _warmed_up = True
+        search = JointSearch(Grid.empty(64, 64), (0, 0), (63, 63))
+        search.advance()
+        search.trajectory()
+
+
+_measured: tuple[float, float] | None = None  # (when, states per second)
+#: A measured speed is reused for this many seconds (resets come in bursts: tests, restarts).
+_SPEED_KEPT = 30.0
+
+
+def states_per_second() -> float:
+    """How fast this machine searches now (it may be shared): joint states per second of a
+    search on an open 256 x 256 map, a stand-in for the first moves of a real one."""
+    global _measured
+    now = time.monotonic()
+    if _measured is None or now - _measured[0] > _SPEED_KEPT:
+        search = JointSearch(Grid.empty(256, 256), (0, 0), (255, 255))
+        started = time.perf_counter()
+        search.advance(50_000)
+        _measured = (now, search.count / max(time.perf_counter() - started, 1e-6))
+    return _measured[1]
+
+
+def _kernels() -> ModuleType:
+    """The kernel module, imported on first use (never stored: planners are deep-copied)."""
+    from planners import oracle_kernel
+
+    return oracle_kernel
+
+
+class JointSearch:
+    """One breadth-first search from a root state; :meth:`advance` continues it.
+
+    States are stored in BFS order (level k is ``robots[bounds[k]:bounds[k + 1]]``) beside an
+    open-addressing hash table over them, both grown on demand. ``status`` is SEARCHING until
+    the search proves the optimum, proves the target uncatchable, or passes ``max_states``.
+    """
+
+    def __init__(self, grid: Grid, robot: Cell, target: Cell, model: str = "minimax",
+                 max_states: int | None = None, preferred: Cell | None = None) -> None:
+        """``preferred``: a robot move from the root to put first. States descending from the
+        root's first successor come first in every level, and the trajectory is rebuilt from
+        the first catch found through the first parents, so the optimal trajectory begins with
+        the preferred move whenever some optimal trajectory does."""
+        if model not in MODELS:
+            raise ValueError(f"the joint search models {' or '.join(MODELS)}, not {model!r}")
+        if (grid.width + 2) * (grid.height + 2) >= 2**31:  # cells are stored as int32
+            raise ValueError(f"map {grid.width}x{grid.height} is too large for a joint search")
+        self.grid = grid
+        self.root = (robot, target)
+        self.model = _kernels().MINIMAX if model == "minimax" else _kernels().STATIONARY
+        self.max_states = max_states
+        self.free = np.frombuffer(grid.padded_free(), dtype=np.uint8)
+        self.cells = self.free.size
+        self.robots = np.empty(_FIRST_CAPACITY, np.int32)
+        self.targets = np.empty(_FIRST_CAPACITY, np.int32)
+        self._set_table(_FIRST_TABLE_BITS)
+        self.robots[0], self.targets[0] = grid.index(robot), grid.index(target)
+        root_key = np.int64(grid.index(target)) * self.cells + grid.index(robot)
+        _kernels().insert(self.table, self.shift, root_key)
+        self.count = 1
+        self.bounds = [0, 1]  # level k is states[bounds[k]:bounds[k + 1]]
+        self.index = 0  # next state to expand
+        self.status = SEARCHING
+        self.out_of_memory = False  # why it GAVE_UP, if not at max_states
+        self._catch: tuple[int, int] | None = None  # (state index, robot cell) of the catch
+        if preferred is not None:
+            self._expand_root(preferred)
+
+    def _expand_root(self, preferred: Cell) -> None:
+        """Expand the root here rather than in the kernel, ``preferred`` move first."""
+        grid, k = self.grid, _kernels()
+        robot, target = self.root
+        reply = grid.cell(int(k.reply_of(self.free, grid.stride, self.model,
+                                          np.int64(grid.index(robot)),
+                                          np.int64(grid.index(target)))))
+        moves = [(robot[0] + dx, robot[1] + dy) for dx in (-1, 0, 1) for dy in (-1, 0, 1)]
+        moves = [m for m in moves if grid.is_legal_robot_move(robot, m)]
+        moves.sort(key=lambda m: m != preferred)  # stable: the kernel's order otherwise
+        for move in moves:
+            if is_caught(move, reply):
+                self._catch = (0, grid.index(move))
+                self.status = OPTIMAL
+                return
+        for move in moves:
+            key = np.int64(grid.index(reply)) * self.cells + grid.index(move)
+            if k.insert(self.table, self.shift, key):
+                self.robots[self.count] = grid.index(move)
+                self.targets[self.count] = grid.index(reply)
+                self.count += 1
+        self.bounds.append(self.count)
+        self.index = 1
+        if self.count == 1:
+            self.status = UNCATCHABLE
+
+    @property
+    def depth(self) -> int:
+        """The level being expanded: no catch in fewer than ``depth + 1`` moves."""
+        return len(self.bounds) - 2
+
+    @property
+    def lower_bound(self) -> int:
+        """Proven fewest moves (the optimum once ``status`` is OPTIMAL)."""
+        return self.depth + 1
+
+    def level_start(self) -> int:
+        return self.bounds[-2]
+
+    def _set_table(self, bits: int) -> None:
+        self.table = np.full(1 << bits, _kernels().EMPTY, np.int64)
+        self.shift = np.uint64(64 - bits + 3)
+        self.bits = bits
+
+    def _room(self, limit: int | None) -> int:
+        room = min(self.robots.size, self.table.size // 2)
+        for bound in (limit, self.max_states):
+            if bound is not None:
+                room = min(room, bound)
+        return room
+
+    def _grow(self) -> None:
+        """Make room for one more expansion (MAX_SUCCESSORS new states)."""
+        need = self.count + _kernels().MAX_SUCCESSORS
+        if need > self.robots.size:
+            extra = self.robots.size
+            self.robots = np.concatenate([self.robots, np.empty(extra, np.int32)])
+            self.targets = np.concatenate([self.targets, np.empty(extra, np.int32)])
+        if need > self.table.size // 2:
+            old = self.table
+            self._set_table(self.bits + 1)
+            _kernels().rehash(old, self.table, self.shift)
+
+    def advance(self, budget: int | None = None, one_level: bool = False) -> None:
+        """Visit up to ``budget`` more states (None: no limit), stopping early at the end of the
+        current level when ``one_level``, or when the search ends."""
+        limit = None if budget is None else self.count + budget
+        k = _kernels()
+        while self.status == SEARCHING:
+            status, self.index, self.count, catch = k.expand_level(
+                self.free, self.grid.stride, self.grid.corner_cutting, self.model, self.robots,
+                self.targets, self.index, self.bounds[-1], self.count, self._room(limit),
+                self.table, self.shift, self.depth < ORDERED_LEVELS,
+            )
+            if status == k.LEVEL_CAUGHT:
+                self._catch = (self.index, int(catch))
+                self.status = OPTIMAL
+                return
+            if status == k.LEVEL_FULL:
+                if self.max_states is not None and self.count + k.MAX_SUCCESSORS > self.max_states:
+                    self.status = GAVE_UP
+                    return
+                if limit is not None and self.count + k.MAX_SUCCESSORS > limit:
+                    return
+                try:
+                    self._grow()
+                except MemoryError:
+                    self.status, self.out_of_memory = GAVE_UP, True
+                    return
+                continue
+            self.bounds.append(self.count)
+            if self.count == self.bounds[-2]:
+                self.status = UNCATCHABLE
+                return
+            if one_level:
+                return
+
+    def robot_cells(self, start: int, stop: int) -> list[Cell]:
+        """Robot cells of the states numbered ``start`` to ``stop``, each once, in the order
+        first visited: what a front end shows of the search."""
+        cells, first = np.unique(self.robots[start:stop], return_index=True)
+        return [self.grid.cell(int(cells[i])) for i in np.argsort(first, kind="stable")]
+
+    def trajectory(self) -> tuple[list[Cell], list[Cell]]:
+        """The optimal joint trajectory (root first, the catch last) once OPTIMAL."""
+        assert self.status == OPTIMAL and self._catch is not None
+        last, catch = self._catch
+        reply = int(_kernels().reply_of(self.free, self.grid.stride, self.model,
+                                        np.int64(self.robots[last]), np.int64(self.targets[last])))
+        robots, targets = self.path_to(last, self.depth)
+        return robots + [self.grid.cell(catch)], targets + [self.grid.cell(reply)]
+
+    def path_to(self, index: int, level: int) -> tuple[list[Cell], list[Cell]]:
+        """A shortest joint trajectory from the root to state ``index`` of ``level``.
+
+        Rebuilt backwards level by level: each state's parent is found by scanning the level
+        above, so nothing per state is stored for it."""
+        k, grid = _kernels(), self.grid
+        chain = [index]
+        for above in range(level - 1, -1, -1):
+            current = chain[-1]
+            found = k.find_predecessor(
+                self.free, grid.stride, grid.corner_cutting, self.model, self.robots,
+                self.targets, self.bounds[above], self.bounds[above + 1],
+                np.int64(self.robots[current]), np.int64(self.targets[current]),
+            )
+            assert found >= 0, "a visited state has a parent one level up"
+            chain.append(int(found))
+        chain.reverse()
+        return ([grid.cell(int(self.robots[i])) for i in chain],
+                [grid.cell(int(self.targets[i])) for i in chain])

@@ -18,8 +18,10 @@ from planners.maps.grid import Cell, Grid
 
 
 class Layer(IntEnum):
-    """Cell codes, later ones drawn over earlier ones (the de-sized map's two, added last,
-    tint free cells only: they lie under everything but the map)."""
+    """Cell codes, later ones drawn over earlier ones, but for those added after ROBOT: the
+    de-sized map's two tint free cells only (they lie under everything but the map), and the
+    interceptor's prediction of the target and its planned interception cell are drawn over
+    the search and the trails, under the robot and the target."""
 
     FREE = 0
     OBSTACLE = 1
@@ -34,6 +36,8 @@ class Layer(IntEnum):
     ROBOT = 10
     COARSE_BLOCKED = 11
     COARSE_PATH = 12
+    PREDICTED = 13
+    INTERCEPTION = 14
 
 
 #: A rectangle of cells ``x0 <= x < x1, y0 <= y < y1`` sampled every ``step`` cells.
@@ -129,6 +133,9 @@ def layer_codes_window(
         _paint(codes, overlay.path, Layer.PATH, window)
         if overlay.frontier is not None:
             _paint(codes, [overlay.frontier], Layer.FRONTIER, window)
+        _paint(codes, overlay.predicted, Layer.PREDICTED, window)
+        if overlay.interception is not None:
+            _paint(codes, [overlay.interception], Layer.INTERCEPTION, window)
     _paint(codes, [target], Layer.TARGET, window)
     _paint(codes, [robot], Layer.ROBOT, window)
     return codes

@@ -92,3 +92,13 @@ def test_zoomed_out_thin_walls_stay_visible_once_the_grid_settles():
     renderer.draw(surface, view, scene)
     px, py = view.to_screen(100.5, 202.0)  # the middle of the 4 x 4 block holding the wall
     assert tuple(surface.get_at((int(px), int(py))))[:3] == COLOURS[Layer.OBSTACLE]
+
+
+def test_the_interceptors_prediction_and_interception_cell_are_drawn():
+    scene = _scene()
+    scene.overlay.predicted = ((9, 9), (8, 9), (7, 9))
+    scene.overlay.interception = (6, 9)
+    surface, view = _draw(scene, Rect(0, 0, 60, 60))
+    assert _at(surface, view, (8, 9)) == COLOURS[Layer.PREDICTED]
+    assert _at(surface, view, (6, 9)) == COLOURS[Layer.INTERCEPTION]
+    assert _at(surface, view, (9, 9)) == COLOURS[Layer.TARGET]  # the target stays on top

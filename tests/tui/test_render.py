@@ -58,3 +58,15 @@ def test_outside_the_map_is_void_and_runs_share_segments() -> None:
     strips = render_scene(TerminalScene(grid, (3, 3), (0, 3)), view)
     assert len(strips) == 2 and all(s.cell_length == 8 for s in strips)
     assert len(list(strips[1])) == 3  # void, free map, void
+
+
+def test_the_interceptors_prediction_and_interception_cell_are_drawn() -> None:
+    grid = Grid(np.zeros((3, 2), dtype=bool))
+    overlay = SearchOverlay()
+    overlay.predicted = ((2, 0), (2, 1))
+    overlay.interception = (1, 1)
+    [strip] = render_scene(TerminalScene(grid, (0, 0), (2, 0), overlay), Viewport(cols=3, rows=1))
+    colours = [(s.style.color.name, s.style.bgcolor.name) for s in strip for _ in s.text]
+    assert colours[1][0] == paint_colour("dark", Layer.INTERCEPTION + 1)  # (1, 1): upper half
+    assert colours[2] == (paint_colour("dark", Layer.PREDICTED + 1),
+                          paint_colour("dark", Layer.TARGET + 1))  # (2, 1) over the target

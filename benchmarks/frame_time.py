@@ -13,6 +13,7 @@ from __future__ import annotations
 import argparse
 import os
 import statistics
+import tempfile
 import time
 from pathlib import Path
 
@@ -31,7 +32,7 @@ from planners.maps.grid import Grid  # noqa: E402
 from planners.maps.scenario import Scenario  # noqa: E402
 from planners.maps.world import World  # noqa: E402
 
-MAP7 = Path("/work/shared/maps/ece276b/map7.txt.gz")
+MAP7 = Path(__file__).resolve().parents[2] / "shared" / "maps" / "ece276b" / "map7.txt.gz"
 FRAME_MS = 16
 
 
@@ -79,7 +80,8 @@ def main() -> None:
     scenario = Scenario(World(grid, robot, target), planner=args.planner)
     pygame.display.init()
     screen = pygame.display.set_mode(WINDOW_SIZE)
-    session = Session(scenario, ScoreBook(Path(os.devnull)), time_limit=None)
+    scores = ScoreBook(Path(tempfile.mkdtemp()) / "scores.json")  # not the user's records
+    session = Session(scenario, scores, time_limit=None)
     app = App(session, screen)
     watch = app.mode
     assert isinstance(watch, WatchMode)

@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import os
 import sys
+import tempfile
 from pathlib import Path
 
 os.environ.setdefault("SDL_VIDEODRIVER", "dummy")
@@ -25,7 +26,7 @@ from planners.maps.grid import Grid  # noqa: E402
 from planners.maps.scenario import Scenario  # noqa: E402
 from planners.maps.world import World  # noqa: E402
 
-MAP3 = Path("/work/shared/maps/ece276b/map3.txt.gz")
+MAP3 = Path(__file__).resolve().parents[2] / "shared" / "maps" / "ece276b" / "map3.txt.gz"
 MOVES_BEFORE = 175  # whole moves first: long trails, and the target near enough to frame both
 OUTER_SHOWN = 40  # then into a search until OPEN, EXPANDED and OUTER all show
 
@@ -37,7 +38,7 @@ def main() -> None:
                         planner_params={"n": 300})
     pygame.display.init()
     screen = pygame.display.set_mode(WINDOW_SIZE)
-    app = App(Session(scenario, ScoreBook(Path(os.devnull))), screen)
+    app = App(Session(scenario, ScoreBook(Path(tempfile.mkdtemp()) / "scores.json")), screen)
     watch = app.mode
     assert isinstance(watch, WatchMode)
     for _ in range(MOVES_BEFORE):

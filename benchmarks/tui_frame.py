@@ -26,7 +26,7 @@ from planners.targets import create_policy
 from tui.render import TerminalScene, render_scene
 from tui.viewport import Viewport
 
-MAP7 = Path("/work/shared/maps/ece276b/map7.txt.gz")
+MAP7 = Path(__file__).resolve().parents[2] / "shared" / "maps" / "ece276b" / "map7.txt.gz"
 
 
 def stepper_on(grid: Grid, planner: str, **params: int) -> Stepper:

@@ -46,19 +46,22 @@ class ScoreBook:
         self.best: dict[str, int] = self._read()
 
     def _read(self) -> dict[str, int]:
+        if self.path.exists() and not self.path.is_file():
+            # A folder, a device (/dev/null), a FIFO: never read, renamed or written over.
+            self._refuse("is not a regular file")
+            return {}
         try:
             text = self.path.read_text(encoding="utf-8")
         except (FileNotFoundError, NotADirectoryError):
             return {}  # no scores yet (saving will say if the folder cannot be made)
-        except IsADirectoryError:
-            self._refuse("is a folder")
-            return {}
         except UnicodeDecodeError:
             self._set_aside("not UTF-8 text")
             return {}
         except OSError as error:
             self._set_aside(f"cannot read: {error.strerror}")
             return {}
+        if not text.strip():
+            return {}  # an empty file: no scores yet
         try:
             data = json.loads(text)
         except ValueError as error:

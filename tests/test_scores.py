@@ -1,5 +1,9 @@
 """Best scores per map survive a restart and only improve."""
 
+import os
+import stat
+from pathlib import Path
+
 import numpy as np
 
 from game.engine.scores import ENV_VAR, ScoreBook, default_path, map_key
@@ -42,8 +46,26 @@ def test_an_unwritable_file_keeps_scores_in_memory_and_says_so(tmp_path):
 def test_a_folder_in_the_files_place_is_left_alone(tmp_path):
     (tmp_path / "scores.json").mkdir()
     book = ScoreBook(tmp_path / "scores.json")
-    assert book.record("m#1", 5) and "is a folder" in book.notice
+    assert book.record("m#1", 5) and "is not a regular file" in book.notice
     assert (tmp_path / "scores.json").is_dir()
+
+
+def test_a_device_or_fifo_as_the_scores_file_is_never_renamed_or_written(tmp_path):
+    """``--scores /dev/null`` must leave /dev/null alone (it once was set aside as bad)."""
+    fifo = tmp_path / "scores.fifo"
+    os.mkfifo(fifo)
+    book = ScoreBook(fifo)  # reading a FIFO would block: it is not opened at all
+    assert book.record("m#1", 5) and "is not a regular file" in book.notice
+    assert stat.S_ISFIFO(fifo.stat().st_mode) and list(tmp_path.iterdir()) == [fifo]
+    null = ScoreBook(Path(os.devnull))
+    assert null.record("m#1", 5) and Path(os.devnull).is_char_device()
+
+
+def test_an_empty_file_is_an_empty_book(tmp_path):
+    (tmp_path / "scores.json").write_text("")
+    book = ScoreBook(tmp_path / "scores.json")
+    assert book.best == {} and book.notice is None
+    assert book.record("m#1", 5) and ScoreBook(tmp_path / "scores.json").best == {"m#1": 5}
 
 
 def test_the_environment_variable_overrides_the_path(tmp_path, monkeypatch):

@@ -5,7 +5,6 @@ from __future__ import annotations
 import argparse
 import math
 import sys
-from dataclasses import replace
 from pathlib import Path
 from typing import Any
 
@@ -116,16 +115,11 @@ def scenario_from_args(args: argparse.Namespace) -> Scenario:
         raise OptionError("give --map FILE --robot X,Y --target X,Y, or --scenario FILE")
     else:
         scenario = builtin_scenario()
-    if args.map is None and (args.robot or args.target):
-        scenario = replace(scenario, world=scenario.world.moved(args.robot, args.target))
-    if args.planner is not None and args.planner != scenario.planner:
-        scenario = scenario.with_planner(args.planner)
-    scenario = scenario.with_planner(scenario.planner,
-                                     {**scenario.planner_params, **_planner_params(args)})
-    if args.target_policy is not None:
-        scenario = replace(scenario, target_policy=args.target_policy, policy_params={})
-    if args.seed is not None:
-        scenario = replace(scenario, seed=args.seed)
+    moved = args.map is None  # --map already placed its starts
+    scenario = scenario.overridden(
+        robot=args.robot if moved else None, target=args.target if moved else None,
+        planner=args.planner, params=_planner_params(args), policy=args.target_policy,
+        seed=args.seed)
     for notice in scenario.world.notices:
         print(f"intercept: notice: {notice}", file=sys.stderr)
     return scenario

@@ -85,3 +85,14 @@ def test_scenario_dataclass_defaults_are_the_papers_setup():
     scenario = Scenario(world=builtin_scenario().world)
     assert (scenario.planner, scenario.target_policy, scenario.clock) == (
         "limited-astar", "minimax", "logical")
+
+
+def test_overrides_from_a_command_line_or_a_lesson_step():
+    from planners.maps.builtin import builtin_scenario
+
+    base = builtin_scenario()  # limited-astar, n = 300, minimax
+    same = base.overridden(planner="limited-astar", params={"ties": "fifo"}, seed=3)
+    assert same.planner_params == {"n": 300, "ties": "fifo"} and same.seed == 3
+    other = base.overridden(planner="rtaa", robot=(3, 3), max_moves=10)
+    assert other.planner_params == {} and other.world.robot == (3, 3) and other.max_moves == 10
+    assert base.planner_params == {"n": 300} and base.world.robot != (3, 3)  # a value

@@ -72,6 +72,35 @@ class Scenario:
         """Another planner; its parameters start from ``params`` (none: its defaults)."""
         return replace(self, planner=name, planner_params=dict(params or {}))
 
+    def overridden(
+        self,
+        robot: tuple[int, int] | None = None,
+        target: tuple[int, int] | None = None,
+        planner: str | None = None,
+        params: dict[str, Any] | None = None,
+        policy: str | None = None,
+        seed: int | None = None,
+        max_moves: int | None = None,
+    ) -> Scenario:
+        """The scenario with what a command line or a lesson step sets on top of it: other
+        starts, another planner (its parameters start afresh), more parameters, another target
+        policy (its settings start afresh), a seed, a move limit. None keeps a field."""
+        scenario = self
+        if robot is not None or target is not None:
+            scenario = replace(scenario, world=scenario.world.moved(robot, target))
+        if planner is not None and planner != scenario.planner:
+            scenario = scenario.with_planner(planner)
+        if params:
+            scenario = scenario.with_planner(scenario.planner,
+                                             {**scenario.planner_params, **params})
+        if policy is not None and policy != scenario.target_policy:
+            scenario = replace(scenario, target_policy=policy, policy_params={})
+        if seed is not None:
+            scenario = replace(scenario, seed=seed)
+        if max_moves is not None:
+            scenario = replace(scenario, max_moves=max_moves)
+        return scenario
+
 
 def parse_inline_map(text: str, source: str = "<inline map>") -> np.ndarray:
     """``#``/``.`` rows, top row first, into an obstacle array indexed [x, y]."""

@@ -6,7 +6,6 @@ so a lesson folder can be copied with its maps.
 
 from __future__ import annotations
 
-from dataclasses import replace
 from pathlib import Path
 
 from game.engine.lessons.format import WorldSettings
@@ -41,19 +40,11 @@ def build_scenario(settings: WorldSettings, previous: Scenario | None, base: Pat
         scenario = previous
     else:
         scenario = builtin_scenario()
-    if settings.map is None and (settings.robot or settings.target):
-        scenario = replace(scenario, world=scenario.world.moved(settings.robot, settings.target))
-    if settings.planner is not None and settings.planner != scenario.planner:
-        scenario = scenario.with_planner(settings.planner)
-    if settings.params:
-        scenario = replace(scenario, planner_params={**scenario.planner_params, **settings.params})
-    if settings.policy is not None and settings.policy != scenario.target_policy:
-        scenario = replace(scenario, target_policy=settings.policy, policy_params={})
-    if settings.seed is not None:
-        scenario = replace(scenario, seed=settings.seed)
-    if settings.max_moves is not None:
-        scenario = replace(scenario, max_moves=settings.max_moves)
-    return scenario
+    moved = settings.map is None  # a map of the step's own already has the step's starts
+    return scenario.overridden(
+        robot=settings.robot if moved else None, target=settings.target if moved else None,
+        planner=settings.planner, params=settings.params, policy=settings.policy,
+        seed=settings.seed, max_moves=settings.max_moves)
 
 
 def _existing(path: Path) -> Path:

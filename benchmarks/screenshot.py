@@ -27,7 +27,7 @@ from planners.maps.scenario import Scenario  # noqa: E402
 from planners.maps.world import World  # noqa: E402
 
 MAP3 = Path(__file__).resolve().parents[2] / "shared" / "maps" / "ece276b" / "map3.txt.gz"
-MOVES_BEFORE = 175  # whole moves first: long trails, and the target near enough to frame both
+MOVES_BEFORE = 120  # whole moves first: long trails, and the target near enough to frame both
 OUTER_SHOWN = 40  # then into a search until OPEN, EXPANDED and OUTER all show
 
 
@@ -44,7 +44,7 @@ def main() -> None:
     for _ in range(MOVES_BEFORE):
         watch.action_step_move()
     overlay = watch.playback.overlay
-    while len(overlay.outer) < OUTER_SHOWN or not overlay.open:
+    while (len(overlay.outer) < OUTER_SHOWN or not overlay.open) and not watch.episode.finished:
         watch.action_step_event()
     robot, target = watch.episode.robot, watch.episode.target
     app.view.zoom = 8.0

@@ -58,17 +58,22 @@ def test_race_moves_the_robot_and_compares_with_the_planner_afterwards(monkeypat
     play(app, script)
 
 
+async def race_to_the_end(app: InterceptApp, pilot: Pilot) -> None:
+    """Race mode, the robot run east until the episode ends, and the comparison runs done."""
+    await pilot.press("c")
+    while not app.episode.finished:
+        await pilot.press("6")
+    await app.workers.wait_for_complete()
+    await pilot.pause()
+
+
 def test_race_shows_the_optimum_when_an_oracle_is_registered(monkeypatch) -> None:
     monkeypatch.setattr(race, "planner_names", lambda: ["astar", "oracle"])
     monkeypatch.setattr(race, "create_planner", lambda name: AStar())
     app = InterceptApp(small_scenario(CORRIDOR, (0, 1), (4, 1)))
 
     async def script(pilot: Pilot) -> None:
-        await pilot.press("c")
-        while not app.episode.finished:
-            await pilot.press("6")
-        await app.workers.wait_for_complete()
-        await pilot.pause()
+        await race_to_the_end(app, pilot)
         assert [r.label for r in app.race_results][-1] == race.ORACLE_LABEL
 
     play(app, script)
@@ -83,11 +88,7 @@ def test_a_failing_oracle_is_reported_and_the_race_screen_stays(monkeypatch) -> 
     app = InterceptApp(small_scenario(CORRIDOR, (0, 1), (4, 1)))
 
     async def script(pilot: Pilot) -> None:
-        await pilot.press("c")
-        while not app.episode.finished:
-            await pilot.press("6")
-        await app.workers.wait_for_complete()
-        await pilot.pause()
+        await race_to_the_end(app, pilot)
         assert [r.label for r in app.race_results] == [app.session.planner_name]
         assert any("no optimum today" in m for m in messages(app))
 

@@ -53,12 +53,16 @@ class RealTimeClock:
 Clock = LogicalClock | RealTimeClock
 
 
+class ClockError(InterceptError):
+    """A clock name that is neither logical nor realtime."""
+
+
 def make_clock(name: str) -> Clock:
     if name == "logical":
         return LogicalClock()
     if name == "realtime":
         return RealTimeClock()
-    raise InterceptError(f"unknown clock {name!r}; choose logical or realtime")
+    raise ClockError(f"unknown clock {name!r}; choose logical or realtime")
 
 
 @dataclass(frozen=True)

@@ -11,6 +11,7 @@ from __future__ import annotations
 import re
 from dataclasses import dataclass
 
+from planners.errors import InterceptError
 from planners.maps.grid import Cell
 
 #: Every ``{{...}}`` in a narration.
@@ -23,7 +24,7 @@ _ARGUMENT = re.compile(r"([\w-]+)=(\S+)$")
 Value = int | float | Cell | str
 
 
-class MarkerError(ValueError):
+class MarkerError(InterceptError):
     """A ``{{...}}`` that is neither a figure nor a colour; the text says what is wrong."""
 
 

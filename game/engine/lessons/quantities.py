@@ -17,6 +17,7 @@ from game.engine.lessons.figures import Quantity, Value
 from game.engine.overlay import SearchOverlay
 from game.engine.playback import Stepper
 from game.engine.session import PlannerFactory, build_episode, build_planner
+from planners.errors import InterceptError
 from planners.maps.grid import ROBOT_STEPS, TARGET_STEPS, Cell, parse_cell, step_cost
 from planners.maps.scenario import Scenario
 from planners.registry import create_planner
@@ -32,7 +33,7 @@ PLACES = ("robot", "target", "frontier", "target_next", "goal")
 CELL_SETS = ("open", "outer", "expanded", "path", "learned", "least_f", "least_f_outer")
 
 
-class QuantityError(ValueError):
+class QuantityError(InterceptError):
     """A quantity the lesson names that does not exist or cannot be computed here."""
 
 

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from planners.errors import InterceptError
+from game.engine.lessons.format import LessonError
 
 #: Where the course's lessons are looked for: beside the packages (a clone or an editable
 #: install), then in the current directory (a clone installed with ``pip install .``).
@@ -19,9 +19,9 @@ def find_lesson(spec: str) -> Path:
             if found:
                 return found[0]
         where = " or ".join(str(folder) for folder in PLACES)
-        raise InterceptError(f"no lesson {spec} in {where}; run from the repository's folder "
-                             "or give the lesson's file")
+        raise LessonError(f"no lesson {spec} in {where}; run from the repository's folder "
+                          "or give the lesson's file")
     path = Path(spec)
     if not path.is_file():
-        raise InterceptError(f"lesson file {path} does not exist")
+        raise LessonError(f"lesson file {path} does not exist")
     return path

@@ -12,7 +12,7 @@ from game.engine.guard import DEFAULT_MEMORY_MB, DEFAULT_TIME_LIMIT, Limits
 from planners.errors import InterceptError
 from planners.maps.builtin import builtin_scenario
 from planners.maps.files import read_map
-from planners.maps.grid import Grid, parse_cell
+from planners.maps.grid import Grid, GridError, parse_cell
 from planners.maps.scenario import Scenario, load_scenario
 from planners.maps.world import World
 from planners.targets import POLICIES
@@ -27,8 +27,8 @@ def add_world_arguments(parser: argparse.ArgumentParser, require_world: bool = F
         "scenario from someone else must not run code unasked)",
     )
     world.add_argument("--map", type=Path, help="map: course .txt[.gz], Moving AI .map or .png")
-    world.add_argument("--robot", type=parse_cell, metavar="X,Y", help="robot start cell")
-    world.add_argument("--target", type=parse_cell, metavar="X,Y", help="target start cell")
+    world.add_argument("--robot", type=cell_option, metavar="X,Y", help="robot start cell")
+    world.add_argument("--target", type=cell_option, metavar="X,Y", help="target start cell")
     world.add_argument(
         "--no-corner-cutting",
         action="store_true",
@@ -49,6 +49,14 @@ def add_world_arguments(parser: argparse.ArgumentParser, require_world: bool = F
 
 class OptionError(InterceptError):
     """Options that do not fit together; the message is one line for the user."""
+
+
+def cell_option(text: str) -> tuple[int, int]:
+    """An argparse type: a cell X,Y (argparse names the option in front of the message)."""
+    try:
+        return parse_cell(text)
+    except GridError as error:
+        raise argparse.ArgumentTypeError(str(error)) from None
 
 
 def finite_float(text: str) -> float:

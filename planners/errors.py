@@ -6,8 +6,10 @@ anything else is a bug and keeps its traceback.
 """
 
 
-class InterceptError(ValueError):
+class InterceptError(Exception):
     """A problem with what the user gave; the message is one line that names it.
 
-    It is a ValueError too, so code that validates values can keep catching ValueError.
+    It is not a ValueError, so ``except InterceptError`` (the user's mistakes, shown as a
+    notice) never hides a ValueError from a bug. Where a library's ValueError means bad input
+    (``int("x")``), it is turned into an InterceptError where it happens.
     """

@@ -8,6 +8,7 @@ from pathlib import Path
 
 import pytest
 
+from game.engine.lessons.format import LessonError
 from intercept.cli import build_parser
 from intercept.lesson_files import find_lesson
 from intercept.serve import address, build_server, server_command
@@ -54,9 +55,9 @@ def test_a_lesson_is_found_by_its_number_or_its_file(tmp_path: Path) -> None:
     lesson = tmp_path / "mine.md"
     lesson.write_text("+++\ntitle = 'mine'\n+++\n## Step\n")
     assert find_lesson(str(lesson)) == lesson
-    with pytest.raises(ValueError, match="no lesson 42"):
+    with pytest.raises(LessonError, match="no lesson 42"):
         find_lesson("42")
-    with pytest.raises(ValueError, match="does not exist"):
+    with pytest.raises(LessonError, match="does not exist"):
         find_lesson(str(tmp_path / "absent.md"))
 
 

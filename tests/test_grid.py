@@ -3,7 +3,7 @@ import math
 import numpy as np
 import pytest
 
-from planners.maps.grid import Grid, chebyshev, is_caught, parse_cell, step_cost
+from planners.maps.grid import Grid, GridError, chebyshev, is_caught, parse_cell, step_cost
 
 
 def corridor() -> Grid:
@@ -68,7 +68,7 @@ def test_flat_index_round_trips():
 
 def test_parse_cell_messages():
     assert parse_cell("3, 4") == (3, 4)
-    with pytest.raises(ValueError, match="X,Y"):
+    with pytest.raises(GridError, match="X,Y"):
         parse_cell("3")
-    with pytest.raises(ValueError, match="whole numbers"):
+    with pytest.raises(GridError, match="whole numbers"):
         parse_cell("a,b")

@@ -2,6 +2,7 @@ import pytest
 
 from intercept.cli import main
 from planners.maps.builtin import builtin_scenario
+from planners.maps.files import MapError
 from planners.maps.scenario import Scenario, ScenarioError, load_scenario, save_scenario
 
 GOOD = """
@@ -70,7 +71,7 @@ def test_a_robot_start_on_an_obstacle_loads_with_a_notice(tmp_path):
 def test_bad_scenarios_name_the_file_and_problem(tmp_path, text, message):
     path = tmp_path / "s.toml"
     path.write_text(text)
-    with pytest.raises((ScenarioError, ValueError), match=message.replace("[", r"\[")):
+    with pytest.raises((ScenarioError, MapError), match=message.replace("[", r"\[")):
         load_scenario(path)
 
 

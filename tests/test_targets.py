@@ -8,6 +8,7 @@ from planners.maps.grid import Grid
 from planners.targets import (
     Flee,
     Minimax,
+    PolicyError,
     RandomWalk,
     Scripted,
     Stationary,
@@ -120,7 +121,7 @@ def test_scripted_and_steered_targets():
 def test_unknown_policy_names_the_choices():
     try:
         create_policy("sneaky")
-    except ValueError as error:
+    except PolicyError as error:
         assert "minimax" in str(error) and "sneaky" in str(error)
     else:
         raise AssertionError("expected a ValueError")

@@ -30,6 +30,7 @@ from game.engine.race import Result, chase, comparison_runs, player_move
 from game.engine.replay import Replay
 from game.engine.scores import ScoreBook
 from game.engine.session import OutsideRoot, Session
+from planners.errors import InterceptError
 from planners.maps.grid import Cell
 from planners.maps.scenario import CodeNotAllowed, Scenario
 from planners.targets import Steered
@@ -267,7 +268,7 @@ class InterceptApp(App[None]):
 
         try:
             runs = comparison_runs(self.session, episode.moves, report)
-        except ValueError as error:  # the chosen planner cannot be built
+        except InterceptError as error:  # the chosen planner cannot be built
             report(f"the comparison failed: {error}")
             self._race_compared(episode, [])
             return
@@ -477,7 +478,7 @@ class InterceptApp(App[None]):
     def settings_changed(self, event: SettingsPanel.Changed) -> None:
         try:
             self._apply_settings(event.planner, event.params, event.policy)
-        except ValueError as error:
+        except InterceptError as error:
             self.notify(str(error), title="Settings not applied", severity="error")
             return
         finally:
@@ -527,7 +528,7 @@ class InterceptApp(App[None]):
         start, self._resume = self._resume, None
         try:
             self._new_episode(start)
-        except ValueError as error:  # the cells are no longer free (the world was edited)
+        except InterceptError as error:  # the cells are no longer free (the world was edited)
             self.notify(str(error), severity="error")
             return
         self._refresh_view()
@@ -594,7 +595,7 @@ class InterceptApp(App[None]):
         try:
             width, height = parse_size(text)
             self.editor.resize(width, height)
-        except ValueError as error:
+        except InterceptError as error:
             self.notify(f"Cannot resize to {text!r}: {error}", severity="error")
             return
         self.cursor = self.editor.robot
@@ -663,7 +664,7 @@ class InterceptApp(App[None]):
             return
         try:
             target = self.session.inside_root(path)
-        except ValueError as error:
+        except InterceptError as error:
             self.notify(str(error), title="Not saved", severity="error")
             return
         if self.serving and target.exists():
@@ -675,7 +676,7 @@ class InterceptApp(App[None]):
     def _save(self, path: str) -> None:
         try:
             self.session.save(path)
-        except (ValueError, OSError) as error:
+        except (InterceptError, OSError) as error:
             self.notify(self._error_text(error, path), title="Not saved", severity="error")
             return
         self.notify(f"Saved {path}")
@@ -691,7 +692,7 @@ class InterceptApp(App[None]):
         except CodeNotAllowed as refused:
             self._ask_to_run(path, refused)
             return
-        except (ValueError, OSError) as error:
+        except (InterceptError, OSError) as error:
             message = self._error_text(error, path)
             if self.session.scenario.world is not before.world:  # the world came, the planner not
                 self.session.choose(before.planner, before.planner_params,
@@ -734,7 +735,7 @@ class InterceptApp(App[None]):
         try:
             path = save_scene_png(self._scene(), self._dark(),
                                   export_path(self.session.map_name, ".png", self.session.root))
-        except (OSError, ValueError) as error:
+        except (OSError, InterceptError) as error:
             self.notify(str(error), title="PNG not saved", severity="error")
             return
         self._saved(path, "PNG")
@@ -742,7 +743,7 @@ class InterceptApp(App[None]):
     def action_export_gif(self, searches: bool = False) -> None:
         try:
             replay = Replay.of(self.episode, searches)
-        except (RuntimeError, ValueError) as error:
+        except (RuntimeError, InterceptError) as error:
             self.notify(str(error), title="GIF not saved", severity="error")
             return
         self.notify("Writing the GIF" + (" with each move's search" if searches else "") + "...",
@@ -756,7 +757,7 @@ class InterceptApp(App[None]):
         runs its searches again for the searches' GIF)."""
         try:
             frames = save_episode_gif(replay, dark, path)
-        except (OSError, ValueError) as error:
+        except (OSError, InterceptError) as error:
             self.call_from_thread(self.notify, str(error), title="GIF not saved",
                                   severity="error")
             return

@@ -22,6 +22,7 @@ from game.engine.guard import UI_LIMITS, planner_info
 from game.engine.layers import Layer
 from game.engine.palette import palette as project_palette
 from game.engine.playback import Stepper
+from planners.errors import InterceptError
 from planners.registry import PlannerInfo, planner_names, planner_parameters
 from planners.targets import POLICIES
 from tui.render import HEAT_BASE, HEAT_LEVELS, HIGHLIGHT, paint_colour, palette_for
@@ -95,7 +96,7 @@ class SettingsPanel(Vertical):
         await box.remove_children()
         try:
             parameters = planner_parameters(planner_info(self._planner, UI_LIMITS))
-        except ValueError:
+        except InterceptError:  # an unknown planner: nothing to set
             parameters = []
         widgets = []
         for p in parameters:

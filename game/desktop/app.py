@@ -28,6 +28,7 @@ from game.desktop.text import TextPainter
 from game.desktop.viewport import Rect, Viewport
 from game.engine.lessons.run import LessonRun
 from game.engine.session import Session
+from planners.errors import InterceptError
 from planners.maps.grid import Cell, Grid
 
 WINDOW_SIZE = (1280, 800)
@@ -279,7 +280,7 @@ class App:
     def _save_gif(self, mode: EpisodeMode, path: str, searches: bool) -> None:
         try:
             frames = export.save_gif(mode.episode, path, searches=searches)
-        except (OSError, ValueError) as error:
+        except (OSError, InterceptError) as error:
             self.notify(f"cannot save {path}: {error}", error=True)
             return
         self.notify(f"saved {path} ({frames} frames)")

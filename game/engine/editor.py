@@ -18,13 +18,17 @@ from planners.maps.files import format_of, read_map, write_map
 from planners.maps.generators import generate
 from planners.maps.grid import Cell, Grid
 from planners.maps.scenario import Scenario, load_scenario, save_scenario
-from planners.maps.world import World
+from planners.maps.world import World, WorldError
 
 UNDO_LIMIT = 200
 #: The largest map an editor makes: the largest course map (map7, 5000 x 5000). Its layers,
 #: pyramid and undo copies already take hundreds of megabytes; 60000 x 60000 would need
 #: tens of gigabytes and failed inside the drawing code.
 MAX_CELLS = 5000 * 5000
+
+
+class SizeError(InterceptError):
+    """A map size the editor cannot read or make."""
 
 
 @dataclass
@@ -152,9 +156,9 @@ class WorldEditor:
         """Crop or extend (with free cells) to width x height; starts are pulled inside.
         Maps larger than MAX_CELLS are refused."""
         if width < 2 or height < 2:
-            raise InterceptError(f"a map needs at least 2x2 cells, got {width}x{height}")
+            raise SizeError(f"a map needs at least 2x2 cells, got {width}x{height}")
         if width * height > MAX_CELLS:
-            raise InterceptError(
+            raise SizeError(
                 f"{width}x{height} is {width * height:,} cells; at most {MAX_CELLS:,} (the "
                 "largest course map, 5000x5000): a bigger one would not fit in memory to draw"
             )
@@ -222,7 +226,7 @@ class WorldEditor:
     def _starts_for(self, blocked: np.ndarray) -> tuple[Cell, Cell]:
         free = np.argwhere(~blocked)
         if len(free) < 2:
-            raise InterceptError("the map has fewer than two free cells: nowhere to put the starts")
+            raise WorldError("the map has fewer than two free cells: nowhere to put the starts")
         options = [tuple(int(v) for v in c) for c in free[:2]]
         keep = [
             c for c in (self.robot, self.target)
@@ -252,8 +256,8 @@ def line_cells(a: Cell, b: Cell) -> list[Cell]:
 
 
 def parse_size(text: str) -> tuple[int, int]:
-    """``"WIDTHxHEIGHT"`` (spaces allowed) as two ints; ValueError otherwise."""
+    """``"WIDTHxHEIGHT"`` (spaces allowed) as two ints; SizeError otherwise."""
     parts = text.lower().replace(" ", "").split("x")
     if len(parts) != 2 or not all(part.isdigit() for part in parts):
-        raise ValueError(f"expected WIDTHxHEIGHT such as 64x48, got {text!r}")
+        raise SizeError(f"expected WIDTHxHEIGHT such as 64x48, got {text!r}")
     return int(parts[0]), int(parts[1])

@@ -13,6 +13,7 @@ from collections.abc import Iterator
 from dataclasses import dataclass
 
 from game.engine.episode import Episode, Round
+from game.engine.faults import PlannerFault
 from game.engine.overlay import SearchOverlay
 from game.engine.scene import Scene
 from planners.maps.grid import Grid
@@ -58,7 +59,7 @@ def _search_again(planner: Planner, played: Round, overlay: SearchOverlay,
     try:
         search.run()
     except Exception as error:  # plug-in code: the export fails, not the front end
-        raise ValueError(f"the planner failed when its searches were run again: "
+        raise PlannerFault(f"the planner failed when its searches were run again: "
                          f"{type(error).__name__}: {error}") from error
     for event in search.take_events():
         overlay.apply(event)

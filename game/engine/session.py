@@ -23,7 +23,7 @@ from game.engine.scores import ScoreBook, map_key
 from planners.errors import InterceptError
 from planners.maps.files import MAX_BYTES, read_limited
 from planners.maps.grid import Cell
-from planners.maps.scenario import Scenario
+from planners.maps.scenario import Scenario, ScenarioError
 from planners.maps.world import World
 from planners.protocol import Planner
 from planners.registry import (
@@ -49,7 +49,7 @@ def build_planner(scenario: Scenario, make_planner: PlannerFactory = create_plan
 
 
 def build_policy(scenario: Scenario) -> TargetPolicy:
-    """The scenario's target policy; a bad name or parameter raises ValueError."""
+    """The scenario's target policy; a bad name or parameter raises PolicyError."""
     return create_policy(scenario.target_policy, **scenario.policy_params)
 
 
@@ -179,7 +179,7 @@ class Session:
         if path.suffix.lower() != ".toml":
             return
         try:
-            tables = tomllib.loads(read_limited(path, MAX_BYTES, ValueError).decode("utf-8"))
+            tables = tomllib.loads(read_limited(path, MAX_BYTES, ScenarioError).decode("utf-8"))
         except (tomllib.TOMLDecodeError, UnicodeDecodeError):
             return  # the loader reports it
         table = tables.get("map")
@@ -204,7 +204,7 @@ class Session:
         policy_params: dict[str, Any] | None = None,
     ) -> None:
         """Change the planner, its parameters or the target policy. Everything is built once
-        first, so a bad name or value raises (PlannerError, ValueError) and changes nothing.
+        first, so a bad name or value raises PlannerError or PolicyError and changes nothing.
 
         A planner chosen again gets back the parameters it had (``params`` updates them)."""
         name = planner if planner is not None else self._chosen.planner

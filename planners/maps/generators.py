@@ -13,10 +13,14 @@ from planners.errors import InterceptError
 GENERATORS = ("random", "maze", "rooms")
 
 
+class GeneratorError(InterceptError):
+    """A generator name, size or density that makes no map."""
+
+
 def random_obstacles(width: int, height: int, density: float, seed: int = 0) -> np.ndarray:
     """Each cell is an obstacle with probability ``density``."""
     if not 0.0 <= density <= 1.0:
-        raise InterceptError(f"density must be between 0 and 1, got {density}")
+        raise GeneratorError(f"density must be between 0 and 1, got {density}")
     return np.random.default_rng(seed).random((width, height)) < density
 
 
@@ -78,11 +82,11 @@ def _doors(length: int, room: int, rng: np.random.Generator) -> list[int]:
 def generate(kind: str, width: int, height: int, seed: int = 0, density: float = 0.2) -> np.ndarray:
     """One of :data:`GENERATORS` by name."""
     if width < 2 or height < 2:
-        raise InterceptError(f"a map needs at least 2x2 cells, got {width}x{height}")
+        raise GeneratorError(f"a map needs at least 2x2 cells, got {width}x{height}")
     if kind == "random":
         return random_obstacles(width, height, density, seed)
     if kind == "maze":
         return maze(width, height, seed)
     if kind == "rooms":
         return rooms(width, height, seed)
-    raise InterceptError(f"unknown generator {kind!r}; choose one of {', '.join(GENERATORS)}")
+    raise GeneratorError(f"unknown generator {kind!r}; choose one of {', '.join(GENERATORS)}")

@@ -15,6 +15,10 @@ from planners.errors import InterceptError
 
 Cell = tuple[int, int]
 
+
+class GridError(InterceptError):
+    """A map array or a cell's text that cannot be a grid or a cell."""
+
 SQRT2 = math.sqrt(2.0)
 
 #: The robot's eight moves, in the course baseline's order (x-major), without "stay".
@@ -56,9 +60,12 @@ class Grid:
     __slots__ = ("blocked", "corner_cutting", "_padded", "_stride")
 
     def __init__(self, blocked: np.ndarray, corner_cutting: bool = True) -> None:
-        array = np.array(blocked, dtype=bool, order="C")  # a copy, x-major in memory
+        try:
+            array = np.array(blocked, dtype=bool, order="C")  # a copy, x-major in memory
+        except (TypeError, ValueError) as error:  # rows of different lengths, not numbers
+            raise GridError(f"a grid needs rows of equal length: {error}") from None
         if array.ndim != 2 or array.shape[0] == 0 or array.shape[1] == 0:
-            raise InterceptError(f"a grid needs a non-empty 2-D array, got shape {array.shape}")
+            raise GridError(f"a grid needs a non-empty 2-D array, got shape {array.shape}")
         array.setflags(write=False)
         self.blocked = array
         self.corner_cutting = corner_cutting
@@ -177,11 +184,11 @@ class Grid:
 
 
 def parse_cell(text: str) -> Cell:
-    """Parse ``"X,Y"`` into a cell; raises ValueError with a readable message."""
+    """Parse ``"X,Y"`` into a cell; raises GridError with a readable message."""
     parts = text.replace(" ", "").split(",")
     if len(parts) != 2:
-        raise ValueError(f"expected a cell as X,Y, got {text!r}")
+        raise GridError(f"expected a cell as X,Y, got {text!r}")
     try:
         return (int(parts[0]), int(parts[1]))
     except ValueError:
-        raise ValueError(f"expected whole numbers in X,Y, got {text!r}") from None
+        raise GridError(f"expected whole numbers in X,Y, got {text!r}") from None

@@ -37,9 +37,9 @@ from planners.course_rules import MOVE_LIMIT
 from planners.errors import InterceptError
 from planners.maps.atomic import write_atomically
 from planners.maps.files import MAX_BYTES, MapError, check_size, read_limited, read_map
-from planners.maps.grid import Grid
+from planners.maps.grid import Grid, GridError
 from planners.maps.world import World, WorldError
-from planners.targets import POLICIES, create_policy
+from planners.targets import POLICIES, PolicyError, create_policy
 
 CLOCKS = ("logical", "realtime")
 
@@ -227,7 +227,7 @@ def scenario_from_dict(data: dict[str, Any], path: Path, allow_code: bool = Fals
     corner_cutting = _typed(map_table, "map", "corner_cutting", bool, True, source)
     try:
         grid = Grid(blocked, corner_cutting=corner_cutting)
-    except ValueError as error:
+    except GridError as error:
         raise ScenarioError(f"{source}: [map] {error}") from None
     for key in ("robot", "target"):
         if not isinstance(data.get(key), dict):
@@ -279,7 +279,7 @@ def _check_policy(name: str, params: dict[str, Any], source: str) -> None:
                 f"(it takes start, policy{''.join(', ' + p for p in takes)})")
     try:
         create_policy(name, **params)
-    except (TypeError, ValueError) as error:
+    except PolicyError as error:
         raise ScenarioError(f"{source}: [target] {error}") from None
 
 

@@ -14,6 +14,7 @@ from game.desktop.viewport import Viewport
 from game.engine.episode import Episode
 from game.engine.playback import DEFAULT_SPEED, PRESENT_SPEED, Playback
 from game.engine.session import Session
+from planners.errors import InterceptError
 from planners.maps.grid import Cell
 
 #: A panel line: its text and a style the panel turns into a colour.
@@ -133,7 +134,7 @@ class EpisodeMode(Mode):
         loaded scenario) is reported and the old episode kept."""
         try:
             self.playback = self._new_playback(start)
-        except ValueError as error:
+        except InterceptError as error:
             self.ui.notify(str(error), error=True)
             return
         self.changed()

@@ -16,6 +16,7 @@ from game.desktop.modes.base import UI, Line, Mode
 from game.desktop.render import WindowScene
 from game.engine.editor import BRUSHES, DENSITY_STEP, WorldEditor, line_cells, parse_size
 from game.engine.session import Session
+from planners.errors import InterceptError
 from planners.maps.grid import Cell
 from planners.maps.scenario import CodeNotAllowed
 
@@ -139,7 +140,7 @@ class EditMode(Mode):
         self.seed += 1
         try:
             self.editor.generate(kind, seed=self.seed, density=self.density)
-        except ValueError as error:
+        except InterceptError as error:
             self.ui.notify(str(error), error=True)
             return
         detail = f"density {self.density:.2f}, " if kind == "random" else ""
@@ -154,7 +155,7 @@ class EditMode(Mode):
     def save(self, path: str) -> None:
         try:
             self.session.save(path.strip())
-        except (ValueError, OSError) as error:
+        except (InterceptError, OSError) as error:
             self.ui.notify(str(error), error=True)
             return
         self.ui.notify(f"saved {path.strip()}")
@@ -169,7 +170,7 @@ class EditMode(Mode):
             self.ui.prompt(f"{Path(path.strip()).name} runs {refused.code}. Type yes to run it",
                            "", lambda answer: self._run_code_if_yes(path, answer))
             return
-        except (ValueError, OSError) as error:  # the current world stays
+        except (InterceptError, OSError) as error:  # the current world stays
             self.ui.notify(str(error), error=True)
             return
         self.edited("; ".join((f"loaded {path.strip()}", *self.editor.world().notices)))
@@ -188,7 +189,7 @@ class EditMode(Mode):
         try:
             width, height = parse_size(text)
             self.editor.resize(width, height)
-        except ValueError as error:
+        except InterceptError as error:
             self.ui.notify(f"cannot resize to {text!r}: {error}", error=True)
             return
         self.edited(f"resized to {width}x{height}")

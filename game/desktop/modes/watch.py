@@ -11,8 +11,9 @@ from game.desktop.keys import Binding
 from game.desktop.modes.base import CANCEL, EpisodeMode, Line
 from game.engine.episode import Episode
 from game.engine.guard import planner_info
+from planners.errors import InterceptError
 from planners.maps.grid import Cell
-from planners.registry import planner_names, planner_parameters
+from planners.registry import PlannerError, planner_names, planner_parameters
 
 N_FACTOR = 1.25
 
@@ -116,11 +117,11 @@ class WatchMode(EpisodeMode):
             for pair in pairs:
                 key, equals, value = pair.partition("=")
                 if not equals:
-                    raise ValueError(f"write parameters as key=value, not {pair!r}")
+                    raise PlannerError(f"write parameters as key=value, not {pair!r}")
                 if key not in current or str(current[key]) != value:  # only what was edited:
                     params[key] = value  # a default such as None is not text to convert back
             self.session.choose(planner=name, params=params)
-        except (ValueError, TypeError) as error:  # PlannerError: a bad name, key or value
+        except (InterceptError, TypeError) as error:  # PlannerError: a bad name, key or value
             self.ui.notify(str(error), error=True)
             return
         if restart:

@@ -9,14 +9,19 @@ from __future__ import annotations
 from game.engine.lessons.figures import Quantity, format_value
 from game.engine.lessons.format import Question
 from game.engine.lessons.quantities import Facts, QuantityError
-from planners.maps.grid import Cell, chebyshev, parse_cell
+from planners.errors import InterceptError
+from planners.maps.grid import Cell, GridError, chebyshev, parse_cell
 
 #: How a wrong answer without a hint of its own is answered.
 TRY_AGAIN = "Not quite: try again."
 
 
+class AnswerError(InterceptError):
+    """What the learner gave is no answer at all (a word for a number, a missing choice)."""
+
+
 def is_right(question: Question, given: str | Cell, facts: Facts) -> bool:
-    """Whether ``given`` answers the question; ValueError when it is no answer at all (a word
+    """Whether ``given`` answers the question; AnswerError when it is no answer at all (a word
     for a number, a choice that does not exist), so the learner is asked again, not marked."""
     if question.kind == "choice":
         return choice(question, given) == question.answer
@@ -27,9 +32,12 @@ def is_right(question: Question, given: str | Cell, facts: Facts) -> bool:
         try:
             number = float(str(given).strip())
         except ValueError:
-            raise ValueError(f"{given!r} is not a number") from None
+            raise AnswerError(f"{given!r} is not a number") from None
         return abs(number - float(value)) <= question.tolerance + 1e-9
-    cell = given if isinstance(given, tuple) else parse_cell(str(given))
+    try:
+        cell = given if isinstance(given, tuple) else parse_cell(str(given))
+    except GridError as error:
+        raise AnswerError(str(error)) from None
     return any(chebyshev(cell, right) <= question.tolerance
                for right in facts.cells(question.answer))
 
@@ -44,7 +52,7 @@ def choice(question: Question, given: str | Cell) -> str:
         return choices[ord(text.lower()) - ord("a")]
     if text in choices:
         return text
-    raise ValueError(f"choose 1 to {len(choices)}")
+    raise AnswerError(f"choose 1 to {len(choices)}")
 
 
 def right_answer(question: Question, facts: Facts) -> str | Cell:

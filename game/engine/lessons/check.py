@@ -7,8 +7,8 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 from game.engine.lessons.format import Lesson
-from game.engine.lessons.quantities import QuantityError
 from game.engine.lessons.run import LessonRun
+from planners.errors import InterceptError
 
 
 @dataclass(frozen=True)
@@ -50,6 +50,6 @@ def _step_problems(run: LessonRun) -> list[str]:
     if run.step.question is not None and run.reached:
         try:
             run.right_answer()
-        except (QuantityError, ValueError) as error:
+        except InterceptError as error:  # a quantity, a planner or a scenario it names
             found.append(f"its question has no answer here: {error}")
     return found

@@ -64,13 +64,13 @@ class RunPoint:
         if len(words) == 2 and words[0] == "next":
             event = EVENT_KINDS.get(words[1]) or _event_class(words[1])
             if event is None:
-                raise ValueError(f"unknown event kind {words[1]!r}; use one of "
-                                 f"{', '.join(EVENT_KINDS)} or an event class name")
+                raise LessonError(f"unknown event kind {words[1]!r}; use one of "
+                                  f"{', '.join(EVENT_KINDS)} or an event class name")
             return cls("next", event=event)
         if len(words) == 2 and words[0] in ("expansions", "move") and words[1].isdigit():
             return cls(words[0], count=int(words[1]))
-        raise ValueError(f"run = {text!r}: use \"next KIND\", \"expansions K\", \"move N\" "
-                         "or \"end\"")
+        raise LessonError(f"run = {text!r}: use \"next KIND\", \"expansions K\", \"move N\" "
+                          "or \"end\"")
 
 
 def _event_class(name: str) -> type | None:
@@ -206,7 +206,8 @@ def _step(section: str, source: str, line: int) -> Step:
     _check_markers(narration, source, line)
     try:
         return _build_step(heading.strip(), narration, line, settings)
-    except (ValueError, TypeError) as error:
+    except (InterceptError, TypeError, ValueError) as error:  # a value of the wrong type or
+        # text in the step's TOML (float("a"), iterating a number) is the lesson's mistake too
         raise LessonError(f"{where}: step {heading.strip()!r}: {error}") from None
 
 
@@ -220,7 +221,7 @@ def _check_markers(text: str, source: str, line: int) -> None:
 def _build_step(title: str, narration: str, line: int, settings: dict[str, Any]) -> Step:
     unknown = sorted(set(settings) - set(STEP_KEYS))
     if unknown:
-        raise ValueError(f"unknown key {unknown[0]!r}; a step takes {', '.join(STEP_KEYS)}")
+        raise LessonError(f"unknown key {unknown[0]!r}; a step takes {', '.join(STEP_KEYS)}")
     world = WorldSettings(
         scenario=_text(settings, "scenario"), map=_text(settings, "map"),
         builtin=_text(settings, "builtin"),
@@ -230,17 +231,17 @@ def _build_step(title: str, narration: str, line: int, settings: dict[str, Any])
         max_moves=settings.get("max_moves"), play=_text(settings, "play"),
     )
     if sum(key in settings for key in ("scenario", "map", "builtin")) > 1:
-        raise ValueError("give one of scenario, map and builtin")
+        raise LessonError("give one of scenario, map and builtin")
     if world.map is not None and (world.robot is None or world.target is None):
-        raise ValueError("a map needs robot = [x, y] and target = [x, y]")
+        raise LessonError("a map needs robot = [x, y] and target = [x, y]")
     if world.planner is not None and ".py:" in world.planner:
-        raise ValueError(f"planner = {world.planner!r} would run code from a file: a lesson "
-                         "names registered planners only (intercept planners lists them)")
+        raise LessonError(f"planner = {world.planner!r} would run code from a file: a lesson "
+                          "names registered planners only (intercept planners lists them)")
     if world.play is not None and world.play not in PLAY_KINDS:
-        raise ValueError(f"play must be one of {', '.join(PLAY_KINDS)}, got {world.play!r}")
+        raise LessonError(f"play must be one of {', '.join(PLAY_KINDS)}, got {world.play!r}")
     run = RunPoint.parse(str(settings["run"])) if "run" in settings else None
     if world.play is not None and run is not None and run.kind in ("next", "expansions"):
-        raise ValueError("a step the learner plays runs to \"move N\" or \"end\"")
+        raise LessonError("a step the learner plays runs to \"move N\" or \"end\"")
     highlight = tuple(_highlight(item) for item in settings.get("highlight", []))
     question = _question(settings["question"]) if "question" in settings else None
     return Step(title, narration, line, world, bool(settings.get("optional", False)), run,
@@ -250,7 +251,7 @@ def _build_step(title: str, narration: str, line: int, settings: dict[str, Any])
 def _text(settings: dict[str, Any], key: str) -> str | None:
     value = settings.get(key)
     if value is not None and not isinstance(value, str):
-        raise ValueError(f"{key} must be text in quotes, got {value!r}")
+        raise LessonError(f"{key} must be text in quotes, got {value!r}")
     return value
 
 
@@ -259,7 +260,7 @@ def _cell(value: Any, key: str) -> Cell | None:
         return None
     if (not isinstance(value, list) or len(value) != 2
             or not all(isinstance(v, int) and not isinstance(v, bool) for v in value)):
-        raise ValueError(f"{key} must be [x, y] with whole numbers, got {value!r}")
+        raise LessonError(f"{key} must be [x, y] with whole numbers, got {value!r}")
     return (value[0], value[1])
 
 
@@ -273,16 +274,16 @@ def _highlight(item: Any) -> Cell | str:
 
 def _question(table: Any) -> Question:
     if not isinstance(table, dict):
-        raise ValueError("question must be a [question] table")
+        raise LessonError("question must be a [question] table")
     unknown = sorted(set(table) - set(QUESTION_KEYS))
     if unknown:
-        raise ValueError(f"question has unknown key {unknown[0]!r}")
+        raise LessonError(f"question has unknown key {unknown[0]!r}")
     ask = table.get("ask")
     if not isinstance(ask, str) or not ask.strip():
-        raise ValueError("question needs ask = \"...\"")
+        raise LessonError("question needs ask = \"...\"")
     given = [key for key in ("choices", "number", "cell") if key in table]
     if len(given) != 1:
-        raise ValueError("question needs exactly one of choices, number and cell")
+        raise LessonError("question needs exactly one of choices, number and cell")
     common = {"tolerance": float(table.get("tolerance", 0)), "hint": str(table.get("hint", "")),
               "explain": str(table.get("explain", ""))}
     for text in (ask, common["hint"], common["explain"]):
@@ -291,7 +292,7 @@ def _question(table: Any) -> Question:
         choices = tuple(str(c) for c in table["choices"])
         answer = str(table.get("answer", ""))
         if answer not in choices:
-            raise ValueError(f"answer {answer!r} must be one of the choices")
+            raise LessonError(f"answer {answer!r} must be one of the choices")
         return Question(ask, "choice", answer, choices, **common)
     kind = given[0]
     answer = str(table[kind])

@@ -18,7 +18,7 @@ from game.engine.overlay import SearchOverlay
 from game.engine.playback import Stepper
 from game.engine.session import PlannerFactory, build_episode, build_planner
 from planners.errors import InterceptError
-from planners.maps.grid import ROBOT_STEPS, TARGET_STEPS, Cell, parse_cell, step_cost
+from planners.maps.grid import ROBOT_STEPS, TARGET_STEPS, Cell, GridError, parse_cell, step_cost
 from planners.maps.scenario import Scenario
 from planners.registry import create_planner
 from planners.targets import minimax_step
@@ -150,7 +150,10 @@ class Facts:
         if "cell" not in args:
             raise QuantityError("g, h and f need cell=X,Y (or cell=frontier, a place)")
         text = args["cell"]
-        cell = self.place(text) if text in PLACES else parse_cell(text)
+        try:
+            cell = self.place(text) if text in PLACES else parse_cell(text)
+        except GridError as error:
+            raise QuantityError(f"cell={text}: {error}") from None
         if cell is None:
             raise QuantityError(f"there is no {text} here")
         return cell

@@ -20,11 +20,12 @@ from game.engine.lessons import answers
 from game.engine.lessons.figures import Figure, Quantity, Value, figures, format_value, matches
 from game.engine.lessons.figures import render as render_markers
 from game.engine.lessons.format import Lesson, LessonError, Step
-from game.engine.lessons.quantities import Facts, QuantityError
+from game.engine.lessons.quantities import Facts
 from game.engine.lessons.worlds import WorldMissing, build_scenario
 from game.engine.playback import Stepper
 from game.engine.players import HumanRobot
 from game.engine.session import PlannerFactory, build_episode, build_planner, build_policy
+from planners.errors import InterceptError
 from planners.maps.grid import Cell
 from planners.maps.scenario import Scenario
 from planners.registry import create_planner
@@ -171,7 +172,7 @@ class LessonRun:
         for figure in figures(text):
             try:
                 checks.append(FigureCheck(figure, self.facts.value(figure.quantity)))
-            except (QuantityError, ValueError) as error:
+            except InterceptError as error:
                 checks.append(FigureCheck(figure, None, str(error)))
         return checks
 
@@ -240,7 +241,7 @@ class LessonRun:
                 if not step.optional:
                     raise LessonError(f"{self.lesson.path}:{step.line}: {error}") from None
                 scenario, missing = None, str(error)
-            except ValueError as error:
+            except InterceptError as error:
                 raise LessonError(f"{self.lesson.path}:{step.line}: {error}") from None
             yield k, scenario, missing
 
@@ -260,7 +261,7 @@ class LessonRun:
             try:
                 build_planner(scenario, self.make_planner)
                 build_policy(scenario)
-            except ValueError as error:
+            except InterceptError as error:
                 line = self.lesson.steps[k].line
                 raise LessonError(f"{self.lesson.path}:{line}: {error}") from None
 
@@ -446,7 +447,7 @@ class LessonRun:
             return Verdict(False, "There is no question to answer here.")
         try:
             correct = answers.is_right(question, given, self.facts)
-        except ValueError as error:
+        except InterceptError as error:
             self.feedback = Verdict(False, str(error))
             return self.feedback
         self.progress.attempts.setdefault(self.index, []).append(Attempt(str(given), correct))
@@ -467,7 +468,7 @@ class LessonRun:
             return False
         try:
             return answers.is_right(question, given, self.facts)
-        except ValueError:
+        except InterceptError:
             return False
 
     def right_answer(self) -> str | Cell:

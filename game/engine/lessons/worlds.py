@@ -8,7 +8,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from game.engine.lessons.format import WorldSettings
+from game.engine.lessons.format import LessonError, WorldSettings
 from planners.errors import InterceptError
 from planners.maps.builtin import BUILTIN_WORLDS, builtin_scenario
 from planners.maps.files import read_map
@@ -33,8 +33,8 @@ def build_scenario(settings: WorldSettings, previous: Scenario | None, base: Pat
         scenario = Scenario(world=world, map_path=path.resolve())
     elif settings.builtin is not None:
         if settings.builtin not in BUILTIN_WORLDS:
-            raise InterceptError(f"unknown built-in world {settings.builtin!r}; "
-                                 f"choose one of {', '.join(BUILTIN_WORLDS)}")
+            raise LessonError(f"unknown built-in world {settings.builtin!r}; "
+                              f"choose one of {', '.join(BUILTIN_WORLDS)}")
         scenario = builtin_scenario(settings.builtin)
     elif previous is not None:
         scenario = previous

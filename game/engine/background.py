@@ -72,7 +72,7 @@ _COLLECTOR_PAUSE = _CollectorPause()
 
 
 @dataclass(frozen=True)
-class Step:
+class ExpansionEvents:
     """The events of one expansion, with the search's expansions and planning seconds once it
     was done: the front end shows how far the search it draws has got, not how far the worker
     has run ahead."""
@@ -82,7 +82,7 @@ class Step:
     events: list[Event]
 
 
-Chunk = list[Step] | None  # None (_END): the search is over
+Chunk = list[ExpansionEvents] | None  # None (_END): the search is over
 
 
 def _put(chunks: queue.Queue[Chunk], item: Chunk, stop: threading.Event) -> bool:
@@ -101,14 +101,15 @@ def _work(pending: PendingMove, chunks: queue.Queue[Chunk], stop: threading.Even
     with _COLLECTOR_PAUSE:
         try:
             while not pending.done and not stop.is_set():
-                steps = []
+                expansions = []
                 for _ in range(CHUNK_EXPANSIONS):
                     events = pending.step(1)
                     if events:  # an expansion may emit nothing: its count goes with the next
-                        steps.append(Step(pending.expansions, pending.seconds, events))
+                        expansions.append(ExpansionEvents(pending.expansions, pending.seconds,
+                                                          events))
                     if pending.done or stop.is_set():
                         break
-                if steps and not _put(chunks, steps, stop):
+                if expansions and not _put(chunks, expansions, stop):
                     break
         except Exception as error:  # the engine's own fault: end the move, keep the window
             pending.error = f"the background search failed: {type(error).__name__}: {error}"
@@ -129,8 +130,8 @@ class BackgroundSearch:
         self.shown_expansions = 0
         self.shown_seconds = 0.0
         self._chunks: queue.Queue[Chunk] = queue.Queue(maxsize=QUEUE_CHUNKS)
-        self._steps: deque[Step] = deque()
-        self._events: deque[Event] = deque()  # the rest of the step being shown
+        self._expansions: deque[ExpansionEvents] = deque()
+        self._events: deque[Event] = deque()  # the rest of the expansion being shown
         self._ended = False
         self._stop = threading.Event()
         pending.charge_thread_time()
@@ -144,7 +145,7 @@ class BackgroundSearch:
     @property
     def finished(self) -> bool:
         """The search is over and every one of its events has been taken."""
-        return self._ended and not self._events and not self._steps
+        return self._ended and not self._events and not self._expansions
 
     @property
     def step_shown(self) -> bool:
@@ -162,13 +163,13 @@ class BackgroundSearch:
         taken: list[Event] = []
         while len(taken) < limit:
             if not self._events:
-                if not self._steps and not self._receive(wait=not taken, deadline=deadline):
+                if not self._expansions and not self._receive(wait=not taken, deadline=deadline):
                     break
-                if not self._steps:
+                if not self._expansions:
                     continue  # the end arrived
-                step = self._steps.popleft()
-                self._events.extend(step.events)
-                self.shown_expansions, self.shown_seconds = step.expansions, step.seconds
+                expansion = self._expansions.popleft()
+                self._events.extend(expansion.events)
+                self.shown_expansions, self.shown_seconds = expansion.expansions, expansion.seconds
             count = min(limit - len(taken), len(self._events))
             taken += [self._events.popleft() for _ in range(count)]
         if self.finished:
@@ -193,7 +194,7 @@ class BackgroundSearch:
         if item is _END:
             self._ended = True
         else:
-            self._steps.extend(item)
+            self._expansions.extend(item)
         return True
 
     def stop(self) -> bool:

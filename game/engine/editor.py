@@ -21,10 +21,11 @@ from planners.maps.scenario import Scenario, load_scenario, save_scenario
 from planners.maps.world import World, WorldError
 
 UNDO_LIMIT = 200
-#: The largest map an editor makes: the largest course map (map7, 5000 x 5000). Its layers,
-#: pyramid and undo copies already take hundreds of megabytes; 60000 x 60000 would need
-#: tens of gigabytes and failed inside the drawing code.
-MAX_CELLS = 5000 * 5000
+#: The largest map an editor makes: the largest course map (map7, 5000 x 5000), half of what
+#: a map file may hold (planners.maps.files.MAX_CELLS): an edited map also has layers, a
+#: pyramid and undo copies, already hundreds of megabytes; 60000 x 60000 would need tens of
+#: gigabytes and failed inside the drawing code.
+MAX_EDITABLE_CELLS = 5000 * 5000
 
 
 class SizeError(InterceptError):
@@ -154,13 +155,14 @@ class WorldEditor:
 
     def resize(self, width: int, height: int) -> None:
         """Crop or extend (with free cells) to width x height; starts are pulled inside.
-        Maps larger than MAX_CELLS are refused."""
+        Maps larger than MAX_EDITABLE_CELLS are refused."""
         if width < 2 or height < 2:
             raise SizeError(f"a map needs at least 2x2 cells, got {width}x{height}")
-        if width * height > MAX_CELLS:
+        if width * height > MAX_EDITABLE_CELLS:
             raise SizeError(
-                f"{width}x{height} is {width * height:,} cells; at most {MAX_CELLS:,} (the "
-                "largest course map, 5000x5000): a bigger one would not fit in memory to draw"
+                f"{width}x{height} is {width * height:,} cells; at most "
+                f"{MAX_EDITABLE_CELLS:,} (the largest course map, 5000x5000): a bigger one "
+                "would not fit in memory to draw"
             )
         self._remember()
         resized = np.zeros((width, height), dtype=bool)

@@ -163,7 +163,7 @@ class PlannerInfo:
     parameters: tuple[Parameter, ...]
 
 
-def describe(cls: type[Planner]) -> PlannerInfo:
+def class_info(cls: type[Planner]) -> PlannerInfo:
     """A planner class's info (its plain-valued parameters only: they must cross a pipe)."""
     plain = tuple(p for p in planner_parameters(cls) if type(p.default) in PLAIN)
     return PlannerInfo(str(cls.name), str(cls.summary), inspect.getdoc(cls) or "", plain)

@@ -24,7 +24,7 @@ class PlannerFault(InterceptError):
         self.traceback = traceback
 
 
-def describe(value: object) -> str:
+def safe_repr(value: object) -> str:
     """``repr`` of a planner's object, short, and safe even when its ``__repr__`` raises."""
     try:
         text = repr(value)
@@ -49,7 +49,7 @@ def answer_cell(value: object) -> Cell:
             cell.append(int(number))
         return (cell[0], cell[1])
     except Exception:  # any conversion error of a foreign object means "not a cell"
-        raise PlannerFault(f"planner answered {describe(value)}, not a cell (x, y)") from None
+        raise PlannerFault(f"planner answered {safe_repr(value)}, not a cell (x, y)") from None
 
 
 def planner_fault(error: BaseException) -> tuple[str, str | None]:
@@ -67,7 +67,7 @@ def exception_reason(error: BaseException) -> str:
     if isinstance(error, InterceptError):
         return str(error)
     if isinstance(error, SystemExit):
-        return f"planner tried to end the program (sys.exit({describe(error.code)}))"
+        return f"planner tried to end the program (sys.exit({safe_repr(error.code)}))"
     if isinstance(error, MemoryError):
         return "planner ran out of memory"
     try:

@@ -16,7 +16,7 @@ from typing import Any
 from game.engine.episode import UI_TIME_LIMIT
 from planners.code_spec import code_file
 from planners.protocol import Planner
-from planners.registry import PlannerInfo, create_planner, describe, is_builtin, planner_class
+from planners.registry import PlannerInfo, class_info, create_planner, is_builtin, planner_class
 
 DEFAULT_TIME_LIMIT = 60.0  # seconds for one move; map7 with A* takes about 15
 DEFAULT_MEMORY_MB = 4096  # address space of a plug-in's worker
@@ -69,11 +69,11 @@ def planner_info(spec: str, limits: Limits = Limits()) -> PlannerInfo:
     built-in, by a short-lived worker for anything else (remembered until the file changes), so
     looking at a student's planner never runs its code in the front end's process."""
     if is_builtin(spec):
-        return describe(planner_class(spec))
-    from game.engine.process_planner import describe_in_worker
+        return class_info(planner_class(spec))
+    from game.engine.process_planner import info_in_worker
 
     code = code_file(spec)
     key = (spec, code.stat().st_mtime_ns if code is not None and code.is_file() else 0)
     if key not in _INFO:
-        _INFO[key] = describe_in_worker(spec, limits.memory_mb)
+        _INFO[key] = info_in_worker(spec, limits.memory_mb)
     return _INFO[key]

@@ -31,7 +31,7 @@ from game.engine.faults import PlannerFault, answer_cell, planner_fault
 from planners import events
 from planners.maps.grid import Grid
 from planners.protocol import Planner
-from planners.registry import PLAIN, create_planner, describe, planner_class
+from planners.registry import PLAIN, class_info, create_planner, planner_class
 
 EVENT_TYPES = tuple(
     kind for kind in vars(events).values()
@@ -88,8 +88,8 @@ def _watch(owner: int) -> None:
 def _handle(request: tuple[Any, ...],
             planner: Planner | None) -> tuple[tuple[Any, ...], Planner | None]:
     kind = request[0]
-    if kind == "describe":
-        info = describe(planner_class(request[1]))
+    if kind == "info":
+        info = class_info(planner_class(request[1]))
         parameters = [(p.name, p.default) for p in info.parameters]
         return ("ok", info.name, info.summary, info.doc, parameters), planner
     if kind == "create":

@@ -209,12 +209,12 @@ class Worker:
         return PlannerFault(f"planner's process ended ({how}): os._exit, a crash or no memory")
 
 
-def describe_in_worker(spec: str, memory_mb: int | None = None) -> PlannerInfo:
+def info_in_worker(spec: str, memory_mb: int | None = None) -> PlannerInfo:
     """What a plug-in's class says about itself (name, summary, parameters), read in a worker,
     so showing a student's planner runs none of its code in this process."""
-    worker = Worker(f"describe {spec}", memory_mb)
+    worker = Worker(f"info {spec}", memory_mb)
     try:
-        _, name, summary, doc, parameters = worker.call(("describe", _absolute(spec)),
+        _, name, summary, doc, parameters = worker.call(("info", _absolute(spec)),
                                                        STARTUP_SECONDS)
     except PlannerFault as fault:
         raise PlannerError(str(fault)) from None

@@ -6,6 +6,7 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
+from game.engine.editor import SizeError, parse_size
 from intercept.options import add_limit_arguments, finite_float, positive_float, positive_int
 from intercept.suites import (
     BenchScene,
@@ -64,25 +65,19 @@ def scenes_from_args(args: argparse.Namespace) -> list[BenchScene]:
             raise SuiteError("the course suite takes one --maps DIR")
         return course_scenes(args.maps[0] if args.maps else None, names)
     if args.suite == "random":
-        width, height = parse_size(args.size)
+        width, height = size_option(args.size)
         return select(random_scenes(width, height, args.density, args.count, args.seed), names)
     if args.suite == "pairs":
         maps = args.maps or default_pair_maps()
-        scenes = pair_scenes(maps, args.count, args.seed, args.count, parse_size(args.size),
+        scenes = pair_scenes(maps, args.count, args.seed, args.count, size_option(args.size),
                              args.density)
         return select(scenes, names)
     return select(movingai_scenes(args.maps or [], args.count, args.seed), names)
 
 
-def parse_size(text: str) -> tuple[int, int]:
-    """``"32"`` or ``"32x24"`` as (width, height)."""
-    parts = text.lower().split("x")
+def size_option(text: str) -> tuple[int, int]:
+    """``--size``: the editors' size grammar (game.engine.editor.parse_size)."""
     try:
-        sizes = [int(part) for part in parts]
-    except ValueError:
-        raise SuiteError(f"--size expects W or WxH, got {text!r}") from None
-    if len(sizes) == 1:
-        return sizes[0], sizes[0]
-    if len(sizes) == 2:
-        return sizes[0], sizes[1]
-    raise SuiteError(f"--size expects W or WxH, got {text!r}")
+        return parse_size(text)
+    except SizeError as error:
+        raise SuiteError(f"--size: {error}") from None

@@ -51,7 +51,10 @@ def test_a_bug_in_building_a_planner_reaches_the_session_caller_as_itself():
 
 
 def test_the_editors_size_grammar_raises_a_size_error_and_only_for_bad_text():
-    assert parse_size(" 64 x 48 ") == (64, 48)
+    assert parse_size(" 64 x 48 ") == (64, 48) and parse_size("32") == (32, 32)
+    for bad in ("sixty", "-5", "3x4x5", "x", ""):
+        with pytest.raises(SizeError):
+            parse_size(bad)
     with pytest.raises(SizeError, match="WIDTHxHEIGHT"):
         parse_size("sixty")
     editor = WorldEditor(builtin_scenario().world)

@@ -258,8 +258,11 @@ def line_cells(a: Cell, b: Cell) -> list[Cell]:
 
 
 def parse_size(text: str) -> tuple[int, int]:
-    """``"WIDTHxHEIGHT"`` (spaces allowed) as two ints; SizeError otherwise."""
+    """A map size as the user types it, the one grammar of the editors' resize and the bench's
+    ``--size``: ``"WIDTHxHEIGHT"`` or one number for a square (spaces allowed), as (width,
+    height); SizeError otherwise. Whether the size can be made is the caller's check."""
     parts = text.lower().replace(" ", "").split("x")
-    if len(parts) != 2 or not all(part.isdigit() for part in parts):
-        raise SizeError(f"expected WIDTHxHEIGHT such as 64x48, got {text!r}")
-    return int(parts[0]), int(parts[1])
+    if len(parts) not in (1, 2) or not all(part.isdigit() for part in parts):
+        raise SizeError(f"expected WIDTHxHEIGHT such as 64x48, or one number for a square, "
+                        f"got {text!r}")
+    return int(parts[0]), int(parts[-1])

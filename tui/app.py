@@ -26,7 +26,7 @@ from game.engine.editor import WorldEditor, parse_size
 from game.engine.episode import Episode
 from game.engine.guard import UI_LIMITS, Limits, planner_factory, planner_info
 from game.engine.playback import PRESENT_SPEED, Playback
-from game.engine.race import Result, chase, comparison_runs, player_move
+from game.engine.race import Result, comparison_runs, play_to_end, player_move
 from game.engine.replay import Replay
 from game.engine.scores import ScoreBook
 from game.engine.session import OutsideRoot, Session
@@ -282,7 +282,7 @@ class InterceptApp(App[None]):
         results: list[Result] = []
         for label, run in runs:
             try:
-                result = chase(label, run, stop)
+                result = play_to_end(label, run, stop)
             except Exception as error:  # a plug-in planner's fault must not crash the app
                 self.call_from_thread(self.notify, f"{label} failed: {type(error).__name__}: "
                                       f"{error}", severity="error")

@@ -54,7 +54,7 @@ def player_move(episode: Episode, direction: Cell) -> bool:
     return True
 
 
-def chase(label: str, episode: Episode, stop: threading.Event | None = None) -> Result | None:
+def play_to_end(label: str, episode: Episode, stop: threading.Event | None = None) -> Result | None:
     """Play ``episode`` to its end (None if ``stop`` is set first: a race restarted while
     the comparison runs in a worker thread)."""
     while not episode.finished:
@@ -71,7 +71,7 @@ def comparison_runs(session: Session, player_moves: int,
                     ) -> list[tuple[str, Episode]]:
     """The episodes to set beside the player's: the planner's on the race's scene, then the
     optimum's when an oracle exists. Built on the caller's thread (they read the session);
-    :func:`chase` may then play them anywhere.
+    :func:`play_to_end` may then play them anywhere.
 
     Each gets ``COMPARE_MOVE_FACTOR`` times the player's moves (at least
     ``MIN_COMPARE_MOVES``). An oracle that cannot be built (another engineer's plug-in) is
@@ -92,4 +92,4 @@ def compare(session: Session, player_moves: int,
             report: Callable[[str], None] = lambda _text: None) -> list[Result]:
     """The comparison played at once, on the caller's thread."""
     return [result for label, episode in comparison_runs(session, player_moves, report)
-            if (result := chase(label, episode)) is not None]
+            if (result := play_to_end(label, episode)) is not None]

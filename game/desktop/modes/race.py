@@ -10,7 +10,7 @@ from game.desktop.modes.base import CANCEL, EpisodeMode, Line
 from game.desktop.render import WindowScene
 from game.engine.background import BackgroundCall
 from game.engine.episode import Episode
-from game.engine.race import Result, chase, comparison_runs, player_move, race_episode
+from game.engine.race import Result, comparison_runs, play_to_end, player_move, race_episode
 from planners.maps.grid import Cell
 
 
@@ -57,7 +57,7 @@ class RaceMode(EpisodeMode):
         runs = comparison_runs(self.session, self.episode.moves,
                                lambda text: self.ui.notify(text, error=True))
         self.comparison = BackgroundCall(
-            lambda stop: [chase(label, episode, stop) for label, episode in runs])
+            lambda stop: [play_to_end(label, episode, stop) for label, episode in runs])
 
     def update(self, elapsed_ms: float) -> None:
         super().update(elapsed_ms)

@@ -126,8 +126,10 @@ class Session:
     def target_policy(self) -> str:
         return self._chosen.target_policy
 
-    def setup(self) -> Hashable:
-        """What an episode is built from; when it changes, the front ends restart theirs."""
+    def episode_fingerprint(self) -> Hashable:
+        """A value that changes whenever what an episode is built from changes (the world's
+        version, the planner and its parameters, the target policy and its settings): a front
+        end compares it with the one its episode was built from and restarts when it differs."""
         chosen = self._chosen
         return (self.world_version, chosen.planner, repr(sorted(chosen.planner_params.items())),
                 chosen.target_policy, repr(sorted(chosen.policy_params.items())))

@@ -106,7 +106,7 @@ class EpisodeMode(Mode):
         old = getattr(self, "playback", None)
         if old is not None:
             old.cancel()  # its worker must not go on searching for an episode nobody shows
-        self._setup = self.session.setup()
+        self._setup = self.session.episode_fingerprint()
         self._reported = False
         if old is not None:
             return Playback(episode, old.speed)
@@ -125,7 +125,7 @@ class EpisodeMode(Mode):
         return self.playback.episode
 
     def activate(self) -> None:
-        if self._setup != self.session.setup():  # the world or the planner changed meanwhile
+        if self._setup != self.session.episode_fingerprint():  # world or planner changed since
             self.rebuild()
 
     def rebuild(self, start: tuple[Cell, Cell] | None = None) -> None:

@@ -30,7 +30,7 @@ def test_the_legend_is_generated_from_the_palette():
 
 def test_both_front_ends_draw_with_the_palette():
     from game.desktop import palette as desktop
-    from tui.render import HEAT_BASE, ROUTE, paint_colour
+    from tui.render import HEAT_PAINT_BASE, ROUTE, paint_colour
 
     light = palette().themes["light"]
     for layer in Layer:
@@ -41,8 +41,8 @@ def test_both_front_ends_draw_with_the_palette():
             assert paint_colour(name, layer + 1) == theme.hex(theme.layers[layer])
     assert paint_colour("light", ROUTE) == light.hex(desktop.RACE_TRAIL)  # a race's route
     for level in (0, HEAT_LEVELS - 1):  # the learned-h scale, both ends
-        rgb = tuple(int(v) for v in desktop.LOOKUP[raster.HEAT_BASE + level])
-        assert paint_colour("light", HEAT_BASE + level) == light.hex(rgb)
+        rgb = tuple(int(v) for v in desktop.LOOKUP[raster.HEAT_CODE_BASE + level])
+        assert paint_colour("light", HEAT_PAINT_BASE + level) == light.hex(rgb)
 
 
 def test_a_palette_missing_a_layer_is_refused():

@@ -25,7 +25,7 @@ from game.engine.playback import Stepper
 from planners.errors import InterceptError
 from planners.registry import PlannerInfo, planner_names, planner_parameters
 from planners.targets import POLICIES
-from tui.render import HEAT_BASE, HEAT_LEVELS, HIGHLIGHT, paint_colour, palette_for
+from tui.render import HEAT_LEVELS, HEAT_PAINT_BASE, HIGHLIGHT, paint_colour, palette_for
 
 #: Policies the picker offers; the keyboard target is evade mode (key v).
 PICKABLE_POLICIES = [name for name in POLICIES if name != "keyboard"]
@@ -200,8 +200,8 @@ def legend_text(palette: str) -> Text:
         text.append("██", style=paint_colour(palette, layer + 1))
         text.append(f" {line}\n")
     words = project_palette().mark_words
-    text.append("█", style=paint_colour(palette, HEAT_BASE))
-    text.append("█", style=paint_colour(palette, HEAT_BASE + HEAT_LEVELS - 1))
+    text.append("█", style=paint_colour(palette, HEAT_PAINT_BASE))
+    text.append("█", style=paint_colour(palette, HEAT_PAINT_BASE + HEAT_LEVELS - 1))
     text.append(f" learned h, low to high ({words['heat_low']} to {words['heat_high']})\n")
     text.append("██", style=paint_colour(palette, HIGHLIGHT))
     text.append(f" a cell a lesson points at ({words['highlight']})")

@@ -33,11 +33,14 @@ VOID = 0
 CURSOR = len(Layer) + 1
 HIGHLIGHT = CURSOR + 1  # a cell a lesson points at
 ROUTE = HIGHLIGHT + 1
-HEAT_BASE = ROUTE + 1
+#: The paint index of the first heat colour: in this table the layer codes start at 1 (0 is
+#: the void) and the cursor, highlight and route come before it, so it is not the raster's
+#: HEAT_CODE_BASE.
+HEAT_PAINT_BASE = ROUTE + 1
 #: Zoomed out, a block a share s of whose cells are blocked gets shade ceil(s * (SHADES - 1)):
 #: 0 is free ground, the last is a solid wall, and one wall in a block still shows faintly.
 SHADES = 8
-SHADE_BASE = HEAT_BASE + HEAT_LEVELS
+SHADE_BASE = HEAT_PAINT_BASE + HEAT_LEVELS
 
 #: Glyphs drawn over EXPANDED cells; index 0 is the plain half block.
 GLYPHS = ("", "╳", "╲", "╱", " ")
@@ -118,7 +121,7 @@ def _cell_paints(scene: TerminalScene, window: tuple[int, int, int, int, int],
         scene.robot_trail, scene.target_trail, pooled,
     )
     cells, levels = heat_levels(learned, HEAT_LEVELS)
-    tint_free(codes, cells, levels, window, Layer.FREE, HEAT_BASE - 1)
+    tint_free(codes, cells, levels, window, Layer.FREE, HEAT_PAINT_BASE - 1)
     if counts is not None and step > 1:
         share = counts.fraction(x0, y0, x1, y1, step)
         walls = (codes <= Layer.OBSTACLE) & (share > 0)

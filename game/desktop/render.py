@@ -18,7 +18,7 @@ from game.engine.heat import heat_levels, tint_free
 from game.engine.layers import Layer, Window, layer_codes_window
 from game.engine.palette import HEAT_LEVELS
 from game.engine.pyramid import ObstaclePyramid
-from game.engine.raster import HEAT_BASE
+from game.engine.raster import HEAT_CODE_BASE
 from game.engine.scene import Scene
 from planners.maps.grid import Cell, Grid
 
@@ -101,7 +101,7 @@ class MapRenderer:
             arrays.robot_trail, arrays.target_trail, self._pooled(scene.grid, window[4]),
         )
         tint_free(codes, arrays.learned_cells, arrays.learned_levels, window, Layer.FREE,
-                  HEAT_BASE)
+                  HEAT_CODE_BASE)
         return codes
 
     def draw(self, target: pygame.Surface, view: Viewport, scene: WindowScene) -> None:

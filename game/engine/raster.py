@@ -25,7 +25,9 @@ MAX_CELL_PIXELS = 16
 CROSS_PIXELS = 8  # from this many pixels per cell EXPANDED cells get an x
 GIF_FRAMES = 200  # at most; long episodes skip moves between frames
 GIF_FRAME_MS = 80
-HEAT_BASE = len(Layer)  # codes from here up are free cells tinted by learned h
+#: The first layer code of a free cell tinted by learned h (the layers' codes come first);
+#: the terminal's paint table has its own layout (tui.render.HEAT_PAINT_BASE).
+HEAT_CODE_BASE = len(Layer)
 
 
 def colour_table(theme: Theme) -> np.ndarray:
@@ -33,7 +35,7 @@ def colour_table(theme: Theme) -> np.ndarray:
     table = np.zeros((256, 3), dtype=np.uint8)
     for layer, rgb in theme.layers.items():
         table[layer] = rgb
-    table[HEAT_BASE:HEAT_BASE + HEAT_LEVELS] = theme.heat(HEAT_LEVELS)
+    table[HEAT_CODE_BASE:HEAT_CODE_BASE + HEAT_LEVELS] = theme.heat(HEAT_LEVELS)
     return table
 
 
@@ -64,7 +66,7 @@ def scene_image(scene: Scene, theme: Theme, side: int = SIDE) -> np.ndarray:
                                scene.robot_trail, scene.target_trail)
     if scene.overlay is not None:
         cells, levels = heat_levels(scene.overlay.learned, HEAT_LEVELS)
-        tint_free(codes, cells, levels, window, Layer.FREE, HEAT_BASE)
+        tint_free(codes, cells, levels, window, Layer.FREE, HEAT_CODE_BASE)
     rgb = colour_table(theme)[np.kron(codes, np.ones((pixels, pixels), dtype=np.uint8))]
     if pixels >= CROSS_PIXELS:
         crosses = np.kron(codes == Layer.EXPANDED, _cross_tile(pixels))

@@ -20,7 +20,7 @@ from tui.app import InterceptApp
 from tui.grid_view import GridView
 from tui.render import (
     HALF_BLOCK,
-    HEAT_BASE,
+    HEAT_PAINT_BASE,
     SHADE_BASE,
     SHADES,
     TerminalScene,
@@ -80,7 +80,7 @@ def test_learned_h_of_rtaa_is_drawn_as_a_heat_map() -> None:
         for _ in range(6):
             await pilot.press("m")
         assert app.playback.overlay.learned
-        heat = {paint_colour("dark", HEAT_BASE + level) for level in range(32)}
+        heat = {paint_colour("dark", HEAT_PAINT_BASE + level) for level in range(32)}
         assert _colours(app.query_one(GridView)) & heat
 
     play(app, script)

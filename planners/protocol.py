@@ -32,13 +32,10 @@ class Search:
         self._events: list[Event] | None = [] if record else None
         self._steps = start(None if self._events is None else self._events.append)
         self.expansions = 0
+        #: The planner's generator has returned (``move`` holds what it returned).
         self.finished = False
         # What the planner returned: a cell if it keeps the protocol; the engine checks it.
         self.move: Cell | None = None
-
-    @property
-    def done(self) -> bool:
-        return self.finished
 
     def step(self, expansions: int | None = 1) -> list[Event]:
         """Run up to ``expansions`` more expansions (None: to the end); return the new events."""

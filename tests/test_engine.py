@@ -171,7 +171,7 @@ class Endless(Planner):
 def test_a_time_limit_stops_a_search_that_never_ends(whole):
     episode = Episode(world(), Endless(), Stationary(), time_limit=0.05)
     pending = episode.begin(record=True)
-    while not pending.done:
+    while not pending.decided:
         pending.step(None if whole else 1000)
     episode.commit()
     assert episode.ending.reason == "too slow: over the 0.05 s limit for one move"
@@ -184,4 +184,4 @@ def test_stepping_runs_exactly_the_expansions_asked_for(time_limit):
     pending = episode.begin()
     pending.step(1000)
     pending.step(300)
-    assert pending.expansions == 1300 and not pending.done
+    assert pending.expansions == 1300 and not pending.decided

@@ -109,7 +109,7 @@ def test_a_waiting_search_hands_control_back_and_stops_at_the_limit() -> None:
     episode = Episode(world(), planner, Stationary(), time_limit=10.0)
     pending = episode.begin(record=True)
     frames = 0
-    while not pending.done:
+    while not pending.decided:
         assert pending.step(5) == []  # returns at once, with nothing done yet
         frames += 1
     assert frames > 5 and "too slow: no answer within 0.5 s" in pending.error
@@ -124,7 +124,7 @@ def test_events_of_a_worker_search_replay_step_by_step() -> None:
         episode = Episode(world(), planner, Stationary())
         pending = episode.begin(record=True)
         events = []
-        while not pending.done:
+        while not pending.decided:
             events += pending.step(1)
         replays.append((events, pending.move))
     assert replays[0] == replays[1] and len(replays[0][0]) > 20

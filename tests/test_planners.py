@@ -59,7 +59,7 @@ def test_stepping_gives_the_same_move_and_events_as_running(name, world):
     events = search.take_events()
     paced = stepped.search(world.robot, world.target, record=True)
     paced_events = []
-    while not paced.done:
+    while not paced.finished:
         paced_events += paced.step(1)
     assert paced.move == move and paced_events == events
     shown = sum(isinstance(e, NodeExpanded) for e in events)

@@ -100,14 +100,14 @@ def _work(pending: PendingMove, chunks: queue.Queue[Chunk], stop: threading.Even
     """The worker: step the search chunk by chunk until it is over or asked to stop."""
     with _COLLECTOR_PAUSE:
         try:
-            while not pending.done and not stop.is_set():
+            while not pending.decided and not stop.is_set():
                 expansions = []
                 for _ in range(CHUNK_EXPANSIONS):
                     events = pending.step(1)
                     if events:  # an expansion may emit nothing: its count goes with the next
                         expansions.append(ExpansionEvents(pending.expansions, pending.seconds,
                                                           events))
-                    if pending.done or stop.is_set():
+                    if pending.decided or stop.is_set():
                         break
                 if expansions and not _put(chunks, expansions, stop):
                     break

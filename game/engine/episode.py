@@ -128,8 +128,9 @@ class PendingMove:
         self.timer = time.thread_time
 
     @property
-    def done(self) -> bool:
-        return self.error is not None or (self.search is not None and self.search.done)
+    def decided(self) -> bool:
+        """The planning call is over: the planner answered (``move``) or failed (``error``)."""
+        return self.error is not None or (self.search is not None and self.search.finished)
 
     @property
     def expansions(self) -> int:
@@ -139,14 +140,14 @@ class PendingMove:
         """Advance the planner's search; a planner exception ends the move with an error.
         ``None`` runs it to the end."""
         if self.time_limit is None:
-            return self._timed_step(expansions) if not self.done else []
+            return self._timed_step(expansions) if not self.decided else []
         events: list[Event] = []
-        while not self.done and (expansions is None or expansions > 0):
+        while not self.decided and (expansions is None or expansions > 0):
             chunk = TIME_CHECK_EVERY if expansions is None else min(expansions, TIME_CHECK_EVERY)
             events += self._timed_step(chunk)
             if expansions is not None:
                 expansions -= chunk
-            if self.seconds > self.time_limit and not self.done:
+            if self.seconds > self.time_limit and not self.decided:
                 self.error = f"too slow: over the {self.time_limit:g} s limit for one move"
         return events
 
@@ -155,7 +156,7 @@ class PendingMove:
         started = self.timer()
         try:
             events = self.search.step(expansions)
-            if self.search.done:
+            if self.search.finished:
                 self.move = answer_cell(self.search.move)
             return events
         except (Exception, SystemExit) as error:  # plug-in code: report, never crash or exit
@@ -314,7 +315,7 @@ class Episode:
         keep = max(0, min(keep, self.moves))
         if keep == self.moves and self._pending is None and self.ending is None:
             return
-        searched = self._pending is not None and self._pending.done
+        searched = self._pending is not None and self._pending.decided
         self._pending = None
         self.ending = None
         if keep == 0 and not self.rounds:  # ended before its first move: start afresh

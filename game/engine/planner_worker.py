@@ -119,7 +119,7 @@ def _plan(planner: Planner, robot: Any, target: Any, record: bool) -> tuple[Any,
         move = search.run()
         return ("move", answer_cell(move), [(search.expansions, [])])
     steps: list[tuple[int, list[events.Event]]] = []
-    while not search.done:
+    while not search.finished:
         before = search.expansions
         found = [event for event in search.step(1) if isinstance(event, EVENT_TYPES)]
         steps.append((search.expansions - before, found))

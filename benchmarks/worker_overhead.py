@@ -18,7 +18,7 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
 from game.engine.episode import Episode  # noqa: E402
-from game.engine.guard import start_planner  # noqa: E402
+from game.engine.guard import planner_factory  # noqa: E402
 from planners.maps.files import read_map  # noqa: E402
 from planners.maps.grid import Grid  # noqa: E402
 from planners.maps.world import World  # noqa: E402
@@ -32,7 +32,7 @@ PLANNERS = ("greedy", "limited-astar", "rtaa", "astar")
 def ms_per_move(world: World, name: str, isolate: bool) -> tuple[float, int]:
     best = float("inf")
     for _ in range(3):
-        planner = start_planner(name, isolate=isolate)
+        planner = planner_factory(isolate=isolate)(name)
         episode = Episode(world, planner, Minimax(), rewindable=False)
         episode.run()
         later = episode.rounds[1:]  # the first move of a fresh worker loads its kernels

@@ -15,7 +15,7 @@ from pathlib import Path
 import pytest
 
 from game.engine.episode import Episode
-from game.engine.guard import Limits, planner_factory, start_planner
+from game.engine.guard import Limits, planner_factory
 from game.engine.process_planner import ProcessPlanner
 from game.engine.session import Session
 from intercept.cli import main
@@ -105,7 +105,7 @@ def world(robot: tuple[int, int] = (0, 0)) -> World:
 
 def test_a_waiting_search_hands_control_back_and_stops_at_the_limit() -> None:
     # How a front end drives it: a few expansions per frame, recording events.
-    planner = start_planner(spec("Sleeps"), limits=Limits(seconds=0.5))
+    planner = planner_factory(Limits(seconds=0.5))(spec("Sleeps"))
     episode = Episode(world(), planner, Stationary(), time_limit=10.0)
     pending = episode.begin(record=True)
     frames = 0
@@ -117,8 +117,8 @@ def test_a_waiting_search_hands_control_back_and_stops_at_the_limit() -> None:
 
 
 def test_events_of_a_worker_search_replay_step_by_step() -> None:
-    in_process = start_planner("limited-astar", {"n": 20})
-    isolated = start_planner("limited-astar", {"n": 20}, isolate=True)
+    in_process = planner_factory()("limited-astar", n=20)
+    isolated = planner_factory(isolate=True)("limited-astar", n=20)
     replays = []
     for planner in (in_process, isolated):
         episode = Episode(world(), planner, Stationary())
@@ -131,7 +131,7 @@ def test_events_of_a_worker_search_replay_step_by_step() -> None:
 
 
 def test_rewinding_an_isolated_planner_replays_it_in_a_new_worker() -> None:
-    planner = start_planner("rtaa", {"n": 5}, isolate=True)
+    planner = planner_factory(isolate=True)("rtaa", n=5)
     episode = Episode(World(Grid.empty(12, 12), (0, 0), (11, 11)), planner, Stationary())
     for _ in range(4):
         episode.play_round()
@@ -152,7 +152,7 @@ def test_the_session_of_both_front_ends_runs_plug_ins_in_a_worker() -> None:
 
 def test_a_planner_that_cannot_be_built_is_a_planner_error() -> None:
     with pytest.raises(PlannerError, match="could not be built: KeyError"):
-        start_planner(spec("BadConstructor"))
+        planner_factory()(spec("BadConstructor"))
 
 
 def test_ctrl_c_during_bench_stops_everything_without_tracebacks(tmp_path: Path) -> None:

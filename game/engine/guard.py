@@ -34,28 +34,20 @@ class Limits:
 UI_LIMITS = Limits(seconds=UI_TIME_LIMIT)
 
 
-def start_planner(spec: str, params: dict[str, Any] | None = None, limits: Limits = Limits(),
-                  isolate: bool | None = None) -> Planner:
-    """The planner ``spec``: in-process if built in, else in a worker (``isolate`` forces it).
-
-    Raises PlannerError (one line) if it cannot be built.
-    """
-    params = dict(params or {})
-    if isolate is None:
-        isolate = not is_builtin(spec)
-    if not isolate:
-        return create_planner(spec, **params)
-    from game.engine.process_planner import ProcessPlanner
-
-    return ProcessPlanner(spec, params, limits.seconds, limits.memory_mb)
-
-
-def planner_factory(limits: Limits = Limits()) -> Callable[..., Planner]:
-    """``make_planner(spec, **params)`` for the engine's session: built-ins in-process, the
-    rest in a worker with these limits."""
+def planner_factory(limits: Limits = Limits(),
+                    isolate: bool | None = None) -> Callable[..., Planner]:
+    """``make_planner(spec, **params)``, what a session, a bench run or a front end builds
+    planners with: built-ins in-process (create_planner), anything else in a worker process
+    with these limits (``isolate`` True puts built-ins there too, False keeps everything
+    in-process). A planner that cannot be built raises PlannerError (one line)."""
 
     def make_planner(spec: str, **params: Any) -> Planner:
-        return start_planner(spec, params, limits)
+        in_worker = not is_builtin(spec) if isolate is None else isolate
+        if not in_worker:
+            return create_planner(spec, **params)
+        from game.engine.process_planner import ProcessPlanner
+
+        return ProcessPlanner(spec, params, limits.seconds, limits.memory_mb)
 
     return make_planner
 

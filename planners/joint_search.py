@@ -15,6 +15,7 @@ from types import ModuleType
 
 import numpy as np
 
+from planners.errors import InterceptError
 from planners.maps.grid import Cell, Grid, is_caught
 
 SEARCHING, OPTIMAL, UNCATCHABLE, GAVE_UP = "searching", "optimal", "uncatchable", "gave up"
@@ -67,6 +68,10 @@ def _kernels() -> ModuleType:
     return oracle_kernel
 
 
+class MapTooLarge(InterceptError):
+    """A map whose cells do not fit the search's 32-bit cell numbers."""
+
+
 class JointSearch:
     """One breadth-first search from a root state; :meth:`advance` continues it.
 
@@ -84,7 +89,7 @@ class JointSearch:
         if model not in MODELS:
             raise ValueError(f"the joint search models {' or '.join(MODELS)}, not {model!r}")
         if (grid.width + 2) * (grid.height + 2) >= 2**31:  # cells are stored as int32
-            raise ValueError(f"map {grid.width}x{grid.height} is too large for a joint search")
+            raise MapTooLarge(f"map {grid.width}x{grid.height} is too large for a joint search")
         self.grid = grid
         self.root = (robot, target)
         self.model = _kernels().MINIMAX if model == "minimax" else _kernels().STATIONARY

@@ -18,7 +18,7 @@ from dataclasses import dataclass, field
 
 from planners.errors import InterceptError
 from planners.events import Emit, PathPlanned, SearchStarted
-from planners.joint_search import GAVE_UP, OPTIMAL, UNCATCHABLE, JointSearch, warm_up
+from planners.joint_search import GAVE_UP, OPTIMAL, UNCATCHABLE, JointSearch, MapTooLarge, warm_up
 from planners.maps.grid import Cell, Grid
 from planners.protocol import Planner, SearchSteps, immediate
 
@@ -100,7 +100,7 @@ def solve_steps(
         raise OracleError(f"target cell {target} is not a free cell of the map")
     try:
         search = JointSearch(grid, robot, target, "minimax", max_states)
-    except ValueError as error:
+    except MapTooLarge as error:
         raise OracleError(str(error)) from None
     warm_up()
     started = time.perf_counter()

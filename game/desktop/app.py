@@ -34,12 +34,12 @@ WINDOW_SIZE = (1280, 800)
 PRESENT_WINDOW_SIZE = (1920, 1080)
 PANEL_WIDTH = 340
 STATUS_HEIGHT = 26
-TEXT_SIZE = 18
+TEXT_SIZE = 12  # pixels per em of the shipped DejaVu Sans
 #: A lesson's panel holds its narration: wider, a share of the window.
 LESSON_PANEL_SHARE = 0.36
 #: Projector mode: text readable from the back of a room on 1920 x 1080, and cells at least
 #: this many pixels wide (zoomed on the robot when the whole map would be smaller).
-PRESENT_TEXT_SIZE = 34
+PRESENT_TEXT_SIZE = 23
 PRESENT_STATUS_HEIGHT = 44
 PRESENT_PANEL_SHARE = 0.42
 PRESENT_MIN_CELL = 14.0
@@ -93,7 +93,6 @@ class App:
         """With a ``lesson`` the window plays it and has no other mode; ``present`` is the
         projector mode (large text and cells, slower runs)."""
         pygame.display.init()  # not pygame.init(): the game has no sound to open
-        pygame.font.init()
         self.screen = screen if screen is not None else pygame.display.set_mode(
             WINDOW_SIZE, pygame.RESIZABLE)
         pygame.display.set_caption("Intercept")

@@ -110,12 +110,15 @@ class Panel:
 
 
 def wrap(text: str, width: int, measure: Callable[[str], int]) -> list[str]:
-    """``text`` broken at spaces into pieces no wider than ``width`` (a longer word stays whole)."""
+    """``text`` broken at spaces into pieces no wider than ``width`` (a longer word stays
+    whole); a leading indent is kept on the first piece."""
+    words = text.lstrip(" ")
+    indent = text[:len(text) - len(words)]
     pieces: list[str] = []
-    current = ""
-    for word in text.split(" "):
-        candidate = f"{current} {word}" if current else word
-        if current and measure(candidate) > width:
+    current = indent
+    for word in words.split(" "):
+        candidate = f"{current} {word}" if current.strip() else current + word
+        if current.strip() and measure(candidate) > width:
             pieces.append(current)
             current = word
         else:

@@ -45,6 +45,9 @@ class WorldEditor:
     recent: list[Path] = field(default_factory=list)
 
     def __post_init__(self) -> None:
+        #: The file the world was last loaded from or saved to (a map or a scenario): what an
+        #: editor's title names. A scenario with its map inline has no ``map_path``.
+        self.file: Path | None = self.map_path
         world = self.initial
         self.blocked = world.grid.blocked.copy()
         self.corner_cutting = world.grid.corner_cutting
@@ -125,10 +128,23 @@ class WorldEditor:
         self.dirty = True
         return len(changed)
 
+    def refusal(self, who: str, cell: Cell) -> str | None:
+        """Why the robot or the target (``who``) cannot be put on ``cell``, in one line a front
+        end shows as it is; None when it can."""
+        current, other = (self.robot, "target") if who == "robot" else (self.target, "robot")
+        if not self.in_bounds(cell):
+            return f"{cell} is outside the map: the {who} stays at {current}"
+        if self.blocked[cell]:
+            return (f"the {who} cannot stand on an obstacle: {cell} is a wall "
+                    f"(it stays at {current})")
+        if cell == (self.target if who == "robot" else self.robot):
+            return f"{cell} is the {other}'s cell: the {who} stays at {current}"
+        return None
+
     def place(self, who: str, cell: Cell) -> bool:
-        """Move the robot or the target to a free cell other than the other one's."""
-        other = self.target if who == "robot" else self.robot
-        if not self.in_bounds(cell) or self.blocked[cell] or cell == other:
+        """Move the robot or the target to a free cell other than the other one's (False, and
+        nothing changed, where :meth:`refusal` says why not)."""
+        if self.refusal(who, cell) is not None:
             return False
         self._remember()
         if who == "robot":
@@ -190,6 +206,7 @@ class WorldEditor:
         else:
             write_map(self.blocked, path)
         self.dirty = False
+        self.file = path
         self._note_recent(path)
 
     def load(self, path: str | Path, allow_code: bool = False) -> Scenario | None:
@@ -216,6 +233,7 @@ class WorldEditor:
         self.corner_cutting = world.grid.corner_cutting
         self.robot, self.target = world.robot, world.target
         self.dirty = False
+        self.file = path
         self._note_recent(path)
         return scenario
 

@@ -60,6 +60,24 @@ def test_robot_and_target_are_dragged_to_free_cells(make_app):
     assert not editor.blocked.any()  # moving the robot paints nothing
 
 
+def test_a_start_dropped_on_a_wall_stays_and_the_window_says_why(make_app):
+    app, editor = _edit(make_app)
+    editor.clear()
+    editor.paint([(30, 5)])
+    target = editor.target
+    app.handle(mouse(pygame.MOUSEBUTTONDOWN, app.view.cell_centre(target)))
+    app.handle(mouse(pygame.MOUSEMOTION, app.view.cell_centre((30, 5))))
+    app.handle(mouse(pygame.MOUSEBUTTONUP, app.view.cell_centre((30, 5))))
+    assert editor.target == target
+    assert app.toast is not None and app.toast[1]  # shown as an error
+    assert app.toast[0] == (f"the target cannot stand on an obstacle: (30, 5) is a wall "
+                            f"(it stays at {target})")
+    app.handle(mouse(pygame.MOUSEBUTTONDOWN, app.view.cell_centre(editor.robot)))
+    app.handle(mouse(pygame.MOUSEMOTION, app.view.cell_centre(target)))
+    app.handle(mouse(pygame.MOUSEBUTTONUP, app.view.cell_centre(target)))
+    assert app.toast[0] == f"{target} is the target's cell: the robot stays at {editor.robot}"
+
+
 def test_generators_and_density(make_app):
     app, editor = _edit(make_app)
     for _ in range(4):
@@ -93,12 +111,18 @@ def test_save_and_load_a_scenario_and_pick_it_from_recent_files(make_app, tmp_pa
     type_text(app, str(path))
     app.handle(key(pygame.K_RETURN))
     assert path.exists() and not editor.dirty
+    assert app.mode.panel()[0] == ("Editing mine.toml", "title")  # not "built-in" any more
     saved = editor.blocked.copy()
     editor.clear()
     app.handle(key(pygame.K_o, CTRL))
     app.handle(key(pygame.K_DOWN))  # the first recent file
     app.handle(key(pygame.K_RETURN))
     assert np.array_equal(editor.blocked, saved)
+    assert app.mode.panel()[0] == ("Editing mine.toml", "title")
+    map_file = tmp_path / "other.txt"
+    app.session.save(str(map_file))
+    editor.clear()
+    assert app.mode.panel()[0] == ("Editing other.txt (unsaved)", "title")
 
 
 def test_a_malformed_map_keeps_the_world_and_shows_the_error(make_app, tmp_path):

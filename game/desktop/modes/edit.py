@@ -98,14 +98,21 @@ class EditMode(Mode):
                 self.last_cell = cell
             return True
         if event.type == pygame.MOUSEBUTTONUP and self.drag is not None:
-            if self.drag in ("robot", "target"):
-                if self.last_cell is not None and self.editor.place(self.drag, self.last_cell):
-                    self.edited()
+            if self.drag in ("robot", "target") and self.last_cell is not None:
+                self._drop(self.drag, self.last_cell)
             else:
                 self.editor.end_stroke()
             self.drag = None
             return True
         return False
+
+    def _drop(self, who: str, cell: Cell) -> None:
+        """Put a dragged start down, or say why it stays where it was."""
+        refusal = self.editor.refusal(who, cell)
+        if refusal is not None:
+            self.ui.notify(refusal, error=True)
+        elif self.editor.place(who, cell):
+            self.edited()
 
     def _paint(self, a: Cell, b: Cell) -> None:
         size = BRUSHES[self.brush]
@@ -214,7 +221,8 @@ class EditMode(Mode):
         editor = self.editor
         width, height = editor.shape
         return [
-            ("Editing " + self.session.map_name + (" (unsaved)" if editor.dirty else ""), "title"),
+            ("Editing " + (editor.file.name if editor.file is not None else "built-in")
+             + (" (unsaved)" if editor.dirty else ""), "title"),
             (f"Size {width} x {height}, {self.obstacles()} obstacles", "text"),
             (f"Robot {editor.robot}   Target {editor.target}", "text"),
             (f"Brush {BRUSHES[self.brush]}   Random density {self.density:.2f}", "text"),

@@ -25,6 +25,7 @@ from planners.maps.grid import Cell, Grid
 CROSS_ZOOM = 8.0  # from this many pixels per cell EXPANDED cells get the paper's x
 GRID_ZOOM = 14.0  # and from this many, thin grid lines
 MARKER_ZOOM = 6.0  # below this the robot and target get a marker bigger than their cell
+MARKER_RADIUS = 6  # pixels: a disc a class sees on map7's whole view (a cell is 0.15 px)
 
 
 @dataclass
@@ -135,10 +136,13 @@ class MapRenderer:
     @staticmethod
     def _marker(target: pygame.Surface, view: Viewport, cell: Cell,
                 colour: palette.Colour) -> None:
-        """A dot when cells are too small to see, else a ring that stops short of the
+        """A disc of at least ``MARKER_RADIUS`` pixels, outlined in the cursor's contrasting
+        colour, when cells are too small to see; else a ring that stops short of the
         neighbours' centres."""
         if view.zoom < MARKER_ZOOM:
-            pygame.draw.circle(target, colour, view.cell_centre(cell), 4)
+            centre = view.cell_centre(cell)
+            pygame.draw.circle(target, palette.THEME.marks["cursor"], centre, MARKER_RADIUS + 1)
+            pygame.draw.circle(target, colour, centre, MARKER_RADIUS)
         else:
             pygame.draw.circle(target, colour, view.cell_centre(cell), round(view.zoom * 0.9), 2)
 

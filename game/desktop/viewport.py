@@ -13,6 +13,9 @@ from game.engine.layers import Window
 from planners.maps.grid import Cell
 
 MAX_ZOOM = 64.0  # pixels per cell
+#: Pixels left round the whole map when it is fitted, so the robot's and the target's markers
+#: (drawn larger than a cell when cells are small) stay whole at the map's edge.
+FIT_MARGIN = 10
 
 
 @dataclass(frozen=True)
@@ -50,7 +53,9 @@ class Viewport:
 
     def fit_zoom(self) -> float:
         width, height = self.map_size
-        return min(self.screen.width / width, self.screen.height / height)
+        margin = 2 * FIT_MARGIN if min(self.screen.width, self.screen.height) > 4 * FIT_MARGIN \
+            else 0
+        return min((self.screen.width - margin) / width, (self.screen.height - margin) / height)
 
     def fit(self) -> None:
         """Show the whole map."""

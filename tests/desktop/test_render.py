@@ -38,7 +38,7 @@ def _at(surface: pygame.Surface, view: Viewport, cell) -> tuple[int, int, int]:
 
 
 def test_every_layer_has_its_colour_at_the_cell_centre():
-    surface, view = _draw(_scene(), Rect(0, 0, 60, 60))  # 6 px per cell: no marks, no crosses
+    surface, view = _draw(_scene(), Rect(0, 0, 80, 80))  # 6 px per cell: no marks, no crosses
     expected = {
         (5, 2): Layer.OBSTACLE, (7, 7): Layer.FREE, (0, 0): Layer.ROBOT, (9, 9): Layer.TARGET,
         (2, 1): Layer.EXPANDED, (1, 5): Layer.OPEN, (1, 8): Layer.OUTER, (3, 3): Layer.FRONTIER,
@@ -49,9 +49,10 @@ def test_every_layer_has_its_colour_at_the_cell_centre():
 
 
 def test_y_is_drawn_upwards():
-    surface, view = _draw(_scene(), Rect(0, 0, 60, 60))
-    assert tuple(surface.get_at((3, 57)))[:3] == COLOURS[Layer.ROBOT]  # (0, 0) bottom left
-    assert tuple(surface.get_at((57, 3)))[:3] == COLOURS[Layer.TARGET]  # (9, 9) top right
+    surface, view = _draw(_scene(), Rect(0, 0, 80, 80))
+    # The map fills 10..70 inside the fit margin: (0, 0) is bottom left, (9, 9) top right.
+    assert tuple(surface.get_at((11, 68)))[:3] == COLOURS[Layer.ROBOT]
+    assert tuple(surface.get_at((68, 11)))[:3] == COLOURS[Layer.TARGET]
 
 
 def test_expanded_cells_get_a_cross_when_zoomed_in():
@@ -66,7 +67,7 @@ def test_learned_values_tint_free_cells_only():
     scene = _scene()
     assert scene.overlay is not None
     scene.overlay.learned = {(7, 7): 1.0, (8, 7): 9.0, (5, 2): 5.0}
-    surface, view = _draw(scene, Rect(0, 0, 60, 60))
+    surface, view = _draw(scene, Rect(0, 0, 80, 80))
     heat = palette.THEME.heat(HEAT_LEVELS)
     assert _at(surface, view, (7, 7)) == tuple(heat[0])
     assert _at(surface, view, (8, 7)) == tuple(heat[-1])
@@ -79,6 +80,22 @@ def test_a_zoomed_out_big_map_still_shows_robot_and_target():
     surface, view = _draw(scene, Rect(0, 0, 400, 400))  # 0.2 px per cell
     assert _at(surface, view, (10, 10)) == COLOURS[Layer.ROBOT]
     assert _at(surface, view, (1990, 1990)) == COLOURS[Layer.TARGET]
+
+
+def _pixels_of(surface: pygame.Surface, colour) -> int:
+    rgb = pygame.surfarray.array3d(surface)
+    return int((rgb == colour).all(axis=2).sum())
+
+
+def test_on_a_map7_sized_whole_view_robot_and_target_are_whole_discs():
+    """At 0.15 px per cell, starts in the map's corners: each marker is a disc of a radius of
+    at least 6 px, none of it clipped by the map's edge."""
+    grid = Grid.empty(5000, 5000)
+    scene = WindowScene(grid, robot=(0, 0), target=(4999, 4999))
+    surface, view = _draw(scene, Rect(0, 0, 770, 770))
+    assert view.zoom < 0.16
+    for layer in (Layer.ROBOT, Layer.TARGET):
+        assert _pixels_of(surface, COLOURS[layer]) >= 100  # pi * 6 ** 2 = 113
 
 
 def test_zoomed_out_thin_walls_stay_visible_once_the_grid_settles():
@@ -98,7 +115,7 @@ def test_the_interceptors_prediction_and_interception_cell_are_drawn():
     scene = _scene()
     scene.overlay.predicted = ((9, 9), (8, 9), (7, 9))
     scene.overlay.interception = (6, 9)
-    surface, view = _draw(scene, Rect(0, 0, 60, 60))
+    surface, view = _draw(scene, Rect(0, 0, 80, 80))
     assert _at(surface, view, (8, 9)) == COLOURS[Layer.PREDICTED]
     assert _at(surface, view, (6, 9)) == COLOURS[Layer.INTERCEPTION]
     assert _at(surface, view, (9, 9)) == COLOURS[Layer.TARGET]  # the target stays on top

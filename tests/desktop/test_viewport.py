@@ -1,15 +1,16 @@
 """The viewport's arithmetic: y up, zoom about the mouse, windows a screenful at most."""
 
-from game.desktop.viewport import MAX_ZOOM, Rect, Viewport
+from game.desktop.viewport import FIT_MARGIN, MAX_ZOOM, Rect, Viewport
 
 
 def test_fit_shows_the_whole_map_with_y_up():
-    view = Viewport((10, 5), Rect(0, 0, 100, 100))
+    view = Viewport((10, 5), Rect(0, 0, 120, 120))  # 100 x 100 inside a margin of 10
     assert view.zoom == 10
-    assert view.cell_at(5, 20) is None  # above the map (it is 50 px tall, centred)
-    assert view.cell_at(1, 26) == (0, 4)  # top row on screen is the largest y
-    assert view.cell_at(1, 74) == (0, 0)
-    assert view.cell_centre((0, 0)) == (5, 70)
+    assert view.cell_at(15, 30) is None  # above the map (it is 50 px tall, centred)
+    assert view.cell_at(11, 36) == (0, 4)  # top row on screen is the largest y
+    assert view.cell_at(11, 84) == (0, 0)
+    assert view.cell_at(5, 84) is None  # the margin left of the map
+    assert view.cell_centre((0, 0)) == (15, 80)
 
 
 def test_zoom_at_keeps_the_point_under_the_mouse():
@@ -35,7 +36,7 @@ def test_window_samples_a_big_map_at_one_or_two_samples_per_pixel():
     assert (x0, y0, x1, y1) == (0, 0, 5000, 5000)
     assert step == 4  # 6.25 cells per pixel: the power of two just below
     rect = view.window_rect(view.window())
-    assert abs(rect.height - 800) <= 2
+    assert abs(rect.height - (800 - 2 * FIT_MARGIN)) <= 2
 
 
 def test_window_zoomed_in_covers_the_visible_cells_only():

@@ -174,7 +174,8 @@ def test_a_time_limit_stops_a_search_that_never_ends(whole):
     while not pending.done:
         pending.step(None if whole else 1000)
     episode.commit()
-    assert episode.ending.reason == "too slow: over the 0.05 s limit for one move"
+    assert episode.ending.reason == ("too slow: over the 0.05 s limit for one move "
+                                     "(--time-limit SECONDS raises the limit)")
     assert episode.moves == 0
 
 

@@ -26,7 +26,9 @@ from planners.targets import TargetPolicy
 
 CHECKPOINT_EVERY = 50
 TIME_CHECK_EVERY = 256  # expansions between two looks at the clock, with a time limit
-UI_TIME_LIMIT = 10.0  # seconds one planning call may take in the front ends
+UI_TIME_LIMIT = 10.0  # seconds one planning call of a plug-in may take in the front ends
+#: What every "too slow" ending adds, so the user knows the limit is theirs to change.
+RAISE_LIMIT = "--time-limit SECONDS raises the limit"
 
 
 class LogicalClock:
@@ -143,7 +145,8 @@ class PendingMove:
             if expansions is not None:
                 expansions -= chunk
             if self.seconds > self.time_limit and not self.done:
-                self.error = f"too slow: over the {self.time_limit:g} s limit for one move"
+                self.error = (f"too slow: over the {self.time_limit:g} s limit for one move "
+                              f"({RAISE_LIMIT})")
         return events
 
     def _timed_step(self, expansions: int | None) -> list[Event]:
@@ -241,7 +244,8 @@ class Episode:
             self.ending = Ending(False, f"illegal robot move {self.robot} -> {move}")
             return None
         if self.time_limit is not None and pending.seconds > self.time_limit:
-            took = f"{pending.seconds:.2f} s for one move (limit {self.time_limit:g} s)"
+            took = (f"{pending.seconds:.2f} s for one move (limit {self.time_limit:g} s; "
+                    f"{RAISE_LIMIT})")
             self.ending = Ending(False, f"too slow: {took}")
             return None
         return self._apply(move, pending.seconds, pending.expansions)

@@ -50,6 +50,15 @@ def start_planner(spec: str, params: dict[str, Any] | None = None, limits: Limit
     return ProcessPlanner(spec, params, limits.seconds, limits.memory_mb)
 
 
+def move_time_limit(planner: Planner, seconds: float | None) -> float | None:
+    """The time limit of one move in a front end: a plug-in (students' code, in a worker)
+    gets ``seconds``; a built-in planner the user chose runs to the end of its search, its
+    progress shown, stopped by Esc (A* on map7 takes longer than any sensible limit)."""
+    from game.engine.process_planner import ProcessPlanner
+
+    return seconds if isinstance(planner, ProcessPlanner) else None
+
+
 def planner_factory(limits: Limits = Limits()) -> Callable[..., Planner]:
     """``make_planner(spec, **params)`` for the engine's session: built-ins in-process, the
     rest in a worker with these limits."""

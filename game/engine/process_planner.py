@@ -27,6 +27,7 @@ from multiprocessing.process import BaseProcess
 from typing import Any
 
 from game.engine import planner_worker
+from game.engine.episode import RAISE_LIMIT
 from game.engine.faults import PlannerFault
 from planners.code_spec import code_file
 from planners.events import Emit
@@ -196,7 +197,8 @@ class Worker:
 
     def too_slow(self, seconds: float | None) -> PlannerFault:
         self.stop()
-        return PlannerFault(f"too slow: no answer within {seconds:g} s (planner stopped)")
+        return PlannerFault(f"too slow: no answer within {seconds:g} s (planner stopped; "
+                            f"{RAISE_LIMIT})")
 
     def ended(self) -> PlannerFault:
         self.process.join(timeout=1.0)

@@ -18,7 +18,7 @@ from typing import Any
 
 from game.engine.editor import WorldEditor
 from game.engine.episode import UI_TIME_LIMIT, Episode, make_clock
-from game.engine.guard import Limits, planner_factory, planner_info
+from game.engine.guard import Limits, move_time_limit, planner_factory, planner_info
 from game.engine.scores import ScoreBook, map_key
 from planners.errors import InterceptError
 from planners.maps.files import MAX_BYTES, read_limited
@@ -267,5 +267,6 @@ class Session:
             scenario = replace(scenario, max_moves=max_moves)
         if start is not None:
             scenario = replace(scenario, world=scenario.world.moved(*start))
-        return build_episode(scenario, planner=planner or self.planner(),
-                             policy=policy or self.policy(), time_limit=self.time_limit)
+        planner = planner or self.planner()
+        return build_episode(scenario, planner=planner, policy=policy or self.policy(),
+                             time_limit=move_time_limit(planner, self.time_limit))

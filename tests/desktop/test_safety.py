@@ -52,6 +52,7 @@ def test_a_faulty_plug_in_ends_its_episode_and_the_window_keeps_drawing(make_app
         app.run(frames=1)
         frames += 1
     assert "too slow: no answer within 0.5 s" in app.mode.episode.ending.reason
+    assert "--time-limit SECONDS raises the limit" in app.mode.episode.ending.reason
     assert frames > 3  # frames went on while the planner did not answer
 
 

@@ -118,10 +118,13 @@ def test_an_illegal_move_ends_the_episode(make_app):
     assert "illegal robot move" in watch.episode.ending.reason
 
 
-def test_a_slow_planner_hits_the_time_limit(make_app):
+def test_a_built_in_planner_is_not_stopped_by_the_front_ends_time_limit(make_app):
+    """The limit protects against plug-ins; a built-in the user chose finishes its move
+    (the progress line and Esc are there for a long one)."""
     app, watch = _watch(make_app, time_limit=0.0)
+    assert watch.episode.time_limit is None
     app.handle(key(pygame.K_n))
-    assert "limit" in watch.episode.ending.reason
+    assert watch.episode.ending is None and watch.episode.moves == 1
 
 
 def test_the_panel_says_when_open_became_full(make_app):

@@ -122,6 +122,7 @@ class App:
         self.mouse = (0, 0)
         self.panning = False
         self._screenshot_to: str | None = None
+        self.gif: export.GifExport | None = None  # being written in the background
         for notice in session.world().notices:
             self.notify(notice)
 
@@ -186,6 +187,8 @@ class App:
     def frame(self, elapsed_ms: float) -> None:
         """Advance and draw one frame."""
         self.now += elapsed_ms
+        if self.gif is not None and self.gif.done:
+            self._gif_written(self.gif)
         if not (self.showing_help or self.confirming_quit or self.prompting):
             self.mode.update(elapsed_ms)
         self.draw()
@@ -271,17 +274,26 @@ class App:
         if not isinstance(mode, EpisodeMode):
             self.notify("GIFs record an episode: switch to Watch, Evade or Race first")
             return
+        if self.gif is not None:
+            self.notify(f"wait: {self.gif.progress()}")
+            return
         label = "with its searches " if searches else ""
         self.prompt(f"Save GIF of this episode {label}as", "intercept-episode.gif",
                     lambda path: self._save_gif(mode, path.strip(), searches))
 
     def _save_gif(self, mode: EpisodeMode, path: str, searches: bool) -> None:
+        """Start writing the GIF in the background; the status bar shows how far it got."""
         try:
-            frames = export.save_gif(mode.episode, path, searches=searches)
-        except (OSError, ValueError) as error:
+            self.gif = export.GifExport(mode.episode, path, palette.THEME, searches)
+        except (RuntimeError, ValueError) as error:  # a planner that cannot be copied
             self.notify(f"cannot save {path}: {error}", error=True)
-            return
-        self.notify(f"saved {path} ({frames} frames)")
+
+    def _gif_written(self, gif: export.GifExport) -> None:
+        self.gif = None
+        if gif.error is not None:
+            self.notify(f"cannot save {gif.path}: {gif.error}", error=True)
+        elif gif.frames is not None:
+            self.notify(f"saved {gif.path} ({gif.frames} frames)")
 
     def action_quit(self) -> None:
         """Quit, but ask first when edits are unsaved."""
@@ -334,6 +346,8 @@ class App:
                         lines)
         toast = self.toast if self.toast and self.toast[2] > self.now else None
         message, error = (toast[0], toast[1]) if toast else (self.mode.hint, False)
+        if self.gif is not None and not error:
+            message = self.gif.progress()
         right = f"{self.mode.name}  zoom {self.view.zoom:.2f}px  H help"
         draw_status(self.screen, self.status_rect, self.text, message, error, right)
         if self._screenshot_to is not None:

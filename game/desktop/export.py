@@ -1,53 +1,74 @@
-"""Exports: a PNG of the window, and a GIF of an episode replayed from its recorded rounds
-(so it works the same for a planner's, a player's or a race's episode). With ``searches`` each
-frame also shows the search that decided its move: a copy of the planner from before the first
-move runs the episode's searches again, recording only those of the frames.
+"""Exports: a PNG of the window, and a GIF of an episode written in the background.
+
+The GIF is the engine's picture of each move (:mod:`game.engine.raster`, the same as the
+terminal app's) from a :class:`~game.engine.replay.Replay` taken when the user asks, so the
+episode may play on meanwhile; with ``searches`` each frame shows the search that decided its
+move (a copy of the planner runs the episode's searches again). It is written by a
+:class:`~game.engine.background.BackgroundCall`, so the window keeps drawing and answering keys
+and shows how far the writing has got.
 """
 
 from __future__ import annotations
 
-import math
-from collections.abc import Iterator
 from pathlib import Path
+from threading import Event
 
-import imageio.v3 as iio
-import numpy as np
 import pygame
 
-from game.desktop.render import MapRenderer, WindowScene
-from game.desktop.viewport import Rect, Viewport
+from game.engine.background import BackgroundCall
 from game.engine.episode import Episode
+from game.engine.palette import Theme
+from game.engine.raster import GIF_FRAMES, save_gif, scene_image
 from game.engine.replay import Replay, replay_scenes
-
-GIF_SIDE = 640  # pixels of the longer side, at most
-GIF_MAX_ZOOM = 16.0
-GIF_FRAMES = 200  # at most; long episodes skip moves between frames
-GIF_FRAME_MS = 80
 
 
 def save_png(surface: pygame.Surface, path: str | Path) -> None:
     pygame.image.save(surface, str(path))
 
 
-def episode_frames(episode: Episode, max_frames: int = GIF_FRAMES,
-                   searches: bool = False) -> Iterator[np.ndarray]:
-    """RGB frames (height, width, 3) of the episode's moves, first and last always included;
-    with ``searches``, each over the search that decided its move."""
-    grid = episode.world.grid
-    zoom = min(GIF_SIDE / grid.width, GIF_SIDE / grid.height, GIF_MAX_ZOOM)
-    size = (math.ceil(grid.width * zoom), math.ceil(grid.height * zoom))
-    view = Viewport(grid.shape, Rect(0, 0, *size))
-    canvas = pygame.Surface(size)
-    renderer = MapRenderer()
-    for number, scene in replay_scenes(Replay.of(episode, searches), max_frames):
-        renderer.draw(canvas, view, WindowScene(
-            scene.grid, scene.robot, scene.target, scene.overlay, scene.robot_trail,
-            scene.target_trail, version=number))
-        yield pygame.surfarray.array3d(canvas).transpose(1, 0, 2)
+class GifExport:
+    """One GIF being written: its progress for the status bar, then its frame count or the
+    error that stopped it. Taking the replay may raise (a planner that cannot be copied);
+    writing errors (OSError, a planner failing when its searches run again) end up in
+    :attr:`error`."""
 
+    def __init__(self, episode: Episode, path: str | Path, theme: Theme,
+                 searches: bool = False) -> None:
+        self.path = Path(path)
+        self.replay = Replay.of(episode, searches)
+        self.theme = theme
+        self.moves = len(self.replay.rounds)
+        self.reached = 0  # the move whose picture was made last
+        self._call = BackgroundCall(self._write)
 
-def save_gif(episode: Episode, path: str | Path, searches: bool = False) -> int:
-    """Write the GIF (with each move's search if ``searches``); returns the number of frames."""
-    frames = list(episode_frames(episode, searches=searches))
-    iio.imwrite(Path(path), frames, extension=".gif", duration=GIF_FRAME_MS, loop=0)
-    return len(frames)
+    def _write(self, stop: Event) -> int | None:
+        images = []
+        for number, scene in replay_scenes(self.replay, GIF_FRAMES):
+            if stop.is_set():
+                return None
+            images.append(scene_image(scene, self.theme))
+            self.reached = number
+        save_gif(images, self.path)
+        return len(images)
+
+    @property
+    def done(self) -> bool:
+        return self._call.done
+
+    @property
+    def frames(self) -> int | None:
+        return self._call.result
+
+    @property
+    def error(self) -> Exception | None:
+        return self._call.error
+
+    def wait(self) -> None:
+        """Until it is written (tests; the window polls :attr:`done`)."""
+        self._call.wait()
+
+    def stop(self) -> None:
+        self._call.stop()
+
+    def progress(self) -> str:
+        return f"writing {self.path.name}: move {self.reached} of {self.moves}"

@@ -1,6 +1,7 @@
 """The window as a whole: the main loop, quitting, help, exports, and the play command."""
 
 import argparse
+import threading
 
 import imageio.v3 as iio
 import numpy as np
@@ -100,7 +101,60 @@ def test_screenshot_and_gif_exports(make_app, tmp_path):
     app.handle(key(pygame.K_F6))
     app.prompting.text = str(gif)
     app.handle(key(pygame.K_RETURN))
+    _written(app)
     assert iio.imread(gif, index=None).shape[0] == 4  # the start and three moves
+    assert app.toast[0] == f"saved {gif} (4 frames)"
+
+
+def _written(app) -> None:
+    """Wait for the GIF being written in the background; the next frame reports it."""
+    assert app.gif is not None
+    app.gif.wait()
+    app.frame(16)
+    assert app.gif is None
+
+
+def test_a_gif_is_written_in_the_background_while_the_window_plays_on(make_app, tmp_path,
+                                                                      monkeypatch):
+    from game.desktop import export
+
+    gate, writing = threading.Event(), threading.Event()
+    real_save = export.save_gif
+
+    def held_save(images, path):  # a slow disk: the writer waits until the test lets it go
+        writing.set()
+        gate.wait(10)
+        real_save(images, path)
+
+    monkeypatch.setattr(export, "save_gif", held_save)
+    app = make_app(mode=1)
+    for _ in range(3):
+        app.handle(key(pygame.K_n))
+    gif = tmp_path / "run.gif"
+    app.handle(key(pygame.K_F6))
+    app.prompting.text = str(gif)
+    app.handle(key(pygame.K_RETURN))  # returns at once: the writing goes on meanwhile
+    assert writing.wait(10) and not gif.exists()
+    app.handle(key(pygame.K_n))  # the window answers keys and draws frames meanwhile
+    app.run(frames=3)
+    assert app.mode.episode.moves == 4
+    assert app.gif is not None and app.gif.progress() == "writing run.gif: move 3 of 3"
+    app.handle(key(pygame.K_F6))  # one GIF at a time
+    assert app.prompting is None and app.toast[0] == "wait: writing run.gif: move 3 of 3"
+    gate.set()
+    _written(app)
+    assert iio.imread(gif, index=None).shape[0] == 4  # the episode as it was when asked
+    assert app.toast[0] == f"saved {gif} (4 frames)"
+
+
+def test_a_gif_that_cannot_be_written_says_why(make_app, tmp_path):
+    app = make_app(mode=1)
+    app.handle(key(pygame.K_n))
+    app.handle(key(pygame.K_F6))
+    app.prompting.text = str(tmp_path / "no-such-folder" / "run.gif")
+    app.handle(key(pygame.K_RETURN))
+    _written(app)
+    assert app.toast[1] and app.toast[0].startswith(f"cannot save {tmp_path / 'no-such-folder'}")
 
 
 def _play_args(*argv: str) -> argparse.Namespace:
@@ -192,6 +246,7 @@ def test_shift_f6_gifs_show_each_moves_search(make_app, tmp_path):
         app.handle(key(pygame.K_F6, mod))
         app.prompting.text = str(tmp_path / name)
         app.handle(key(pygame.K_RETURN))
+        _written(app)
     trails = iio.imread(tmp_path / "trails.gif", index=None)
     searches = iio.imread(tmp_path / "searches.gif", index=None)
     assert len(trails) == len(searches) == 3

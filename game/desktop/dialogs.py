@@ -2,17 +2,19 @@
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 
 import pygame
 
 from game.desktop import palette
+from game.desktop.panel import wrap
 from game.desktop.prompt import Prompt
 from game.desktop.text import TextPainter
 
 HelpSection = tuple[str, Sequence[tuple[str, str]]]
 KEY_COLUMN = 150
 SECTION_WIDTH = 420
+PROMPT_PADDING = 10
 
 
 def _shade(surface: pygame.Surface) -> None:
@@ -54,15 +56,47 @@ def draw_confirm(surface: pygame.Surface, painter: TextPainter, question: str) -
 
 def draw_prompt(surface: pygame.Surface, painter: TextPainter, prompt: Prompt,
                 bottom: int, width: int) -> None:
-    """The input line just above ``bottom``, suggestions stacked over it."""
+    """The prompt in a box over the map, just above ``bottom`` and no wider than ``width``:
+    suggestions (each cut to one line), then the label and the text being typed, wrapped, so
+    nothing runs over the panel or past the window's edge."""
     step = painter.line_height
-    rows = len(prompt.choices) + 1
-    box = pygame.Rect(0, bottom - rows * step - 12, width, rows * step + 12)
-    surface.fill(palette.PANEL, box)
-    y = box.top + 6
+    inner = width - 2 * PROMPT_PADDING
+    rows: list[tuple[str, palette.Colour]] = []
     for index, choice in enumerate(prompt.choices):
-        colour = palette.ACCENT if index == prompt.choice else palette.DIM_TEXT
-        painter.draw(surface, ("> " if index == prompt.choice else "  ") + choice, colour, 10, y)
+        chosen = index == prompt.choice
+        rows.append((_cut(("> " if chosen else "  ") + choice, inner, painter.width),
+                     palette.ACCENT if chosen else palette.DIM_TEXT))
+    rows += [(piece, palette.ACCENT) for piece in fit(prompt.label + ":", inner, painter.width)]
+    rows += [(piece, palette.TEXT) for piece in fit(prompt.text + "_", inner, painter.width)]
+    rows = rows[-max(1, (bottom - 12) // step):]  # a window too short keeps the input line
+    box = pygame.Rect(0, bottom - len(rows) * step - 12, width, len(rows) * step + 12)
+    surface.fill(palette.PANEL, box)
+    pygame.draw.rect(surface, palette.DIM_TEXT, box, 1)
+    y = box.top + 6
+    for text, colour in rows:
+        painter.draw(surface, text, colour, PROMPT_PADDING, y)
         y += step
-    text = f"{prompt.label}: {prompt.text}_"
-    painter.draw(surface, text, palette.TEXT, 10, y)
+
+
+def fit(text: str, width: int, measure: Callable[[str], int]) -> list[str]:
+    """``text`` in lines no wider than ``width``: broken at spaces, and a word too long for a
+    line (a path) broken where the line ends."""
+    lines: list[str] = []
+    for piece in wrap(text, width, measure):
+        while measure(piece) > width and len(piece) > 1:
+            cut = len(piece) - 1
+            while cut > 1 and measure(piece[:cut]) > width:
+                cut -= 1
+            lines.append(piece[:cut])
+            piece = piece[cut:]
+        lines.append(piece)
+    return lines
+
+
+def _cut(text: str, width: int, measure: Callable[[str], int]) -> str:
+    """``text`` on one line: as much as fits, then an ellipsis."""
+    if measure(text) <= width:
+        return text
+    while text and measure(text + "…") > width:
+        text = text[:-1]
+    return text + "…"

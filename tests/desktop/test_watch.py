@@ -140,3 +140,30 @@ def test_the_panel_says_when_open_became_full(make_app):
         app.handle(key(pygame.K_RIGHT))
     assert ("OPEN full after 1 expansion", "text") in watch.panel()
     app.frame(16)
+
+
+def test_the_planner_prompt_is_laid_out_inside_the_map_area(make_app, monkeypatch):
+    """E lists every planner with its parameters: long lines are wrapped or cut, so no text
+    runs over the panel's legend or past the window's edge."""
+    app, watch = _watch(make_app)
+    app.handle(key(pygame.K_e))
+    assert app.prompting is not None
+    app.prompting.text += " " + "x" * 300  # a long word typed in, too
+    drawn = []
+    real_draw = app.text.draw
+
+    def recording_draw(surface, text, colour, x, y):
+        drawn.append((text, x, y, app.text.width(text)))
+        return real_draw(surface, text, colour, x, y)
+
+    monkeypatch.setattr(app.text, "draw", recording_draw)
+    app.frame(16)
+    from game.desktop.dialogs import PROMPT_PADDING
+
+    prompt_rows = [row for row in drawn  # the status bar below also starts at the left
+                   if row[1] == PROMPT_PADDING and row[2] < app.status_rect.top]
+    assert any(text.startswith("Planner (") for text, *_ in prompt_rows)
+    assert any(text.endswith("x_") for text, *_ in prompt_rows)  # the input line, at the end
+    assert len(prompt_rows) > len(app.prompting.choices) + 2  # label and input wrapped
+    for text, x, y, width in prompt_rows:
+        assert x + width <= app.map_rect.width and y >= 0, text

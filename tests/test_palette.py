@@ -45,6 +45,28 @@ def test_both_front_ends_draw_with_the_palette():
         assert paint_colour("light", HEAT_BASE + level) == light.hex(rgb)
 
 
+def test_a_races_route_has_its_own_colour_apart_from_open():
+    """The planner's route after a race is not OPEN's green: its own hue and word."""
+    import colorsys
+
+    from game.desktop import palette as desktop
+
+    def hue(rgb) -> float:
+        return colorsys.rgb_to_hsv(*(c / 255 for c in rgb))[0] * 360
+
+    for name in THEMES:
+        theme = palette().themes[name]
+        route, open_ = theme.marks["route"], theme.layers[Layer.OPEN]
+        distance = abs(hue(route) - hue(open_))
+        assert min(distance, 360 - distance) > 60, name
+        assert route not in theme.layers.values()
+        desktop.use_theme(name)
+        assert desktop.RACE_TRAIL == route  # the desktop draws the palette's route colour
+    desktop.use_theme("light")
+    words = {look.word for look in palette().looks.values()}
+    assert palette().mark_words["route"] not in words and "green" not in palette().mark_words["route"]
+
+
 def test_a_palette_missing_a_layer_is_refused():
     with pytest.raises(ValueError, match="lacks"):
         parse_palette('[layers.FREE]\nlegend = "free"\nword = "x"\nlight = "#000000"\n'

@@ -30,18 +30,17 @@ class Chrome:
     warning: Colour
     good: Colour
     grid_line: Colour
-    race_trail: Colour  # the planner's route beside the player's in a race
     shade: tuple[int, int, int, int]  # over the map behind the help and questions
 
 
 CHROME = {
     "light": Chrome(panel=(232, 233, 236), text=(30, 32, 38), dim_text=(96, 101, 112),
                     accent=(150, 96, 0), warning=(190, 40, 30), good=(20, 120, 40),
-                    grid_line=(222, 222, 214), race_trail=(24, 150, 60),
+                    grid_line=(222, 222, 214),
                     shade=(246, 246, 242, 238)),
     "dark": Chrome(panel=(38, 41, 49), text=(228, 230, 235), dim_text=(150, 155, 165),
                    accent=(250, 224, 56), warning=(250, 120, 100), good=(140, 220, 140),
-                   grid_line=(60, 64, 74), race_trail=(80, 220, 110),
+                   grid_line=(60, 64, 74),
                    shade=(10, 12, 16, 238)),
 }
 
@@ -54,7 +53,7 @@ CROSS: Colour  # the x over EXPANDED cells
 HIGHLIGHT: Colour  # the frame round the cells a lesson points at
 BACKGROUND: Colour  # around the map and under the status bar: the palette's void
 GRID_LINE: Colour
-RACE_TRAIL: Colour
+RACE_TRAIL: Colour  # the planner's route beside the player's in a race
 PANEL: Colour
 TEXT: Colour
 DIM_TEXT: Colour
@@ -73,7 +72,7 @@ def use_theme(name: str) -> None:
         THEME=theme, LAYER_COLOURS=theme.layers, LOOKUP=colour_table(theme),
         CROSS=theme.marks["cross"], HIGHLIGHT=theme.marks["highlight"],
         BACKGROUND=theme.marks["void"],
-        GRID_LINE=chrome.grid_line, RACE_TRAIL=chrome.race_trail, PANEL=chrome.panel,
+        RACE_TRAIL=theme.marks["route"], GRID_LINE=chrome.grid_line, PANEL=chrome.panel,
         TEXT=chrome.text, DIM_TEXT=chrome.dim_text, ACCENT=chrome.accent,
         WARNING=chrome.warning, GOOD=chrome.good, SHADE=chrome.shade,
     )

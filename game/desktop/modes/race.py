@@ -10,6 +10,7 @@ from game.desktop.modes.base import CANCEL, EpisodeMode, Line
 from game.desktop.render import WindowScene
 from game.engine.background import BackgroundCall
 from game.engine.episode import Episode
+from game.engine.palette import palette
 from game.engine.race import Result, chase, comparison_runs, player_move, race_episode
 from planners.maps.grid import Cell
 
@@ -88,5 +89,5 @@ class RaceMode(EpisodeMode):
         lines.append((f"  you: {self.episode.moves} moves", "good"))
         for result in self.results:
             lines.append((f"  {result.label}: {result.outcome}", "text"))
-        lines.append(("  (green line: the planner's route)", "dim"))
+        lines.append((f"  ({palette().mark_words['route']}: the planner's route)", "dim"))
         return lines

@@ -26,6 +26,7 @@ from game.desktop.prompt import Prompt
 from game.desktop.render import MapRenderer
 from game.desktop.text import TextPainter
 from game.desktop.viewport import Rect, Viewport
+from game.engine.legend import legend_entries
 from game.engine.lessons.run import LessonRun
 from game.engine.session import Session
 from planners.maps.grid import Cell, Grid
@@ -342,8 +343,10 @@ class App:
         if brush is not None:
             self.outline(*brush)
         lines = self.mode.panel() + [("", "text")] + hover_lines
+        legend = legend_entries(scene, route=bool(scene.other_trail),
+                                highlights=bool(self.mode.highlights()))
         self.panel.draw(self.screen, self.panel_rect, [m.name for m in self.modes], self.active,
-                        lines)
+                        lines, legend)
         toast = self.toast if self.toast and self.toast[2] > self.now else None
         message, error = (toast[0], toast[1]) if toast else (self.mode.hint, False)
         if self.gif is not None and not error:

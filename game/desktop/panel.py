@@ -1,5 +1,5 @@
-"""The side panel (modes, the mode's figures, the cell under the mouse, the legend) and the
-status bar. They only draw what they are given."""
+"""The side panel (modes, the mode's figures, the cell under the mouse, the legend of what the
+map shows) and the status bar. They only draw what they are given."""
 
 from __future__ import annotations
 
@@ -12,8 +12,8 @@ from game.desktop.modes.base import Line
 from game.desktop.text import TextPainter
 from game.desktop.viewport import Rect
 from game.engine.layers import Layer
+from game.engine.legend import CROSS, HEAT, HIGHLIGHT, ROUTE, Entry
 from game.engine.palette import HEAT_LEVELS
-from game.engine.palette import palette as project_palette
 
 PADDING = 10
 SWATCH = 12
@@ -44,7 +44,7 @@ class Panel:
         self.drawn: list[tuple[int, int, str]] = []
 
     def draw(self, surface: pygame.Surface, rect: Rect, tabs: Sequence[str], active: int,
-             lines: Sequence[Line]) -> None:
+             lines: Sequence[Line], legend: Sequence[Entry] = ()) -> None:
         surface.fill(background(self.contrast), rect.as_tuple())
         x, y = rect.left + PADDING, rect.top + PADDING
         for index, tab in enumerate(tabs):
@@ -56,8 +56,8 @@ class Panel:
                          (rect.left + rect.width - PADDING, y))
         y += 6
         bottom = rect.top + rect.height - PADDING
-        if self.show_legend:
-            bottom = self.legend(surface, rect)
+        if self.show_legend and legend:
+            bottom = self.legend(surface, rect, legend)
         self.drawn = []
         for text, style in lines:
             for part in wrap(text, rect.width - 2 * PADDING, self.text.width):
@@ -72,36 +72,38 @@ class Panel:
         """The text of the line drawn at height ``y`` last frame (a wrapped line's whole text)."""
         return next((text for top, bottom, text in self.drawn if top <= y < bottom), None)
 
-    def legend(self, surface: pygame.Surface, rect: Rect) -> int:
-        """A swatch for every colour the map uses, at the bottom of the panel; returns its top."""
+    def legend(self, surface: pygame.Surface, rect: Rect, entries: Sequence[Entry]) -> int:
+        """A swatch for every colour the map shows now, at the bottom of the panel; returns
+        its top."""
         step = self.text.line_height
-        legend = project_palette().legend()
-        rows = len(legend) + 3
         x = rect.left + PADDING
-        y = top = rect.top + rect.height - PADDING - rows * step - step
+        y = top = rect.top + rect.height - PADDING - (len(entries) + 1) * step - step
         self.text.draw(surface, "Legend", palette.ACCENT, x, y)
         y += step
-        for layer, line in legend:
-            self._swatch(surface, x, y, palette.LAYER_COLOURS[layer])
+        for key, line in entries:
+            self._legend_swatch(surface, x, y, key)
             self.text.draw(surface, line, palette.TEXT, x + SWATCH + 8, y)
             y += step
-        self._swatch(surface, x, y, palette.LAYER_COLOURS[Layer.EXPANDED])
-        low, high = 2, SWATCH - 3
-        pygame.draw.line(surface, palette.CROSS, (x + low, y + low), (x + high, y + high), 2)
-        pygame.draw.line(surface, palette.CROSS, (x + low, y + high), (x + high, y + low), 2)
-        self.text.draw(surface, "x: expanded (when zoomed in)", palette.TEXT, x + SWATCH + 8, y)
-        y += step
-        heat = palette.THEME.heat(HEAT_LEVELS)
-        for i in range(SWATCH):
-            colour = tuple(int(c) for c in heat[i * (len(heat) - 1) // (SWATCH - 1)])
-            pygame.draw.line(surface, colour, (x + i, y), (x + i, y + SWATCH - 1))
-        self.text.draw(surface, "learned h, low to high (rtaa, lrta; purple)", palette.TEXT,
-                       x + SWATCH + 8, y)
-        y += step
-        pygame.draw.line(surface, palette.RACE_TRAIL, (x, y + SWATCH // 2),
-                         (x + SWATCH, y + SWATCH // 2), 3)
-        self.text.draw(surface, "planner's route (race)", palette.TEXT, x + SWATCH + 8, y)
         return top
+
+    def _legend_swatch(self, surface: pygame.Surface, x: int, y: int, key: Layer | str) -> None:
+        if isinstance(key, Layer):
+            self._swatch(surface, x, y, palette.LAYER_COLOURS[key])
+        elif key == CROSS:
+            self._swatch(surface, x, y, palette.LAYER_COLOURS[Layer.EXPANDED])
+            low, high = 2, SWATCH - 3
+            pygame.draw.line(surface, palette.CROSS, (x + low, y + low), (x + high, y + high), 2)
+            pygame.draw.line(surface, palette.CROSS, (x + low, y + high), (x + high, y + low), 2)
+        elif key == HEAT:
+            heat = palette.THEME.heat(HEAT_LEVELS)
+            for i in range(SWATCH):
+                colour = tuple(int(c) for c in heat[i * (len(heat) - 1) // (SWATCH - 1)])
+                pygame.draw.line(surface, colour, (x + i, y), (x + i, y + SWATCH - 1))
+        elif key == ROUTE:
+            pygame.draw.line(surface, palette.RACE_TRAIL, (x, y + SWATCH // 2),
+                             (x + SWATCH, y + SWATCH // 2), 3)
+        elif key == HIGHLIGHT:
+            pygame.draw.rect(surface, palette.HIGHLIGHT, (x, y, SWATCH, SWATCH), 3)
 
     @staticmethod
     def _swatch(surface: pygame.Surface, x: int, y: int, colour: palette.Colour) -> None:

@@ -54,6 +54,9 @@ class SearchOverlay:
     #: Where the robot plans to catch the target, and in how many moves.
     interception: Cell | None = None
     interception_moves: int | None = None
+    #: The kinds of event applied since the overlay was made or cleared, kept from one search
+    #: to the next: what this planner draws, for a legend that lists only that.
+    seen: set[type] = field(default_factory=set)
 
     def clear_search(self) -> None:
         """Forget the search but keep learned h values (they persist across moves)."""
@@ -74,8 +77,10 @@ class SearchOverlay:
     def clear(self) -> None:
         self.clear_search()
         self.learned.clear()
+        self.seen.clear()
 
     def apply(self, event: Event) -> None:
+        self.seen.add(type(event))
         match event:
             case SearchStarted(goal=goal):
                 self.clear_search()

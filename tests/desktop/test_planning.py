@@ -115,8 +115,8 @@ def test_a_move_that_follows_its_path_says_whose_search_is_drawn(make_app):
     app.handle(key(pygame.K_n))
     assert watch.episode.rounds[1].expansions == 0  # limited-astar follows its planned path
     lines = panel_text(app)
-    assert any(line.startswith("Last move: 0 expansions") for line in lines)
-    assert f"  drawn: move 1's search, {searched.expansions} expansions" in lines
+    assert any(line.startswith("Last move: 0 states searched") for line in lines)
+    assert f"  drawn: move 1's search, {searched.expansions} states searched" in lines
 
 
 PLUG_IN = """

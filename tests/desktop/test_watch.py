@@ -167,3 +167,68 @@ def test_the_planner_prompt_is_laid_out_inside_the_map_area(make_app, monkeypatc
     assert len(prompt_rows) > len(app.prompting.choices) + 2  # label and input wrapped
     for text, x, y, width in prompt_rows:
         assert x + width <= app.map_rect.width and y >= 0, text
+
+
+def _legend_drawn(app, monkeypatch) -> list[str]:
+    """The legend's lines as the panel drew them in one frame, top first."""
+    drawn: list[tuple[int, int, str]] = []
+    real_draw = app.text.draw
+
+    def recording_draw(surface, text, colour, x, y):
+        drawn.append((x, y, text))
+        return real_draw(surface, text, colour, x, y)
+
+    monkeypatch.setattr(app.text, "draw", recording_draw)
+    app.frame(16)
+    monkeypatch.setattr(app.text, "draw", real_draw)
+    top = next(y for x, y, text in drawn if text == "Legend")
+    return [text for x, y, text in sorted(drawn, key=lambda d: d[1])
+            if y > top and x > app.panel_rect.left and y < app.status_rect.top]
+
+
+def test_the_legend_lists_what_the_planner_draws_with_the_papers_sets_first(make_app,
+                                                                            monkeypatch):
+    app, watch = _watch(make_app)  # limited-astar on the built-in arena
+    before = _legend_drawn(app, monkeypatch)
+    assert [line.split(" (")[0] for line in before] == [
+        "robot", "target", "robot trail", "target trail", "obstacle", "free"]
+    app.handle(key(pygame.K_n))
+    after = [line.split(" (")[0] for line in _legend_drawn(app, monkeypatch)]
+    assert after[:5] == ["OPEN", "EXPANDED", "x: expanded, when zoomed in", "chosen frontier node",
+                         "planned path"]
+    assert not any("interceptor" in line or "de-sized" in line or "learned h" in line
+                   or "race" in line for line in after)
+    app.session.choose(planner="rtaa")
+    watch.rebuild()
+    app.handle(key(pygame.K_n))
+    assert any(line.startswith("learned h") for line in _legend_drawn(app, monkeypatch))
+
+
+def _stay(envmap, robotpos, targetpos):
+    return robotpos  # a course-style robotplanner: no search events, it only answers
+
+
+def test_a_planner_that_reports_no_search_says_so(make_app):
+    from planners.from_course import course_function_planner
+
+    course = course_function_planner(_stay, "stay")
+    app, watch = _watch(make_app, make_planner=lambda name, **params: course())
+    assert not any("reports no search" in text for text, _ in watch.panel())  # nothing yet
+    app.handle(key(pygame.K_n))
+    assert watch.episode.moves == 1
+    lines = [text for text, _ in watch.panel()]
+    assert "Cells drawn: OPEN 0   EXPANDED 0   OUTER 0" in lines
+    assert "  (this planner reports no search)" in lines
+
+
+def test_the_panel_says_what_each_count_counts(make_app):
+    app, watch = _watch(make_app)
+    app.handle(key(pygame.K_n))
+    lines = [text for text, _ in watch.panel()]
+    last = watch.playback.stepper.last_round
+    sizes = watch.playback.overlay.sizes()
+    assert any(line.startswith(f"Last move: {last.expansions} states searched, ")
+               for line in lines)
+    assert (f"Cells drawn: OPEN {sizes['open']}   EXPANDED {sizes['expanded']}   "
+            f"OUTER {sizes['outer']}") in lines
+    assert not any("reports no search" in line for line in lines)

@@ -11,6 +11,7 @@ from game.desktop.keys import Binding
 from game.desktop.modes.base import CANCEL, EpisodeMode, Line
 from game.engine.episode import Episode
 from game.engine.guard import planner_info
+from game.engine.legend import DRAWN, NO_SEARCH, SEARCHED, reports_no_search
 from planners.maps.grid import Cell
 from planners.registry import planner_names, planner_parameters
 
@@ -137,17 +138,17 @@ class WatchMode(EpisodeMode):
         planning = stepper.planning()
         if planning is not None:
             expansions, seconds = planning
-            return [(f"This move: {expansions} expansions, {seconds * 1000.0:.2f} ms", "text")]
+            return [(f"This move: {expansions} {SEARCHED}, {seconds * 1000.0:.2f} ms", "text")]
         last = stepper.last_round
         if last is None:
             return [("This move: not planned yet", "text")]
-        lines: list[Line] = [(f"Last move: {last.expansions} expansions, "
+        lines: list[Line] = [(f"Last move: {last.expansions} {SEARCHED}, "
                               f"{last.seconds * 1000.0:.2f} ms", "text")]
         shown = stepper.searched_round
         if shown is not None and shown is not last:
             lines.append((f"  no search: it follows the path of move {shown.number}", "dim"))
             lines.append((f"  drawn: move {shown.number}'s search, {shown.expansions} "
-                          "expansions", "dim"))
+                          f"{SEARCHED}", "dim"))
         return lines
 
     def panel(self) -> list[Line]:
@@ -164,9 +165,11 @@ class WatchMode(EpisodeMode):
             (f"Speed: {self.playback.speed_label} ({state})", "dim"),
             *self.status_lines(),
             *self.move_lines(),
-            (f"OPEN {sizes['open']}   EXPANDED {sizes['expanded']}   OUTER {sizes['outer']}",
-             "text"),
+            (f"{DRAWN.capitalize()}: OPEN {sizes['open']}   EXPANDED {sizes['expanded']}   "
+             f"OUTER {sizes['outer']}", "text"),
         ]
+        if reports_no_search(playback.overlay, playback.stepper.last_round is not None):
+            lines.append((f"  ({NO_SEARCH})", "dim"))
         full_after = self.playback.overlay.full_after
         if full_after is not None:
             lines.append((f"OPEN full after {_expansions(full_after)}", "text"))

@@ -11,6 +11,7 @@ from __future__ import annotations
 from textual import events
 from textual.binding import Binding
 from textual.message import Message
+from textual.signal import Signal
 from textual.strip import Strip
 from textual.widget import Widget
 
@@ -68,6 +69,8 @@ class GridView(Widget, can_focus=True):
         self.viewport = Viewport()
         self.following = True
         self.scene: TerminalScene | None = None
+        #: Published with every scene shown, so the legend lists what is drawn now.
+        self.scene_shown: Signal[TerminalScene] = Signal(self, "scene-shown")
         self._strips: list[Strip] | None = None
         self._counts: tuple[Grid, BlockCounts] | None = None
         self._painting = False
@@ -84,6 +87,7 @@ class GridView(Widget, can_focus=True):
         elif self.following:
             self._place(recentre=False)
         self._redraw()
+        self.scene_shown.publish(scene)
 
     def _place(self, recentre: bool) -> None:
         """Centre a map that fits in the view; otherwise keep the robot in view."""

@@ -20,11 +20,23 @@ from textual.widgets.input import Selection
 
 from game.engine.guard import UI_LIMITS, planner_info
 from game.engine.layers import Layer
+from game.engine.legend import CROSS, HEAT, NO_SEARCH, Entry, legend_entries, reports_no_search
+from game.engine.legend import ROUTE as ROUTE_KEY
 from game.engine.palette import palette as project_palette
 from game.engine.playback import Stepper
 from planners.registry import PlannerInfo, planner_names, planner_parameters
 from planners.targets import POLICIES
-from tui.render import HEAT_BASE, HEAT_LEVELS, HIGHLIGHT, paint_colour, palette_for
+from tui.grid_view import GridView
+from tui.render import (
+    CROSS_COLOURS,
+    HEAT_BASE,
+    HEAT_LEVELS,
+    HIGHLIGHT,
+    ROUTE,
+    TerminalScene,
+    paint_colour,
+    palette_for,
+)
 
 #: Policies the picker offers; the keyboard target is evade mode (key v).
 PICKABLE_POLICIES = [name for name in POLICIES if name != "keyboard"]
@@ -161,12 +173,14 @@ def stats_table(stepper: Stepper, mode: str, speed: str,
         ("robot", f"{episode.robot}"),
         ("target", f"{episode.target}"),
         ("this move", label),
-        ("expansions", str(expansions)),
+        ("searched", f"{expansions} states"),  # the planner's count of its work
         ("ms", f"{ms:.1f}"),
-        ("OPEN", str(sizes["open"])),
-        ("EXPANDED", str(sizes["expanded"])),
-        ("OUTER", str(sizes["outer"])),
+        ("OPEN", f"{sizes['open']} cells"),  # each cell drawn once, however often searched
+        ("EXPANDED", f"{sizes['expanded']} cells"),
+        ("OUTER", f"{sizes['outer']} cells"),
     ]
+    if reports_no_search(stepper.overlay, stepper.last_round is not None):
+        rows.append(("", NO_SEARCH))
     full_after = stepper.overlay.full_after
     if full_after is not None:  # the paper's flag Full: OPEN only drains from here on
         rows.append(("OPEN full", f"after {full_after} expansion{'' if full_after == 1 else 's'}"))
@@ -192,30 +206,53 @@ class StatsPanel(Static):
         self.update(stats_table(stepper, mode, speed, extra))
 
 
-def legend_text(palette: str) -> Text:
-    """The legend of the project's palette, topmost layer first."""
+def legend_text(palette: str, entries: Sequence[Entry]) -> Text:
+    """The legend's entries (the engine's, for what the grid shows) with their swatches."""
     text = Text()
-    for layer, line in reversed(project_palette().legend()):
-        text.append("██", style=paint_colour(palette, layer + 1))
+    for key, line in entries:
+        if isinstance(key, Layer):
+            text.append("██", style=paint_colour(palette, key + 1))
+        elif key == CROSS:
+            text.append("╳╳", style=f"{CROSS_COLOURS[palette]} on "
+                                     f"{paint_colour(palette, Layer.EXPANDED + 1)}")
+        elif key == HEAT:
+            text.append("█", style=paint_colour(palette, HEAT_BASE))
+            text.append("█", style=paint_colour(palette, HEAT_BASE + HEAT_LEVELS - 1))
+        else:
+            text.append("██", style=paint_colour(palette, ROUTE if key == ROUTE_KEY
+                                                 else HIGHLIGHT))
         text.append(f" {line}\n")
-    words = project_palette().mark_words
-    text.append("█", style=paint_colour(palette, HEAT_BASE))
-    text.append("█", style=paint_colour(palette, HEAT_BASE + HEAT_LEVELS - 1))
-    text.append(f" learned h, low to high ({words['heat_low']} to {words['heat_high']})\n")
-    text.append("██", style=paint_colour(palette, HIGHLIGHT))
-    text.append(f" a cell a lesson points at ({words['highlight']})")
+    text.rstrip()
     return text
 
 
 class Legend(Static):
-    """What each colour means, in the colours of the current theme."""
+    """What each colour on the grid means now, in the colours of the current theme: redrawn
+    when the grid shows a scene whose legend differs (another planner, mode or step)."""
 
     def on_mount(self) -> None:
+        self._entries: list[Entry] = []
+        grids = self.screen.query(GridView)
+        if grids:
+            grid = grids.first()
+            grid.scene_shown.subscribe(self, self._scene_shown, immediate=True)
+            if grid.scene is not None:
+                self._entries = _entries(grid.scene)
         self._draw()
         self.app.theme_changed_signal.subscribe(self, lambda _theme: self._draw())
 
+    def _scene_shown(self, scene: TerminalScene) -> None:
+        entries = _entries(scene)
+        if entries != self._entries:
+            self._entries = entries
+            self._draw()
+
     def _draw(self) -> None:
-        self.update(legend_text(palette_for(self.app.current_theme.dark)))
+        self.update(legend_text(palette_for(self.app.current_theme.dark), self._entries))
+
+
+def _entries(scene: TerminalScene) -> list[Entry]:
+    return legend_entries(scene, route=bool(scene.route), highlights=bool(scene.highlights))
 
 
 def planner_explanation(planner: PlannerInfo) -> str:

@@ -1,0 +1,50 @@
+"""The terminal's legend lists what the grid draws, and the stats say what each count counts."""
+
+from __future__ import annotations
+
+from textual.pilot import Pilot
+from tui_helpers import play, until, widget_text
+
+from planners.maps.builtin import builtin_scenario
+from tui.app import InterceptApp
+
+
+def _lines(app: InterceptApp) -> list[str]:
+    """The legend's rows, swatches cut off, top first."""
+    text = app.query_one("#legend").content
+    return [line[3:].split(" (")[0] for line in str(text).splitlines()]
+
+
+def test_the_legend_lists_what_the_planner_draws_with_the_papers_sets_first() -> None:
+    app = InterceptApp(builtin_scenario())  # limited-astar
+
+    async def script(pilot: Pilot) -> None:
+        assert _lines(app) == ["robot", "target", "robot trail", "target trail", "obstacle",
+                               "free"]
+        await pilot.press("m")
+        await until(pilot, lambda: app.episode.moves == 1)
+        await pilot.pause()
+        lines = _lines(app)
+        assert lines[:5] == ["OPEN", "EXPANDED", "x: expanded, when zoomed in",
+                             "chosen frontier node", "planned path"]
+        assert not any("interceptor" in line or "de-sized" in line for line in lines)
+
+    play(app, script)
+
+
+def test_the_stats_say_what_each_count_counts_and_when_nothing_is_reported(tmp_path) -> None:
+    code = tmp_path / "course.py"
+    code.write_text("def robotplanner(envmap, robotpos, targetpos):\n    return robotpos\n")
+    app = InterceptApp(builtin_scenario().with_planner(f"{code}:robotplanner"))
+
+    async def script(pilot: Pilot) -> None:
+        stats = app.query_one("#stats")
+        assert "reports no search" not in widget_text(stats)
+        await pilot.press("m")
+        await until(pilot, lambda: app.episode.moves == 1, pauses=1000)
+        await pilot.pause()
+        text = " ".join(widget_text(stats).split())
+        assert "searched 0 states" in text and "EXPANDED 0 cells" in text
+        assert "this planner reports no search" in text
+
+    play(app, script)

@@ -107,8 +107,10 @@ def layer_codes_window(
     """The codes of a window only, indexed [(x - x0) // step, (y - y0) // step].
 
     Large maps are drawn a screenful at a time, one code per step x step block: a block shows
-    the topmost layer of its cells (codes are ordered by drawing priority, so it is their
-    maximum), so thin walls, the robot or an EXPANDED cell never disappear when zoomed out.
+    the topmost layer of its cells, the one painted last (the order of the calls below, which
+    is :class:`Layer`'s for codes up to ROBOT but not for the later ones: the de-sized map
+    tints free blocks first and the interceptor's cells go under the robot and the target),
+    so thin walls, the robot or an EXPANDED cell never disappear when zoomed out.
     Only the window's slice of the grid and the overlay's cells are touched. ``pooled``, the
     obstacles already any-pooled over step x step blocks (:mod:`game.engine.pyramid`; x0 and
     y0 multiples of step), saves pooling the window again every frame.

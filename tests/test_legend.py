@@ -81,3 +81,10 @@ def test_a_cleared_overlay_forgets_what_was_drawn():
     assert overlay.seen
     overlay.clear()  # a restart
     assert not overlay.seen
+
+
+def test_counts_are_named_for_what_they_count():
+    from game.engine.legend import counted, searched
+
+    assert searched(1) == "1 state searched" and searched(840438) == "840438 states searched"
+    assert counted(1, "cell") == "1 cell" and counted(0, "cell") == "0 cells"

@@ -20,7 +20,15 @@ from textual.widgets.input import Selection
 
 from game.engine.guard import UI_LIMITS, planner_info
 from game.engine.layers import Layer
-from game.engine.legend import CROSS, HEAT, NO_SEARCH, Entry, legend_entries, reports_no_search
+from game.engine.legend import (
+    CROSS,
+    HEAT,
+    NO_SEARCH,
+    Entry,
+    counted,
+    legend_entries,
+    reports_no_search,
+)
 from game.engine.legend import ROUTE as ROUTE_KEY
 from game.engine.palette import palette as project_palette
 from game.engine.playback import Stepper
@@ -173,11 +181,11 @@ def stats_table(stepper: Stepper, mode: str, speed: str,
         ("robot", f"{episode.robot}"),
         ("target", f"{episode.target}"),
         ("this move", label),
-        ("searched", f"{expansions} states"),  # the planner's count of its work
+        ("searched", counted(expansions, "state")),  # the planner's count of its work
         ("ms", f"{ms:.1f}"),
-        ("OPEN", f"{sizes['open']} cells"),  # each cell drawn once, however often searched
-        ("EXPANDED", f"{sizes['expanded']} cells"),
-        ("OUTER", f"{sizes['outer']} cells"),
+        ("OPEN", counted(sizes["open"], "cell")),  # each cell drawn once, however often searched
+        ("EXPANDED", counted(sizes["expanded"], "cell")),
+        ("OUTER", counted(sizes["outer"], "cell")),
     ]
     if reports_no_search(stepper.overlay, stepper.last_round is not None):
         rows.append(("", NO_SEARCH))

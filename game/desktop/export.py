@@ -41,11 +41,9 @@ class GifExport:
         self.reached = 0  # the move whose picture was made last
         self._call = BackgroundCall(self._write)
 
-    def _write(self, stop: Event) -> int | None:
+    def _write(self, _stop: Event) -> int:
         images = []
         for number, scene in replay_scenes(self.replay, GIF_FRAMES):
-            if stop.is_set():
-                return None
             images.append(scene_image(scene, self.theme))
             self.reached = number
         save_gif(images, self.path)
@@ -66,9 +64,6 @@ class GifExport:
     def wait(self) -> None:
         """Until it is written (tests; the window polls :attr:`done`)."""
         self._call.wait()
-
-    def stop(self) -> None:
-        self._call.stop()
 
     def progress(self) -> str:
         return f"writing {self.path.name}: move {self.reached} of {self.moves}"

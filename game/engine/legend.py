@@ -32,10 +32,8 @@ from planners.events import (
 #: the planner's route after a race, and the cells a lesson points at.
 CROSS, HEAT, ROUTE, HIGHLIGHT = "cross", "heat", "route", "highlight"
 
-#: What a planner's count of one move's work is (A*'s expansions, the interceptor's joint
-#: states), and what the set sizes beside it are: cells on the map, each drawn once however
-#: often it was searched.
-SEARCHED = "states searched"
+#: What the set sizes beside a planner's count of its work are: cells on the map, each drawn
+#: once however often it was searched.
 DRAWN = "cells drawn"
 #: Said where OPEN/EXPANDED stay empty because the planner emits no search events (a
 #: course-style ``robotplanner`` function), so empty sets are not read as "nothing searched".
@@ -101,3 +99,14 @@ def legend_entries(scene: Scene, route: bool = False, highlights: bool = False) 
 def reports_no_search(overlay: SearchOverlay, planned: bool) -> bool:
     """True once a move was ``planned`` without a single OPEN, EXPANDED or OUTER event."""
     return planned and not any(kind in overlay.seen for kind in _SEARCH_SETS)
+
+
+def counted(count: int, noun: str) -> str:
+    """``count`` and ``noun``, plural unless one: "1 state", "840438 states"."""
+    return f"{count} {noun}" if count == 1 else f"{count} {noun}s"
+
+
+def searched(count: int) -> str:
+    """A planner's count of one move's work (A*'s expansions, the interceptor's joint states),
+    named for what it counts: "840438 states searched"."""
+    return f"{counted(count, 'state')} searched"

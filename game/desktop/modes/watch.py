@@ -11,7 +11,7 @@ from game.desktop.keys import Binding
 from game.desktop.modes.base import CANCEL, EpisodeMode, Line
 from game.engine.episode import Episode
 from game.engine.guard import planner_info
-from game.engine.legend import DRAWN, NO_SEARCH, SEARCHED, reports_no_search
+from game.engine.legend import DRAWN, NO_SEARCH, reports_no_search, searched
 from planners.maps.grid import Cell
 from planners.registry import planner_names, planner_parameters
 
@@ -138,17 +138,17 @@ class WatchMode(EpisodeMode):
         planning = stepper.planning()
         if planning is not None:
             expansions, seconds = planning
-            return [(f"This move: {expansions} {SEARCHED}, {seconds * 1000.0:.2f} ms", "text")]
+            return [(f"This move: {searched(expansions)}, {seconds * 1000.0:.2f} ms", "text")]
         last = stepper.last_round
         if last is None:
             return [("This move: not planned yet", "text")]
-        lines: list[Line] = [(f"Last move: {last.expansions} {SEARCHED}, "
+        lines: list[Line] = [(f"Last move: {searched(last.expansions)}, "
                               f"{last.seconds * 1000.0:.2f} ms", "text")]
         shown = stepper.searched_round
         if shown is not None and shown is not last:
             lines.append((f"  no search: it follows the path of move {shown.number}", "dim"))
-            lines.append((f"  drawn: move {shown.number}'s search, {shown.expansions} "
-                          f"{SEARCHED}", "dim"))
+            lines.append((f"  drawn: move {shown.number}'s search, "
+                          f"{searched(shown.expansions)}", "dim"))
         return lines
 
     def panel(self) -> list[Line]:

@@ -26,6 +26,7 @@ from game.desktop.prompt import Prompt
 from game.desktop.render import MapRenderer
 from game.desktop.text import TextPainter
 from game.desktop.viewport import Rect, Viewport
+from game.engine.legend import legend_entries
 from game.engine.lessons.run import LessonRun
 from game.engine.session import Session
 from planners.errors import InterceptError
@@ -35,12 +36,12 @@ WINDOW_SIZE = (1280, 800)
 PRESENT_WINDOW_SIZE = (1920, 1080)
 PANEL_WIDTH = 340
 STATUS_HEIGHT = 26
-TEXT_SIZE = 18
+TEXT_SIZE = 12  # pixels per em of the shipped DejaVu Sans
 #: A lesson's panel holds its narration: wider, a share of the window.
 LESSON_PANEL_SHARE = 0.36
 #: Projector mode: text readable from the back of a room on 1920 x 1080, and cells at least
 #: this many pixels wide (zoomed on the robot when the whole map would be smaller).
-PRESENT_TEXT_SIZE = 34
+PRESENT_TEXT_SIZE = 23
 PRESENT_STATUS_HEIGHT = 44
 PRESENT_PANEL_SHARE = 0.42
 PRESENT_MIN_CELL = 14.0
@@ -94,7 +95,6 @@ class App:
         """With a ``lesson`` the window plays it and has no other mode; ``present`` is the
         projector mode (large text and cells, slower runs)."""
         pygame.display.init()  # not pygame.init(): the game has no sound to open
-        pygame.font.init()
         self.screen = screen if screen is not None else pygame.display.set_mode(
             WINDOW_SIZE, pygame.RESIZABLE)
         pygame.display.set_caption("Intercept")
@@ -124,6 +124,7 @@ class App:
         self.mouse = (0, 0)
         self.panning = False
         self._screenshot_to: str | None = None
+        self.gif: export.GifExport | None = None  # being written in the background
         for notice in session.world().notices:
             self.notify(notice)
 
@@ -188,6 +189,8 @@ class App:
     def frame(self, elapsed_ms: float) -> None:
         """Advance and draw one frame."""
         self.now += elapsed_ms
+        if self.gif is not None and self.gif.done:
+            self._gif_written(self.gif)
         if not (self.showing_help or self.confirming_quit or self.prompting):
             self.mode.update(elapsed_ms)
         self.draw()
@@ -273,17 +276,26 @@ class App:
         if not isinstance(mode, EpisodeMode):
             self.notify("GIFs record an episode: switch to Watch, Evade or Race first")
             return
+        if self.gif is not None:
+            self.notify(f"wait: {self.gif.progress()}")
+            return
         label = "with its searches " if searches else ""
         self.prompt(f"Save GIF of this episode {label}as", "intercept-episode.gif",
                     lambda path: self._save_gif(mode, path.strip(), searches))
 
     def _save_gif(self, mode: EpisodeMode, path: str, searches: bool) -> None:
+        """Start writing the GIF in the background; the status bar shows how far it got."""
         try:
-            frames = export.save_gif(mode.episode, path, searches=searches)
-        except (OSError, InterceptError) as error:
+            self.gif = export.GifExport(mode.episode, path, palette.THEME, searches)
+        except (OSError, RuntimeError, InterceptError) as error:  # a planner that cannot be copied
             self.notify(f"cannot save {path}: {error}", error=True)
-            return
-        self.notify(f"saved {path} ({frames} frames)")
+
+    def _gif_written(self, gif: export.GifExport) -> None:
+        self.gif = None
+        if gif.error is not None:
+            self.notify(f"cannot save {gif.path}: {gif.error}", error=True)
+        elif gif.frames is not None:
+            self.notify(f"saved {gif.path} ({gif.frames} frames)")
 
     def action_quit(self) -> None:
         """Quit, but ask first when edits are unsaved."""
@@ -332,10 +344,14 @@ class App:
         if brush is not None:
             self.outline(*brush)
         lines = self.mode.panel() + [("", "text")] + hover_lines
+        legend = legend_entries(scene, route=bool(scene.other_trail),
+                                highlights=bool(self.mode.highlights()))
         self.panel.draw(self.screen, self.panel_rect, [m.name for m in self.modes], self.active,
-                        lines)
+                        lines, legend)
         toast = self.toast if self.toast and self.toast[2] > self.now else None
         message, error = (toast[0], toast[1]) if toast else (self.mode.hint, False)
+        if self.gif is not None and not error:
+            message = self.gif.progress()
         right = f"{self.mode.name}  zoom {self.view.zoom:.2f}px  H help"
         draw_status(self.screen, self.status_rect, self.text, message, error, right)
         if self._screenshot_to is not None:

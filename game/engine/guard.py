@@ -34,6 +34,15 @@ class Limits:
 UI_LIMITS = Limits(seconds=UI_TIME_LIMIT)
 
 
+def move_time_limit(planner: Planner, seconds: float | None) -> float | None:
+    """The time limit of one move in a front end: a plug-in (students' code, in a worker)
+    gets ``seconds``; a built-in planner the user chose runs to the end of its search, its
+    progress shown, stopped by Esc (A* on map7 takes longer than any sensible limit)."""
+    from game.engine.process_planner import ProcessPlanner
+
+    return seconds if isinstance(planner, ProcessPlanner) else None
+
+
 def planner_factory(limits: Limits = Limits(),
                     isolate: bool | None = None) -> Callable[..., Planner]:
     """``make_planner(spec, **params)``, what a session, a bench run or a front end builds

@@ -6,9 +6,11 @@ from pathlib import Path
 
 from planners.errors import InterceptError
 
-#: Where the course's lessons are looked for: beside the packages (a clone or an editable
-#: install), then in the current directory (a clone installed with ``pip install .``).
-PLACES = (Path(__file__).resolve().parents[1] / "lessons", Path("lessons"))
+#: Where the course's lessons are: installed, the data package ``intercept.lessons`` beside
+#: this module (setup.py maps the repository's lessons/ there); in a clone, lessons/ beside
+#: the packages.
+HERE = Path(__file__).resolve().parent
+PLACES = (HERE / "lessons", HERE.parent / "lessons")
 
 
 def find_lesson(spec: str) -> Path:
@@ -19,9 +21,18 @@ def find_lesson(spec: str) -> Path:
             if found:
                 return found[0]
         where = " or ".join(str(folder) for folder in PLACES)
-        raise InterceptError(f"no lesson {spec} in {where}; run from the repository's folder "
-                             "or give the lesson's file")
+        raise InterceptError(f"no lesson {spec} in {where}; the course has lessons "
+                             f"{', '.join(available())}, or give a lesson's file")
     path = Path(spec)
     if not path.is_file():
         raise InterceptError(f"lesson file {path} does not exist")
     return path
+
+
+def available() -> list[str]:
+    """The numbers of the course's lessons, as ``find_lesson`` takes them."""
+    for folder in PLACES:
+        found = sorted(folder.glob("[0-9][0-9]-*.md"))
+        if found:
+            return [str(int(path.name[:2])) for path in found]
+    return []

@@ -19,10 +19,16 @@ from planners.maps.files import read_map
 from planners.maps.grid import Cell, Grid, chebyshev
 from planners.maps.world import World
 
-#: The shared data directory beside the repository (reference maps, never copied in).
-SHARED = Path(__file__).resolve().parents[1].parent / "shared"
-COURSE_MAPS = SHARED / "maps" / "ece276b"
-MOVINGAI_MAPS = SHARED / "maps" / "movingai"
+#: The repository this module runs from, or None when it is installed (site-packages).
+CLONE = Path(__file__).resolve().parents[1]
+#: The shared data directory beside a clone (reference maps, never copied in); installed, there
+#: is no default: the course maps are not part of the package, so --maps must say where they are.
+SHARED = CLONE.parent / "shared" if (CLONE / "pyproject.toml").is_file() else None
+COURSE_MAPS = SHARED / "maps" / "ece276b" if SHARED is not None else None
+MOVINGAI_MAPS = SHARED / "maps" / "movingai" if SHARED is not None else None
+#: What an error says when no default place holds the course maps.
+NO_CLONE = ("the course maps are not installed with Intercept, and this copy does not run "
+            "from a clone (looked for ../shared beside a repository; none)")
 #: Course maps the pairs suite leaves out: the oracle cannot solve random pairs on the
 #: 5000 x 5000 map7, so they could not be compared with the optimum.
 TOO_LARGE_FOR_THE_ORACLE = ("map7",)
@@ -64,6 +70,9 @@ def course_scenes(
     directory: Path | None = None, names: list[str] | None = None
 ) -> list[BenchScene]:
     """The scenes listed in SCENES.md of the course map directory, optionally only ``names``."""
+    if directory is None and COURSE_MAPS is None:
+        raise SuiteError(f"{NO_CLONE}: pass --maps DIR, the folder of the course maps that "
+                         "holds SCENES.md (maps/ece276b of the course's shared data)")
     directory = COURSE_MAPS if directory is None else directory
     listing = directory / "SCENES.md"
     if not listing.is_file():
@@ -159,6 +168,8 @@ def pair_scenes(paths: list[Path], per_map: int, seed: int, random_maps: int,
 
 def default_pair_maps() -> list[Path]:
     """The course maps (but map7) and the Moving AI maps in ../shared."""
+    if COURSE_MAPS is None or MOVINGAI_MAPS is None:
+        raise SuiteError(f"{NO_CLONE}: pass --maps FILE ..., the map files to draw pairs on")
     course = sorted(p for p in COURSE_MAPS.glob("*.txt.gz")
                     if _stem(p) not in TOO_LARGE_FOR_THE_ORACLE)
     maps = course + sorted(MOVINGAI_MAPS.glob("*.map"))

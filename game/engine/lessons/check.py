@@ -23,8 +23,10 @@ class Problem:
 
 
 def check_lesson(lesson: Lesson) -> tuple[list[Problem], list[str]]:
-    """The problems found, and notes (steps skipped because their world is absent)."""
-    run = LessonRun(lesson)
+    """The problems found, and notes (steps skipped because their world is absent). No time
+    limit: a check is about figures, and the first move after an install also compiles the
+    numba kernels (over 10 s on a busy machine)."""
+    run = LessonRun(lesson, time_limit=None)
     problems: list[Problem] = []
     notes: list[str] = []
     for index, step in enumerate(lesson.steps):

@@ -9,21 +9,30 @@ from __future__ import annotations
 
 import math
 from collections.abc import Callable, Iterable
-from dataclasses import dataclass, field, replace
+from dataclasses import dataclass, field
 from typing import Any
 
 from game.engine.episode import Episode
 from game.engine.lessons.figures import Quantity, Value
+from game.engine.lessons.runs import (
+    NEED_EVENTS,
+    RUN_FIGURES,
+    RunRecord,
+    each_value,
+    record_run,
+    run_key,
+    variant,
+)
 from game.engine.overlay import SearchOverlay
 from game.engine.playback import Stepper
-from game.engine.session import PlannerFactory, build_episode, build_planner
+from game.engine.session import PlannerFactory
 from planners.maps.grid import ROBOT_STEPS, TARGET_STEPS, Cell, parse_cell, step_cost
 from planners.maps.scenario import Scenario
 from planners.registry import create_planner
 from planners.targets import minimax_step
 
 #: Results of headless runs and oracle searches, shared by every lesson of the process.
-HEADLESS_RESULTS: dict[tuple[Any, ...], Value] = {}
+HEADLESS_RESULTS: dict[tuple[Any, ...], Any] = {}
 #: Places a click question or a highlight may name: one cell each, or None when not defined.
 PLACES = ("robot", "target", "frontier", "target_next", "goal")
 #: Sets of cells a click question may name: any cell of the set is right. ``least_f`` is the
@@ -50,7 +59,7 @@ class Facts:
     scenario: Scenario
     stepper: Stepper
     make_planner: PlannerFactory = create_planner
-    cache: dict[tuple[Any, ...], Value] = field(default_factory=lambda: HEADLESS_RESULTS)
+    cache: dict[tuple[Any, ...], Any] = field(default_factory=lambda: HEADLESS_RESULTS)
 
     @property
     def episode(self) -> Episode:
@@ -69,8 +78,8 @@ class Facts:
             return simple[quantity.name]()
         if quantity.name in ("g", "h", "f"):
             return self._cost(quantity.name, args)
-        if quantity.name == "catch":
-            return self._catch(args)
+        if quantity.name in RUN_FIGURES:
+            return self._run_figure(quantity.name, args)
         if quantity.name == "optimum":
             return self._optimum()
         parameters = self.episode.planner.parameters()
@@ -164,27 +173,33 @@ class Facts:
 
     # -- headless runs ----------------------------------------------------------------------
 
-    def _catch(self, args: dict[str, str]) -> Value:
-        """Moves to catch from this world's start, with any settings changed (``planner``,
-        ``policy``, ``max_moves``, any planner parameter); "never" if not within the limit."""
-        scenario = self.scenario
-        planner = args.pop("planner", scenario.planner)
-        params = dict(scenario.planner_params) if planner == scenario.planner else {}
-        policy = args.pop("policy", scenario.target_policy)
-        policy_params = scenario.policy_params if policy == scenario.target_policy else {}
-        max_moves = int(args.pop("max_moves", scenario.max_moves))
-        params.update(args)
-        key = ("catch", self.make_planner, scenario.world, planner, repr(sorted(params.items())),
-               policy, repr(sorted(policy_params.items())), scenario.clock, scenario.seed,
-               max_moves)
-        if key not in self.cache:
-            variant = replace(scenario, planner=planner, planner_params=params,
-                              target_policy=policy, policy_params=policy_params,
-                              max_moves=max_moves)
-            episode = headless_episode(variant, self.make_planner)
-            ending = episode.run()
-            self.cache[key] = episode.moves if ending.caught else "never"
-        return self.cache[key]
+    def _run_figure(self, name: str, args: dict[str, str]) -> Value:
+        """A figure of a headless run from this world's starts with any settings changed
+        (``planner``, ``policy``, ``max_moves``, ``clock``, any planner parameter); one value
+        per value of an argument that lists several (``n=10,30``), quoted as a list."""
+        first = int(args["first"]) if "first" in args else None
+        values = []
+        for one in each_value(args):
+            try:
+                scenario = variant(self.scenario, one)
+            except (TypeError, ValueError) as error:
+                raise QuantityError(f"{name}: {error}") from None
+            values.append(self.record(scenario, events=name in NEED_EVENTS)
+                          .figure(name, first))
+        if len(values) == 1:
+            return values[0]
+        return ", ".join(str(value) for value in values)
+
+    def record(self, scenario: Scenario, events: bool) -> RunRecord:
+        """The scenario's headless run, played once per process (a run that recorded its
+        events serves every figure)."""
+        for recorded in ((True,) if events else (True, False)):
+            found = self.cache.get(run_key(scenario, self.make_planner, recorded))
+            if found is not None:
+                return found
+        record = record_run(scenario, self.make_planner, events)
+        self.cache[run_key(scenario, self.make_planner, events)] = record
+        return record
 
     def _optimum(self) -> Value:
         """The oracle's fewest moves to catch the minimax target from this world's start."""
@@ -201,12 +216,6 @@ class Facts:
             else:
                 raise QuantityError(f"the oracle gave up: {result.reason}")
         return self.cache[key]
-
-
-def headless_episode(scenario: Scenario, make_planner: PlannerFactory = create_planner) -> Episode:
-    """An episode of the scenario that nobody watches or rewinds."""
-    return build_episode(scenario, planner=build_planner(scenario, make_planner),
-                         rewindable=False)
 
 
 def _number(text: str) -> int | float | None:

@@ -101,7 +101,8 @@ class LessonApp(App[None]):
         scene = self._scene()
         if scene is not None:
             self.query_one(GridView).show(scene)
-        text = page(self.lesson, KEYS, choices=False)
+        text = page(self.lesson, KEYS, choices=False,
+                    theme="dark" if self.current_theme.dark else "light")
         if text != self._shown_page:  # re-laying out Markdown is slow: only when it changed
             self._shown_page = text
             self.query_one("#lesson-page", Markdown).update(text)

@@ -53,10 +53,15 @@ class Theme:
 
 @dataclass(frozen=True)
 class LayerLook:
-    """What a layer means and how lessons name its colour."""
+    """What a layer means and how lessons name its colour (``dark_word`` where the dark theme
+    shows another hue)."""
 
     legend: str
     word: str
+    dark_word: str | None = None
+
+    def word_in(self, theme: str) -> str:
+        return self.dark_word if theme == "dark" and self.dark_word else self.word
 
 
 @dataclass(frozen=True)
@@ -64,6 +69,11 @@ class Palette:
     themes: dict[str, Theme]
     looks: dict[Layer, LayerLook]
     mark_words: dict[str, str]
+    dark_mark_words: dict[str, str]
+
+    def mark_word(self, mark: str, theme: str) -> str:
+        """How lessons name a mark's colour in ``theme``."""
+        return (self.dark_mark_words if theme == "dark" else self.mark_words)[mark]
 
     def theme(self, dark: bool) -> Theme:
         return self.themes["dark" if dark else "light"]
@@ -90,10 +100,12 @@ def parse_palette(text: str) -> Palette:
         for theme in THEMES
     }
     looks = {
-        layer: LayerLook(table[layer.name]["legend"], table[layer.name]["word"])
+        layer: LayerLook(table[layer.name]["legend"], table[layer.name]["word"],
+                         table[layer.name].get("dark_word"))
         for layer in Layer
     }
-    return Palette(themes, looks, {mark: marks[mark]["word"] for mark in MARKS})
+    return Palette(themes, looks, {mark: marks[mark]["word"] for mark in MARKS},
+                   {mark: marks[mark].get("dark_word", marks[mark]["word"]) for mark in MARKS})
 
 
 @cache

@@ -30,8 +30,8 @@ def test_the_page_shows_the_figures_a_question_asks_about():
     run = LessonRun(load_lesson(LESSONS / "01-astar.md"))
     run.finish()
     sizes = run.stepper.overlay.sizes()
-    assert (f"Moves: 0 · EXPANDED {sizes['expanded']} · OPEN {sizes['open']} · "
-            f"OUTER {sizes['outer']}") in page(run, KEYS)
+    assert (f"Moves: 0 · visited 1 · EXPANDED {sizes['expanded']} · OPEN {sizes['open']} · "
+            f"OUTER {sizes['outer']} · expansions 1") in page(run, KEYS)
 
 
 def test_choices_are_listed_unless_the_front_end_shows_its_own():
@@ -48,3 +48,31 @@ def test_colour_words_are_the_palettes():
     for layer, look in palette().looks.items():
         assert words[layer.name.lower()] == look.word
     assert palette().mark_words["heat_high"] in words["learned"]
+
+
+def test_the_title_is_escaped_so_a_star_shows_as_a_star():
+    run = LessonRun(load_lesson(LESSONS / "01-astar.md"))
+    assert page(run, KEYS).startswith("**How A\\* searches**, step 1")
+
+
+def test_a_verdict_shows_under_its_own_question_only():
+    run = LessonRun(load_lesson(LESSONS / "01-astar.md"))
+    run.finish()
+    run.answer(run.right_answer())
+    text = page(run, KEYS)
+    heading = text.index("## Which cell is next?")
+    earlier = text.index("**Step 1's question.** The robot's cell has just been expanded")
+    assert earlier < text.index("> **Right.**") < heading
+    assert "> **" not in text[heading:]
+    run.answer("0,0")
+    text = page(run, KEYS)
+    assert "Step 1's question" not in text
+    assert text.index("**Question.** Click a cell") < text.index("> **Not yet.**")
+
+
+def test_colour_words_follow_the_active_theme():
+    light, dark = colour_words("light"), colour_words("dark")
+    assert light["coarse_blocked"] == "beige" and dark["coarse_blocked"] == "dark grey"
+    assert light["learned"] == "pale purple (low) to purple (high)"
+    assert dark["learned"] == "dark purple (low) to light purple (high)"
+    assert dark["open"] == light["open"] == "green"

@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import pygame
 
+from game.desktop import palette
 from game.desktop.keys import ROBOT_KEYS, TARGET_KEYS, Binding, direction_of
 from game.desktop.modes.base import UI, Line, Mode
 from game.desktop.narration import CHOICE, markdown_lines
@@ -165,7 +166,7 @@ class LessonMode(Mode):
         return self._last_scene
 
     def panel(self) -> list[Line]:
-        lines = markdown_lines(page(self.run, KEYS))
+        lines = markdown_lines(page(self.run, KEYS, theme=palette.THEME.name))
         if self.run.asking and self.run.step.question is not None \
                 and self.run.step.question.kind == "number":
             lines.append((f"Your answer: {self.typed}_", "title"))

@@ -57,3 +57,21 @@ def right_answer(question: Question, facts: Facts) -> str | Cell:
     if not cells:
         raise QuantityError(f"{question.answer} has no cells here")
     return cells[0]
+
+
+def why_wrong(question: Question, given: str | Cell) -> str:
+    """What a wrong answer is told: the reason the lesson gives for that choice, else the
+    hint (what to look at), else to try again."""
+    if question.kind == "choice" and question.why:
+        picked = choice(question, given)
+        return question.why[question.choices.index(picked)]
+    return question.hint or TRY_AGAIN
+
+
+def why_right(question: Question) -> str:
+    """What a right answer is told: why it is right."""
+    if question.explain:
+        return question.explain
+    if question.kind == "choice" and question.why:
+        return question.why[question.choices.index(question.answer)]
+    return ""

@@ -11,7 +11,7 @@ from __future__ import annotations
 
 import re
 import tomllib
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Any
 
@@ -36,9 +36,12 @@ EVENT_KINDS: dict[str, type] = {
 WORLD_KEYS = ("scenario", "map", "builtin", "robot", "target", "planner", "params", "policy",
               "seed", "max_moves", "play")
 STEP_KEYS = (*WORLD_KEYS, "optional", "run", "pause", "highlight", "question")
-QUESTION_KEYS = ("ask", "choices", "answer", "number", "cell", "tolerance", "hint", "explain")
+QUESTION_KEYS = ("ask", "choices", "answer", "number", "cell", "tolerance", "hint", "explain",
+                 "why")
 PLAY_KINDS = ("evade", "race")
 _STEP_BLOCK = re.compile(r"^```step[ \t]*\n(.*?)^```[ \t]*$\n?", re.DOTALL | re.MULTILINE)
+#: Narration shown only once the step's run has reached its point (what the run's end shows).
+_AFTER_BLOCK = re.compile(r"^```after[ \t]*\n(.*?)^```[ \t]*$\n?", re.DOTALL | re.MULTILINE)
 
 
 class LessonError(InterceptError):
@@ -83,7 +86,8 @@ class Question:
     """A checked question. ``kind`` is "choice" (``answer`` is the right choice's text),
     "number" (``answer`` is a quantity, or a literal, within ``tolerance``) or "cell"
     (``answer`` is a place such as ``frontier``, or a set such as ``outer`` meaning any of its
-    cells, within ``tolerance`` cells)."""
+    cells, within ``tolerance`` cells). ``explain`` says why the right answer is right; ``why``
+    (choices only) says for each choice why it is right or wrong, ``hint`` what to look at."""
 
     ask: str
     kind: str
@@ -92,6 +96,11 @@ class Question:
     tolerance: float = 0.0
     hint: str = ""
     explain: str = ""
+    why: tuple[str, ...] = ()
+
+    def texts(self) -> list[str]:
+        """Everything of the question a learner may read, for checking its figures."""
+        return [self.ask, self.hint, self.explain, *self.why]
 
 
 @dataclass(frozen=True)
@@ -131,6 +140,7 @@ class Step:
     pause: bool = False  # wait for the learner (or teacher) to start the run
     highlight: tuple[Cell | str, ...] = ()
     question: Question | None = None
+    after: str = ""  # narration shown once the run has reached its point
 
 
 @dataclass(frozen=True)
@@ -202,10 +212,16 @@ def _step(section: str, source: str, line: int) -> Step:
             raise LessonError(f"{source}:{block_line}: step block is not valid TOML: "
                               f"{error}") from None
         rest = rest[:blocks[0].start()] + rest[blocks[0].end():]
+    afters = list(_AFTER_BLOCK.finditer(rest))
+    if len(afters) > 1:
+        raise LessonError(f"{where}: step {heading.strip()!r} has more than one ```after block")
+    after = afters[0][1].strip() if afters else ""
+    if afters:
+        rest = rest[:afters[0].start()] + rest[afters[0].end():]
     narration = rest.strip()
-    _check_markers(narration, source, line)
+    _check_markers(narration + "\n" + after, source, line)
     try:
-        return _build_step(heading.strip(), narration, line, settings)
+        return replace(_build_step(heading.strip(), narration, line, settings), after=after)
     except (ValueError, TypeError) as error:
         raise LessonError(f"{where}: step {heading.strip()!r}: {error}") from None
 
@@ -287,12 +303,19 @@ def _question(table: Any) -> Question:
               "explain": str(table.get("explain", ""))}
     for text in (ask, common["hint"], common["explain"]):
         markers(text)  # a malformed figure is reported with the step's line
+    why = tuple(str(w) for w in table.get("why", ()))
+    for text in why:
+        markers(text)
     if given == ["choices"]:
         choices = tuple(str(c) for c in table["choices"])
         answer = str(table.get("answer", ""))
         if answer not in choices:
             raise ValueError(f"answer {answer!r} must be one of the choices")
-        return Question(ask, "choice", answer, choices, **common)
+        if why and len(why) != len(choices):
+            raise ValueError(f"why needs one reason per choice ({len(choices)}), got {len(why)}")
+        return Question(ask, "choice", answer, choices, why=why, **common)
+    if why:
+        raise ValueError("why (one reason per choice) is for choice questions")
     kind = given[0]
     answer = str(table[kind])
     Quantity.parse(answer)  # a quantity (or a literal number) the runner can evaluate

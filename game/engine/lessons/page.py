@@ -11,7 +11,7 @@ from __future__ import annotations
 import re
 from dataclasses import dataclass
 
-from game.engine.lessons.figures import render
+from game.engine.lessons.figures import Quantity, render
 from game.engine.lessons.run import LessonRun
 from game.engine.palette import palette
 
@@ -28,33 +28,36 @@ class Keys:
     restart: str
 
 
-def colour_words() -> dict[str, str]:
-    """What ``{{colour NAME}}`` says: the palette's word for a layer (``open``, ``outer``...),
-    for the heat map of learned h (``learned``) and for a lesson's frame (``highlight``)."""
+def colour_words(theme: str = "light") -> dict[str, str]:
+    """What ``{{colour NAME}}`` says in ``theme``: the palette's word for a layer (``open``,
+    ``outer``...), for the heat map of learned h (``learned``) and for a lesson's frame
+    (``highlight``), as that theme draws them."""
     project = palette()
-    words = {layer.name.lower(): look.word for layer, look in project.looks.items()}
-    heat = project.mark_words
-    words["learned"] = f"{heat['heat_low']} (low) to {heat['heat_high']} (high)"
-    words["highlight"] = heat["highlight"]
+    words = {layer.name.lower(): look.word_in(theme) for layer, look in project.looks.items()}
+    low, high = (project.mark_word(mark, theme) for mark in ("heat_low", "heat_high"))
+    words["learned"] = f"{low} (low) to {high} (high)"
+    words["highlight"] = project.mark_word("highlight", theme)
     return words
 
 
-def page(run: LessonRun, keys: Keys, choices: bool = True) -> str:
+def page(run: LessonRun, keys: Keys, choices: bool = True, theme: str = "light") -> str:
     """The panel's Markdown for the step that is open; ``choices=False`` leaves the choices
-    out, for a front end that shows them as widgets of its own."""
+    out, for a front end that shows them as widgets of its own; colours are named as
+    ``theme`` draws them."""
     step = run.step
     asked = sum(1 for s in run.lesson.steps if s.question is not None)
-    header = f"**{run.lesson.title}**, step {run.index + 1} of {run.count}"
+    header = f"**{_escaped(run.lesson.title)}**, step {run.index + 1} of {run.count}"
     if asked:
         header += f", questions answered {len(run.progress.solved)} of {asked}"
-    words = colour_words()
-    parts = [header, f"## {step.title}", run.narration(words), _figures(run)]
+    words = colour_words(theme)
+    parts = [header, *_earlier_verdict(run, words), f"## {_escaped(step.title)}",
+             run.narration(words)]
+    if step.after and run.available and run.reached:
+        parts.append(render(step.after, words))
+    parts.append(_figures(run))
     parts += _question(run, choices, words)
-    if run.feedback is not None:
-        mark = "Right" if run.feedback.correct else "Not yet"
-        text = run.feedback.text.removeprefix("Right.").strip() if run.feedback.correct \
-            else run.feedback.text
-        parts.append(f"> **{mark}.** {_escaped(render(text, words))}".rstrip())
+    if run.feedback is not None and run.feedback.step in (None, run.index):
+        parts.append(_verdict(run.feedback.correct, run.feedback.text, words))
     table = run.score_table()
     if table:
         parts.append("| | moves |\n|---|---|\n" + "\n".join(f"| {a} | {b} |" for a, b in table))
@@ -62,14 +65,45 @@ def page(run: LessonRun, keys: Keys, choices: bool = True) -> str:
     return "\n\n".join(part for part in parts if part)
 
 
+def _verdict(correct: bool, text: str, words: dict[str, str]) -> str:
+    mark = "Right" if correct else "Not yet"
+    shown = text.removeprefix("Right.").strip() if correct else text
+    return f"> **{mark}.** {_escaped(render(shown, words))}".rstrip()
+
+
+def _earlier_verdict(run: LessonRun, words: dict[str, str]) -> list[str]:
+    """A right answer moves the lesson on: its verdict stays in sight, under its own question
+    repeated, above the new step (never under the new step's question)."""
+    feedback = run.feedback
+    if feedback is None or feedback.step is None or feedback.step == run.index:
+        return []
+    question = run.lesson.steps[feedback.step].question
+    if question is None:
+        return []
+    asked = _escaped(render(question.ask, words))
+    return [f"**Step {feedback.step + 1}'s question.** {asked}",
+            _verdict(feedback.correct, feedback.text, words)]
+
+
 def _figures(run: LessonRun) -> str:
-    """What the watch panel would show: moves so far and the sizes of the drawn search, so a
-    learner can read what a question asks about."""
+    """The readouts a question may ask about, in both front ends: moves so far, cells the
+    robot has stood on, the sizes of the drawn search, its expansions, when OPEN became full,
+    learned h and the de-sized map's path."""
     if run.stepper is None:  # the step's world is absent: it is skipped
         return ""
-    sizes = run.stepper.overlay.sizes()
-    return (f"Moves: {run.episode.moves} · EXPANDED {sizes['expanded']} · "
-            f"OPEN {sizes['open']} · OUTER {sizes['outer']}")
+    overlay, facts = run.stepper.overlay, run.facts
+    sizes = overlay.sizes()
+    shown = [f"Moves: {run.episode.moves}", f"visited {facts.value(Quantity('visited'))}",
+             f"EXPANDED {sizes['expanded']}", f"OPEN {sizes['open']}",
+             f"OUTER {sizes['outer']}", f"expansions {facts.value(Quantity('expansions'))}"]
+    if overlay.full_after is not None:
+        shown.append(f"OPEN full after {overlay.full_after} expansions")
+    learned = facts.value(Quantity("learned"))
+    if learned:
+        shown.append(f"learned h {learned}")
+    if overlay.coarse_block:
+        shown.append(f"small-map path {max(0, len(overlay.coarse_path) - 1)} steps")
+    return " · ".join(shown)
 
 
 def _question(run: LessonRun, choices: bool, words: dict[str, str]) -> list[str]:

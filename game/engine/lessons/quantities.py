@@ -111,10 +111,12 @@ class Facts:
         }
 
     def _expansions(self) -> int:
-        """Expansions of the planning call under way, else of the last move played."""
+        """Expansions of the planning call under way (as far as it is shown), else of the
+        last move played."""
         episode = self.episode
-        if episode.pending is not None:
-            return episode.pending.expansions
+        planning = self.stepper.planning()  # as far as shown: the worker may be ahead
+        if planning is not None:
+            return planning[0]
         return episode.rounds[-1].expansions if episode.rounds else 0
 
     def _place_value(self, name: str) -> Value:

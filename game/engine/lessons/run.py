@@ -33,10 +33,12 @@ from planners.targets import Steered
 
 @dataclass(frozen=True)
 class Verdict:
-    """What the learner is told after an answer."""
+    """What the learner is told after an answer; ``step`` is the step whose question it
+    answers (None: no question's), so a page shows it under that question only."""
 
     correct: bool
     text: str
+    step: int | None = None
 
 
 @dataclass(frozen=True)
@@ -161,12 +163,12 @@ class LessonRun:
     def check_figures(self) -> list[FigureCheck]:
         """Every figure quoted in the step's text (its narration, and its question's ask, hint
         and explanation) against what the project computes here."""
-        text = self.step.narration
+        text = self.step.narration + "\n" + self.step.after
         if self.index == 0:
             text = self.lesson.intro + "\n" + text
         question = self.step.question
         if question is not None:
-            text += "\n".join(("", question.ask, question.hint, question.explain))
+            text += "\n".join(("", *question.texts()))
         checks = []
         for figure in figures(text):
             try:
@@ -451,10 +453,10 @@ class LessonRun:
             return self.feedback
         self.progress.attempts.setdefault(self.index, []).append(Attempt(str(given), correct))
         if not correct:
-            self.feedback = Verdict(False, question.hint or answers.TRY_AGAIN)
+            self.feedback = Verdict(False, answers.why_wrong(question, given), self.index)
             return self.feedback
         self.progress.solved.add(self.index)
-        verdict = Verdict(True, "Right. " + question.explain if question.explain else "Right.")
+        verdict = Verdict(True, f"Right. {answers.why_right(question)}".strip(), self.index)
         if not self.at_last:
             self.goto(self.index + 1)
         self.feedback = verdict

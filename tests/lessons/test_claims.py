@@ -62,3 +62,16 @@ def test_a_false_never_binds_fails_the_check(tmp_path):
     path.write_text(text.replace("full_searches n=100000", "full_searches n=6"), encoding="utf-8")
     problems, _ = check_lesson(parse_lesson(path.read_text(encoding="utf-8"), path))
     assert [p.text for p in problems] == ["quotes {{full_searches n=6 = 0}}: computed 7"]
+
+
+def test_a_learner_who_skips_the_evade_step_has_no_score_to_give():
+    """Lesson 8 asks for the learner's own score: skipping the play step is not "0 moves"."""
+    from game.engine.lessons.format import load_lesson
+    from game.engine.lessons.run import LessonRun
+
+    run = LessonRun(load_lesson(REPO / "lessons" / "08-play.md"))
+    assert run.playing == "evade"
+    run.next()  # skip the evade step without playing
+    verdict = run.answer("0")
+    assert not verdict.correct and "play the step before this one to its end" in verdict.text
+    assert run.index == 1

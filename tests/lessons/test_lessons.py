@@ -37,9 +37,8 @@ def _prose(text: str) -> str:
 def _texts(step) -> str:
     """Everything of a step the learner reads: narration and question."""
     question = step.question
-    extra = [] if question is None else [question.ask, question.hint, question.explain,
-                                         *question.choices]
-    return "\n".join([step.narration, *extra])
+    extra = [] if question is None else [*question.texts(), *question.choices]
+    return "\n".join([step.narration, step.after, *extra])
 
 
 @pytest.mark.parametrize("path", LESSONS, ids=lambda p: p.stem)
@@ -60,15 +59,38 @@ def test_no_step_gives_its_own_answer_away(path):
         if question is None or question.kind == "choice":
             continue
         asked = Quantity.parse(question.answer)
-        before = step.narration + "\n" + question.ask + "\n" + question.hint
+        before = "\n".join((step.narration, step.after, question.ask, question.hint))
         assert asked not in [f.quantity for f in figures(before)], (path.name, step.title)
         assert question.answer not in step.highlight, (path.name, step.title)
 
 
 @pytest.mark.parametrize("path", LESSONS, ids=lambda p: p.stem)
+def test_every_answer_says_why(path):
+    """Right or wrong, the learner is told why: every question explains its right answer, and
+    a choice question gives a reason for each choice (or a hint for every wrong one)."""
+    for step in load_lesson(path).steps:
+        question = step.question
+        if question is None:
+            continue
+        assert question.explain or question.why, (path.name, step.title, "no explain")
+        assert question.hint or question.why, (path.name, step.title, "no hint nor why")
+
+
+@pytest.mark.parametrize("path", LESSONS, ids=lambda p: p.stem)
+def test_a_claim_that_the_limit_binds_or_not_is_a_checked_figure(path):
+    """"The limit never binds" is a claim about every search of a run: a step that makes it
+    quotes ``full_searches`` (the searches in which OPEN became full), so --check recomputes it."""
+    for step in load_lesson(path).steps:
+        text = _texts(step)
+        if re.search(r"\bbind", text):
+            assert "full_searches" in text, (path.name, step.title)
+
+
+@pytest.mark.parametrize("path", LESSONS, ids=lambda p: p.stem)
 def test_every_colour_named_is_one_the_front_ends_draw(path):
     lesson = load_lesson(path)
-    named = {c.name for step in lesson.steps for c in colours(lesson.intro + step.narration)}
+    named = {c.name for step in lesson.steps
+             for c in colours(lesson.intro + step.narration + step.after)}
     assert named <= set(colour_words()), named - set(colour_words())
 
 

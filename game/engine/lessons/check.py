@@ -1,6 +1,7 @@
 """Checking a lesson the way a teacher needs before class: every step played to its point,
 every quoted figure recomputed, every question's answer computable. Play steps are the
-learner's to play; they are opened (their world must load) but not played."""
+learner's to play: the check plays them as a learner who does nothing would (the target waits,
+the robot stays), so the questions about their scores have an answer."""
 
 from __future__ import annotations
 
@@ -43,6 +44,9 @@ def _step_problems(run: LessonRun) -> list[str]:
     """What is wrong with the open step, played to its point."""
     run.start()
     run.finish()
+    for _ in range(run.episode.max_moves + 1 if run.playing else 0):
+        if run.playing is None or not run.press(None):
+            break
     found = []
     if run.failure is not None:
         found.append(run.failure)

@@ -26,6 +26,7 @@ from game.engine.lessons.runs import (
 from game.engine.overlay import SearchOverlay
 from game.engine.playback import Stepper
 from game.engine.session import PlannerFactory
+from planners.course_rules import TARGET_PERIOD_SECONDS
 from planners.maps.grid import ROBOT_STEPS, TARGET_STEPS, Cell, parse_cell, step_cost
 from planners.maps.scenario import Scenario
 from planners.registry import create_planner
@@ -104,6 +105,9 @@ class Facts:
             "learned": lambda: len(episode.planner.learned_heuristic()),
             "caught": lambda: "yes" if ending is not None and ending.caught else "no",
             "max_moves": lambda: episode.max_moves,
+            "clock": lambda: self.scenario.clock,
+            "target_period": lambda: TARGET_PERIOD_SECONDS,
+            "your_moves": self._your_moves,
             "robot_directions": lambda: len(ROBOT_STEPS),
             "target_directions": lambda: len(TARGET_STEPS),
             "diagonal": lambda: step_cost(1, 1),
@@ -118,6 +122,14 @@ class Facts:
         if planning is not None:
             return planning[0]
         return episode.rounds[-1].expansions if episode.rounds else 0
+
+    def _your_moves(self) -> Value:
+        """The moves of the episode the learner played (evade or race), once it has ended:
+        a learner who skipped it has no score to report."""
+        if not self.episode.finished:
+            raise QuantityError("play the step before this one to its end first (its score "
+                                "is what this asks for)")
+        return self.episode.moves
 
     def _place_value(self, name: str) -> Value:
         cell = self.place(name)

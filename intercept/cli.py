@@ -27,6 +27,8 @@ COMMANDS: dict[str, tuple[str, str]] = {
     "bench": ("intercept.bench", "run planners on a suite of scenes and tabulate the results"),
     "sweep": ("intercept.sweep", "moves and time per move against one planner parameter"),
     "planners": ("intercept.planners_command", "list the planners and their parameters"),
+    "check": ("intercept.check_command", "check a student's planner against the paper's, "
+              "search by search"),
     "convert": ("intercept.convert", "convert a map between formats"),
 }
 

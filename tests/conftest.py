@@ -64,3 +64,15 @@ def patient_keys(monkeypatch):
     ``FRONT_END_SETTLE`` back."""
     monkeypatch.setattr(playback, "SETTLE_SECONDS", 600.0)
     monkeypatch.setattr(playback, "EVENT_WAIT_SECONDS", 600.0)
+
+
+@pytest.fixture(scope="session")
+def compiled_kernels() -> None:
+    """Compile the numba A* once before a test plays a lesson under the front ends' time limit:
+    a first compile in a fresh process can take over 10 s on a loaded machine, and counts as
+    the first move's planning time (a "too slow" ending that is no planner's fault)."""
+    import numpy as np
+
+    from planners.astar_kernel import compiled_astar
+
+    compiled_astar(Grid(np.zeros((3, 3), dtype=bool)), (0, 0), (2, 2), 1.0)

@@ -19,6 +19,7 @@ from tests.desktop.helpers import FakeClock, key, mouse, type_text
 from tests.lessons.play import evade_moves, race_moves, wrong_answer
 
 LESSONS = sorted((Path(__file__).resolve().parents[2] / "lessons").glob("[0-9]*.md"))
+pytestmark = pytest.mark.usefixtures("compiled_kernels")  # no compile in a timed move
 
 
 def key_for(table: dict[int, tuple[int, int]], direction) -> int:

@@ -17,6 +17,7 @@ from tui.grid_view import GridView
 from tui.lesson_app import ARROWS, NUMPAD, LessonApp
 
 LESSONS = sorted((Path(__file__).resolve().parents[2] / "lessons").glob("[0-9]*.md"))
+pytestmark = pytest.mark.usefixtures("compiled_kernels")  # no compile in a timed move
 SIZE = (140, 44)
 
 

@@ -34,7 +34,7 @@ EVENT_KINDS: dict[str, type] = {
     "coarse": events.CoarsePath,
 }
 WORLD_KEYS = ("scenario", "map", "builtin", "robot", "target", "planner", "params", "policy",
-              "seed", "max_moves", "play")
+              "seed", "max_moves", "clock", "play")
 STEP_KEYS = (*WORLD_KEYS, "optional", "run", "pause", "highlight", "question")
 QUESTION_KEYS = ("ask", "choices", "answer", "number", "cell", "tolerance", "hint", "explain",
                  "why")
@@ -117,6 +117,7 @@ class WorldSettings:
     policy: str | None = None
     seed: int | None = None
     max_moves: int | None = None
+    clock: str | None = None
     play: str | None = None
 
     @property
@@ -243,7 +244,8 @@ def _build_step(title: str, narration: str, line: int, settings: dict[str, Any])
         robot=_cell(settings.get("robot"), "robot"), target=_cell(settings.get("target"), "target"),
         planner=_text(settings, "planner"), params=dict(settings.get("params", {})),
         policy=_text(settings, "policy"), seed=settings.get("seed"),
-        max_moves=settings.get("max_moves"), play=_text(settings, "play"),
+        max_moves=settings.get("max_moves"), clock=_text(settings, "clock"),
+        play=_text(settings, "play"),
     )
     if sum(key in settings for key in ("scenario", "map", "builtin")) > 1:
         raise ValueError("give one of scenario, map and builtin")
@@ -252,6 +254,8 @@ def _build_step(title: str, narration: str, line: int, settings: dict[str, Any])
     if world.planner is not None and ".py:" in world.planner:
         raise ValueError(f"planner = {world.planner!r} would run code from a file: a lesson "
                          "names registered planners only (intercept planners lists them)")
+    if world.clock is not None and world.clock not in ("logical", "realtime"):
+        raise ValueError(f"clock must be logical or realtime, got {world.clock!r}")
     if world.play is not None and world.play not in PLAY_KINDS:
         raise ValueError(f"play must be one of {', '.join(PLAY_KINDS)}, got {world.play!r}")
     run = RunPoint.parse(str(settings["run"])) if "run" in settings else None

@@ -12,8 +12,9 @@ from collections.abc import Callable, Iterable
 from dataclasses import dataclass, field
 from typing import Any
 
-from game.engine.episode import Episode
+from game.engine.episode import Episode, make_clock
 from game.engine.lessons.figures import Quantity, Value
+from game.engine.lessons.paper import paper_moves
 from game.engine.lessons.runs import (
     NEED_EVENTS,
     RUN_FIGURES,
@@ -83,6 +84,13 @@ class Facts:
             return self._run_figure(quantity.name, args)
         if quantity.name == "optimum":
             return self._optimum()
+        if quantity.name == "target_moves":
+            return self._target_moves(args)
+        if quantity.name == "paper_moves":
+            found = paper_moves(self.scenario)
+            if found is None:
+                raise QuantityError("this world is not a scene of the course's SCENES.md")
+            return found
         parameters = self.episode.planner.parameters()
         if quantity.name in parameters:
             return parameters[quantity.name]
@@ -198,6 +206,9 @@ class Facts:
                 scenario = variant(self.scenario, one)
             except (TypeError, ValueError) as error:
                 raise QuantityError(f"{name}: {error}") from None
+            if scenario.clock != "logical":
+                raise QuantityError(f"{name} under the {scenario.clock} clock depends on the "
+                                    "machine's speed: quote it with clock=logical, or not at all")
             values.append(self.record(scenario, events=name in NEED_EVENTS)
                           .figure(name, first))
         if len(values) == 1:
@@ -214,6 +225,15 @@ class Facts:
         record = record_run(scenario, self.make_planner, events)
         self.cache[run_key(scenario, self.make_planner, events)] = record
         return record
+
+    def _target_moves(self, args: dict[str, str]) -> Value:
+        """The target's moves for one robot move that planned ``seconds`` under ``clock`` (the
+        step's own clock by default): the course's rule, deterministic where time is not."""
+        try:
+            seconds = float(args["seconds"])
+        except (KeyError, ValueError):
+            raise QuantityError("target_moves needs seconds=S (a number)") from None
+        return make_clock(args.get("clock", self.scenario.clock)).movetime(seconds)
 
     def _optimum(self) -> Value:
         """The oracle's fewest moves to catch the minimax target from this world's start."""

@@ -324,13 +324,13 @@ class LessonRun:
         episode = self.episode
         if episode.pending is not None:
             self._check_reached(self.stepper.step_move())
-        played = False
+        played = None
         while self.running and not episode.finished and (
                 point.kind == "end" or episode.moves < point.count):
-            episode.play_round()  # unwatched: fast
-            played = True
-        if played:
-            # Show the last move's search, and learned h values in step with the planner.
+            played = episode.play_round()  # unwatched: fast; None when the planner failed
+        if played is not None:
+            # Show the last move's search, and learned h values in step with the planner (not
+            # after a fault: going back would undo the ending that says what went wrong).
             self.stepper.back()
             self.stepper.step_move()
         self._check_reached(None)

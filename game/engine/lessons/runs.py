@@ -17,8 +17,8 @@ from planners.events import CoarsePath, OpenFull
 from planners.maps.scenario import Scenario
 
 #: The figures of a run a lesson can quote, by quantity name.
-RUN_FIGURES = ("catch", "searches", "search_expansions", "total_expansions", "full_searches",
-               "run_visited", "run_learned", "coarse_searches")
+RUN_FIGURES = ("catch", "searches", "search_expansions", "total_expansions", "max_expansions",
+               "full_searches", "run_visited", "run_learned", "coarse_searches")
 #: Arguments that change the scenario itself rather than the planner's parameters.
 SCENARIO_ARGS = ("planner", "policy", "max_moves", "clock")
 #: Arguments that only shape how a figure is quoted.
@@ -50,6 +50,7 @@ class RunRecord:
             shown = self.expansions if first is None else self.expansions[:first]
             return ", ".join(str(e) for e in shown)
         return {"searches": len(self.expansions), "total_expansions": sum(self.expansions),
+                "max_expansions": max(self.expansions, default=0),
                 "full_searches": self.full, "run_visited": self.visited,
                 "run_learned": self.learned, "coarse_searches": self.coarse}[name]
 

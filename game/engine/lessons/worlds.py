@@ -6,6 +6,7 @@ so a lesson folder can be copied with its maps.
 
 from __future__ import annotations
 
+from dataclasses import replace
 from pathlib import Path
 
 from game.engine.lessons.format import WorldSettings
@@ -41,10 +42,11 @@ def build_scenario(settings: WorldSettings, previous: Scenario | None, base: Pat
     else:
         scenario = builtin_scenario()
     moved = settings.map is None  # a map of the step's own already has the step's starts
-    return scenario.overridden(
+    scenario = scenario.overridden(
         robot=settings.robot if moved else None, target=settings.target if moved else None,
         planner=settings.planner, params=settings.params, policy=settings.policy,
         seed=settings.seed, max_moves=settings.max_moves)
+    return scenario if settings.clock is None else replace(scenario, clock=settings.clock)
 
 
 def _existing(path: Path) -> Path:

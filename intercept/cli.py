@@ -27,6 +27,7 @@ COMMANDS: dict[str, tuple[str, str]] = {
     "bench": ("intercept.bench", "run planners on a suite of scenes and tabulate the results"),
     "sweep": ("intercept.sweep", "moves and time per move against one planner parameter"),
     "planners": ("intercept.planners_command", "list the planners and their parameters"),
+    "handout": ("intercept.handout_command", "a lesson's printable handout (HTML or PDF)"),
     "check": ("intercept.check_command", "check a student's planner against the paper's, "
               "search by search"),
     "convert": ("intercept.convert", "convert a map between formats"),

@@ -40,13 +40,19 @@ def check_lesson(lesson: Lesson) -> tuple[list[Problem], list[str]]:
     return problems, notes
 
 
-def _step_problems(run: LessonRun) -> list[str]:
-    """What is wrong with the open step, played to its point."""
+def play_to_point(run: LessonRun) -> None:
+    """Play the open step to its point without a learner: its run to the end, a play step as
+    a learner who does nothing would (the target waits, the robot stays)."""
     run.start()
     run.finish()
     for _ in range(run.episode.max_moves + 1 if run.playing else 0):
         if run.playing is None or not run.press(None):
             break
+
+
+def _step_problems(run: LessonRun) -> list[str]:
+    """What is wrong with the open step, played to its point."""
+    play_to_point(run)
     found = []
     if run.failure is not None:
         found.append(run.failure)

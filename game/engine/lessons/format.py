@@ -150,6 +150,7 @@ class Lesson:
     intro: str
     steps: tuple[Step, ...]
     path: Path | None = None
+    objectives: tuple[str, ...] = ()  # the front matter's, for the handout
 
     @property
     def base(self) -> Path:
@@ -184,7 +185,10 @@ def parse_lesson(text: str, path: Path | None = None) -> Lesson:
         line += section.count("\n")
     if not steps:
         raise LessonError(f"{source}: a lesson needs at least one '## ' step heading")
-    return Lesson(title.strip(), intro, tuple(steps), path)
+    objectives = meta.get("objectives", [])
+    if not isinstance(objectives, list) or not all(isinstance(o, str) for o in objectives):
+        raise LessonError(f"{source}:1: objectives must be a list of texts")
+    return Lesson(title.strip(), intro, tuple(steps), path, tuple(objectives))
 
 
 def _front_matter(text: str, source: str) -> tuple[dict[str, Any], str, int]:

@@ -8,7 +8,7 @@ from pathlib import Path
 import pytest
 
 from game.engine.lessons.format import LessonError, load_lesson, parse_lesson
-from game.engine.lessons.handout import CLASS_MINUTES, OPENING, CLOSING, build_handout, handout_html
+from game.engine.lessons.handout import CLASS_MINUTES, CLOSING, OPENING, build_handout, handout_html
 from intercept.cli import main
 
 LESSONS = Path(__file__).resolve().parents[2] / "lessons"

@@ -15,6 +15,7 @@ import sys
 from pathlib import Path
 from typing import Any
 
+from aiohttp import web
 from textual_serve.server import Server
 
 from game.engine.guard import planner_factory
@@ -85,14 +86,27 @@ def server_command(args: argparse.Namespace) -> str:
     return shlex.join([sys.executable, "-m", "intercept", "tui", *tui_arguments(args)])
 
 
+class LargeFontServer(Server):
+    """Projector mode: the page at the plain address has the large font (textual-serve's
+    default is 16 unless the address asks, which a class would have to type)."""
+
+    font_size = PRESENT_FONT_SIZE
+
+    async def handle_index(self, request: web.Request) -> Any:
+        if "fontsize" not in request.query:
+            query = request.rel_url.update_query(fontsize=str(self.font_size))
+            request = request.clone(rel_url=query)
+        return await super().handle_index(request)
+
+
 def build_server(args: argparse.Namespace) -> Server:
-    return Server(server_command(args), host=args.host, port=args.port, title="Intercept")
+    kind = LargeFontServer if args.present else Server
+    return kind(server_command(args), host=args.host, port=args.port, title="Intercept")
 
 
 def address(args: argparse.Namespace) -> str:
-    """The page to open; in projector mode it asks textual-serve for a large font."""
-    query = f"?fontsize={PRESENT_FONT_SIZE}" if args.present else ""
-    return f"http://{args.host}:{args.port}/{query}"
+    """The page to open (in projector mode, the same address gives the large font)."""
+    return f"http://{args.host}:{args.port}/"
 
 
 def check(args: argparse.Namespace) -> None:

@@ -62,8 +62,27 @@ def test_a_lesson_is_found_by_its_number_or_its_file(tmp_path: Path) -> None:
 
 def test_serve_in_projector_mode_links_to_a_large_font() -> None:
     args = build_parser("serve").parse_args(["--present", "--lesson", "2"])
-    assert address(args) == "http://127.0.0.1:8000/?fontsize=28"
+    assert address(args) == "http://127.0.0.1:8000/"
     assert "--present" in shlex.split(server_command(args))
+
+
+@pytest.mark.parametrize(("present", "size"), [(True, 28), (False, 16)])
+def test_the_printed_address_serves_the_large_page_in_projector_mode(present, size) -> None:
+    """No query string to remember: the plain address of ``serve --present`` has the large font."""
+    import asyncio
+
+    from aiohttp.test_utils import TestClient, TestServer
+
+    from intercept.serve import build_server
+
+    args = build_parser("serve").parse_args(["--present"] if present else [])
+
+    async def page() -> str:
+        async with TestClient(TestServer(await build_server(args)._make_app())) as client:
+            response = await client.get("/")
+            return await response.text()
+
+    assert f'data-font-size="{size}"' in asyncio.run(page())
 
 
 def test_lesson_check_plays_a_lesson_without_a_window(capsys) -> None:

@@ -39,7 +39,7 @@ TEXT_SIZE = 18
 LESSON_PANEL_SHARE = 0.36
 #: Projector mode: text readable from the back of a room on 1920 x 1080, and cells at least
 #: this many pixels wide (zoomed on the robot when the whole map would be smaller).
-PRESENT_TEXT_SIZE = 34
+PRESENT_TEXT_SIZE = 44  # pygame's default font: lines 30 px tall (34 drew 23)
 PRESENT_STATUS_HEIGHT = 44
 PRESENT_PANEL_SHARE = 0.42
 PRESENT_MIN_CELL = 14.0

@@ -87,8 +87,8 @@ def _earlier_verdict(run: LessonRun, words: dict[str, str]) -> list[str]:
 
 def _figures(run: LessonRun) -> str:
     """The readouts a question may ask about, in both front ends: moves so far, cells the
-    robot has stood on, the sizes of the drawn search, its expansions, when OPEN became full,
-    learned h and the de-sized map's path."""
+    robot has stood on, the sizes of the drawn search, its expansions, the searches played and
+    the largest, when OPEN became full, learned h and the de-sized map's path."""
     if run.stepper is None:  # the step's world is absent: it is skipped
         return ""
     overlay, facts = run.stepper.overlay, run.facts
@@ -96,6 +96,9 @@ def _figures(run: LessonRun) -> str:
     shown = [f"Moves: {run.episode.moves}", f"visited {facts.value(Quantity('visited'))}",
              f"EXPANDED {sizes['expanded']}", f"OPEN {sizes['open']}",
              f"OUTER {sizes['outer']}", f"expansions {facts.value(Quantity('expansions'))}"]
+    searched = [r.expansions for r in run.episode.rounds if r.expansions]
+    if searched:
+        shown.append(f"searches {len(searched)}, the largest {max(searched)} expansions")
     if overlay.full_after is not None:
         shown.append(f"OPEN full after {overlay.full_after} expansions")
     learned = facts.value(Quantity("learned"))

@@ -11,13 +11,21 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
+from intercept.lesson_files import PLACES
 from intercept.planner_check import check_planner, default_scenes
 from planners.errors import InterceptError
 
+#: Lesson 11's skeleton: installed with the lessons, or lessons/skeleton of a clone.
+SKELETON = next((folder / "skeleton" / "my_planner.py" for folder in PLACES
+                 if (folder / "skeleton" / "my_planner.py").is_file()),
+                PLACES[-1] / "skeleton" / "my_planner.py")
+
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
-    parser.add_argument("planners", nargs="+", metavar="FILE.py:Class|FOLDER",
+    parser.add_argument("planners", nargs="*", metavar="FILE.py:Class|FOLDER",
                         help="a planner to check, or a folder of submissions")
+    parser.add_argument("--skeleton", action="store_true",
+                        help="write lesson 11's skeleton, my_planner.py, into the current folder")
     parser.add_argument("--class", dest="class_name", default="MyPlanner",
                         help="the class to check in each file of a folder (MyPlanner, the "
                         "skeleton's)")
@@ -43,7 +51,24 @@ def specs(given: list[str], class_name: str) -> list[str]:
     return found
 
 
+def write_skeleton(folder: Path) -> Path:
+    """Copy lesson 11's skeleton into ``folder`` (never over a file already there)."""
+    target = folder / SKELETON.name
+    if target.exists():
+        raise InterceptError(f"{target} exists already: check it, or remove it first")
+    target.write_text(SKELETON.read_text(encoding="utf-8"), encoding="utf-8")
+    return target
+
+
 def run(args: argparse.Namespace) -> int:
+    if args.skeleton:
+        target = write_skeleton(Path.cwd())
+        print(f"wrote {target}: write its three methods, then: intercept check "
+              f"{target.name}:MyPlanner")
+        return 0
+    if not args.planners:
+        raise InterceptError("name a planner to check (FILE.py:Class or a folder), or ask "
+                             "for --skeleton")
     scenes, notes = default_scenes(args.maps)
     for note in notes:
         print(f"note: {note}")

@@ -67,3 +67,13 @@ def test_a_teacher_checks_a_folder_of_submissions(tmp_path, capsys):
     assert f"{right}:MyPlanner: node-limit: same as limited-astar" in out
     assert f"{wrong}:MyPlanner: node-limit: differs: move 1: your planner stopped" in out
     assert "note: map0, map2, map5 skipped" in out
+
+
+def test_a_student_gets_the_skeleton_from_any_folder(tmp_path, monkeypatch, capsys):
+    monkeypatch.chdir(tmp_path)
+    assert main(["check", "--skeleton"]) == 0
+    written = tmp_path / "my_planner.py"
+    assert written.read_text(encoding="utf-8") == SKELETON.read_text(encoding="utf-8")
+    assert "intercept check my_planner.py:MyPlanner" in capsys.readouterr().out
+    assert main(["check", "--skeleton"]) == 2  # never over the student's work
+    assert "exists already" in capsys.readouterr().err

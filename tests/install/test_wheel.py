@@ -7,6 +7,7 @@ from __future__ import annotations
 
 import os
 import shutil
+import socket
 import subprocess
 import sys
 import venv
@@ -86,3 +87,21 @@ def test_bench_without_maps_says_where_it_looked_and_what_to_pass(installed: Pat
     message = bench.stderr.strip()
     assert "--maps DIR" in message and "SCENES.md" in message
     assert "site-packages" not in message
+
+
+def test_serve_finds_the_installed_lesson(installed: Path, tmp_path: Path) -> None:
+    """``serve --lesson 1`` checks the lesson before it serves: it gets as far as the address."""
+    with socket.socket() as probe:  # a free port for the moment
+        probe.bind(("127.0.0.1", 0))
+        port = probe.getsockname()[1]
+    server = subprocess.Popen([str(installed / "intercept"), "serve", "--lesson", "1",
+                               "--port", str(port)], cwd=tmp_path, stdout=subprocess.PIPE,
+                              stderr=subprocess.PIPE, text=True,
+                              env={**os.environ, "PYTHONPATH": ""})
+    try:
+        assert server.stdout is not None
+        first = server.stdout.readline()
+    finally:
+        server.terminate()
+        server.wait(timeout=BOUND)
+    assert first.startswith("Serving Intercept on http://"), server.stderr.read()

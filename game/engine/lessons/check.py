@@ -1,6 +1,7 @@
 """Checking a lesson the way a teacher needs before class: every step played to its point,
 every quoted figure recomputed, every question's answer computable. Play steps are the
-learner's to play; they are opened (their world must load) but not played."""
+learner's to play: the check plays them as a learner who does nothing would (the target waits,
+the robot stays), so the questions about their scores have an answer."""
 
 from __future__ import annotations
 
@@ -23,8 +24,10 @@ class Problem:
 
 
 def check_lesson(lesson: Lesson) -> tuple[list[Problem], list[str]]:
-    """The problems found, and notes (steps skipped because their world is absent)."""
-    run = LessonRun(lesson)
+    """The problems found, and notes (steps skipped because their world is absent). No time
+    limit: a check is about figures, and the first move after an install also compiles the
+    numba kernels (over 10 s on a busy machine)."""
+    run = LessonRun(lesson, time_limit=None)
     problems: list[Problem] = []
     notes: list[str] = []
     for index, step in enumerate(lesson.steps):
@@ -37,10 +40,19 @@ def check_lesson(lesson: Lesson) -> tuple[list[Problem], list[str]]:
     return problems, notes
 
 
-def _step_problems(run: LessonRun) -> list[str]:
-    """What is wrong with the open step, played to its point."""
+def play_to_point(run: LessonRun) -> None:
+    """Play the open step to its point without a learner: its run to the end, a play step as
+    a learner who does nothing would (the target waits, the robot stays)."""
     run.start()
     run.finish()
+    for _ in range(run.episode.max_moves + 1 if run.playing else 0):
+        if run.playing is None or not run.press(None):
+            break
+
+
+def _step_problems(run: LessonRun) -> list[str]:
+    """What is wrong with the open step, played to its point."""
+    play_to_point(run)
     found = []
     if run.failure is not None:
         found.append(run.failure)

@@ -11,7 +11,7 @@ from __future__ import annotations
 
 import re
 import tomllib
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Any
 
@@ -34,11 +34,14 @@ EVENT_KINDS: dict[str, type] = {
     "coarse": events.CoarsePath,
 }
 WORLD_KEYS = ("scenario", "map", "builtin", "robot", "target", "planner", "params", "policy",
-              "seed", "max_moves", "play")
+              "seed", "max_moves", "clock", "play")
 STEP_KEYS = (*WORLD_KEYS, "optional", "run", "pause", "highlight", "question")
-QUESTION_KEYS = ("ask", "choices", "answer", "number", "cell", "tolerance", "hint", "explain")
+QUESTION_KEYS = ("ask", "choices", "answer", "number", "cell", "tolerance", "hint", "explain",
+                 "why")
 PLAY_KINDS = ("evade", "race")
 _STEP_BLOCK = re.compile(r"^```step[ \t]*\n(.*?)^```[ \t]*$\n?", re.DOTALL | re.MULTILINE)
+#: Narration shown only once the step's run has reached its point (what the run's end shows).
+_AFTER_BLOCK = re.compile(r"^```after[ \t]*\n(.*?)^```[ \t]*$\n?", re.DOTALL | re.MULTILINE)
 
 
 class LessonError(InterceptError):
@@ -83,7 +86,8 @@ class Question:
     """A checked question. ``kind`` is "choice" (``answer`` is the right choice's text),
     "number" (``answer`` is a quantity, or a literal, within ``tolerance``) or "cell"
     (``answer`` is a place such as ``frontier``, or a set such as ``outer`` meaning any of its
-    cells, within ``tolerance`` cells)."""
+    cells, within ``tolerance`` cells). ``explain`` says why the right answer is right; ``why``
+    (choices only) says for each choice why it is right or wrong, ``hint`` what to look at."""
 
     ask: str
     kind: str
@@ -92,6 +96,11 @@ class Question:
     tolerance: float = 0.0
     hint: str = ""
     explain: str = ""
+    why: tuple[str, ...] = ()
+
+    def texts(self) -> list[str]:
+        """Everything of the question a learner may read, for checking its figures."""
+        return [self.ask, self.hint, self.explain, *self.why]
 
 
 @dataclass(frozen=True)
@@ -108,6 +117,7 @@ class WorldSettings:
     policy: str | None = None
     seed: int | None = None
     max_moves: int | None = None
+    clock: str | None = None
     play: str | None = None
 
     @property
@@ -131,6 +141,7 @@ class Step:
     pause: bool = False  # wait for the learner (or teacher) to start the run
     highlight: tuple[Cell | str, ...] = ()
     question: Question | None = None
+    after: str = ""  # narration shown once the run has reached its point
 
 
 @dataclass(frozen=True)
@@ -139,6 +150,7 @@ class Lesson:
     intro: str
     steps: tuple[Step, ...]
     path: Path | None = None
+    objectives: tuple[str, ...] = ()  # the front matter's, for the handout
 
     @property
     def base(self) -> Path:
@@ -173,7 +185,10 @@ def parse_lesson(text: str, path: Path | None = None) -> Lesson:
         line += section.count("\n")
     if not steps:
         raise LessonError(f"{source}: a lesson needs at least one '## ' step heading")
-    return Lesson(title.strip(), intro, tuple(steps), path)
+    objectives = meta.get("objectives", [])
+    if not isinstance(objectives, list) or not all(isinstance(o, str) for o in objectives):
+        raise LessonError(f"{source}:1: objectives must be a list of texts")
+    return Lesson(title.strip(), intro, tuple(steps), path, tuple(objectives))
 
 
 def _front_matter(text: str, source: str) -> tuple[dict[str, Any], str, int]:
@@ -202,10 +217,16 @@ def _step(section: str, source: str, line: int) -> Step:
             raise LessonError(f"{source}:{block_line}: step block is not valid TOML: "
                               f"{error}") from None
         rest = rest[:blocks[0].start()] + rest[blocks[0].end():]
+    afters = list(_AFTER_BLOCK.finditer(rest))
+    if len(afters) > 1:
+        raise LessonError(f"{where}: step {heading.strip()!r} has more than one ```after block")
+    after = afters[0][1].strip() if afters else ""
+    if afters:
+        rest = rest[:afters[0].start()] + rest[afters[0].end():]
     narration = rest.strip()
-    _check_markers(narration, source, line)
+    _check_markers(narration + "\n" + after, source, line)
     try:
-        return _build_step(heading.strip(), narration, line, settings)
+        return replace(_build_step(heading.strip(), narration, line, settings), after=after)
     except (InterceptError, TypeError, ValueError) as error:  # a value of the wrong type or
         # text in the step's TOML (float("a"), iterating a number) is the lesson's mistake too
         raise LessonError(f"{where}: step {heading.strip()!r}: {error}") from None
@@ -228,7 +249,8 @@ def _build_step(title: str, narration: str, line: int, settings: dict[str, Any])
         robot=_cell(settings.get("robot"), "robot"), target=_cell(settings.get("target"), "target"),
         planner=_text(settings, "planner"), params=dict(settings.get("params", {})),
         policy=_text(settings, "policy"), seed=settings.get("seed"),
-        max_moves=settings.get("max_moves"), play=_text(settings, "play"),
+        max_moves=settings.get("max_moves"), clock=_text(settings, "clock"),
+        play=_text(settings, "play"),
     )
     if sum(key in settings for key in ("scenario", "map", "builtin")) > 1:
         raise LessonError("give one of scenario, map and builtin")
@@ -237,6 +259,8 @@ def _build_step(title: str, narration: str, line: int, settings: dict[str, Any])
     if world.planner is not None and ".py:" in world.planner:
         raise LessonError(f"planner = {world.planner!r} would run code from a file: a lesson "
                           "names registered planners only (intercept planners lists them)")
+    if world.clock is not None and world.clock not in ("logical", "realtime"):
+        raise LessonError(f"clock must be logical or realtime, got {world.clock!r}")
     if world.play is not None and world.play not in PLAY_KINDS:
         raise LessonError(f"play must be one of {', '.join(PLAY_KINDS)}, got {world.play!r}")
     run = RunPoint.parse(str(settings["run"])) if "run" in settings else None
@@ -288,12 +312,19 @@ def _question(table: Any) -> Question:
               "explain": str(table.get("explain", ""))}
     for text in (ask, common["hint"], common["explain"]):
         markers(text)  # a malformed figure is reported with the step's line
+    why = tuple(str(w) for w in table.get("why", ()))
+    for text in why:
+        markers(text)
     if given == ["choices"]:
         choices = tuple(str(c) for c in table["choices"])
         answer = str(table.get("answer", ""))
         if answer not in choices:
             raise LessonError(f"answer {answer!r} must be one of the choices")
-        return Question(ask, "choice", answer, choices, **common)
+        if why and len(why) != len(choices):
+            raise LessonError(f"why needs one reason per choice ({len(choices)}), got {len(why)}")
+        return Question(ask, "choice", answer, choices, why=why, **common)
+    if why:
+        raise LessonError("why (one reason per choice) is for choice questions")
     kind = given[0]
     answer = str(table[kind])
     Quantity.parse(answer)  # a quantity (or a literal number) the runner can evaluate

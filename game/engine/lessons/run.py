@@ -34,10 +34,12 @@ from planners.targets import Steered
 
 @dataclass(frozen=True)
 class Verdict:
-    """What the learner is told after an answer."""
+    """What the learner is told after an answer; ``step`` is the step whose question it
+    answers (None: no question's), so a page shows it under that question only."""
 
     correct: bool
     text: str
+    step: int | None = None
 
 
 @dataclass(frozen=True)
@@ -162,12 +164,12 @@ class LessonRun:
     def check_figures(self) -> list[FigureCheck]:
         """Every figure quoted in the step's text (its narration, and its question's ask, hint
         and explanation) against what the project computes here."""
-        text = self.step.narration
+        text = self.step.narration + "\n" + self.step.after
         if self.index == 0:
             text = self.lesson.intro + "\n" + text
         question = self.step.question
         if question is not None:
-            text += "\n".join(("", question.ask, question.hint, question.explain))
+            text += "\n".join(("", *question.texts()))
         checks = []
         for figure in figures(text):
             try:
@@ -323,13 +325,13 @@ class LessonRun:
         episode = self.episode
         if episode.pending is not None:
             self._check_reached(self.stepper.step_move())
-        played = False
+        played = None
         while self.running and not episode.finished and (
                 point.kind == "end" or episode.moves < point.count):
-            episode.play_round()  # unwatched: fast
-            played = True
-        if played:
-            # Show the last move's search, and learned h values in step with the planner.
+            played = episode.play_round()  # unwatched: fast; None when the planner failed
+        if played is not None:
+            # Show the last move's search, and learned h values in step with the planner (not
+            # after a fault: going back would undo the ending that says what went wrong).
             self.stepper.back()
             self.stepper.step_move()
         self._check_reached(None)
@@ -452,10 +454,10 @@ class LessonRun:
             return self.feedback
         self.progress.attempts.setdefault(self.index, []).append(Attempt(str(given), correct))
         if not correct:
-            self.feedback = Verdict(False, question.hint or answers.TRY_AGAIN)
+            self.feedback = Verdict(False, answers.why_wrong(question, given), self.index)
             return self.feedback
         self.progress.solved.add(self.index)
-        verdict = Verdict(True, "Right. " + question.explain if question.explain else "Right.")
+        verdict = Verdict(True, f"Right. {answers.why_right(question)}".strip(), self.index)
         if not self.at_last:
             self.goto(self.index + 1)
         self.feedback = verdict

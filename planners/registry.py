@@ -1,5 +1,6 @@
 """Planners by name: the built-ins, plug-ins from the ``intercept.planners`` entry-point group,
-and classes loaded from ``path/to/file.py:ClassName``.
+and classes or course-style functions loaded from ``path/to/file.py:NAME`` (``file.py:`` with
+no name: the one planner the file defines; see planners.plugin_files).
 
 Parameters are the planner's keyword arguments; values given as text (from the command line or a
 UI input) are converted with the type of the argument's default.
@@ -7,26 +8,19 @@ UI input) are converted with the type of the argument's default.
 
 from __future__ import annotations
 
-import contextlib
 import importlib
-import importlib.util
 import inspect
 import math
-import sys
 from dataclasses import dataclass
 from importlib.metadata import entry_points
 from pathlib import Path
 from typing import Any
 
 from planners.code_spec import code_file
-from planners.errors import InterceptError
+from planners.plugin_files import PlannerError, find_entry, import_file, planner_from_object
 from planners.protocol import Planner
 
 ENTRY_POINT_GROUP = "intercept.planners"
-
-
-class PlannerError(InterceptError):
-    """A planner name, file or parameter that cannot be used; the message says why."""
 
 
 # The built-in planners: name -> "module:Class". Classes are imported when first asked for,
@@ -108,34 +102,21 @@ def _load_from_file(spec: str) -> type[Planner]:
     return _FILE_CLASSES[key]
 
 
-def _import_class(path: Path, class_name: str, spec: str) -> type[Planner]:
-    module_spec = importlib.util.spec_from_file_location(f"intercept_plugin_{path.stem}", path)
-    if module_spec is None or module_spec.loader is None:
-        raise PlannerError(f"cannot import planner file {path}")
-    module = importlib.util.module_from_spec(module_spec)
-    try:
-        # Its prints go to stderr, so a command's own output (--json) stays clean.
-        with contextlib.redirect_stdout(sys.stderr):
-            module_spec.loader.exec_module(module)
-    except (Exception, SystemExit) as error:  # the user's file: report, never crash or exit
-        raise PlannerError(f"{path}: {type(error).__name__}: {error}") from error
-    if not hasattr(module, class_name):
-        raise PlannerError(f"{path} has no {class_name!r}")
-    return _checked(getattr(module, class_name), spec)
+def _import_class(path: Path, name: str, spec: str) -> type[Planner]:
+    return _checked(find_entry(import_file(path), name, path), spec)
 
 
 def _checked(obj: Any, spec: str) -> type[Planner]:
-    if inspect.isclass(obj) and issubclass(obj, Planner):
-        if inspect.isabstract(obj):
-            missing = ", ".join(sorted(obj.__abstractmethods__))
-            raise PlannerError(f"{spec!r} is abstract: it does not implement {missing}")
-        return obj
-    if callable(obj):
-        # A course-style function robotplanner(envmap, robotpos, targetpos).
-        from planners.from_course import course_function_planner
+    return planner_from_object(obj, spec, _course_planner)
 
-        return course_function_planner(obj, spec)
-    raise PlannerError(f"{spec!r} is neither a Planner subclass nor a course planner function")
+
+def _course_planner(kind: str, obj: Any, spec: str) -> type[Planner]:
+    """Wrap a course-style function (``kind`` "function") or class ("method")."""
+    from planners.from_course import course_function_planner, course_method_planner
+
+    if kind == "method":
+        return course_method_planner(obj, "robotplanner", spec)
+    return course_function_planner(obj, spec)
 
 
 @dataclass(frozen=True)

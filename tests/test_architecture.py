@@ -69,7 +69,7 @@ def test_imports_go_one_way_in_planners():
     assert registry <= {"__future__", "contextlib", "importlib", "importlib.util", "inspect",
                         "dataclasses", "sys",
                         "importlib.metadata", "math", "pathlib", "typing", "planners.errors",
-                        "planners.code_spec",
+                        "planners.code_spec", "planners.plugin_files",
                         "planners.protocol", "planners.from_course", "planners.maps.grid"}
 
 

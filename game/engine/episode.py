@@ -15,7 +15,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from game.engine.faults import answer_cell, planner_fault
+from game.engine.faults import answer_cell, at_move, planner_fault
 from planners.course_rules import MOVE_LIMIT, TARGET_PERIOD_SECONDS
 from planners.errors import InterceptError
 from planners.events import Event
@@ -233,12 +233,13 @@ class Episode:
         pending.step(None)
         self._pending = None
         if pending.error is not None:
-            self.ending = Ending(False, pending.error, pending.traceback)
+            self.ending = Ending(False, at_move(pending.error, self.moves + 1), pending.traceback)
             return None
         move = pending.move
         assert move is not None
         if not self.world.grid.is_legal_robot_move(self.robot, move):
-            self.ending = Ending(False, f"illegal robot move {self.robot} -> {move}")
+            self.ending = Ending(False, f"illegal robot move {self.robot} -> {move} "
+                                        f"at move {self.moves + 1}")
             return None
         if self.time_limit is not None and pending.seconds > self.time_limit:
             took = f"{pending.seconds:.2f} s for one move (limit {self.time_limit:g} s)"

@@ -8,11 +8,14 @@ same way.
 
 from __future__ import annotations
 
-import math
 import traceback
+
+import numpy as np
 
 from planners.errors import InterceptError
 from planners.maps.grid import Cell
+
+NOT_A_CELL = "not a cell (x, y) of two integers"
 
 
 class PlannerFault(InterceptError):
@@ -36,20 +39,34 @@ def describe(value: object) -> str:
 def answer_cell(value: object) -> Cell:
     """The planner's answer as an (x, y) tuple of ints, or a PlannerFault saying what it was.
 
-    Accepts anything with two whole finite numbers ((1, 2), [1, 2], numpy arrays and ints,
-    2.0); refuses None, (inf, y), NaN, 1.5, three values, and objects whose conversion raises.
+    As strict as the course's own loop, which indexes the map with the answer's two entries:
+    two integers (Python or numpy: (1, 2), [1, 2], a numpy int array of shape (2,)); refuses
+    None, floats (1.0 and 1.5 alike, inf, NaN), booleans, three values, a list of cells, text,
+    and objects whose conversion raises.
     """
     try:
-        x, y = value  # type: ignore[misc]
-        cell = []
-        for coordinate in (x, y):
-            number = float(coordinate)
-            if not math.isfinite(number) or number != int(number):
-                raise ValueError(coordinate)
-            cell.append(int(number))
-        return (cell[0], cell[1])
+        if isinstance(value, np.ndarray):
+            if value.shape != (2,) or value.dtype.kind not in "iu":
+                raise ValueError(value)
+            items = value.tolist()
+        elif isinstance(value, tuple | list) and len(value) == 2:
+            items = list(value)
+        else:
+            raise ValueError(value)
+        if not all(_whole(item) for item in items):
+            raise ValueError(value)
+        return (int(items[0]), int(items[1]))
     except Exception:  # any conversion error of a foreign object means "not a cell"
-        raise PlannerFault(f"planner answered {describe(value)}, not a cell (x, y)") from None
+        raise PlannerFault(f"planner answered {describe(value)}, {NOT_A_CELL}") from None
+
+
+def _whole(item: object) -> bool:
+    return isinstance(item, int | np.integer) and not isinstance(item, bool | np.bool_)
+
+
+def at_move(reason: str, number: int) -> str:
+    """An answer fault's reason with the move it happened at, so a student finds the call."""
+    return f"{reason} at move {number}" if NOT_A_CELL in reason else reason
 
 
 def planner_fault(error: BaseException) -> tuple[str, str | None]:
@@ -70,6 +87,9 @@ def exception_reason(error: BaseException) -> str:
         return f"planner tried to end the program (sys.exit({describe(error.code)}))"
     if isinstance(error, MemoryError):
         return "planner ran out of memory"
+    if isinstance(error, ModuleNotFoundError):
+        return (f"planner imports {error.name!r}, which is not installed here: a dependency of "
+                "the submission, not of Intercept")
     try:
         text = str(error)
     except Exception:

@@ -26,6 +26,7 @@ COMMANDS: dict[str, tuple[str, str]] = {
     "oracle": ("intercept.oracle_command", "the exact fewest moves to catch the minimax target"),
     "bench": ("intercept.bench", "run planners on a suite of scenes and tabulate the results"),
     "sweep": ("intercept.sweep", "moves and time per move against one planner parameter"),
+    "grade": ("intercept.grade_command", "grade a class's planners on hidden scenes (Dask)"),
     "planners": ("intercept.planners_command", "list the planners and their parameters"),
     "convert": ("intercept.convert", "convert a map between formats"),
 }

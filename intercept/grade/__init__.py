@@ -1,0 +1,1 @@
+"""``intercept grade``: every student's planner on hidden scenes, resumable, on Dask."""

@@ -1,0 +1,81 @@
+"""One graded episode in its own process (``python -m intercept.grade.episode_child``), run by
+intercept.grade.jobs in the submission's temporary working folder.
+
+It reads the pickled request on stdin (the planner spec, the grid, the starts, the settings;
+never a path to the scenes), plays the episode with the student's planner in the guarded
+worker, and writes one JSON line on a private copy of its stdout: the student's prints (and
+anything its worker inherits) go to stderr.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import pickle
+import sys
+import time
+from typing import Any
+
+import numpy as np
+
+from game.engine.guard import Limits, planner_factory
+from game.engine.session import build_episode
+from intercept.grade.settings import Settings
+from planners.errors import InterceptError
+from planners.maps.grid import Grid
+from planners.maps.scenario import Scenario
+from planners.maps.world import World
+
+TRACEBACK_CHARS = 2000
+
+
+def play(spec: str, blocked: np.ndarray, robot: tuple[int, int], target: tuple[int, int],
+         settings: Settings) -> dict[str, Any]:
+    """The episode's figures as plain values (``kind``: played, or load if never started)."""
+    world = World(Grid(blocked), robot, target)
+    scenario = Scenario(world, spec, {}, clock=settings.clock, max_moves=settings.max_moves)
+    limits = Limits(settings.move_seconds, settings.memory_mb)
+    try:
+        episode = build_episode(scenario, rewindable=False, time_limit=settings.move_seconds,
+                                make_planner=planner_factory(limits))
+    except InterceptError as error:
+        return {"kind": "load", "caught": False, "moves": 0, "reason": str(error)}
+    started = time.monotonic()
+    reason = None
+    while not episode.finished:
+        episode.play_round()
+        spent = time.monotonic() - started
+        if spent > settings.episode_seconds and not episode.finished:
+            reason = f"episode time limit: {settings.episode_seconds:g} s at move {episode.moves}"
+            break
+    close = getattr(episode.planner, "close", None)
+    if close is not None:
+        close()
+    ms = np.array([r.seconds * 1000.0 for r in episode.rounds] or [0.0])
+    ending = episode.ending
+    return {
+        "kind": "played",
+        "caught": bool(ending and ending.caught),
+        "moves": episode.moves,
+        "reason": reason or (ending.reason if ending else "not finished"),
+        "ms_mean": round(float(ms.mean()), 3),
+        "ms_p95": round(float(np.percentile(ms, 95)), 3),
+        "ms_max": round(float(ms.max()), 3),
+        "lost_moves": int(sum(r.movetime - 1 for r in episode.rounds)),
+        "seconds": round(time.monotonic() - started, 3),
+        "traceback": (ending.traceback or "")[-TRACEBACK_CHARS:] if ending else "",
+    }
+
+
+def main() -> None:
+    out = os.fdopen(os.dup(1), "w", encoding="utf-8")  # not inherited by the workers
+    os.dup2(2, 1)
+    sys.stdout = sys.stderr
+    spec, blocked, robot, target, settings = pickle.load(sys.stdin.buffer)
+    result = play(spec, blocked, robot, target, settings)
+    out.write(json.dumps(result) + "\n")
+    out.flush()
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,90 @@
+"""Grading a class: which episodes are missing, running them on Dask, keeping each result the
+moment it arrives, and the oracle's optimum per scene.
+
+Nothing here decides scores or writes reports (intercept.grade.scoring, .report): a rerun with
+other scoring rules only reads the results again.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from dataclasses import dataclass
+from typing import Any
+
+from intercept.grade.jobs import EpisodeJob, run_job
+from intercept.grade.oracle_cache import OracleCache, oracle_key, solve_scene
+from intercept.grade.scenes import GradeScene
+from intercept.grade.settings import Settings
+from intercept.grade.store import ResultStore
+from intercept.grade.submissions import Submission
+
+
+@dataclass
+class Progress:
+    """Episodes of this run: done (now or before), running, failed (the grader's failures:
+    retried by the next run, never the student's row)."""
+
+    total: int
+    done: int = 0
+    running: int = 0
+    failed: int = 0
+
+
+@dataclass(frozen=True)
+class OracleLimits:
+    max_states: int = 5_000_000
+    max_seconds: float = 60.0
+
+
+def plan_jobs(submissions: list[Submission], scenes: list[GradeScene],
+              settings: Settings) -> list[EpisodeJob]:
+    """Every (submission, scene) episode, submissions that cannot run at all excepted."""
+    return [EpisodeJob(s.student, s.digest, s.entry, s.files, scene.name, scene.digest,
+                       scene.robot, scene.target, settings)
+            for s in submissions if not s.problem for scene in scenes]
+
+
+def optima(client: Any, scenes: list[GradeScene], cache: OracleCache,
+           limits: OracleLimits) -> dict[str, dict[str, Any]]:
+    """The oracle's result per scene name, computed on the cluster where not cached."""
+    keys = {scene.name: oracle_key(scene.digest, limits.max_states, limits.max_seconds)
+            for scene in scenes}
+    missing = [scene for scene in scenes if cache.get(keys[scene.name]) is None]
+    futures = {scene.name: client.submit(solve_scene, scene.blocked, scene.robot, scene.target,
+                                         limits.max_states, limits.max_seconds, pure=False)
+               for scene in missing}
+    for name, future in futures.items():
+        cache.put(keys[name], future.result())
+    return {scene.name: cache.get(keys[scene.name]) or {} for scene in scenes}
+
+
+def run_missing(client: Any, jobs: list[EpisodeJob], scenes: list[GradeScene],
+                store: ResultStore, on_progress: Callable[[Progress], None]) -> Progress:
+    """Run every job whose key the store lacks; each result is stored as it completes.
+    Ctrl+C cancels what is left (raised on); what finished is kept."""
+    from distributed import as_completed
+
+    todo = [job for job in jobs if job.key not in store]
+    progress = Progress(total=len(jobs), done=len(jobs) - len(todo))
+    grids = {scene.digest: client.scatter(scene.blocked, broadcast=False, hash=True)
+             for scene in scenes}
+    futures = [client.submit(run_job, job, grids[job.scene_digest], key=f"episode-{job.key}",
+                             pure=False)
+               for job in todo]
+    slots = sum(client.nthreads().values()) or 1
+    progress.running = min(slots, len(futures))
+    on_progress(progress)
+    try:
+        for future in as_completed(futures):
+            try:
+                store.add(future.result())
+                progress.done += 1
+            except Exception:  # the machinery's failure (a worker lost too often): retried later
+                progress.failed += 1
+            remaining = progress.total - progress.done - progress.failed
+            progress.running = min(slots, remaining)
+            on_progress(progress)
+    except KeyboardInterrupt:
+        client.cancel(futures)
+        raise
+    return progress

@@ -90,10 +90,13 @@ def run(args: argparse.Namespace) -> int:
                               store.results)
     board = write_reports(out, results, scoring, settings)
     write_html(out / "report.html", results, board, scoring, settings)
-    print(f"{len(submissions)} submissions x {len(scenes)} scenes: {final.done} episodes "
-          f"done, {final.failed} failed (run again to retry); leaderboard in "
+    print(f"{len(submissions)} submissions x {len(scenes)} scenes: "
+          f"{final.done - final.kept} episodes run, {final.kept} kept from earlier runs, "
+          f"{final.failed} failed (run again to retry); leaderboard in "
           f"{out / 'leaderboard.md'}, report in {out / 'report.html'}, feedback in "
           f"{out / 'feedback'}")
+    for error in sorted(set(final.errors)):
+        print(f"intercept grade: failed (not the students'): {error}", file=sys.stderr)
     return 0 if not final.failed else 1
 
 

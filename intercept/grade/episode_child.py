@@ -12,7 +12,9 @@ from __future__ import annotations
 import json
 import os
 import pickle
+import signal
 import sys
+import threading
 import time
 from typing import Any
 
@@ -27,6 +29,7 @@ from planners.maps.scenario import Scenario
 from planners.maps.world import World
 
 TRACEBACK_CHARS = 2000
+WATCH_SECONDS = 0.5
 
 
 def play(spec: str, blocked: np.ndarray, robot: tuple[int, int], target: tuple[int, int],
@@ -67,7 +70,18 @@ def play(spec: str, blocked: np.ndarray, robot: tuple[int, int], target: tuple[i
     }
 
 
+def _end_with_parent() -> None:
+    """Stop this episode (and its process group) once the process that started it is gone: a
+    lost Dask worker's episodes are run again elsewhere, this one is not needed."""
+    parent = os.getppid()
+    while True:
+        time.sleep(WATCH_SECONDS)
+        if os.getppid() != parent:
+            os.killpg(os.getpgrp(), signal.SIGKILL)
+
+
 def main() -> None:
+    threading.Thread(target=_end_with_parent, daemon=True, name="parent watchdog").start()
     out = os.fdopen(os.dup(1), "w", encoding="utf-8")  # not inherited by the workers
     os.dup2(2, 1)
     sys.stdout = sys.stderr

@@ -8,8 +8,10 @@ other scoring rules only reads the results again.
 from __future__ import annotations
 
 from collections.abc import Callable
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import Any
+
+import numpy as np
 
 from intercept.grade.jobs import EpisodeJob, run_job
 from intercept.grade.oracle_cache import OracleCache, oracle_key, solve_scene
@@ -25,9 +27,11 @@ class Progress:
     retried by the next run, never the student's row)."""
 
     total: int
+    kept: int = 0  # done by an earlier run
     done: int = 0
     running: int = 0
     failed: int = 0
+    errors: list[str] = field(default_factory=list)  # what the failures were, one line each
 
 
 @dataclass(frozen=True)
@@ -65,8 +69,10 @@ def run_missing(client: Any, jobs: list[EpisodeJob], scenes: list[GradeScene],
     from distributed import as_completed
 
     todo = [job for job in jobs if job.key not in store]
-    progress = Progress(total=len(jobs), done=len(jobs) - len(todo))
-    grids = {scene.digest: client.scatter(scene.blocked, broadcast=False, hash=True)
+    progress = Progress(total=len(jobs), kept=len(jobs) - len(todo), done=len(jobs) - len(todo))
+    # A task, not scattered data: if the worker holding a grid is lost, the scheduler makes it
+    # again from the task instead of failing every episode that needs it.
+    grids = {scene.digest: client.submit(_grid, scene.blocked, key=f"grid-{scene.digest}")
              for scene in scenes}
     futures = [client.submit(run_job, job, grids[job.scene_digest], key=f"episode-{job.key}",
                              pure=False)
@@ -79,8 +85,9 @@ def run_missing(client: Any, jobs: list[EpisodeJob], scenes: list[GradeScene],
             try:
                 store.add(future.result())
                 progress.done += 1
-            except Exception:  # the machinery's failure (a worker lost too often): retried later
+            except Exception as error:  # the machinery's (a worker lost too often): retried later
                 progress.failed += 1
+                progress.errors.append(f"{type(error).__name__}: {error}")
             remaining = progress.total - progress.done - progress.failed
             progress.running = min(slots, remaining)
             on_progress(progress)
@@ -88,3 +95,7 @@ def run_missing(client: Any, jobs: list[EpisodeJob], scenes: list[GradeScene],
         client.cancel(futures)
         raise
     return progress
+
+
+def _grid(blocked: np.ndarray) -> np.ndarray:
+    return blocked

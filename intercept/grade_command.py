@@ -13,7 +13,7 @@ import sys
 from pathlib import Path
 
 from intercept.grade.cluster import dask_client
-from intercept.grade.grader import OracleLimits, Progress, optima, plan_jobs, run_missing
+from intercept.grade.grader import BATCH, OracleLimits, Progress, optima, plan_jobs, run_missing
 from intercept.grade.html_report import write_html
 from intercept.grade.oracle_cache import OracleCache
 from intercept.grade.report import write_reports
@@ -54,6 +54,9 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                        "cluster on this machine")
     where.add_argument("--workers", type=positive_int,
                        help="local cluster: workers, one episode each (default: the cores)")
+    where.add_argument("--batch", type=positive_int, default=BATCH, metavar="N",
+                       help="episodes of one submission per task, sharing one Python start-up "
+                       "(%(default)s); every episode still gets a fresh planner worker")
     scoring = parser.add_argument_group("scoring")
     scoring.add_argument("--scoring", type=Path, metavar="FILE.toml",
                          help="caught, moves, slow_ms, slow (see the report's rules)")
@@ -81,7 +84,7 @@ def run(args: argparse.Namespace) -> int:
             limits = OracleLimits(args.oracle_states, args.oracle_seconds)
             oracle = optima(client, scenes, OracleCache(out / "oracle.json"), limits)
             show = _progress_printer(args.quiet)
-            final = run_missing(client, jobs, scenes, store, show)
+            final = run_missing(client, jobs, scenes, store, show, args.batch)
             if sys.stderr.isatty() and not args.quiet:
                 print(file=sys.stderr)  # the bar's line ends
     finally:

@@ -106,13 +106,22 @@ def test_a_lost_workers_episodes_run_again_elsewhere(tmp_path: Path, cluster) ->
     jobs = plan_jobs(find_submissions(tmp_path / "class"), scenes, Settings(clock="logical"))
     store = ResultStore(tmp_path / "results.jsonl")
 
+    lost: list[subprocess.Popen[bytes]] = []
+
     def lose_a_worker(progress: Progress) -> None:
-        if progress.done == 1 and workers[0].poll() is None:
-            _stop(workers[0])
+        """After the first row, kill (with its nanny) a worker that is running a batch."""
+        if lost or progress.done < 1:
+            return
+        busy = [address for address, keys in client.processing().items() if keys]
+        if busy:
+            pid = client.run(os.getpid, workers=busy[:1])[busy[0]]
+            victim = next(w for w in workers if w.pid == os.getpgid(pid))
+            _stop(victim)
+            lost.append(victim)
 
     with dask_client(address, None) as client:
-        final = run_missing(client, jobs, scenes, store, lose_a_worker)
+        final = run_missing(client, jobs, scenes, store, lose_a_worker, batch=2)
     store.close()
-    assert workers[0].poll() is not None  # it was lost mid-run
+    assert lost  # a worker was lost while it ran a batch
     assert (final.done, final.failed) == (len(jobs), 0)
     assert all(row["caught"] for row in store.results.values())

@@ -1,10 +1,12 @@
-"""One graded episode in its own process (``python -m intercept.grade.episode_child``), run by
-intercept.grade.jobs in the submission's temporary working folder.
+"""A batch of one student's graded episodes in their own process (``python -m
+intercept.grade.episode_child``), run by intercept.grade.jobs in the submission's temporary
+working folder.
 
-It reads the pickled request on stdin (the planner spec, the grid, the starts, the settings;
-never a path to the scenes), plays the episode with the student's planner in the guarded
-worker, and writes one JSON line on a private copy of its stdout: the student's prints (and
-anything its worker inherits) go to stderr.
+It reads the pickled requests on stdin (the planner spec, the grid, the starts, the settings;
+never a path to the scenes), plays each episode with a fresh guarded worker of the student's
+planner (a fresh import: nothing carries over from one episode to the next but files), and
+writes one JSON line per episode, as it ends, on a private copy of its stdout: the student's
+prints (and anything its worker inherits) go to stderr.
 """
 
 from __future__ import annotations
@@ -85,10 +87,9 @@ def main() -> None:
     out = os.fdopen(os.dup(1), "w", encoding="utf-8")  # not inherited by the workers
     os.dup2(2, 1)
     sys.stdout = sys.stderr
-    spec, blocked, robot, target, settings = pickle.load(sys.stdin.buffer)
-    result = play(spec, blocked, robot, target, settings)
-    out.write(json.dumps(result) + "\n")
-    out.flush()
+    for spec, blocked, robot, target, settings in pickle.load(sys.stdin.buffer):
+        out.write(json.dumps(play(spec, blocked, robot, target, settings)) + "\n")
+        out.flush()
 
 
 if __name__ == "__main__":

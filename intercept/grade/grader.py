@@ -7,18 +7,23 @@ other scoring rules only reads the results again.
 
 from __future__ import annotations
 
+import time
+import uuid
 from collections.abc import Callable
 from dataclasses import dataclass, field
 from typing import Any
 
 import numpy as np
 
-from intercept.grade.jobs import EpisodeJob, run_job
+from intercept.grade.jobs import EpisodeJob, run_batch
 from intercept.grade.oracle_cache import OracleCache, oracle_key, solve_scene
 from intercept.grade.scenes import GradeScene
 from intercept.grade.settings import Settings
 from intercept.grade.store import ResultStore
 from intercept.grade.submissions import Submission
+
+BATCH = 10  # episodes of one submission per task: one Python start-up, streamed rows
+POLL_SECONDS = 0.2
 
 
 @dataclass
@@ -63,10 +68,12 @@ def optima(client: Any, scenes: list[GradeScene], cache: OracleCache,
 
 
 def run_missing(client: Any, jobs: list[EpisodeJob], scenes: list[GradeScene],
-                store: ResultStore, on_progress: Callable[[Progress], None]) -> Progress:
-    """Run every job whose key the store lacks; each result is stored as it completes.
-    Ctrl+C cancels what is left (raised on); what finished is kept."""
-    from distributed import as_completed
+                store: ResultStore, on_progress: Callable[[Progress], None],
+                batch: int = BATCH) -> Progress:
+    """Run every job whose key the store lacks, in batches of one submission's episodes; each
+    row is stored the moment its episode ends (sent by the worker through a Dask queue), so
+    Ctrl+C cancels what is left (raised on) and loses no finished episode."""
+    from distributed import Queue
 
     todo = [job for job in jobs if job.key not in store]
     progress = Progress(total=len(jobs), kept=len(jobs) - len(todo), done=len(jobs) - len(todo))
@@ -74,27 +81,61 @@ def run_missing(client: Any, jobs: list[EpisodeJob], scenes: list[GradeScene],
     # again from the task instead of failing every episode that needs it.
     grids = {scene.digest: client.submit(_grid, scene.blocked, key=f"grid-{scene.digest}")
              for scene in scenes}
-    futures = [client.submit(run_job, job, grids[job.scene_digest], key=f"episode-{job.key}",
-                             pure=False)
-               for job in todo]
+    queue = Queue(f"grade-rows-{uuid.uuid4().hex}", client=client)
+    pending = {}
+    for chunk in _batches(todo, batch):
+        future = client.submit(run_batch_task, chunk, [grids[job.scene_digest] for job in chunk],
+                               queue.name, pure=False)
+        pending[future] = chunk
     slots = sum(client.nthreads().values()) or 1
-    progress.running = min(slots, len(futures))
-    on_progress(progress)
+    stored: set[str] = set()
+
+    def keep(row: dict[str, Any]) -> None:
+        if row["key"] not in stored:
+            stored.add(row["key"])
+            store.add(row)
+            progress.done += 1
+
     try:
-        for future in as_completed(futures):
-            try:
-                store.add(future.result())
-                progress.done += 1
-            except Exception as error:  # the machinery's (a worker lost too often): retried later
-                progress.failed += 1
-                progress.errors.append(f"{type(error).__name__}: {error}")
+        while pending:
+            for row in queue.get(batch=True):
+                keep(row)
+            for future in [f for f in pending if f.done()]:
+                chunk = pending.pop(future)
+                try:
+                    for row in future.result():
+                        keep(row)
+                except Exception as error:  # the machinery's (a worker lost too often)
+                    lost = [job for job in chunk if job.key not in stored]
+                    progress.failed += len(lost)
+                    progress.errors.append(f"{type(error).__name__}: {error}")
             remaining = progress.total - progress.done - progress.failed
             progress.running = min(slots, remaining)
             on_progress(progress)
+            time.sleep(POLL_SECONDS)
+        for row in queue.get(batch=True):
+            keep(row)
     except KeyboardInterrupt:
-        client.cancel(futures)
+        client.cancel(list(pending))
         raise
     return progress
+
+
+def run_batch_task(jobs: list[EpisodeJob], grids: list[np.ndarray],
+                   queue_name: str) -> list[dict[str, Any]]:
+    """The Dask task: a batch, each row sent to the grader's queue as it ends."""
+    from distributed import Queue
+
+    queue = Queue(queue_name)
+    return run_batch(jobs, grids, on_row=queue.put)
+
+
+def _batches(jobs: list[EpisodeJob], size: int) -> list[list[EpisodeJob]]:
+    by_submission: dict[str, list[EpisodeJob]] = {}
+    for job in jobs:
+        by_submission.setdefault(job.submission, []).append(job)
+    return [group[i:i + size] for group in by_submission.values()
+            for i in range(0, len(group), size)]
 
 
 def _grid(blocked: np.ndarray) -> np.ndarray:

@@ -1,11 +1,13 @@
-"""One graded episode as a task a Dask worker runs: the submission's files are written to a
-fresh temporary working folder, the episode runs in a child process there (its own session,
-so the whole process group is killed when it ends: hung planners, lingering forks), and the
-result comes back as a plain dict.
+"""A batch of one student's graded episodes as a task a Dask worker runs: the submission's
+files are written to a fresh temporary working folder, the episodes run in one child process
+there (its own session, so its whole process group is killed when the batch ends: hung
+planners, lingering forks), and each episode's row is handed to ``on_row`` the moment the
+child reports it, so the grader can keep it before the batch is over.
 
-A result is the student's whatever their code did (crashed, hung, killed its own process).
-Only a failure of this machinery itself (the child could not be started) raises, so the
-grader can retry the episode elsewhere and never count it against the student.
+A row is the student's whatever their code did (crashed, hung, killed its own process). Only
+a failure of this machinery itself raises, so the grader retries it and never counts it
+against the student. A batch shares one Python start-up and one fork server between its
+episodes; every episode still gets a fresh planner worker and import.
 """
 
 from __future__ import annotations
@@ -13,11 +15,14 @@ from __future__ import annotations
 import json
 import os
 import pickle
+import selectors
 import shutil
 import signal
 import subprocess
 import sys
 import tempfile
+import time
+from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -27,8 +32,10 @@ import numpy as np
 import intercept
 from intercept.grade.settings import Settings
 
-STARTUP_SECONDS = 60.0  # Python, numpy and the plug-in's imports, before the episode's clock
+STARTUP_SECONDS = 60.0  # Python, numpy and the fork server, before the first episode's clock
 STDERR_CHARS = 1500
+
+Row = dict[str, Any]
 
 
 @dataclass(frozen=True)
@@ -50,21 +57,36 @@ class EpisodeJob:
     def key(self) -> str:
         return f"{self.submission}-{self.scene_digest}-{self.settings.digest()}"
 
+    def row(self, result: dict[str, Any]) -> Row:
+        return {"key": self.key, "student": self.student, "submission": self.submission,
+                "scene": self.scene, "scene_digest": self.scene_digest,
+                "settings": self.settings.digest(), **result}
 
-def run_job(job: EpisodeJob, blocked: np.ndarray) -> dict[str, Any]:
-    """Play the job's episode in a child process in a temporary folder; the row's fields."""
+
+def run_batch(jobs: list[EpisodeJob], grids: list[np.ndarray],
+              on_row: Callable[[Row], None] = lambda row: None) -> list[Row]:
+    """Play the jobs (one submission's) in a child process in a temporary folder; their rows,
+    each also given to ``on_row`` as soon as it is known."""
+    if len({job.submission for job in jobs}) > 1:
+        raise ValueError("a batch is one submission's episodes")
+    rows: list[Row] = []
+
+    def keep(result: dict[str, Any]) -> None:
+        row = jobs[len(rows)].row(result)
+        rows.append(row)
+        on_row(row)
+
     with tempfile.TemporaryDirectory(prefix="intercept-grade-") as temporary:
         folder = Path(temporary)
         work = folder / "work"
-        _write_files(work, job.files)
-        path, _, name = job.entry.partition(":")
-        request = pickle.dumps((f"{work / path}:{name}", blocked, job.robot, job.target,
-                                job.settings))
-        result = _run_child(folder, work, request, job.settings)
+        _write_files(work, jobs[0].files)
+        path, _, name = jobs[0].entry.partition(":")
+        spec = f"{work / path}:{name}"
+        request = pickle.dumps([(spec, grid, job.robot, job.target, job.settings)
+                                for job, grid in zip(jobs, grids, strict=True)])
+        _run_child(folder, work, request, jobs, keep)
         shutil.rmtree(work, ignore_errors=True)  # even files the planner made read-only
-    return {"key": job.key, "student": job.student, "submission": job.submission,
-            "scene": job.scene, "scene_digest": job.scene_digest,
-            "settings": job.settings.digest(), **result}
+    return rows
 
 
 def _write_files(work: Path, files: tuple[tuple[str, bytes], ...]) -> None:
@@ -77,42 +99,83 @@ def _write_files(work: Path, files: tuple[tuple[str, bytes], ...]) -> None:
         target.write_bytes(data)
 
 
-def _run_child(folder: Path, work: Path, request: bytes, settings: Settings) -> dict[str, Any]:
+def _run_child(folder: Path, work: Path, request: bytes, jobs: list[EpisodeJob],
+               keep: Callable[[dict[str, Any]], None]) -> None:
     project = str(Path(intercept.__file__).resolve().parents[1])
     env = {"PATH": os.environ.get("PATH", "/usr/bin:/bin"), "HOME": str(folder),
            "TMPDIR": str(folder), "PYTHONPATH": project, "PYTHONDONTWRITEBYTECODE": "1",
            "MPLBACKEND": "Agg", "LANG": "C.UTF-8"}
     stderr_path = folder / "stderr.txt"
+    settings = jobs[0].settings
+    limit = STARTUP_SECONDS + len(jobs) * (settings.episode_seconds + settings.move_seconds)
     with open(stderr_path, "wb") as stderr:
         child = subprocess.Popen(  # noqa: S603  # our own module, with the system's python
             [sys.executable, "-m", "intercept.grade.episode_child"], cwd=work, env=env,
             stdin=subprocess.PIPE, stdout=subprocess.PIPE, stderr=stderr,
             start_new_session=True)
-    limit = STARTUP_SECONDS + settings.episode_seconds + settings.move_seconds
+    ended = None
     try:
-        out, _ = child.communicate(request, timeout=limit)
-        timed_out = False
-    except subprocess.TimeoutExpired:
-        out, timed_out = b"", True
+        assert child.stdin is not None and child.stdout is not None
+        try:
+            child.stdin.write(request)
+            child.stdin.close()
+        except BrokenPipeError:
+            pass  # it died at once: said below
+        ended = _read_rows(child, time.monotonic() + limit, stderr_path, keep, len(jobs))
     finally:
         _kill_group(child)
-    tail = stderr_path.read_bytes()[-STDERR_CHARS:].decode("utf-8", "replace")
-    lines = out.decode("utf-8", "replace").strip().splitlines()
-    if timed_out:
-        result = {"kind": "played", "caught": False, "moves": 0,
-                  "reason": f"episode time limit: no result within {limit:g} s (stopped)"}
-    elif lines:
-        try:
-            result = json.loads(lines[-1])
-        except json.JSONDecodeError:
-            result = {"kind": "played", "caught": False, "moves": 0,
-                      "reason": "the episode's process wrote no readable result"}
-    else:
-        result = {"kind": "played", "caught": False, "moves": 0,
-                  "reason": f"the episode's process ended ({_how(child.returncode)}) before "
-                  "its result: killed by the submission's code?"}
-    result["stderr"] = tail
-    return result
+    done = 0 if ended is None else ended
+    if done < len(jobs):
+        if ended is None:
+            reason = f"episode time limit: no result within {limit:g} s (stopped)"
+        else:
+            reason = (f"the episode's process ended ({_how(child.returncode)}) before its "
+                      "result: killed by the submission's code?")
+        tail = _printed(stderr_path, 0)[0]
+        for _ in range(len(jobs) - done):
+            keep({"kind": "played", "caught": False, "moves": 0, "reason": reason,
+                  "stderr": tail})
+
+
+def _read_rows(child: subprocess.Popen[bytes], deadline: float, stderr_path: Path,
+               keep: Callable[[dict[str, Any]], None], expected: int) -> int | None:
+    """Pass on each row the child writes; the number read, or None past the deadline."""
+    assert child.stdout is not None
+    selector = selectors.DefaultSelector()
+    selector.register(child.stdout, selectors.EVENT_READ)
+    buffer, count, offset = b"", 0, 0
+    while count < expected:
+        remaining = deadline - time.monotonic()
+        if remaining <= 0:
+            return None
+        if not selector.select(timeout=min(remaining, 1.0)):
+            continue
+        chunk = os.read(child.stdout.fileno(), 65536)
+        if not chunk:
+            return count  # the child is gone
+        buffer += chunk
+        while b"\n" in buffer and count < expected:
+            line, buffer = buffer.split(b"\n", 1)
+            try:
+                result = json.loads(line)
+            except json.JSONDecodeError:
+                result = {"kind": "played", "caught": False, "moves": 0,
+                          "reason": "the episode's process wrote no readable result"}
+            result["stderr"], offset = _printed(stderr_path, offset)
+            keep(result)
+            count += 1
+    return count
+
+
+def _printed(path: Path, since: int) -> tuple[str, int]:
+    """The end of what the child printed after byte ``since``, and where it ends now."""
+    try:
+        size = os.path.getsize(path)
+        with open(path, "rb") as text:
+            text.seek(max(since, size - STDERR_CHARS))
+            return text.read(size).decode("utf-8", "replace"), size
+    except OSError:
+        return "", since
 
 
 def _kill_group(child: subprocess.Popen[bytes]) -> None:

@@ -107,9 +107,11 @@ def test_a_lost_workers_episodes_run_again_elsewhere(tmp_path: Path, cluster) ->
     store = ResultStore(tmp_path / "results.jsonl")
 
     lost: list[subprocess.Popen[bytes]] = []
+    running: list[int] = []
 
     def lose_a_worker(progress: Progress) -> None:
         """After the first row, kill (with its nanny) a worker that is running a batch."""
+        running.append(progress.running)
         if lost or progress.done < 1:
             return
         busy = [address for address, keys in client.processing().items() if keys]
@@ -123,5 +125,6 @@ def test_a_lost_workers_episodes_run_again_elsewhere(tmp_path: Path, cluster) ->
         final = run_missing(client, jobs, scenes, store, lose_a_worker, batch=2)
     store.close()
     assert lost  # a worker was lost while it ran a batch
+    assert 1 <= max(running) <= len(jobs) and running[-1] == 0
     assert (final.done, final.failed) == (len(jobs), 0)
     assert all(row["caught"] for row in store.results.values())

@@ -28,8 +28,9 @@ POLL_SECONDS = 0.2
 
 @dataclass
 class Progress:
-    """Episodes of this run: done (now or before), running, failed (the grader's failures:
-    retried by the next run, never the student's row)."""
+    """Episodes of this run: done (now or before), running (in batches that have begun on a
+    worker and not ended), failed (the grader's failures: retried by the next run, never the
+    student's row)."""
 
     total: int
     kept: int = 0  # done by an earlier run
@@ -87,10 +88,15 @@ def run_missing(client: Any, jobs: list[EpisodeJob], scenes: list[GradeScene],
         future = client.submit(run_batch_task, chunk, [grids[job.scene_digest] for job in chunk],
                                queue.name, pure=False)
         pending[future] = chunk
-    slots = sum(client.nthreads().values()) or 1
     stored: set[str] = set()
 
+    started = 0  # episodes of the batches that have begun
+
     def keep(row: dict[str, Any]) -> None:
+        nonlocal started
+        if "started" in row:
+            started += int(row["started"])
+            return
         if row["key"] not in stored:
             stored.add(row["key"])
             store.add(row)
@@ -109,8 +115,8 @@ def run_missing(client: Any, jobs: list[EpisodeJob], scenes: list[GradeScene],
                     lost = [job for job in chunk if job.key not in stored]
                     progress.failed += len(lost)
                     progress.errors.append(f"{type(error).__name__}: {error}")
-            remaining = progress.total - progress.done - progress.failed
-            progress.running = min(slots, remaining)
+            finished = progress.done - progress.kept + progress.failed
+            progress.running = max(0, min(started, len(todo)) - finished)
             on_progress(progress)
             time.sleep(POLL_SECONDS)
         for row in queue.get(batch=True):
@@ -123,10 +129,11 @@ def run_missing(client: Any, jobs: list[EpisodeJob], scenes: list[GradeScene],
 
 def run_batch_task(jobs: list[EpisodeJob], grids: list[np.ndarray],
                    queue_name: str) -> list[dict[str, Any]]:
-    """The Dask task: a batch, each row sent to the grader's queue as it ends."""
+    """The Dask task: a batch, its start and each row sent to the grader's queue."""
     from distributed import Queue
 
     queue = Queue(queue_name)
+    queue.put({"started": len(jobs)})
     return run_batch(jobs, grids, on_row=queue.put)
 
 

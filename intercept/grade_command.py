@@ -13,7 +13,15 @@ import sys
 from pathlib import Path
 
 from intercept.grade.cluster import dask_client
-from intercept.grade.grader import BATCH, OracleLimits, Progress, optima, plan_jobs, run_missing
+from intercept.grade.grader import (
+    BATCH,
+    OracleLimits,
+    Progress,
+    missing_optima,
+    optima,
+    plan_jobs,
+    run_missing,
+)
 from intercept.grade.html_report import write_html
 from intercept.grade.oracle_cache import OracleCache
 from intercept.grade.report import write_reports
@@ -79,14 +87,19 @@ def run(args: argparse.Namespace) -> int:
     jobs = plan_jobs(submissions, scenes, settings)
     out: Path = args.out
     store = ResultStore(out / "results.jsonl")
+    cache = OracleCache(out / "oracle.json")
+    limits = OracleLimits(args.oracle_states, args.oracle_seconds)
     try:
-        with dask_client(args.scheduler, args.workers) as client:
-            limits = OracleLimits(args.oracle_states, args.oracle_seconds)
-            oracle = optima(client, scenes, OracleCache(out / "oracle.json"), limits)
-            show = _progress_printer(args.quiet)
-            final = run_missing(client, jobs, scenes, store, show, args.batch)
-            if sys.stderr.isatty() and not args.quiet:
-                print(file=sys.stderr)  # the bar's line ends
+        if all(job.key in store for job in jobs) and not missing_optima(scenes, cache, limits):
+            oracle = optima(None, scenes, cache, limits)  # all done before: no cluster needed
+            final = Progress(total=len(jobs), kept=len(jobs), done=len(jobs))
+        else:
+            with dask_client(args.scheduler, args.workers) as client:
+                oracle = optima(client, scenes, cache, limits)
+                show = _progress_printer(args.quiet)
+                final = run_missing(client, jobs, scenes, store, show, args.batch)
+                if sys.stderr.isatty() and not args.quiet:
+                    print(file=sys.stderr)  # the bar's line ends
     finally:
         store.close()
     results = ClassResults.of(submissions, [s.name for s in scenes], oracle, jobs,

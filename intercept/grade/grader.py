@@ -56,16 +56,23 @@ def plan_jobs(submissions: list[Submission], scenes: list[GradeScene],
 
 def optima(client: Any, scenes: list[GradeScene], cache: OracleCache,
            limits: OracleLimits) -> dict[str, dict[str, Any]]:
-    """The oracle's result per scene name, computed on the cluster where not cached."""
+    """The oracle's result per scene name, computed on the cluster where not cached (with
+    nothing missing, ``client`` may be None)."""
     keys = {scene.name: oracle_key(scene.digest, limits.max_states, limits.max_seconds)
             for scene in scenes}
-    missing = [scene for scene in scenes if cache.get(keys[scene.name]) is None]
+    missing = missing_optima(scenes, cache, limits)
     futures = {scene.name: client.submit(solve_scene, scene.blocked, scene.robot, scene.target,
                                          limits.max_states, limits.max_seconds, pure=False)
                for scene in missing}
     for name, future in futures.items():
         cache.put(keys[name], future.result())
     return {scene.name: cache.get(keys[scene.name]) or {} for scene in scenes}
+
+
+def missing_optima(scenes: list[GradeScene], cache: OracleCache,
+                   limits: OracleLimits) -> list[GradeScene]:
+    return [scene for scene in scenes if cache.get(
+        oracle_key(scene.digest, limits.max_states, limits.max_seconds)) is None]
 
 
 def run_missing(client: Any, jobs: list[EpisodeJob], scenes: list[GradeScene],

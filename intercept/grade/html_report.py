@@ -9,6 +9,8 @@ import html
 import io
 from pathlib import Path
 
+import numpy as np
+
 from intercept.grade.report import ratio_text
 from intercept.grade.results import ClassResults, Standing
 from intercept.grade.scoring import Scoring
@@ -61,7 +63,9 @@ def figures(results: ClassResults) -> list[tuple[str, str]]:
     peak = [max(float(row.get("ms_max") or 0), 1e-3) for row in results.cells.values()
             if row.get("kind") == "played"]
     figure, axes = plt.subplots(figsize=(6, 3.5))
-    axes.hist([p95 or [1e-3], peak or [1e-3]], bins=30, label=["p95", "max"], log=True)
+    values = (p95 + peak) or [1e-3]
+    bins = np.logspace(np.log10(min(values)), np.log10(max(values) * 1.01), 30)
+    axes.hist([p95 or [1e-3], peak or [1e-3]], bins=bins, label=["p95", "max"], log=True)
     axes.set_xscale("log")
     axes.set_xlabel("planning ms per move (per episode)")
     axes.set_ylabel("episodes")

@@ -15,7 +15,7 @@ from pathlib import Path
 from typing import Any
 
 from game.engine.episode import Episode
-from game.engine.guard import Limits, start_planner
+from game.engine.guard import Limits, planner_factory
 from game.engine.overlay import SearchOverlay
 from game.engine.session import build_episode
 from intercept.lesson_files import HERE
@@ -122,7 +122,7 @@ def _check_scene(spec: str, scene: CheckScene, limits: Limits) -> SceneResult:
     n = int(scenario.planner_params.get("n", 300))
     reference = build_episode(scenario, planner=create_planner(REFERENCE, n=n), rewindable=False)
     try:
-        student_planner = start_planner(spec, {"n": n}, limits, isolate=True)
+        student_planner = planner_factory(limits, isolate=True)(spec, n=n)
     except InterceptError as error:
         return SceneResult(scene.name, 0, 0, f"cannot start it: {error}")
     student = build_episode(scenario, planner=student_planner, rewindable=False)

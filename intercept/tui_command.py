@@ -3,8 +3,10 @@
 from __future__ import annotations
 
 import argparse
+import sys
 from pathlib import Path
 
+from game.engine import planner_output
 from game.engine.episode import UI_TIME_LIMIT
 from game.engine.lessons.format import load_lesson
 from game.engine.lessons.run import LessonRun
@@ -33,6 +35,17 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 def run(args: argparse.Namespace) -> int:
     if args.root is not None and not args.root.is_dir():
         raise OptionError(f"--root {args.root}: not a folder")
+    log = planner_output.send_to_log()  # plug-ins' prints would garble the screen
+    try:
+        return _run_app(args)
+    finally:
+        if log.stat().st_size:
+            print(f"intercept tui: plug-in planners' output is in {log}", file=sys.stderr)
+        else:
+            log.unlink()
+
+
+def _run_app(args: argparse.Namespace) -> int:
     if args.lesson is not None:
         from tui.lesson_app import LessonApp
 

@@ -22,6 +22,7 @@ from textual.reactive import reactive
 from textual.timer import Timer
 from textual.widgets import Footer, Header, Markdown
 
+from game.engine import planner_output
 from game.engine.editor import WorldEditor, parse_size
 from game.engine.episode import Episode
 from game.engine.guard import UI_LIMITS, Limits, planner_factory, planner_info
@@ -32,6 +33,7 @@ from game.engine.scores import ScoreBook
 from game.engine.session import OutsideRoot, Session
 from planners.maps.grid import Cell
 from planners.maps.scenario import CodeNotAllowed, Scenario
+from planners.registry import is_builtin
 from planners.targets import Steered
 from tui.editing import Gesture, Tools
 from tui.export import (
@@ -200,6 +202,10 @@ class InterceptApp(App[None]):
         self._refresh_view()
         for notice in self.scenario.world.notices:
             self.notify(notice, title="Intercept")
+        log = planner_output.log_path()
+        if log is not None and not is_builtin(self.scenario.planner):
+            where = "a log on the server" if self.serving else str(log)
+            self.notify(f"The plug-in's prints go to {where}", title="Intercept")
 
     def on_unmount(self) -> None:
         self._race_stop.set()  # a race comparison still running ends with the app

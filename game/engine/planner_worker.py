@@ -4,10 +4,14 @@ It serves one planner over a pipe: create it, reset it on a grid, plan one move 
 fault of the planner's code, ``sys.exit`` and ``MemoryError`` included, is answered as a
 ("fault", reason) message instead of ending the worker; what cannot be caught (``os._exit``, a
 crash, a kill past the time limit) ends only this process, and the engine reports it. Before
-any plug-in code runs, the worker limits its own address space, sends its standard output to
-standard error (so a plug-in's prints cannot corrupt ``--json`` output), ignores Ctrl+C (its
-owner stops it) and starts a watchdog thread that ends it once its owner is gone (the worker's
-parent is a fork server, so the parent's death says nothing).
+any plug-in code runs, the worker limits its own address space, points its standard output and
+error at its owner's output pipe (game.engine.planner_output: never the caller's own
+descriptors, so a plug-in's prints cannot corrupt ``--json`` output nor garble a terminal app)
+and every other inherited descriptor but its request pipe at /dev/null (a planner writing
+garbage everywhere reaches no helper process), marks itself so that every process the plug-in
+starts can be found and ended with it (game.engine.process_tree), ignores Ctrl+C (its owner
+stops it) and starts a watchdog thread that ends it, and what it started, once its owner is
+gone (the worker's parent is a fork server, so the parent's death says nothing).
 
 Answers are reduced to plain values here (two ints, the project's own event classes), so the
 parent never unpickles an object of the plug-in's making by accident. This isolates faults, not
@@ -16,6 +20,7 @@ malice: the plug-in still runs with the user's rights.
 
 from __future__ import annotations
 
+import contextlib
 import os
 import resource
 import signal
@@ -28,6 +33,7 @@ from typing import Any
 import numpy as np
 
 from game.engine.faults import PlannerFault, answer_cell, planner_fault
+from game.engine.process_tree import end_tree, mark_worker
 from planners import events
 from planners.maps.grid import Grid
 from planners.protocol import Planner
@@ -40,9 +46,17 @@ EVENT_TYPES = tuple(
 WATCH_SECONDS = 0.5
 
 
-def main(connection: Connection, memory_mb: int | None, owner: int) -> None:
+def main(connection: Connection, output: Connection, memory_mb: int | None, owner: int,
+         tag: str) -> None:
     """Serve requests until the pipe closes or the ``owner`` process ends."""
-    _contain(memory_mb, owner)
+    _contain(connection, output, memory_mb, owner, tag)
+    try:
+        _serve(connection, memory_mb)
+    finally:
+        end_tree(os.getpid(), tag, include_root=False)
+
+
+def _serve(connection: Connection, memory_mb: int | None) -> None:
     planner: Planner | None = None
     while True:
         try:
@@ -64,30 +78,60 @@ def main(connection: Connection, memory_mb: int | None, owner: int) -> None:
             connection.send(("fault", f"planner's answer cannot be passed on: {error}", None))
 
 
-def _contain(memory_mb: int | None, owner: int) -> None:
-    os.dup2(2, 1)
-    sys.stdout = sys.stderr
+def _contain(connection: Connection, output: Connection, memory_mb: int | None, owner: int,
+             tag: str) -> None:
+    _redirect(connection.fileno(), output)
+    mark_worker(tag)
     signal.signal(signal.SIGINT, signal.SIG_IGN)
-    threading.Thread(target=_watch, args=(owner,), daemon=True, name="owner watchdog").start()
+    threading.Thread(target=_watch, args=(owner, tag), daemon=True,
+                     name="owner watchdog").start()
     if memory_mb is not None:
         limit = memory_mb * 1024 * 1024
         resource.setrlimit(resource.RLIMIT_AS, (limit, limit))
 
 
-def _watch(owner: int) -> None:
-    """End this process soon after ``owner`` ends (killed, or Ctrl+C), even while the
-    plug-in's code spins in the main thread."""
+def _redirect(keep: int, output: Connection) -> None:
+    """Standard output and error to ``output``, standard input and every other descriptor but
+    ``keep`` to /dev/null."""
+    null = os.open(os.devnull, os.O_RDWR)
+    os.dup2(null, 0)
+    os.dup2(output.fileno(), 1)
+    os.dup2(output.fileno(), 2)
+    output.close()
+    sys.stdout = sys.stderr
+    for descriptor in _open_descriptors():
+        if descriptor > 2 and descriptor not in (keep, null):
+            with contextlib.suppress(OSError):  # not open (the listing's own descriptor)
+                os.fstat(descriptor)
+                os.dup2(null, descriptor)
+    if null > 2:
+        os.close(null)
+
+
+def _open_descriptors() -> list[int]:
+    try:
+        return [int(name) for name in os.listdir("/proc/self/fd")]
+    except OSError:  # no /proc (macOS): the usual range
+        return list(range(3, 256))
+
+
+def _watch(owner: int, tag: str) -> None:
+    """End this process, and what it started, soon after ``owner`` ends (killed, or Ctrl+C),
+    even while the plug-in's code spins in the main thread."""
     while True:
         time.sleep(WATCH_SECONDS)
         try:
             os.kill(owner, 0)
         except (ProcessLookupError, PermissionError):  # gone (or its number reused by another
-            os._exit(1)  # user's process)
+            end_tree(os.getpid(), tag, include_root=False)  # user's process)
+            os._exit(1)
 
 
 def _handle(request: tuple[Any, ...],
             planner: Planner | None) -> tuple[tuple[Any, ...], Planner | None]:
     kind = request[0]
+    if kind == "hello":
+        return ("ok",), planner
     if kind == "describe":
         info = describe(planner_class(request[1]))
         parameters = [(p.name, p.default) for p in info.parameters]

@@ -3,10 +3,12 @@
 The engine and both front ends drive it like any planner (``reset``, ``search``, ``step``), so
 the same :class:`~game.engine.episode.Episode` and ``PendingMove`` guard it. What it adds is a
 hard limit: a planning call that has not answered within ``seconds`` of wall-clock time is
-stopped by killing the worker, and the search raises :class:`PlannerFault` ("too slow"). A
-worker that dies (``os._exit``, a crash, the memory limit) is reported the same way. While it
-waits, the search yields 0, so a front end stepping it a few expansions per frame stays
-responsive.
+stopped by killing the worker, and the search raises :class:`PlannerFault` ("too slow");
+importing and building the planner get the same limit. Stopping a worker also ends every
+process its planner started (game.engine.process_tree), and its prints go where
+game.engine.planner_output sends them. A worker that dies (``os._exit``, a crash, the memory
+limit) is reported the same way. While it waits, the search yields 0, so a front end stepping
+it a few expansions per frame stays responsive.
 
 A copy (the episode's rewind checkpoints) starts no process until it is used; it then starts a
 fresh worker and replays the calls made since the last reset, so it decides as the original did.
@@ -18,6 +20,7 @@ import contextlib
 import multiprocessing
 import multiprocessing.context
 import os
+import secrets
 import signal
 import sys
 import time
@@ -26,8 +29,9 @@ from multiprocessing.connection import Connection
 from multiprocessing.process import BaseProcess
 from typing import Any
 
-from game.engine import planner_worker
+from game.engine import planner_output, planner_worker
 from game.engine.faults import PlannerFault
+from game.engine.process_tree import end_tree
 from planners.code_spec import code_file
 from planners.events import Emit
 from planners.maps.grid import Cell, Grid
@@ -35,7 +39,7 @@ from planners.protocol import Planner, SearchSteps
 from planners.registry import Parameter, PlannerError, PlannerInfo
 
 POLL_SECONDS = 0.01  # how long one step of a waiting search blocks
-STARTUP_SECONDS = 30.0  # starting Python and importing the plug-in is not one move's time
+STARTUP_SECONDS = 30.0  # starting the worker (our code, before any of the plug-in's)
 
 
 class ProcessPlanner(Planner):
@@ -128,8 +132,13 @@ class ProcessPlanner(Planner):
         self.close()
         self._worker = worker = Worker(f"planner {self.spec}", self.memory_mb)
         try:
-            reply = worker.call(("create", _absolute(self.spec), self.params),
-                                STARTUP_SECONDS + (self.seconds or 0.0))
+            worker.call(("hello",), STARTUP_SECONDS)
+            worker.send(("create", _absolute(self.spec), self.params))
+            if not worker.ready(self.seconds):
+                worker.stop()
+                raise PlannerFault(f"too slow to start: importing and building the planner took "
+                                   f"more than {self.seconds:g} s (planner stopped)")
+            reply = worker.receive()
         except PlannerFault as fault:
             raise PlannerError(str(fault)) from None
         self.name, self._values = reply[1], reply[2]  # type: ignore[misc]  # the plug-in's name
@@ -148,15 +157,20 @@ class Worker:
     def __init__(self, name: str, memory_mb: int | None) -> None:
         context = _context()
         connection, child = context.Pipe()
-        process = context.Process(target=planner_worker.main,
-                                  args=(child, memory_mb, os.getpid()), daemon=True, name=name)
+        output, output_end = context.Pipe(duplex=False)
+        tag = secrets.token_hex(8)
+        process = context.Process(target=planner_worker.main, daemon=True, name=name,
+                                  args=(child, output_end, memory_mb, os.getpid(), tag))
         # Starting the fork server passes it our stderr's descriptor; a front end that replaces
         # sys.stderr (Textual does) would hand over an invalid one.
         with contextlib.redirect_stderr(sys.__stderr__ or sys.stderr):
             process.start()
         child.close()
+        output_end.close()
+        planner_output.relay(os.dup(output.fileno()), name)
+        output.close()
         self.connection, self.process = connection, process
-        self._stopper = weakref.finalize(self, _stop, process, connection)
+        self._stopper = weakref.finalize(self, _stop, process, connection, tag)
 
     @property
     def alive(self) -> bool:
@@ -202,7 +216,10 @@ class Worker:
         self.process.join(timeout=1.0)
         code = self.process.exitcode
         self.stop()
-        if code is not None and -code in signal.valid_signals():
+        if code is None:
+            return PlannerFault("planner's worker stopped answering: its pipe was closed or "
+                                "written over (planner stopped)")
+        if -code in signal.valid_signals():
             how = f"killed by {signal.Signals(-code).name}"
         else:
             how = f"exit code {code}"
@@ -241,8 +258,10 @@ def _absolute(spec: str) -> str:
     return spec if code is None else f"{code.resolve()}:{spec.rpartition(':')[2]}"
 
 
-def _stop(process: BaseProcess, connection: Connection) -> None:
+def _stop(process: BaseProcess, connection: Connection, tag: str) -> None:
     connection.close()
+    if process.pid is not None:
+        end_tree(process.pid, tag)
     if process.is_alive():
         process.kill()
     process.join(timeout=5.0)

@@ -6,12 +6,14 @@ from __future__ import annotations
 
 from pathlib import Path
 
+import pytest
 from textual.pilot import Pilot
 
+from game.engine import planner_output
 from game.engine.guard import Limits
 from planners.maps.builtin import builtin_scenario
 from tests.data.planners import faulty
-from tests.tui.tui_helpers import error_messages, play
+from tests.tui.tui_helpers import error_messages, messages, play
 from tui.app import InterceptApp
 from tui.screens import ConfirmScreen
 
@@ -85,3 +87,24 @@ def test_a_sleeping_plug_in_does_not_freeze_the_app(tmp_path: Path) -> None:
         assert "too slow: no answer within 0.5 s" in app.episode.ending.reason
 
     play(app, script)
+
+
+def test_a_plug_in_s_prints_go_to_a_log_the_app_names(
+        tmp_path: Path, monkeypatch: pytest.MonkeyPatch,
+        capfd: pytest.CaptureFixture[str]) -> None:
+    monkeypatch.setattr(planner_output, "_log", None)
+    log = planner_output.send_to_log(tmp_path / "planners.log")
+    scenario = builtin_scenario().with_planner(f"{FAULTY}:Prints")
+    app = InterceptApp(scenario, limits=Limits(seconds=5))
+
+    async def script(pilot: Pilot) -> None:
+        await pilot.press("space")
+        for _ in range(200):
+            await pilot.pause(0.05)
+            if log.read_text():
+                break
+        assert f"The plug-in's prints go to {log}" in messages(app)
+
+    play(app, script)
+    assert log.read_text().startswith("debug output from the student's planner\n")
+    assert "debug output" not in "".join(capfd.readouterr())

@@ -6,6 +6,7 @@ that each episode ends with its own reason, without a traceback or a hang.
 
 import math
 import os
+import subprocess
 import sys
 import time
 
@@ -156,6 +157,77 @@ class NotAGenerator(_Step):
         return (robot[0] + 1, robot[1])
 
 
+def _record(pid):
+    """Note a process a planner started, for the test that checks none outlives the run."""
+    with open(os.environ.get("FAULTY_PIDS", os.devnull), "a") as pids:
+        print(pid, file=pids)
+
+
+class StartsProcesses(_Step):
+    """A child that would hold the caller's output open for five minutes, on every move."""
+
+    def plan(self, robot, target, emit):
+        _record(subprocess.Popen(["sleep", "300"]).pid)
+        yield
+        return (robot[0] + 1, robot[1])
+
+
+class StartsSessions(_Step):
+    """The same child in a session of its own (out of the worker's process group)."""
+
+    def plan(self, robot, target, emit):
+        _record(subprocess.Popen(["sleep", "300"], start_new_session=True).pid)
+        yield
+        return (robot[0] + 1, robot[1])
+
+
+class StartsHiddenSessions(_Step):
+    """In its own session with an empty environment: neither the group nor the tag finds it."""
+
+    def plan(self, robot, target, emit):
+        _record(subprocess.Popen(["/bin/sleep", "300"], env={}, start_new_session=True).pid)
+        yield
+        return (robot[0] + 1, robot[1])
+
+
+class ForksSpinners(_Step):
+    """A daemon the classic way (fork, setsid, fork, parent exits) that spins a core."""
+
+    def plan(self, robot, target, emit):
+        if os.fork() == 0:
+            os.setsid()
+            spinner = os.fork()
+            if spinner == 0:
+                while True:
+                    pass
+            _record(spinner)
+            os._exit(0)
+        yield
+        return (robot[0] + 1, robot[1])
+
+
+class WritesEverywhere(_Step):
+    """Garbage to every descriptor it inherited, its answer pipe included."""
+
+    def plan(self, robot, target, emit):
+        for descriptor in range(1, 256):
+            try:
+                os.write(descriptor, b"\x80\x04garbage " * 64)
+            except OSError:
+                pass
+        yield
+        return (robot[0] + 1, robot[1])
+
+
+class SlowConstructor(_Step):
+    def __init__(self):
+        super().__init__()
+        time.sleep(3600)
+
+
+#: planners that start processes: none may outlive the run (tests/test_process_lifetime.py)
+STARTS_PROCESSES = ("StartsProcesses", "StartsSessions", "StartsHiddenSessions", "ForksSpinners")
+
 #: class name -> words its episode's reason must contain (a plug-in that cannot be built is
 #: refused before the episode: see FAILS_TO_BUILD)
 REASONS = {
@@ -176,11 +248,14 @@ REASONS = {
     "WritesGrid": "illegal robot move",
     "BadReset": "planner raised OSError: cannot reset",
     "NotAGenerator": "planner raised TypeError",
+    "WritesEverywhere": "planner's worker",
+    **{name: "caught" for name in STARTS_PROCESSES},
 }
 #: planners whose ending depends on the world (on another map they may walk off it, or catch)
-ENDS_BY_WORLD = {"Good", "Prints", "Teleports", "WritesGrid"}
+ENDS_BY_WORLD = {"Good", "Prints", "Teleports", "WritesGrid", *STARTS_PROCESSES}
 FAILS_TO_BUILD = {
     "BadConstructor": "could not be built: KeyError: 'missing setting'",
     "ExitingConstructor": "planner tried to end the program (sys.exit('no'))",
     "Abstract": "is abstract: it does not implement plan",
+    "SlowConstructor": "too slow to start: importing and building the planner took more than",
 }

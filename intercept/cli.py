@@ -70,6 +70,14 @@ def _attach_negative_values(argv: list[str]) -> list[str]:
     return joined
 
 
+def parse_command(command: str, argv: list[str]) -> argparse.Namespace:
+    """``command``'s options; ``command_line`` keeps them as typed (serve passes them on)."""
+    typed = _attach_negative_values(argv)
+    args = build_parser(command).parse_args(typed)
+    args.command_line = typed
+    return args
+
+
 def overview() -> str:
     width = max(map(len, COMMANDS))
     lines = ["usage: intercept [COMMAND] [OPTIONS]", "", "Catch a moving target on a grid.", "",
@@ -90,7 +98,7 @@ def main(argv: list[str] | None = None) -> int:
         return 2
     args = None
     try:
-        args = build_parser(command).parse_args(_attach_negative_values(argv))
+        args = parse_command(command, argv)
         return int(args.handler(args) or 0)
     except KeyboardInterrupt:
         print("intercept: interrupted", file=sys.stderr)

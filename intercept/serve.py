@@ -1,9 +1,11 @@
 """``intercept serve``: the same terminal app in a browser, for projecting in a classroom.
 
-textual-serve starts one ``intercept tui`` process per browser tab; this command forwards the
-world options to it, checked first (a bad --map, --planner or --port fails here, not in every
-tab), and adds ``--root``: whoever reaches the page loads and saves only inside that folder (the
-working directory by default) and runs no scenario's code.
+textual-serve starts one ``intercept tui`` process per browser tab; this command passes on the
+options the user typed (serve's own taken out), checked first (a bad --map, --planner or --port
+fails here, not in every tab), and adds ``--root``: whoever reaches the page loads and saves
+only inside that folder (the working directory by default) and runs no scenario's code. The
+page itself is locked (intercept.serve_guard): a secret token in its address, no connection
+from another site's page, at most ``--max-sessions`` tabs.
 """
 
 from __future__ import annotations
@@ -13,15 +15,13 @@ import ipaddress
 import shlex
 import sys
 from pathlib import Path
-from typing import Any
-
-from textual_serve.server import Server
 
 from game.engine.guard import planner_factory
 from game.engine.session import build_planner
 from intercept import tui_command
 from intercept.lesson_files import find_lesson
 from intercept.options import OptionError, limits_from_args, scenario_from_args
+from intercept.serve_guard import DEFAULT_MAX_SESSIONS, GuardedServer
 from tui.present import PRESENT_FONT_SIZE
 
 DEFAULT_HOST = "127.0.0.1"
@@ -47,37 +47,37 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--host", default=DEFAULT_HOST, help="address to listen on (127.0.0.1)")
     parser.add_argument("--port", type=port_number, default=DEFAULT_PORT,
                         help="port to listen on (8000)")
+    parser.add_argument("--max-sessions", type=session_count, default=DEFAULT_MAX_SESSIONS,
+                        metavar="N", help="browser tabs served at once; more are refused "
+                        f"({DEFAULT_MAX_SESSIONS}; each runs a terminal app of its own)")
 
 
-def _as_text(value: Any) -> str:
-    """One option value as the command line spells it; paths made absolute for the sessions."""
-    if isinstance(value, tuple):
-        return ",".join(str(v) for v in value)
-    if isinstance(value, Path):
-        return str(value.resolve())
-    return str(value)
+def session_count(text: str) -> int:
+    """An argparse type: how many sessions may run at once, at least 1."""
+    try:
+        count = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected a number of sessions, got {text!r}") from None
+    if count < 1:
+        raise argparse.ArgumentTypeError(f"at least 1 session, got {count}")
+    return count
+
+
+def _serve_only_parser() -> argparse.ArgumentParser:
+    """The options that are serve's own: everything else the user typed goes to each tab."""
+    parser = argparse.ArgumentParser(add_help=False)
+    for flag in ("--host", "--port", "--max-sessions", "--root"):
+        parser.add_argument(flag)
+    return parser
 
 
 def tui_arguments(args: argparse.Namespace) -> list[str]:
-    """The ``intercept tui`` options that reproduce ``args`` (defaults left out)."""
-    parser = argparse.ArgumentParser()
-    tui_command.add_arguments(parser)
-    argv: list[str] = []
-    for action in parser._actions:
-        if not action.option_strings or action.dest == "help":
-            continue
-        value = getattr(args, action.dest, action.default)
-        if value == action.default or value is None:
-            continue
-        flag = action.option_strings[-1]
-        if isinstance(action, argparse._StoreTrueAction):
-            argv.append(flag)
-        elif isinstance(value, list):
-            for item in value:
-                argv += [flag, _as_text(item)]
-        else:
-            argv += [flag, _as_text(value)]
-    return argv
+    """The ``intercept tui`` options of each tab: the user's own (as typed, serve's removed)
+    and the checked, absolute ``--root``."""
+    typed = getattr(args, "command_line", [])
+    _, passed = _serve_only_parser().parse_known_args(typed)
+    root = getattr(args, "root", None)
+    return [*passed, *(["--root", str(root)] if root is not None else [])]
 
 
 def server_command(args: argparse.Namespace) -> str:
@@ -85,20 +85,23 @@ def server_command(args: argparse.Namespace) -> str:
     return shlex.join([sys.executable, "-m", "intercept", "tui", *tui_arguments(args)])
 
 
-def build_server(args: argparse.Namespace) -> Server:
-    return Server(server_command(args), host=args.host, port=args.port, title="Intercept")
+def build_server(args: argparse.Namespace) -> GuardedServer:
+    return GuardedServer(server_command(args), host=args.host, port=args.port,
+                         max_sessions=args.max_sessions)
 
 
-def address(args: argparse.Namespace) -> str:
-    """The page to open; in projector mode it asks textual-serve for a large font."""
-    query = f"?fontsize={PRESENT_FONT_SIZE}" if args.present else ""
-    return f"http://{args.host}:{args.port}/{query}"
+def address(args: argparse.Namespace, server: GuardedServer) -> str:
+    """The page to open, with the server's secret; in projector mode it asks textual-serve for
+    a large font."""
+    font = f"&fontsize={PRESENT_FONT_SIZE}" if args.present else ""
+    host = f"[{args.host}]" if ":" in args.host else args.host
+    return f"http://{host}:{args.port}/?token={server.token}{font}"
 
 
 def check(args: argparse.Namespace) -> None:
     """Everything each tab would fail on, once, before serving."""
     if args.lesson is not None:
-        args.lesson = str(find_lesson(args.lesson).resolve())  # each session finds it again
+        find_lesson(args.lesson)
     args.root = (args.root or Path.cwd()).resolve()
     if not args.root.is_dir():
         raise OptionError(f"--root {args.root}: not a folder")
@@ -123,6 +126,9 @@ def run(args: argparse.Namespace) -> int:
     if not is_loopback(args.host):
         print(f"intercept serve: warning: --host {args.host} serves the app to anyone who can "
               f"reach this machine; they can load and save files in {args.root}", file=sys.stderr)
-    print(f"Serving Intercept on {address(args)} (Ctrl+C stops)")
-    build_server(args).serve()
+    server = build_server(args)
+    print(f"Serving Intercept on {address(args, server)} (Ctrl+C stops)\n"
+          "Open that address, with its secret token: other pages and programs cannot connect.",
+          flush=True)
+    server.serve()
     return 0

@@ -8,45 +8,47 @@ from pathlib import Path
 
 import pytest
 
-from intercept.cli import build_parser
+from intercept.cli import build_parser, parse_command
 from intercept.lesson_files import find_lesson
 from intercept.serve import address, build_server, server_command
 
 
 def test_serve_defaults_to_localhost_port_8000() -> None:
-    args = build_parser("serve").parse_args([])
+    args = parse_command("serve", [])
     server = build_server(args)
-    assert (server.host, server.port) == ("127.0.0.1", 8000)
+    assert (server.host, server.port, server.max_sessions) == ("127.0.0.1", 8000, 10)
     assert server.command == shlex.join([sys.executable, "-m", "intercept", "tui"])
 
 
 def test_serve_forwards_the_world_options_to_each_session(tmp_path: Path) -> None:
     lesson = tmp_path / "lesson.md"
-    args = build_parser("serve").parse_args([
+    args = parse_command("serve", [
         "--port", "8123", "--host", "0.0.0.0", "--map", "maps/a.txt", "--robot", "1,2",
         "--target", "3,4", "--n", "50", "--param", "goal_test=target-cell", "--no-corner-cutting",
-        "--lesson", str(lesson),
+        "--lesson", str(lesson), "--max-sessions=3", "--root", str(tmp_path),
     ])
     server = build_server(args)
     assert (server.host, server.port) == ("0.0.0.0", 8123)
     words = shlex.split(server.command)
     assert words[:4] == [sys.executable, "-m", "intercept", "tui"]
     rest = words[4:]
-    assert rest[rest.index("--map") + 1] == str(Path("maps/a.txt").resolve())
+    assert rest[rest.index("--map") + 1] == "maps/a.txt"  # as typed: tabs run in this folder
     assert rest[rest.index("--robot") + 1] == "1,2"
     assert rest[rest.index("--target") + 1] == "3,4"
     assert rest[rest.index("--n") + 1] == "50"
     assert rest[rest.index("--param") + 1] == "goal_test=target-cell"
-    assert rest[rest.index("--lesson") + 1] == str(lesson.resolve())
+    assert rest[rest.index("--lesson") + 1] == str(lesson)
+    assert rest[rest.index("--root") + 1] == str(tmp_path)
     assert "--no-corner-cutting" in rest and "--port" not in rest and "--host" not in rest
+    assert not any(word.startswith("--max-sessions") for word in rest)
     # The forwarded options parse back to the same world options.
     again = build_parser("tui").parse_args(rest)
     assert again.robot == (1, 2) and again.n == 50 and again.no_corner_cutting
 
 
 def test_server_command_is_the_tui_command() -> None:
-    args = build_parser("serve").parse_args(["--planner", "astar", "--epsilon", "2"])
-    assert server_command(args).endswith("-m intercept tui --planner astar --epsilon 2.0")
+    args = parse_command("serve", ["--planner", "astar", "--epsilon", "2"])
+    assert server_command(args).endswith("-m intercept tui --planner astar --epsilon 2")
 
 
 def test_a_lesson_is_found_by_its_number_or_its_file(tmp_path: Path) -> None:
@@ -61,8 +63,9 @@ def test_a_lesson_is_found_by_its_number_or_its_file(tmp_path: Path) -> None:
 
 
 def test_serve_in_projector_mode_links_to_a_large_font() -> None:
-    args = build_parser("serve").parse_args(["--present", "--lesson", "2"])
-    assert address(args) == "http://127.0.0.1:8000/?fontsize=28"
+    args = parse_command("serve", ["--present", "--lesson", "2"])
+    server = build_server(args)
+    assert address(args, server) == f"http://127.0.0.1:8000/?token={server.token}&fontsize=28"
     assert "--present" in shlex.split(server_command(args))
 
 
@@ -88,13 +91,14 @@ def test_serve_checks_its_options_before_serving(tmp_path: Path, capsys, monkeyp
     from intercept.cli import main
 
     served = []
-    monkeypatch.setattr("intercept.serve.Server.serve", lambda self: served.append(self))
+    monkeypatch.setattr("intercept.serve.GuardedServer.serve", lambda self: served.append(self))
     monkeypatch.chdir(tmp_path)
     for argv, message in [
         (["--port", "70000"], "a port is 1 to 65535, got 70000"),
         (["--planner", "nope"], "unknown planner 'nope'"),
         (["--map", "absent.txt", "--robot", "0,0", "--target", "1,1"], "absent.txt: no such file"),
         (["--root", "nowhere"], "--root"),
+        (["--max-sessions", "0"], "at least 1 session, got 0"),
     ]:
         assert main(["serve", *argv]) == 2
         (line,) = capsys.readouterr().err.splitlines()

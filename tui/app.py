@@ -731,6 +731,13 @@ class InterceptApp(App[None]):
             return str(error)
         return f"{Path(path).name}: not a map or scenario this app can use"
 
+    def _export_error(self, error: Exception, name: str) -> str:
+        """A picture not written; when served, without the server's folders in it."""
+        if not self.serving:
+            return str(error)
+        reason = getattr(error, "strerror", None)
+        return f"{name} could not be written" + (f" ({reason})" if reason else "")
+
     # -- pictures ------------------------------------------------------------------------
 
     def _dark(self) -> bool:
@@ -741,7 +748,8 @@ class InterceptApp(App[None]):
             path = save_scene_png(self._scene(), self._dark(),
                                   export_path(self.session.map_name, ".png", self.session.root))
         except (OSError, ValueError) as error:
-            self.notify(str(error), title="PNG not saved", severity="error")
+            self.notify(self._export_error(error, "The PNG"), title="PNG not saved",
+                        severity="error")
             return
         self._saved(path, "PNG")
 
@@ -763,15 +771,16 @@ class InterceptApp(App[None]):
         try:
             frames = save_episode_gif(replay, dark, path)
         except (OSError, ValueError) as error:
-            self.call_from_thread(self.notify, str(error), title="GIF not saved",
-                                  severity="error")
+            self.call_from_thread(self.notify, self._export_error(error, path.name),
+                                  title="GIF not saved", severity="error")
             return
         self.call_from_thread(self._saved, path, "GIF", f" ({frames} frames)")
 
     def _saved(self, path: Path, kind: str, detail: str = "") -> None:
         """Say where the picture went; in a browser (``intercept serve``) the user is not at
         the server's folder, so the browser downloads a copy too."""
-        self.notify(f"Saved {path}{detail}", title=kind)
+        shown = path.relative_to(self.session.root) if self.session.root else path
+        self.notify(f"Saved {shown}{detail}", title=kind)
         if self.is_web:
             self.deliver_binary(path, save_filename=path.name)
 

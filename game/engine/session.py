@@ -169,7 +169,8 @@ class Session:
             return path
         resolved = (self.root / path).resolve()
         if not resolved.is_relative_to(self.root):
-            raise OutsideRoot(f"{path}: only files inside {self.root} can be opened or saved here")
+            raise OutsideRoot(f"{path}: only files inside the served folder can be opened or "
+                              "saved here")
         if any(part.startswith(".") for part in resolved.relative_to(self.root).parts):
             raise OutsideRoot(f"{path}: hidden files cannot be opened or saved here")
         return resolved

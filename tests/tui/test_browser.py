@@ -13,6 +13,7 @@ import base64
 import io
 import itertools
 import os
+import re
 import shutil
 import signal
 import socket
@@ -74,26 +75,35 @@ def _stop(process: subprocess.Popen[bytes]) -> None:
             process.wait()
 
 
-@pytest.fixture
-def server(tmp_path: Path) -> Iterator[str]:
+def _serve(tmp_path: Path, *options: str) -> Iterator[str]:
+    """``intercept serve`` in ``tmp_path``; yields the address it printed (with its token)."""
     port = _free_port()
     env = {**os.environ, "PYTHONPATH": str(ROOT), "INTERCEPT_SCORES": str(tmp_path / "s.json")}
     log = open(tmp_path / "serve.log", "wb")  # noqa: SIM115 (closed below)
     process = subprocess.Popen(
-        [sys.executable, "-m", "intercept", "serve", "--host", "127.0.0.1", "--port", str(port)],
+        [sys.executable, "-m", "intercept", "serve", "--host", "127.0.0.1", "--port", str(port),
+         *options],
         cwd=tmp_path, env=env, stdout=log, stderr=subprocess.STDOUT, start_new_session=True)
 
-    def listening() -> bool:
-        assert process.poll() is None, (tmp_path / "serve.log").read_text()
+    def printed_address() -> str | None:
+        text = (tmp_path / "serve.log").read_text()
+        assert process.poll() is None, text
         with socket.socket() as probe:
-            return probe.connect_ex(("127.0.0.1", port)) == 0
+            if probe.connect_ex(("127.0.0.1", port)) != 0:
+                return None
+        found = re.search(r"Serving Intercept on (\S+)", text)
+        return found[1] if found else None
 
     try:
-        _wait_for(listening, "intercept serve to listen")
-        yield f"http://127.0.0.1:{port}/"
+        yield _wait_for(printed_address, "intercept serve to listen")
     finally:
         _stop(process)
         log.close()
+
+
+@pytest.fixture
+def server(tmp_path: Path) -> Iterator[str]:
+    yield from _serve(tmp_path)
 
 
 @pytest.fixture
@@ -191,3 +201,117 @@ async def _play_one_move(devtools_port: int, url: str) -> None:
 
 def test_serve_in_a_headless_browser_plays_a_move_on_a_key(server: str, devtools: int) -> None:
     asyncio.run(_play_one_move(devtools, server))
+
+
+# A page of another site (here: another port on the same machine), trying the served WebSocket
+# with the token (as if it had leaked), without it, and reading the page without the token.
+HOSTILE_PAGE = """<!DOCTYPE html><html><body><script>
+function attempt(url) {
+  return new Promise(done => {
+    const socket = new WebSocket(url);
+    socket.onopen = () => { done("open"); socket.close(); };
+    socket.onerror = () => done("refused");
+  });
+}
+</script></body></html>
+"""
+
+
+def _page_server(folder: Path) -> Iterator[str]:
+    folder.mkdir()
+    (folder / "hostile.html").write_text(HOSTILE_PAGE)
+    port = _free_port()
+    process = subprocess.Popen(
+        [sys.executable, "-m", "http.server", str(port), "--bind", "127.0.0.1"], cwd=folder,
+        stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, start_new_session=True)
+
+    def listening() -> bool:
+        with socket.socket() as probe:
+            return probe.connect_ex(("127.0.0.1", port)) == 0
+
+    try:
+        _wait_for(listening, "the other site's server")
+        yield f"http://127.0.0.1:{port}/hostile.html"
+    finally:
+        _stop(process)
+
+
+async def _attempts_from(devtools_port: int, page_url: str, sockets: list[str]) -> list[str]:
+    async with aiohttp.ClientSession() as http:
+        async with http.get(f"http://127.0.0.1:{devtools_port}/json/list") as response:
+            targets = await response.json()
+        [page_target] = [t for t in targets if t["type"] == "page"][:1]
+        async with http.ws_connect(page_target["webSocketDebuggerUrl"], max_msg_size=0) as ws:
+            page = Page(ws)
+            await page.call("Page.enable")
+            await page.call("Page.navigate", url=page_url)
+            await page.until(lambda: page.evaluate("typeof attempt === 'function'"),
+                             "the other site's page")
+            results = []
+            for url in sockets:
+                answer = await page.call("Runtime.evaluate", expression=f"attempt({url!r})",
+                                         awaitPromise=True, returnByValue=True)
+                results.append(answer["result"]["value"])
+            return results
+
+
+def test_a_page_of_another_site_cannot_open_a_session(
+        tmp_path: Path, server: str, devtools: int) -> None:
+    token = server.split("token=")[1]
+    websocket = server.replace("http://", "ws://").split("?")[0]
+    hostile = _page_server(tmp_path / "site")
+    page_url = next(hostile)
+    try:
+        results = asyncio.run(_attempts_from(devtools, page_url, [
+            f"{websocket}ws/{token}", f"{websocket}ws", f"{websocket}ws/guess"]))
+    finally:
+        hostile.close()
+    assert results == ["refused", "refused", "refused"]
+    assert "Traceback" not in (tmp_path / "serve.log").read_text()
+
+
+@pytest.fixture
+def one_session_server(tmp_path: Path) -> Iterator[str]:
+    yield from _serve(tmp_path, "--max-sessions", "1")
+
+
+async def _probe(address: str) -> dict[str, Any]:
+    """What a program (not a browser) gets from the server, asking in various ways."""
+    base, token = address.split("?token=")
+    origin = base.rstrip("/")
+    websocket = f"{origin.replace('http://', 'ws://')}/ws/{token}"
+    seen: dict[str, Any] = {}
+    async with aiohttp.ClientSession() as http:
+        for name, url in [("page", address), ("no token", base), ("wrong token", f"{base}?token=x"),
+                          ("plain GET of the socket", websocket.replace("ws://", "http://")),
+                          ("static listing", f"{origin}/static/")]:
+            async with http.get(url) as response:
+                seen[name] = response.status
+        for name, headers in [("evil origin", {"Origin": "http://evil.example"}),
+                              ("another port", {"Origin": "http://127.0.0.1:1"})]:
+            try:
+                async with http.ws_connect(websocket, headers=headers):
+                    seen[name] = "open"
+            except aiohttp.WSServerHandshakeError as error:
+                seen[name] = error.status
+        async with http.ws_connect(f"{websocket}?width=80&height=24",
+                                   headers={"Origin": origin}) as first:
+            seen["first session"] = "open"
+            try:
+                async with http.ws_connect(websocket, headers={"Origin": origin}):
+                    seen["second session"] = "open"
+            except aiohttp.WSServerHandshakeError as error:
+                seen["second session"] = error.status
+            await first.close()
+    return seen
+
+
+def test_the_server_takes_only_its_own_page_and_caps_sessions(
+        tmp_path: Path, one_session_server: str) -> None:
+    seen = asyncio.run(_probe(one_session_server))
+    assert seen == {"page": 200, "no token": 403, "wrong token": 403,
+                    "plain GET of the socket": 400, "static listing": 403,
+                    "evil origin": 403, "another port": 403,
+                    "first session": "open", "second session": 503}
+    log = (tmp_path / "serve.log").read_text()
+    assert "Traceback" not in log and "refused a session: 1 are open" in log

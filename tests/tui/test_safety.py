@@ -61,7 +61,7 @@ def test_a_served_session_stays_in_its_folder(tmp_path: Path) -> None:
         await pilot.pause()
         messages = error_messages(app)
         assert not any("$6$" in m for m in messages)
-        assert not any(str(tmp_path) in m for m in messages)  # no server folder shown
+        assert not any(str(root) in m for m in messages)  # the server's folder is not shown
         assert sum("only files inside" in m for m in messages) == 4
         assert sum("hidden files" in m for m in messages) == 2
         assert any("names planner code" in m for m in messages)

@@ -42,13 +42,8 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
 from intercept.cli import main  # noqa: E402
-from planners.maps.files import (  # noqa: E402
-    MapError,
-    _parse_course_slowly,
-    parse_course,
-    read_map,
-    write_map,
-)
+from planners.maps.course_text import _parse_course_slowly, parse_course  # noqa: E402
+from planners.maps.files import MapError, read_map, write_map  # noqa: E402
 from tests import fuzz_inputs  # noqa: E402
 from tests.data.planners import faulty  # noqa: E402
 

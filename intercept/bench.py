@@ -59,6 +59,9 @@ def run(args: argparse.Namespace) -> int:
     if args.figures and args.out is None:
         raise OptionError("--figures needs --out DIR")
     planners = [name.strip() for name in args.planners.split(",") if name.strip()]
+    if not planners:
+        raise OptionError(f"--planners names no planner (got {args.planners!r}): give a "
+                          "comma-separated list such as greedy,astar")
     for name in planners:
         check_spec(name)  # an unknown name fails here, not in a worker (and runs no code)
     scenes = scenes_from_args(args)

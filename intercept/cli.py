@@ -14,7 +14,7 @@ import re
 import sys
 from typing import NoReturn
 
-from planners.errors import InterceptError
+from planners.errors import InterceptError, one_line
 
 #: name -> (module, one-line help). Loading is lazy so ``intercept run`` never imports pygame.
 COMMANDS: dict[str, tuple[str, str]] = {
@@ -106,5 +106,5 @@ def main(argv: list[str] | None = None) -> int:
     except USER_ERRORS as error:
         if args is not None and args.debug:
             raise
-        print(f"intercept {command}: error: {error}", file=sys.stderr)
+        print(f"intercept {command}: error: {one_line(str(error))}", file=sys.stderr)
         return 2

@@ -8,7 +8,15 @@ import sys
 from pathlib import Path
 from typing import Any
 
-from game.engine.guard import DEFAULT_MEMORY_MB, DEFAULT_TIME_LIMIT, Limits
+from game.engine.guard import (
+    DEFAULT_MEMORY_MB,
+    DEFAULT_TIME_LIMIT,
+    MAX_MEMORY_MB,
+    MAX_SECONDS,
+    Limits,
+    planner_factory,
+)
+from game.engine.session import build_planner
 from planners.errors import InterceptError
 from planners.maps.builtin import builtin_scenario
 from planners.maps.files import read_map
@@ -43,7 +51,7 @@ def add_world_arguments(parser: argparse.ArgumentParser, require_world: bool = F
         help="any other planner parameter (repeatable)",
     )
     plan.add_argument("--target-policy", choices=sorted(POLICIES), help="how the target moves")
-    plan.add_argument("--seed", type=int, help="seed of the random target policies")
+    plan.add_argument("--seed", type=seed_number, help="seed of the random target policies")
     parser.set_defaults(require_world=require_world)
 
 
@@ -81,23 +89,61 @@ def positive_int(text: str) -> int:
     return value
 
 
+def seed_number(text: str) -> int:
+    """An argparse type: a seed, a whole number of at least 0 (what random generators take)."""
+    try:
+        value = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected a whole number, got {text!r}") from None
+    if value < 0:
+        raise argparse.ArgumentTypeError(f"expected a whole number of at least 0, got {text!r}")
+    return value
+
+
+def time_limit(text: str) -> float:
+    """An argparse type: seconds above 0, at most a week (beyond, no wait can be set)."""
+    value = positive_float(text)
+    if value > MAX_SECONDS:
+        raise argparse.ArgumentTypeError(f"expected at most {MAX_SECONDS:g} s (a week), "
+                                         f"got {text!r}")
+    return value
+
+
+def memory_limit(text: str) -> int:
+    """An argparse type: megabytes, at least 1 and at most what an address space can be."""
+    value = positive_int(text)
+    if value > MAX_MEMORY_MB:
+        raise argparse.ArgumentTypeError(f"expected at most {MAX_MEMORY_MB} MB, got {text!r}")
+    return value
+
+
 def add_limit_arguments(parser: argparse.ArgumentParser,
                         seconds: float = DEFAULT_TIME_LIMIT) -> None:
     """The limits of one planning call: plug-in planners run in a worker process that is
     stopped past them (see game.engine.guard). The front ends pass a shorter default."""
     limits = parser.add_argument_group("planner limits")
     limits.add_argument(
-        "--time-limit", type=positive_float, default=seconds, metavar="SECONDS",
+        "--time-limit", type=time_limit, default=seconds, metavar="SECONDS",
         help=f"end the episode as too slow when one move takes longer ({seconds:g})",
     )
     limits.add_argument(
-        "--memory-limit", type=positive_int, default=DEFAULT_MEMORY_MB, metavar="MB",
+        "--memory-limit", type=memory_limit, default=DEFAULT_MEMORY_MB, metavar="MB",
         help=f"address space of a plug-in planner's worker process ({DEFAULT_MEMORY_MB})",
     )
 
 
 def limits_from_args(args: argparse.Namespace) -> Limits:
     return Limits(seconds=args.time_limit, memory_mb=args.memory_limit)
+
+
+def check_planner(scenario: Scenario, limits: Limits | None = None) -> None:
+    """Build the scenario's planner once, so that a bad name or parameter fails in one line
+    wherever they came from (options, a scenario's [planner] table), even in a command that
+    does not play it; a plug-in's worker, started only for this, is stopped."""
+    planner = build_planner(scenario, planner_factory(limits or Limits()))
+    close = getattr(planner, "close", None)
+    if close is not None:
+        close()
 
 
 def scenario_from_args(args: argparse.Namespace) -> Scenario:

@@ -13,6 +13,7 @@ from pathlib import Path
 from game.engine.session import build_episode
 from intercept.options import (
     add_world_arguments,
+    check_planner,
     positive_float,
     positive_int,
     scenario_from_args,
@@ -43,6 +44,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 
 def run(args: argparse.Namespace) -> int:
     scenario = scenario_from_args(args)
+    check_planner(scenario)  # the oracle plays no planner, but a bad [planner] table is an error
     world = scenario.world
     result = solve(world.grid, world.robot, world.target, args.max_states, args.max_seconds)
     upper = result.upper_bound

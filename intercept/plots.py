@@ -2,12 +2,29 @@
 
 from __future__ import annotations
 
+import argparse
 from pathlib import Path
 
 import numpy as np
 
 from game.engine.episode import Episode
+from planners.errors import shown_path
 from planners.maps.files import MapError
+
+FIGURE_SUFFIXES = (".png", ".svg", ".pdf")
+
+
+def figure_path(text: str) -> Path:
+    """An argparse type: a file a figure can be written to, checked before the run it shows
+    (matplotlib would refuse other suffixes only at the end, and quietly add .png to none)."""
+    path = Path(text)
+    if path.is_dir():
+        raise argparse.ArgumentTypeError(f"{shown_path(path)} is a folder; give a file name "
+                                         f"ending in {', '.join(FIGURE_SUFFIXES)}")
+    if path.suffix.lower() not in FIGURE_SUFFIXES:
+        raise argparse.ArgumentTypeError(f"{shown_path(path)}: a figure is written as "
+                                         f"{', '.join(FIGURE_SUFFIXES)} (by its name's ending)")
+    return path
 
 
 def pyplot():

@@ -6,7 +6,6 @@ import argparse
 import json
 import sys
 from dataclasses import replace
-from pathlib import Path
 
 from game.engine.guard import planner_factory
 from game.engine.session import build_episode
@@ -18,6 +17,7 @@ from intercept.options import (
     positive_int,
     scenario_from_args,
 )
+from intercept.plots import figure_path
 from intercept.progress import episode_progress
 from planners.course_rules import MOVE_LIMIT
 from planners.registry import is_builtin, warm_up
@@ -31,8 +31,8 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                         "course's clock, one target move per started 2 s of planning")
     parser.add_argument("--max-moves", type=positive_int,
                         help=f"give up after this many moves ({MOVE_LIMIT})")
-    parser.add_argument("--plot", type=Path, metavar="OUT.png",
-                        help="write the final map and both trails as a PNG")
+    parser.add_argument("--plot", type=figure_path, metavar="OUT.png",
+                        help="write the final map and both trails (.png, .svg or .pdf)")
     parser.add_argument("--json", action="store_true", help="print one JSON object on stdout")
 
 

@@ -16,11 +16,9 @@ import shlex
 import sys
 from pathlib import Path
 
-from game.engine.guard import planner_factory
-from game.engine.session import build_planner
 from intercept import tui_command
 from intercept.lesson_files import find_lesson
-from intercept.options import OptionError, limits_from_args, scenario_from_args
+from intercept.options import OptionError, check_planner, limits_from_args, scenario_from_args
 from intercept.serve_guard import DEFAULT_MAX_SESSIONS, GuardedServer
 from tui.present import PRESENT_FONT_SIZE
 
@@ -105,11 +103,7 @@ def check(args: argparse.Namespace) -> None:
     args.root = (args.root or Path.cwd()).resolve()
     if not args.root.is_dir():
         raise OptionError(f"--root {args.root}: not a folder")
-    scenario = scenario_from_args(args)
-    planner = build_planner(scenario, planner_factory(limits_from_args(args)))
-    close = getattr(planner, "close", None)
-    if close is not None:
-        close()  # a plug-in's worker, started only to check it
+    check_planner(scenario_from_args(args), limits_from_args(args))
 
 
 def is_loopback(host: str) -> bool:

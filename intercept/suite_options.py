@@ -18,6 +18,7 @@ from intercept.suites import (
     select,
 )
 from planners.course_rules import MOVE_LIMIT
+from planners.maps.limits import check_size
 
 SUITES = ("course", "random", "movingai", "pairs")
 
@@ -81,8 +82,8 @@ def parse_size(text: str) -> tuple[int, int]:
         sizes = [int(part) for part in parts]
     except ValueError:
         raise SuiteError(f"--size expects W or WxH, got {text!r}") from None
-    if len(sizes) == 1:
-        return sizes[0], sizes[0]
-    if len(sizes) == 2:
-        return sizes[0], sizes[1]
-    raise SuiteError(f"--size expects W or WxH, got {text!r}")
+    if len(sizes) not in (1, 2):
+        raise SuiteError(f"--size expects W or WxH, got {text!r}")
+    width, height = sizes[0], sizes[-1]
+    check_size(width, height, "--size")  # before a map of that size is made
+    return width, height

@@ -47,6 +47,8 @@ def run(args: argparse.Namespace) -> int:
     if args.out is None:
         raise OptionError("sweep needs --out DIR for its CSV and plot")
     planners = [name.strip() for name in args.planner.split(",") if name.strip()]
+    if not planners:
+        raise OptionError(f"--planner names no planner (got {args.planner!r})")
     fixed = fixed_parameters(args.set)
     limits = limits_from_args(args)
     runs = []

@@ -11,3 +11,26 @@ class InterceptError(ValueError):
 
     It is a ValueError too, so code that validates values can keep catching ValueError.
     """
+
+
+QUOTE_LIMIT = 60  # characters of the user's input an error quotes
+
+
+def quoted(text: str, limit: int = QUOTE_LIMIT) -> str:
+    """``text`` as an error quotes it: repr'd (so newlines and escape sequences show as
+    escapes, not as a broken line or a recoloured terminal) and cut to ``limit`` characters."""
+    if len(text) <= limit:
+        return repr(text)
+    return f"{text[:limit]!r}... ({len(text)} characters)"
+
+
+def shown_path(path: object) -> str:
+    """A file name as messages print it: as is, or quoted if it holds control characters."""
+    text = str(path)
+    return text if text.isprintable() else repr(text)
+
+
+def one_line(text: str) -> str:
+    """A message as one line: control characters (a newline, an escape sequence) from a file
+    name or a file's content shown as escapes, so nothing breaks or recolours the terminal."""
+    return "".join(c if c.isprintable() else repr(c)[1:-1] for c in text)

@@ -187,9 +187,13 @@ def convert_parameter(cls: type[Planner] | PlannerInfo, name: str, value: Any) -
     if name not in known:
         choices = ", ".join(known) or "none"
         raise PlannerError(f"planner {cls.name!r} has no parameter {name!r} (it takes: {choices})")
-    kind = known[name].kind
-    if kind is float and isinstance(value, int | float | str) and math.isnan(_float_or(value)):
+    kind, default = known[name].kind, known[name].default
+    number = _float_or(value) if kind is float and isinstance(value, int | float | str) else 0.0
+    if math.isnan(number):
         raise PlannerError(f"parameter {name!r} of {cls.name!r} must be a number, got NaN")
+    if math.isinf(number) and math.isfinite(default):  # only a budget may be unlimited
+        raise PlannerError(
+            f"parameter {name!r} of {cls.name!r} must be a finite number, got {value!r}")
     if isinstance(value, kind) and not (kind is int and isinstance(value, bool)):
         return value
     text = str(value).strip()

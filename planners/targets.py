@@ -14,7 +14,7 @@ from typing import Any, ClassVar
 
 import numpy as np
 
-from planners.errors import InterceptError
+from planners.errors import InterceptError, quoted
 from planners.maps.grid import ROBOT_STEPS, Cell, Grid
 
 
@@ -88,7 +88,9 @@ class Scripted(TargetPolicy):
     name = "scripted"
 
     def __init__(self, path: Sequence[Cell] = ()) -> None:
-        self.path = [tuple(c) for c in path]
+        if isinstance(path, str | bytes) or not isinstance(path, Sequence):
+            raise ValueError(f"path must be a list of [x, y] cells, got {quoted(repr(path))}")
+        self.path = [_path_cell(cell, number) for number, cell in enumerate(path, start=1)]
         self._next = 0
 
     def reset(self, grid: Grid, target: Cell, robot: Cell) -> None:
@@ -100,6 +102,15 @@ class Scripted(TargetPolicy):
         cell = self.path[self._next]
         self._next += 1
         return cell if cell in set(grid.target_neighbours(target)) else target
+
+
+def _path_cell(value: Any, number: int) -> Cell:
+    """A scripted path's cell, checked when the policy is made (not mid-episode)."""
+    if isinstance(value, list | tuple) and len(value) == 2 and all(
+            isinstance(v, int) and not isinstance(v, bool) for v in value):
+        return int(value[0]), int(value[1])
+    raise ValueError(f"path cell {number} must be [x, y] with whole numbers, "
+                     f"got {quoted(repr(value))}")
 
 
 class Flee(TargetPolicy):

@@ -32,6 +32,24 @@ def world(tmp_path: Path) -> list[str]:
         ("bench", ["--time-budget", "nan"], "argument --time-budget: expected a finite number"),
         ("bench", ["--workers", "0"], "argument --workers: expected a whole number of at least 1"),
         ("serve", ["--port", "70000"], "a port is 1 to 65535, got 70000"),
+        # issue 20: each of these was a traceback or a silent surprise
+        ("run", ["--seed", "-1", "--target-policy", "random"],
+         "argument --seed: expected a whole number of at least 0, got '-1'"),
+        ("run", ["--time-limit", "1e300"], "argument --time-limit: expected at most 604800 s"),
+        ("run", ["--memory-limit", "99999999999999999999"],
+         "argument --memory-limit: expected at most 16777216 MB"),
+        ("run", ["--param", "epsilon=inf", "--planner", "astar"],
+         "parameter 'epsilon' of 'astar' must be a finite number, got 'inf'"),
+        ("run", ["--plot", "x.txt"], "x.txt: a figure is written as .png, .svg, .pdf"),
+        ("run", ["--plot", "/tmp"], "/tmp is a folder; give a file name ending in .png"),
+        ("bench", ["--planners", ""], "--planners names no planner (got '')"),
+        ("bench", ["--planners", " , "], "--planners names no planner"),
+        ("bench", ["--suite", "random", "--size", "30000x30000"],
+         "--size: 30000 x 30000 is more than the 50000000 cell limit"),
+        ("bench", ["--suite", "random", "--size", "100000x100000"],
+         "--size: 100000 x 100000 is more than the 50000000 cell limit"),
+        ("oracle", ["--param", "epsilon=inf", "--planner", "astar"], "must be a finite number"),
+        ("oracle", ["--planner", "nope"], "unknown planner 'nope'"),
     ],
 )
 def test_bad_options_are_one_line(world, capsys, command, options, message) -> None:
@@ -65,3 +83,52 @@ def test_a_scenarios_code_runs_only_with_allow_code(tmp_path: Path, capsys) -> N
     assert json.loads(capsys.readouterr().out)["caught"]
     # a planner named on the command line replaces the scenario's: nothing of it runs
     assert main(["run", "--scenario", str(scenario), "--json", "--planner", "greedy"]) == 0
+
+
+SCENARIO = ('[map]\ninline = "...."\n[robot]\nstart = [0, 0]\n[target]\nstart = [3, 0]\n'
+            '{target}[planner]\nname = "{planner}"\n{params}[episode]\nseed = {seed}\n')
+
+
+@pytest.mark.parametrize(("target", "planner", "params", "seed", "message"), [
+    ("", "greedy", "", -1, "s.toml: [episode] seed must be 0 or more, got -1"),
+    ('policy = "scripted"\npath = [[1, 0], [[2, 0]]]\n', "greedy", "", 0,
+     "s.toml: [target] target policy 'scripted': path cell 2 must be [x, y] with whole "
+     "numbers, got '[[2, 0]]'"),
+    ("", "astar", "epsilon = inf\n", 0,
+     "parameter 'epsilon' of 'astar' must be a finite number, got inf"),
+    ("", "astar", "epsilon = nan\n", 0, "parameter 'epsilon' of 'astar' must be a number"),
+    ("", "limited-astar", "n = -5\n", 0, "planner 'limited-astar': n must be positive, got -5"),
+    ("", "nope", "", 0, "unknown planner 'nope'"),
+], ids=["seed", "nested path", "epsilon inf", "epsilon nan", "negative n", "unknown"])
+@pytest.mark.parametrize("command", ["run", "oracle"])
+def test_a_scenario_is_checked_the_same_way_by_every_command(
+        tmp_path: Path, capsys, command: str, target: str, planner: str, params: str,
+        seed: int, message: str) -> None:
+    path = tmp_path / "s.toml"
+    path.write_text(SCENARIO.format(target=target, planner=planner, params=params, seed=seed))
+    assert main([command, "--scenario", str(path)]) == 2
+    (line,) = capsys.readouterr().err.splitlines()
+    assert line.startswith(f"intercept {command}: error: ") and message in line
+
+
+def test_saving_over_a_read_only_file_needs_force(world, tmp_path: Path, capsys) -> None:
+    kept = tmp_path / "kept.txt"
+    kept.write_text("0 0\n")
+    kept.chmod(0o444)
+    assert main(["convert", world[1], str(kept)]) == 2
+    assert capsys.readouterr().err == (f"intercept convert: error: {kept}: the file is "
+                                       "read-only; not replaced\n")
+    assert kept.read_text() == "0 0\n"
+    assert main(["convert", world[1], str(kept), "--force"]) == 0
+    assert kept.read_text() == MAP and kept.stat().st_mode & 0o777 == 0o444
+
+
+def test_odd_file_names_are_printed_escaped(tmp_path: Path, capsys) -> None:
+    odd = tmp_path / "new\nline\x1b[2J.txt"
+    odd.write_text("0 2\n")
+    assert main(["convert", str(odd), str(tmp_path / "out.txt")]) == 2
+    (line,) = capsys.readouterr().err.splitlines()
+    assert "\x1b" not in line and f"{str(odd)!r}:1: value '2' is not 0 or 1" in line
+    (tmp_path / "ok.txt").write_text(MAP)
+    assert main(["convert", str(tmp_path / "ok.txt"), str(odd)]) == 0
+    assert capsys.readouterr().out == f"wrote {str(odd)!r} (6x4, 1 obstacles)\n"

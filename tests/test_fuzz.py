@@ -17,7 +17,8 @@ from hypothesis import strategies as st
 from PIL import Image
 
 from intercept.cli import main
-from planners.maps.files import MapError, _parse_course_slowly, parse_course, parse_png
+from planners.maps.course_text import _parse_course_slowly, parse_course
+from planners.maps.files import MapError, parse_png
 from tests import fuzz_inputs
 
 FAST = settings(max_examples=150, deadline=None,

@@ -15,11 +15,18 @@ from typing import Any
 
 from game.engine.episode import UI_TIME_LIMIT
 from planners.code_spec import code_file
+from planners.errors import InterceptError
 from planners.protocol import Planner
 from planners.registry import PlannerInfo, create_planner, describe, is_builtin, planner_class
 
 DEFAULT_TIME_LIMIT = 60.0  # seconds for one move; map7 with A* takes about 15
 DEFAULT_MEMORY_MB = 4096  # address space of a plug-in's worker
+MAX_SECONDS = 7 * 24 * 3600.0  # a week: far beyond any move, and a wait every OS call takes
+MAX_MEMORY_MB = 1 << 24  # 16 TB: fits the operating system's limit in bytes
+
+
+class LimitError(InterceptError):
+    """A time or memory limit that no worker could keep."""
 
 
 @dataclass(frozen=True)
@@ -28,6 +35,13 @@ class Limits:
 
     seconds: float | None = DEFAULT_TIME_LIMIT
     memory_mb: int | None = DEFAULT_MEMORY_MB
+
+    def __post_init__(self) -> None:
+        if self.seconds is not None and not 0 < self.seconds <= MAX_SECONDS:
+            raise LimitError(f"a time limit is above 0 and at most {MAX_SECONDS:g} s (a week), "
+                             f"got {self.seconds:g}")
+        if self.memory_mb is not None and not 0 < self.memory_mb <= MAX_MEMORY_MB:
+            raise LimitError(f"a memory limit is 1 to {MAX_MEMORY_MB} MB, got {self.memory_mb}")
 
 
 #: The front ends' limits: a window must not wait a minute for one move.

@@ -86,8 +86,11 @@ def _contain(connection: Connection, output: Connection, memory_mb: int | None, 
     threading.Thread(target=_watch, args=(owner, tag), daemon=True,
                      name="owner watchdog").start()
     if memory_mb is not None:
+        _, hard = resource.getrlimit(resource.RLIMIT_AS)
         limit = memory_mb * 1024 * 1024
-        resource.setrlimit(resource.RLIMIT_AS, (limit, limit))
+        if hard != resource.RLIM_INFINITY:
+            limit = min(limit, hard)  # the user's own ulimit is lower still: keep it
+        resource.setrlimit(resource.RLIMIT_AS, (limit, limit))  # the plug-in cannot raise it
 
 
 def _redirect(keep: int, output: Connection) -> None:

@@ -17,7 +17,7 @@ import stat
 import tempfile
 from pathlib import Path
 
-from planners.errors import InterceptError
+from planners.errors import InterceptError, shown_path
 
 SUFFIX = ".partial"
 _ACTIVE: set[str] = set()  # temporaries this process is writing right now (other threads)
@@ -27,20 +27,23 @@ class SaveError(InterceptError):
     """A file that cannot be written; the message is one line naming it and why."""
 
 
-def write_atomically(path: Path, data: bytes) -> None:
+def write_atomically(path: Path, data: bytes, force: bool = False) -> None:
     """Write ``data`` to ``path`` (through a symbolic link) so that it is either all there
-    or the old file is untouched."""
+    or the old file is untouched. A read-only file (no write permission bit) is not replaced
+    unless ``force``, as editors do: a rename would otherwise replace it silently."""
     target = Path(os.path.realpath(path))
     directory = target.parent
     if target.exists() and not target.is_file():
-        raise SaveError(f"{path}: not a regular file")
+        raise SaveError(f"{shown_path(path)}: not a regular file")
+    if not force and target.exists() and not target.stat().st_mode & 0o222:
+        raise SaveError(f"{shown_path(path)}: the file is read-only; not replaced")
     mode = _mode_for(target)
     remove_stale_temporaries(target)
     try:
         fd, temporary = tempfile.mkstemp(
             prefix=f".{target.name}.{os.getpid()}.", suffix=SUFFIX, dir=directory)
     except OSError as error:
-        raise SaveError(f"{path}: cannot write here: {error.strerror}") from None
+        raise SaveError(f"{shown_path(path)}: cannot write here: {error.strerror}") from None
     _ACTIVE.add(temporary)
     try:
         with os.fdopen(fd, "wb") as handle:
@@ -51,7 +54,7 @@ def write_atomically(path: Path, data: bytes) -> None:
         os.replace(temporary, target)
     except OSError as error:
         Path(temporary).unlink(missing_ok=True)
-        raise SaveError(f"{path}: cannot write: {error.strerror}") from None
+        raise SaveError(f"{shown_path(path)}: cannot write: {error.strerror}") from None
     finally:
         _ACTIVE.discard(temporary)
     _sync_directory(directory)

@@ -14,26 +14,28 @@ import stat
 import struct
 import warnings
 import zlib
+from io import BytesIO
 from pathlib import Path
 
 import numpy as np
 
-from planners.errors import InterceptError
+from planners.errors import quoted, shown_path
 from planners.maps.atomic import write_atomically
+from planners.maps.course_text import (
+    SCAN_BYTES,
+    UTF8_BOM,
+    ValueCount,
+    encode_course,
+    parse_course,
+)
+from planners.maps.limits import MAX_CELLS, MapError, check_size  # noqa: F401  # re-exported
 
 GZIP_MAGIC = b"\x1f\x8b"
 PNG_MAGIC = b"\x89PNG\r\n\x1a\n"
 FORMATS = ("course", "movingai", "png")
-#: The largest map read: twice the course's map7 (5000 x 5000). Sizes are checked before
-#: anything of that size is allocated, so a hostile header or image cannot exhaust memory.
-MAX_CELLS = 50_000_000
 #: The most bytes read from a file, or decompressed from a .gz (course text needs about 2
 #: bytes per cell; map7 is 50 MB).
 MAX_BYTES = 256 * 1024 * 1024
-
-
-class MapError(InterceptError):
-    """A map that cannot be read or written; the message is one line for the user."""
 
 
 # -- format detection ------------------------------------------------------------------------
@@ -51,7 +53,8 @@ def format_of(path: Path) -> str:
         return "png"
     if last in ("", ".txt", ".csv", ".dat"):
         return "course"
-    raise MapError(f"{path}: unknown map format {last!r} (use .txt[.gz], .map or .png)")
+    raise MapError(f"{shown_path(path)}: unknown map format {quoted(last)} "
+                   "(use .txt[.gz], .map or .png)")
 
 
 def read_map(path: str | os.PathLike[str]) -> np.ndarray:
@@ -59,12 +62,14 @@ def read_map(path: str | os.PathLike[str]) -> np.ndarray:
     path = Path(path)
     kind = format_of(path)
     data = read_limited(path, MAX_BYTES, MapError)
+    name = shown_path(path)
     if kind == "png":
-        return parse_png(data, str(path))
-    text_data = _gunzip(data, path)
+        return parse_png(data, name)
     if kind == "movingai":
-        return parse_movingai(text_data.decode("latin-1"), str(path))
-    return parse_course(text_data, str(path))
+        return parse_movingai(_gunzip(data, name).removeprefix(UTF8_BOM).decode("latin-1"), name)
+    if data.startswith(GZIP_MAGIC):
+        return parse_course(_gunzip(data, name, ValueCount(name)), name, counted=True)
+    return parse_course(data, name)
 
 
 def read_limited(path: Path, limit: int, error: type[Exception]) -> bytes:
@@ -73,30 +78,31 @@ def read_limited(path: Path, limit: int, error: type[Exception]) -> bytes:
     The file is opened without blocking and checked with fstat, so a FIFO, a device such as
     /dev/zero or a folder is refused instead of hanging or filling memory.
     """
+    name = shown_path(path)
     try:
         fd = os.open(path, os.O_RDONLY | os.O_NONBLOCK)
     except FileNotFoundError:
-        raise error(f"{path}: no such file") from None
+        raise error(f"{name}: no such file") from None
     except IsADirectoryError:
-        raise error(f"{path}: is a directory, not a file") from None
+        raise error(f"{name}: is a directory, not a file") from None
     except OSError as failure:
-        raise error(f"{path}: cannot read: {failure.strerror}") from None
+        raise error(f"{name}: cannot read: {failure.strerror}") from None
     try:
         status = os.fstat(fd)
         if stat.S_ISDIR(status.st_mode):
-            raise error(f"{path}: is a directory, not a file")
+            raise error(f"{name}: is a directory, not a file")
         if not stat.S_ISREG(status.st_mode):
-            raise error(f"{path}: not a regular file (a device, pipe or socket)")
+            raise error(f"{name}: not a regular file (a device, pipe or socket)")
         if status.st_size > limit:
-            raise error(f"{path}: {status.st_size} bytes is more than the {_mb(limit)} limit")
+            raise error(f"{name}: {status.st_size} bytes is more than the {_mb(limit)} limit")
         with os.fdopen(fd, "rb", closefd=False) as handle:
             data = handle.read(limit + 1)
     except OSError as failure:
-        raise error(f"{path}: cannot read: {failure.strerror}") from None
+        raise error(f"{name}: cannot read: {failure.strerror}") from None
     finally:
         os.close(fd)
     if len(data) > limit:
-        raise error(f"{path}: more than the {_mb(limit)} limit")
+        raise error(f"{name}: more than the {_mb(limit)} limit")
     return data
 
 
@@ -104,8 +110,9 @@ def _mb(size: int) -> str:
     return f"{size // (1024 * 1024)} MB"
 
 
-def write_map(blocked: np.ndarray, path: str | os.PathLike[str]) -> None:
-    """Write ``blocked`` in the format the file name asks for (``.gz`` compresses)."""
+def write_map(blocked: np.ndarray, path: str | os.PathLike[str], force: bool = False) -> None:
+    """Write ``blocked`` in the format the file name asks for (``.gz`` compresses); a
+    read-only file is replaced only with ``force``."""
     path = Path(path)
     kind = format_of(path)
     if kind == "png":
@@ -113,138 +120,28 @@ def write_map(blocked: np.ndarray, path: str | os.PathLike[str]) -> None:
     else:
         text = encode_movingai(blocked) if kind == "movingai" else encode_course(blocked)
         data = gzip.compress(text, compresslevel=6, mtime=0) if path.suffix == ".gz" else text
-    write_atomically(path, data)
+    write_atomically(path, data, force)
 
 
-def _gunzip(data: bytes, path: Path) -> bytes:
+def _gunzip(data: bytes, path: str, count: ValueCount | None = None) -> bytes:
     """Decompress gzip data (detected by content), at most MAX_BYTES of it: a small .gz can
-    expand to gigabytes."""
+    expand to gigabytes. With ``count``, its values are counted as they come."""
     if not data.startswith(GZIP_MAGIC):
         return data
-    from io import BytesIO
-
+    parts: list[bytes] = []
+    size = 0
     try:
         with gzip.GzipFile(fileobj=BytesIO(data)) as stream:
-            text = stream.read(MAX_BYTES + 1)
+            while size <= MAX_BYTES and (part := stream.read(SCAN_BYTES)):
+                parts.append(part)
+                size += len(part)
+                if count is not None:
+                    count.add(part)
     except (OSError, EOFError, zlib.error):
         raise MapError(f"{path}: damaged gzip data") from None
-    if len(text) > MAX_BYTES:
+    if size > MAX_BYTES:
         raise MapError(f"{path}: expands to more than the {_mb(MAX_BYTES)} limit")
-    return text
-
-
-def check_size(width: int, height: int, source: str) -> None:
-    """Refuse an empty or oversized map before anything is allocated for it."""
-    if width < 1 or height < 1:
-        raise MapError(f"{source}: a map needs at least one cell, got {width} x {height}")
-    if width * height > MAX_CELLS:
-        raise MapError(f"{source}: {width} x {height} is more than the {MAX_CELLS} cell limit")
-
-
-# -- the course text format ------------------------------------------------------------------
-
-def parse_course(data: bytes, source: str = "<map>") -> np.ndarray:
-    """Parse whitespace-separated 0/1 rows; line number = x, column = y.
-
-    The fast path reads single-digit 0/1 cells with numpy (the 50 MB map7 in well under a
-    second); anything else (``0.0``, ``1e0``, stray values) goes through the careful path, which
-    accepts numeric spellings of 0 and 1 and names the first bad line.
-    """
-    raw = np.frombuffer(data, dtype=np.uint8)
-    is_digit = (raw == 48) | (raw == 49)
-    digits = int(np.count_nonzero(is_digit))
-    line_ends = np.flatnonzero(raw == 10)
-    blanks = sum(int(np.count_nonzero(raw == code)) for code in b" \t\r")
-    if not digits or digits + blanks + line_ends.size != raw.size:
-        return _parse_course_slowly(data, source)
-    carriage = np.flatnonzero(raw == 13)
-    if carriage.size and (carriage[-1] + 1 >= raw.size or (raw[carriage + 1] != 10).any()):
-        return _parse_course_slowly(data, source)  # a lone CR ends a line, as in splitlines
-    if (is_digit[1:] & is_digit[:-1]).any():
-        return _parse_course_slowly(data, source)  # multi-digit values such as 10
-    regular = _parse_fixed_layout(raw, digits, line_ends)
-    if regular is not None:
-        return regular
-    line_starts = np.concatenate(([0], line_ends + 1))
-    line_starts = line_starts[line_starts < raw.size]
-    per_line = np.add.reduceat(is_digit, line_starts, dtype=np.int64)
-    rows = per_line[per_line > 0]
-    if (rows != rows[0]).any():
-        _raise_ragged(per_line, source)
-    check_size(rows.size, int(rows[0]), source)
-    return (raw[is_digit] == 49).reshape(rows.size, int(rows[0]))
-
-
-def _parse_fixed_layout(raw: np.ndarray, digits: int, line_ends: np.ndarray) -> np.ndarray | None:
-    """Files written by one program put every cell at the same column of every line; such a
-    file is a 2-D byte array, read without per-line bookkeeping. None if the layout varies."""
-    if line_ends.size == 0 or raw.size != line_ends[-1] + 1:
-        return None
-    line_length = int(line_ends[0]) + 1
-    if raw.size % line_length or (np.diff(line_ends) != line_length).any():
-        return None
-    lines = raw.reshape(-1, line_length)
-    columns = np.flatnonzero((lines[0] == 48) | (lines[0] == 49))
-    cells = lines[:, columns]
-    # Every line has a digit in each of these columns, and there are no other digits.
-    if cells.size != digits or not ((cells == 48) | (cells == 49)).all():
-        return None
-    if cells.shape[1] == 0:
-        return None
-    return cells == 49
-
-
-def _raise_ragged(per_line: np.ndarray, source: str) -> None:
-    lines = np.flatnonzero(per_line > 0)
-    expected = int(per_line[lines[0]])
-    bad = lines[per_line[lines] != expected][0]
-    raise MapError(
-        f"{source}:{bad + 1}: row has {per_line[bad]} values, expected {expected} "
-        f"like line {lines[0] + 1}"
-    )
-
-
-def _parse_course_slowly(data: bytes, source: str) -> np.ndarray:
-    try:
-        text = data.decode("utf-8")
-    except UnicodeDecodeError:
-        raise MapError(f"{source}: not a text map (undecodable bytes)") from None
-    rows: list[list[bool]] = []
-    first_line = 0
-    for number, line in enumerate(text.splitlines(), start=1):
-        tokens = line.replace(",", " ").split()
-        if not tokens:
-            continue
-        row = []
-        for token in tokens:
-            try:
-                value = float(token)
-            except ValueError:
-                raise MapError(f"{source}:{number}: {token!r} is not a number") from None
-            if value not in (0.0, 1.0):
-                raise MapError(f"{source}:{number}: value {token!r} is not 0 or 1")
-            row.append(value == 1.0)
-        if rows and len(row) != len(rows[0]):
-            raise MapError(
-                f"{source}:{number}: row has {len(row)} values, expected {len(rows[0])} "
-                f"like line {first_line}"
-            )
-        if not rows:
-            first_line = number
-        rows.append(row)
-    if not rows:
-        raise MapError(f"{source}: empty file")
-    check_size(len(rows), len(rows[0]), source)
-    return np.array(rows, dtype=bool)
-
-
-def encode_course(blocked: np.ndarray) -> bytes:
-    """One line per x, cells separated by single spaces."""
-    width, height = blocked.shape
-    out = np.full((width, 2 * height), ord(" "), dtype=np.uint8)
-    out[:, 0::2] = np.where(blocked, ord("1"), ord("0"))
-    out[:, -1] = ord("\n")
-    return out.tobytes()
+    return b"".join(parts)
 
 
 # -- Moving AI .map ----------------------------------------------------------------------------
@@ -269,12 +166,13 @@ def parse_movingai(text: str, source: str = "<map>") -> np.ndarray:
         if words[0].lower() == "map":
             break
         if len(words) != 2:
-            raise MapError(f"{source}:{number}: expected 'key value' in the header, got {line!r}")
+            raise MapError(f"{source}:{number}: expected 'key value' in the header, "
+                           f"got {quoted(line)}")
         header[words[0].lower()] = words[1]
     else:
         raise MapError(f"{source}: no 'map' line: not a Moving AI map")
     if header.get("type", "octile") != "octile":
-        raise MapError(f"{source}: map type {header['type']!r} is not 'octile'")
+        raise MapError(f"{source}: map type {quoted(header['type'])} is not 'octile'")
     try:
         height, width = int(header["height"]), int(header["width"])
     except KeyError as missing:
@@ -298,7 +196,7 @@ def parse_movingai(text: str, source: str = "<map>") -> np.ndarray:
             )
         unknown = set(row) - _MOVINGAI_FREE - _MOVINGAI_BLOCKED
         if unknown:
-            raise MapError(f"{source}:{line_number}: unknown terrain {sorted(unknown)[0]!r}")
+            raise MapError(f"{source}:{line_number}: unknown terrain {quoted(sorted(unknown)[0])}")
         codes = np.frombuffer(row.encode("latin-1"), dtype=np.uint8)
         blocked[:, y] = np.isin(codes, list(b"@OTW"))
     return blocked
@@ -323,7 +221,6 @@ def parse_png(data: bytes, source: str = "<map>") -> np.ndarray:
     PostScript file through Ghostscript included), and the image's size is checked before its
     pixels are.
     """
-    from io import BytesIO
 
     from PIL import Image
 
@@ -363,7 +260,6 @@ def _dark_pixels(image: object) -> np.ndarray:
 
 
 def encode_png(blocked: np.ndarray) -> bytes:
-    from io import BytesIO
 
     from PIL import Image
 

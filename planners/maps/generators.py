@@ -9,6 +9,7 @@ from __future__ import annotations
 import numpy as np
 
 from planners.errors import InterceptError
+from planners.maps.limits import check_size
 
 GENERATORS = ("random", "maze", "rooms")
 
@@ -79,6 +80,7 @@ def generate(kind: str, width: int, height: int, seed: int = 0, density: float =
     """One of :data:`GENERATORS` by name."""
     if width < 2 or height < 2:
         raise InterceptError(f"a map needs at least 2x2 cells, got {width}x{height}")
+    check_size(width, height, f"a {kind} map")
     if kind == "random":
         return random_obstacles(width, height, density, seed)
     if kind == "maze":

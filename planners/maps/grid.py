@@ -12,6 +12,7 @@ from collections.abc import Iterator
 import numpy as np
 
 from planners.errors import InterceptError
+from planners.maps.limits import check_size
 
 Cell = tuple[int, int]
 
@@ -67,6 +68,7 @@ class Grid:
 
     @classmethod
     def empty(cls, width: int, height: int, corner_cutting: bool = True) -> Grid:
+        check_size(width, height, "an empty map")
         return cls(np.zeros((width, height), dtype=bool), corner_cutting)
 
     @property

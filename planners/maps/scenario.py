@@ -34,7 +34,7 @@ import tomli_w
 
 from planners.code_spec import code_file
 from planners.course_rules import MOVE_LIMIT
-from planners.errors import InterceptError
+from planners.errors import InterceptError, shown_path
 from planners.maps.atomic import write_atomically
 from planners.maps.files import MAX_BYTES, MapError, check_size, read_limited, read_map
 from planners.maps.grid import Grid
@@ -204,7 +204,7 @@ def load_scenario(path: str | os.PathLike[str], allow_code: bool = False) -> Sce
 
 
 def scenario_from_dict(data: dict[str, Any], path: Path, allow_code: bool = False) -> Scenario:
-    source = str(path)
+    source = shown_path(path)
     unknown = sorted(set(data) - set(_TABLES))
     if unknown:
         raise ScenarioError(f"{source}: unknown table [{unknown[0]}] "
@@ -254,6 +254,9 @@ def scenario_from_dict(data: dict[str, Any], path: Path, allow_code: bool = Fals
     max_moves = _typed(episode, "episode", "max_moves", int, MOVE_LIMIT, source)
     if max_moves < 1:
         raise ScenarioError(f"{source}: [episode] max_moves must be at least 1, got {max_moves}")
+    seed = _typed(episode, "episode", "seed", int, 0, source)
+    if seed < 0:
+        raise ScenarioError(f"{source}: [episode] seed must be 0 or more, got {seed}")
     return Scenario(
         world=world,
         planner=name,
@@ -261,7 +264,7 @@ def scenario_from_dict(data: dict[str, Any], path: Path, allow_code: bool = Fals
         target_policy=policy,
         policy_params=target,
         clock=clock,
-        seed=_typed(episode, "episode", "seed", int, 0, source),
+        seed=seed,
         max_moves=max_moves,
         map_path=map_path,
     )

@@ -24,6 +24,7 @@ from __future__ import annotations
 import argparse
 import contextlib
 import csv
+import gzip
 import io
 import json
 import os
@@ -120,7 +121,8 @@ def command_lines(folder: Path, rng: random.Random, count: int, tally: Counter) 
 
 def planners(folder: Path, tally: Counter) -> None:
     (folder / "m.txt").write_text("0 0\n1 0\n0 0\n0 0\n")
-    env = {**os.environ, "PYTHONPATH": str(ROOT)}
+    pids = folder / "pids"
+    env = {**os.environ, "PYTHONPATH": str(ROOT), "FAULTY_PIDS": str(pids)}
     limits = ["--time-limit", "2", "--memory-limit", "1024"]
     path = Path(faulty.__file__)
     for name, reason in {**faulty.REASONS, **faulty.FAILS_TO_BUILD}.items():
@@ -137,7 +139,9 @@ def planners(folder: Path, tally: Counter) -> None:
         ok = "Traceback" not in done.stderr and done.returncode in (0, 2) and (
             reason in done.stderr if done.returncode == 2
             else reason in json.loads(done.stdout)["reason"])
-        record(tally, "faulty planner (run)", "read" if ok else f"crash: {done.stderr}", name)
+        left = _still_running(pids)
+        result = "read" if ok and not left else f"crash: {done.stderr} (left running: {left})"
+        record(tally, "faulty planner (run)", result, name)
     names = ",".join(f"{path}:{name}" for name in {**faulty.REASONS, **faulty.FAILS_TO_BUILD})
     command = [sys.executable, "-m", "intercept", "bench", "--suite", "random", "--size", "6x5",
                "--count", "1", "--no-oracle", "--planners", names, "--workers", "2",
@@ -161,6 +165,69 @@ def planners(folder: Path, tally: Counter) -> None:
         else:
             ok = reason in ending
         record(tally, "faulty planner (bench)", "read" if ok else f"crash: {ending}", name)
+
+
+def _still_running(pids: Path) -> list[int]:
+    """Processes a faulty planner started that outlived its run (then forgets them)."""
+    noted = [int(line) for line in pids.read_text().split()] if pids.exists() else []
+    pids.unlink(missing_ok=True)
+    running = []
+    for pid in noted:
+        with contextlib.suppress(OSError):
+            if Path(f"/proc/{pid}/stat").read_text().rpartition(")")[2].split()[0] != "Z":
+                running.append(pid)
+    return running
+
+
+def hostile(folder: Path, tally: Counter) -> None:
+    """Issue 20's inputs: each gets its one-line message (or is read), without a traceback,
+    in bounded time; the oversized maps are refused before they are parsed."""
+    world = ["--map", str(folder / "m.txt"), "--robot", "0,1", "--target", "3,1"]
+    (folder / "bom.txt").write_bytes(b"\xef\xbb\xbf0 0\n0 1\n")
+    (folder / "long.txt").write_bytes(b"x" * 10_000_000 + b"\n")
+    odd = folder / "odd\nname\x1b[2J.txt"
+    odd.write_bytes(b"0 2\n")
+    readonly = folder / "readonly.txt"
+    readonly.write_text("0 0\n")
+    readonly.chmod(0o444)
+    for name, row, rows in [("fixed.txt.gz", b"0 " * 11999 + b"0\n", 10600),
+                            ("spelled.txt.gz", b"0.0 " * 8399 + b"0.0\n", 6250),
+                            ("plain.txt", b"0 " * 7999 + b"0\n", 6260)]:
+        with (gzip.open if name.endswith(".gz") else open)(folder / name, "wb") as handle:
+            for _ in range(rows):
+                handle.write(row)
+    cases = [  # (argv, exit status, words the one line must hold)
+        *[(["convert", str(folder / name), str(folder / "out.txt")], 2, "cell limit")
+          for name in ("fixed.txt.gz", "spelled.txt.gz", "plain.txt")],
+        (["bench", "--suite", "random", "--size", "30000x30000"], 2, "cell limit"),
+        (["sweep", "--suite", "random", "--size", "100000x100000", "--planner", "rtaa",
+          "--param", "n",
+          "--values", "1", "--out", str(folder / "sweep")], 2, "cell limit"),
+        (["run", *world, "--seed", "-1", "--target-policy", "random"], 2, "at least 0"),
+        (["run", *world, "--time-limit", "1e300"], 2, "at most"),
+        (["run", *world, "--memory-limit", "99999999999999999999"], 2, "at most"),
+        (["run", *world, "--plot", str(folder / "x.txt")], 2, "a figure is written as"),
+        (["run", *world, "--plot", str(folder)], 2, "is a folder"),
+        (["run", *world, "--planner", "astar", "--param", "epsilon=inf"], 2, "finite"),
+        (["bench", "--planners", ""], 2, "names no planner"),
+        (["convert", str(folder / "bom.txt"), str(folder / "out.txt")], 0, ""),
+        (["convert", str(folder / "long.txt"), str(folder / "out.txt")], 2, "characters)"),
+        (["convert", str(odd), str(folder / "out.txt")], 2, "\\n"),
+        (["convert", str(folder / "bom.txt"), str(readonly)], 2, "read-only"),
+    ]
+    for argv, status, words in cases:
+        err = io.StringIO()
+        try:
+            with contextlib.redirect_stderr(err), contextlib.redirect_stdout(io.StringIO()):
+                code = timed(lambda: main(list(argv)))  # noqa: B023
+            lines = err.getvalue().splitlines()
+            ok = code == status and (status == 0 or (len(lines) == 1 and words in lines[0]))
+            result = "refused" if ok else f"crash: status {code}: {err.getvalue()[:200]}"
+        except Hang:
+            result = "hang"
+        except BaseException as error:  # noqa: B036  # what is counted: anything out of main
+            result = f"crash: {type(error).__name__}: {error}"
+        record(tally, "hostile inputs (issue 20)", result, argv[:3])
 
 
 def killed_saves(folder: Path, kills: int, rng: random.Random, tally: Counter) -> None:
@@ -215,6 +282,7 @@ def main_() -> int:
         course_text(rng, int(3000 * args.scale), tally)
         command_lines(folder, rng, int(1500 * args.scale), tally)
         planners(folder, tally)
+        hostile(folder, tally)
         killed_saves(folder, args.kills, rng, tally)
     groups = sorted({group for group, _ in tally})
     print("| inputs | tried | read or refused | crashes | hangs | files lost |")

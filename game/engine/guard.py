@@ -37,8 +37,8 @@ class Limits:
     memory_mb: int | None = DEFAULT_MEMORY_MB
 
     def __post_init__(self) -> None:
-        if self.seconds is not None and not 0 < self.seconds <= MAX_SECONDS:
-            raise LimitError(f"a time limit is above 0 and at most {MAX_SECONDS:g} s (a week), "
+        if self.seconds is not None and not 0 <= self.seconds <= MAX_SECONDS:
+            raise LimitError(f"a time limit is 0 to {MAX_SECONDS:g} s (a week), "
                              f"got {self.seconds:g}")
         if self.memory_mb is not None and not 0 < self.memory_mb <= MAX_MEMORY_MB:
             raise LimitError(f"a memory limit is 1 to {MAX_MEMORY_MB} MB, got {self.memory_mb}")

@@ -23,6 +23,7 @@ import os
 import secrets
 import signal
 import sys
+import threading
 import time
 import weakref
 from multiprocessing.connection import Connection
@@ -40,6 +41,7 @@ from planners.registry import Parameter, PlannerError, PlannerInfo
 
 POLL_SECONDS = 0.01  # how long one step of a waiting search blocks
 STARTUP_SECONDS = 30.0  # starting the worker (our code, before any of the plug-in's)
+REPLY_SECONDS = 30.0  # for the rest of an answer once it has begun, when calls have no limit
 
 
 class ProcessPlanner(Planner):
@@ -91,7 +93,7 @@ class ProcessPlanner(Planner):
                 if self.seconds is not None and time.monotonic() - started > self.seconds:
                     raise worker.too_slow(self.seconds)
                 yield 0
-            _, move, steps = worker.receive()
+            _, move, steps = worker.receive(self.seconds)
             for count, found in steps:
                 if emit is not None:
                     for event in found:
@@ -138,7 +140,7 @@ class ProcessPlanner(Planner):
                 worker.stop()
                 raise PlannerFault(f"too slow to start: importing and building the planner took "
                                    f"more than {self.seconds:g} s (planner stopped)")
-            reply = worker.receive()
+            reply = worker.receive(self.seconds)
         except PlannerFault as fault:
             raise PlannerError(str(fault)) from None
         self.name, self._values = reply[1], reply[2]  # type: ignore[misc]  # the plug-in's name
@@ -169,7 +171,8 @@ class Worker:
         output_end.close()
         planner_output.relay(os.dup(output.fileno()), name)
         output.close()
-        self.connection, self.process = connection, process
+        self.connection, self.process, self.tag = connection, process, tag
+        self.cut_off = False  # set when an answer never arrived whole
         self._stopper = weakref.finalize(self, _stop, process, connection, tag)
 
     @property
@@ -185,7 +188,7 @@ class Worker:
         self.send(request)
         if not self.ready(seconds):
             raise self.too_slow(seconds)
-        return self.receive()
+        return self.receive(seconds)
 
     def send(self, request: tuple[Any, ...]) -> None:
         try:
@@ -196,7 +199,14 @@ class Worker:
     def ready(self, seconds: float | None) -> bool:
         return self.connection.poll(seconds)
 
-    def receive(self) -> tuple[Any, ...]:
+    def receive(self, seconds: float | None = None) -> tuple[Any, ...]:
+        """The answer that ``ready`` announced. It must arrive whole within ``seconds`` (or
+        REPLY_SECONDS): a planner that wrote a false length onto the pipe would otherwise keep
+        this read waiting for bytes that never come, so past it the worker is killed."""
+        deadline = threading.Timer(seconds if seconds is not None else REPLY_SECONDS,
+                                   self._cut_off)
+        deadline.daemon = True
+        deadline.start()
         try:
             reply = self.connection.recv()
         except (OSError, EOFError):
@@ -204,9 +214,16 @@ class Worker:
         except Exception as error:  # bytes that do not unpickle: a worker writing to its pipe
             self.stop()
             raise PlannerFault(f"planner's worker sent an unreadable answer ({error})") from None
+        finally:
+            deadline.cancel()
         if reply[0] == "fault":
             raise PlannerFault(str(reply[1]), reply[2])
         return reply
+
+    def _cut_off(self) -> None:
+        """End the worker whose answer never arrived whole; ``ended`` then says why."""
+        self.cut_off = True
+        end_tree(self.process.pid, self.tag)
 
     def too_slow(self, seconds: float | None) -> PlannerFault:
         self.stop()
@@ -216,7 +233,7 @@ class Worker:
         self.process.join(timeout=1.0)
         code = self.process.exitcode
         self.stop()
-        if code is None:
+        if code is None or self.cut_off:
             return PlannerFault("planner's worker stopped answering: its pipe was closed or "
                                 "written over (planner stopped)")
         if -code in signal.valid_signals():

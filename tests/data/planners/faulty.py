@@ -219,6 +219,20 @@ class WritesEverywhere(_Step):
         return (robot[0] + 1, robot[1])
 
 
+class WritesFalseLength(_Step):
+    """Writes the header of a 4 kB message that never comes onto every descriptor: the
+    reader of its answer pipe must not wait for it forever."""
+
+    def plan(self, robot, target, emit):
+        for descriptor in range(3, 256):
+            try:
+                os.write(descriptor, b"\x00\x00\x10\x00garbage")
+            except OSError:
+                pass
+        yield
+        return (robot[0] + 1, robot[1])
+
+
 class SlowConstructor(_Step):
     def __init__(self):
         super().__init__()
@@ -249,6 +263,7 @@ REASONS = {
     "BadReset": "planner raised OSError: cannot reset",
     "NotAGenerator": "planner raised TypeError",
     "WritesEverywhere": "planner's worker",
+    "WritesFalseLength": "planner's worker stopped answering",
     **{name: "caught" for name in STARTS_PROCESSES},
 }
 #: planners whose ending depends on the world (on another map they may walk off it, or catch)

@@ -30,7 +30,14 @@ def shown_path(path: object) -> str:
     return text if text.isprintable() else repr(text)
 
 
+LINE_LIMIT = 1000  # characters of one error line; past them it is cut
+
+
 def one_line(text: str) -> str:
     """A message as one line: control characters (a newline, an escape sequence) from a file
-    name or a file's content shown as escapes, so nothing breaks or recolours the terminal."""
-    return "".join(c if c.isprintable() else repr(c)[1:-1] for c in text)
+    name or a file's content shown as escapes, so nothing breaks or recolours the terminal;
+    cut to LINE_LIMIT characters where something quoted more than ``quoted`` would."""
+    line = "".join(c if c.isprintable() else repr(c)[1:-1] for c in text)
+    if len(line) <= LINE_LIMIT:
+        return line
+    return f"{line[:LINE_LIMIT]}... ({len(line)} characters)"

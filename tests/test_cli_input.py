@@ -132,3 +132,11 @@ def test_odd_file_names_are_printed_escaped(tmp_path: Path, capsys) -> None:
     (tmp_path / "ok.txt").write_text(MAP)
     assert main(["convert", str(tmp_path / "ok.txt"), str(odd)]) == 0
     assert capsys.readouterr().out == f"wrote {str(odd)!r} (6x4, 1 obstacles)\n"
+
+
+def test_a_long_quoted_value_gives_a_readable_line(tmp_path: Path, capsys) -> None:
+    path = tmp_path / "s.toml"
+    path.write_text(SCENARIO.format(target="", planner="x" * 100_000, params="", seed=0))
+    assert main(["run", "--scenario", str(path)]) == 2
+    (line,) = capsys.readouterr().err.splitlines()
+    assert len(line) < 1100 and line.endswith("characters)")

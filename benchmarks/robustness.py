@@ -131,8 +131,8 @@ def planners(folder: Path, tally: Counter) -> None:
                    "--robot", robot, "--target", "3,1", "--target-policy", "stationary",
                    "--planner", f"{path}:{name}", "--json", *limits]
         try:
-            done = subprocess.run(command, capture_output=True, text=True, env=env,
-                                  timeout=HANG_SECONDS)
+            done = subprocess.run(command, capture_output=True, text=True, errors="replace",
+                                  env=env, timeout=HANG_SECONDS)
         except subprocess.TimeoutExpired:
             record(tally, "faulty planner (run)", "hang", name)
             continue
@@ -147,7 +147,8 @@ def planners(folder: Path, tally: Counter) -> None:
                "--count", "1", "--no-oracle", "--planners", names, "--workers", "2",
                "--out", str(folder / "bench"), *limits]
     try:
-        done = subprocess.run(command, capture_output=True, text=True, env=env, timeout=300)
+        done = subprocess.run(command, capture_output=True, text=True, errors="replace", env=env,
+                              timeout=300)
     except subprocess.TimeoutExpired:
         record(tally, "faulty planner (bench)", "hang", names)
         return

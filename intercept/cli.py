@@ -14,7 +14,7 @@ import re
 import sys
 from typing import NoReturn
 
-from planners.errors import InterceptError
+from planners.errors import InterceptError, one_line
 
 #: name -> (module, one-line help). Loading is lazy so ``intercept run`` never imports pygame.
 COMMANDS: dict[str, tuple[str, str]] = {
@@ -74,6 +74,14 @@ def _attach_negative_values(argv: list[str]) -> list[str]:
     return joined
 
 
+def parse_command(command: str, argv: list[str]) -> argparse.Namespace:
+    """``command``'s options; ``command_line`` keeps them as typed (serve passes them on)."""
+    typed = _attach_negative_values(argv)
+    args = build_parser(command).parse_args(typed)
+    args.command_line = typed
+    return args
+
+
 def overview() -> str:
     width = max(map(len, COMMANDS))
     lines = ["usage: intercept [COMMAND] [OPTIONS]", "", "Catch a moving target on a grid.", "",
@@ -94,7 +102,7 @@ def main(argv: list[str] | None = None) -> int:
         return 2
     args = None
     try:
-        args = build_parser(command).parse_args(_attach_negative_values(argv))
+        args = parse_command(command, argv)
         return int(args.handler(args) or 0)
     except KeyboardInterrupt:
         print("intercept: interrupted", file=sys.stderr)
@@ -102,5 +110,5 @@ def main(argv: list[str] | None = None) -> int:
     except USER_ERRORS as error:
         if args is not None and args.debug:
             raise
-        print(f"intercept {command}: error: {error}", file=sys.stderr)
+        print(f"intercept {command}: error: {one_line(str(error))}", file=sys.stderr)
         return 2

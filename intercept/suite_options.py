@@ -19,6 +19,7 @@ from intercept.suites import (
     select,
 )
 from planners.course_rules import MOVE_LIMIT
+from planners.maps.limits import check_size
 
 SUITES = ("course", "random", "movingai", "pairs")
 
@@ -78,6 +79,8 @@ def scenes_from_args(args: argparse.Namespace) -> list[BenchScene]:
 def size_option(text: str) -> tuple[int, int]:
     """``--size``: the editors' size grammar (game.engine.editor.parse_size)."""
     try:
-        return parse_size(text)
+        width, height = parse_size(text)
     except SizeError as error:
         raise SuiteError(f"--size: {error}") from None
+    check_size(width, height, "--size")  # before a map of that size is made
+    return width, height

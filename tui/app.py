@@ -22,6 +22,7 @@ from textual.reactive import reactive
 from textual.timer import Timer
 from textual.widgets import Footer, Header, Markdown
 
+from game.engine import planner_output
 from game.engine.editor import WorldEditor, parse_size
 from game.engine.episode import Episode
 from game.engine.guard import UI_LIMITS, Limits, planner_factory, planner_info
@@ -33,6 +34,7 @@ from game.engine.session import OutsideRoot, Session
 from planners.errors import InterceptError
 from planners.maps.grid import Cell
 from planners.maps.scenario import CodeNotAllowed, Scenario
+from planners.registry import is_builtin
 from planners.targets import Steered
 from tui.editing import Gesture, Tools
 from tui.export import (
@@ -201,6 +203,10 @@ class InterceptApp(App[None]):
         self._refresh_view()
         for notice in self.scenario.world.notices:
             self.notify(notice, title="Intercept")
+        log = planner_output.log_path()
+        if log is not None and not is_builtin(self.scenario.planner):
+            where = "a log on the server" if self.serving else str(log)
+            self.notify(f"The plug-in's prints go to {where}", title="Intercept")
 
     def on_unmount(self) -> None:
         self._race_stop.set()  # a race comparison still running ends with the app
@@ -726,6 +732,13 @@ class InterceptApp(App[None]):
             return str(error)
         return f"{Path(path).name}: not a map or scenario this app can use"
 
+    def _export_error(self, error: Exception, name: str) -> str:
+        """A picture not written; when served, without the server's folders in it."""
+        if not self.serving:
+            return str(error)
+        reason = getattr(error, "strerror", None)
+        return f"{name} could not be written" + (f" ({reason})" if reason else "")
+
     # -- pictures ------------------------------------------------------------------------
 
     def _dark(self) -> bool:
@@ -736,7 +749,8 @@ class InterceptApp(App[None]):
             path = save_scene_png(self._scene(), self._dark(),
                                   export_path(self.session.map_name, ".png", self.session.root))
         except (OSError, InterceptError) as error:
-            self.notify(str(error), title="PNG not saved", severity="error")
+            self.notify(self._export_error(error, "The PNG"), title="PNG not saved",
+                        severity="error")
             return
         self._saved(path, "PNG")
 
@@ -758,15 +772,16 @@ class InterceptApp(App[None]):
         try:
             frames = save_episode_gif(replay, dark, path)
         except (OSError, InterceptError) as error:
-            self.call_from_thread(self.notify, str(error), title="GIF not saved",
-                                  severity="error")
+            self.call_from_thread(self.notify, self._export_error(error, path.name),
+                                  title="GIF not saved", severity="error")
             return
         self.call_from_thread(self._saved, path, "GIF", f" ({frames} frames)")
 
     def _saved(self, path: Path, kind: str, detail: str = "") -> None:
         """Say where the picture went; in a browser (``intercept serve``) the user is not at
         the server's folder, so the browser downloads a copy too."""
-        self.notify(f"Saved {path}{detail}", title=kind)
+        shown = path.relative_to(self.session.root) if self.session.root else path
+        self.notify(f"Saved {shown}{detail}", title=kind)
         if self.is_web:
             self.deliver_binary(path, save_filename=path.name)
 

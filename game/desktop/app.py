@@ -41,7 +41,7 @@ TEXT_SIZE = 12  # pixels per em of the shipped DejaVu Sans
 LESSON_PANEL_SHARE = 0.36
 #: Projector mode: text readable from the back of a room on 1920 x 1080, and cells at least
 #: this many pixels wide (zoomed on the robot when the whole map would be smaller).
-PRESENT_TEXT_SIZE = 44  # pygame's default font: lines 30 px tall (34 drew 23)
+PRESENT_TEXT_SIZE = 26  # DejaVu Sans: lines 30 px tall, read from the back of a hall
 PRESENT_STATUS_HEIGHT = 44
 PRESENT_PANEL_SHARE = 0.42
 PRESENT_MIN_CELL = 14.0

@@ -24,7 +24,7 @@ def test_projector_text_is_at_least_28_pixels_tall_on_1920_by_1080():
     app = App(Session(builtin_scenario()), screen, clock=FakeClock(),
               lesson=LessonRun(load_lesson(LESSON)), present=True)
     app.frame(16)
-    assert app.text.font.get_height() >= MIN_TEXT_PIXELS
+    assert app.text.line_height >= MIN_TEXT_PIXELS
     drawn = [text for _, _, text in app.panel.drawn if text.strip()]
     assert drawn, "the panel shows the lesson's text"
     for text in drawn:

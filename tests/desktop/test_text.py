@@ -1,6 +1,5 @@
 """Panel text: drawn by FreeType in the font shipped with the game, indents kept."""
 
-import tomllib
 from pathlib import Path
 
 import pygame
@@ -18,9 +17,6 @@ def test_text_is_drawn_by_freetype_in_the_shipped_font():
     assert painter.font.name == "DejaVu Sans"
     assert (ROOT / "assets" / FONT_FILE).is_file()
     assert "Bitstream Vera" in (ROOT / "assets" / "DejaVuSans-LICENSE.txt").read_text()
-    package_data = tomllib.loads((ROOT / "pyproject.toml").read_text())["tool"]["setuptools"][
-        "package-data"]["*"]
-    assert "*.ttf" in package_data and "*.txt" in package_data  # the font and its licence
     surface = painter.render("OPEN 64   EXPANDED 322", (0, 0, 0))
     assert surface.get_width() == painter.width("OPEN 64   EXPANDED 322") > 0
 

@@ -105,3 +105,12 @@ def test_serve_finds_the_installed_lesson(installed: Path, tmp_path: Path) -> No
         server.terminate()
         server.wait(timeout=BOUND)
     assert first.startswith("Serving Intercept on http://"), server.stderr.read()
+
+
+def test_the_installed_game_carries_its_font_and_licence(installed: Path, tmp_path: Path) -> None:
+    script = ("from importlib.resources import files\n"
+              "print(all(files('assets').joinpath(name).is_file()"
+              " for name in ('DejaVuSans.ttf', 'DejaVuSans-LICENSE.txt', 'palette.toml')))\n")
+    found = _run([str(installed / "python"), "-c", script], cwd=tmp_path)
+    assert found.returncode == 0, found.stderr
+    assert found.stdout.strip() == "True"

@@ -24,6 +24,7 @@ from intercept.grade.grader import (
 )
 from intercept.grade.html_report import write_html
 from intercept.grade.oracle_cache import OracleCache
+from intercept.grade.paper_check import CheckJob, check_scenes, plan_checks
 from intercept.grade.report import write_reports
 from intercept.grade.results import ClassResults
 from intercept.grade.scenes import from_bench, read_scene_file
@@ -69,6 +70,11 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     scoring.add_argument("--scoring", type=Path, metavar="FILE.toml",
                          help="caught, moves, slow_ms, slow (see the report's rules)")
     scoring.add_argument("--score", metavar="KEY=VALUE,...", help="override scoring keys")
+    parser.add_argument("--check-paper", nargs="?", const="", default=None,
+                        metavar="SCENES",
+                        help="also check each submission against limited-astar search by search "
+                        "(intercept check; lesson 11's skeleton): on all the check's scenes, or "
+                        "the comma-separated SCENES (node-limit, map0, map2, map5)")
     parser.add_argument("--quiet", action="store_true", help="no progress bar")
 
 
@@ -85,29 +91,37 @@ def run(args: argparse.Namespace) -> int:
         raise OptionError("--workers sets up a local cluster; with --scheduler, the cluster's "
                           "workers are used")
     jobs = plan_jobs(submissions, scenes, settings)
+    checks: list[CheckJob] = []
+    if args.check_paper is not None:
+        check_scenes_found, notes = check_scenes(args.check_paper)
+        for note in notes:
+            print(f"note: paper check: {note}", file=sys.stderr)
+        checks = plan_checks(submissions, check_scenes_found, settings)
+    work = [*jobs, *checks]
     out: Path = args.out
     store = ResultStore(out / "results.jsonl")
     cache = OracleCache(out / "oracle.json")
     limits = OracleLimits(args.oracle_states, args.oracle_seconds)
     try:
-        if all(job.key in store for job in jobs) and not missing_optima(scenes, cache, limits):
+        if all(job.key in store for job in work) and not missing_optima(scenes, cache, limits):
             oracle = optima(None, scenes, cache, limits)  # all done before: no cluster needed
-            final = Progress(total=len(jobs), kept=len(jobs), done=len(jobs))
+            final = Progress(total=len(work), kept=len(work), done=len(work))
         else:
             with dask_client(args.scheduler, args.workers) as client:
                 oracle = optima(client, scenes, cache, limits)
                 show = _progress_printer(args.quiet)
-                final = run_missing(client, jobs, scenes, store, show, args.batch)
+                final = run_missing(client, work, scenes, store, show, args.batch)
                 if sys.stderr.isatty() and not args.quiet:
                     print(file=sys.stderr)  # the bar's line ends
     finally:
         store.close()
     results = ClassResults.of(submissions, [s.name for s in scenes], oracle, jobs,
-                              store.results)
+                              store.results, checks)
     board = write_reports(out, results, scoring, settings)
     write_html(out / "report.html", results, board, scoring, settings)
     print(f"{len(submissions)} submissions x {len(scenes)} scenes: "
-          f"{final.done - final.kept} episodes run, {final.kept} kept from earlier runs, "
+          f"{final.done - final.kept} {'episodes and checks' if checks else 'episodes'} run, "
+          f"{final.kept} kept from earlier runs, "
           f"{final.failed} failed (run again to retry); leaderboard in "
           f"{out / 'leaderboard.md'}, report in {out / 'report.html'}, feedback in "
           f"{out / 'feedback'}")

@@ -43,12 +43,15 @@ class CheckScene:
 
 @dataclass(frozen=True)
 class SceneResult:
-    """One scene: ``mismatch`` is the first difference (None: the same all the way)."""
+    """One scene: ``mismatch`` is the first difference (None: the same all the way), found in
+    limited-astar's search number ``search`` (None: at a move it made without searching, or at
+    the end)."""
 
     scene: str
     moves: int
     searches: int
     mismatch: str | None = None
+    search: int | None = None
 
     @property
     def ok(self) -> bool:
@@ -130,18 +133,20 @@ def _check_scene(spec: str, scene: CheckScene, limits: Limits) -> SceneResult:
     try:
         for move, (theirs, yours) in enumerate(_lockstep(reference, student), 1):
             assert theirs is not None, reference.ending  # the project's own planner
+            number = searches + 1 if theirs.expansions > 0 else None
             if yours is None:
                 assert student.ending is not None
                 return SceneResult(scene.name, move - 1, searches,
-                                   f"move {move}: your planner stopped: {student.ending.reason}")
+                                   f"move {move}: your planner stopped: {student.ending.reason}",
+                                   number)
             searches += theirs.expansions > 0
             found = _difference(theirs, yours)
             if found is not None:
-                return SceneResult(scene.name, move - 1, searches, f"move {move}: {found}")
+                return SceneResult(scene.name, move - 1, searches, f"move {move}: {found}", number)
             if reference.robot != student.robot:
                 return SceneResult(scene.name, move, searches,
                                    f"move {move}: limited-astar moves to {reference.robot}, "
-                                   f"yours to {student.robot}")
+                                   f"yours to {student.robot}", number)
         if reference.moves != student.moves or reference.ending != student.ending:
             return SceneResult(scene.name, reference.moves, searches,
                                f"limited-astar ends after {reference.moves} moves "

@@ -3,10 +3,11 @@ intercept.grade.episode_child``), run by intercept.grade.jobs in the submission'
 working folder.
 
 It reads the pickled requests on stdin (the planner spec, the grid, the starts, the settings;
-never a path to the scenes), plays each episode with a fresh guarded worker of the student's
-planner (a fresh import: nothing carries over from one episode to the next but files), and
-writes one JSON line per episode, as it ends, on a private copy of its stdout: the student's
-prints (and anything its worker inherits) go to stderr.
+never a path to the scenes; with ``--check-paper`` also one request for the paper check),
+plays each episode with a fresh guarded worker of the student's planner (a fresh import:
+nothing carries over from one episode to the next but files), and writes one JSON line per
+episode or check, as it ends, on a private copy of its stdout: the student's prints (and
+anything its worker inherits) go to stderr.
 """
 
 from __future__ import annotations
@@ -24,6 +25,7 @@ import numpy as np
 
 from game.engine.guard import Limits, planner_factory
 from game.engine.session import build_episode
+from intercept.grade.paper_check import check_submission
 from intercept.grade.settings import Settings
 from planners.errors import InterceptError
 from planners.maps.grid import Grid
@@ -87,8 +89,9 @@ def main() -> None:
     out = os.fdopen(os.dup(1), "w", encoding="utf-8")  # not inherited by the workers
     os.dup2(2, 1)
     sys.stdout = sys.stderr
-    for spec, blocked, robot, target, settings in pickle.load(sys.stdin.buffer):
-        out.write(json.dumps(play(spec, blocked, robot, target, settings)) + "\n")
+    for kind, *request in pickle.load(sys.stdin.buffer):
+        result = check_submission(*request) if kind == "check" else play(*request)
+        out.write(json.dumps(result) + "\n")
         out.flush()
 
 

@@ -15,7 +15,7 @@ from typing import Any
 
 import numpy as np
 
-from intercept.grade.jobs import EpisodeJob, run_batch
+from intercept.grade.jobs import BatchJob, EpisodeJob, run_batch
 from intercept.grade.oracle_cache import OracleCache, oracle_key, solve_scene
 from intercept.grade.scenes import GradeScene
 from intercept.grade.settings import Settings
@@ -75,7 +75,7 @@ def missing_optima(scenes: list[GradeScene], cache: OracleCache,
         oracle_key(scene.digest, limits.max_states, limits.max_seconds)) is None]
 
 
-def run_missing(client: Any, jobs: list[EpisodeJob], scenes: list[GradeScene],
+def run_missing(client: Any, jobs: list[BatchJob], scenes: list[GradeScene],
                 store: ResultStore, on_progress: Callable[[Progress], None],
                 batch: int = BATCH) -> Progress:
     """Run every job whose key the store lacks, in batches of one submission's episodes; each
@@ -92,8 +92,8 @@ def run_missing(client: Any, jobs: list[EpisodeJob], scenes: list[GradeScene],
     queue = Queue(f"grade-rows-{uuid.uuid4().hex}", client=client)
     pending = {}
     for chunk in _batches(todo, batch):
-        future = client.submit(run_batch_task, chunk, [grids[job.scene_digest] for job in chunk],
-                               queue.name, pure=False)
+        needed = [grids.get(job.scene_digest) for job in chunk]  # None: a check's
+        future = client.submit(run_batch_task, chunk, needed, queue.name, pure=False)
         pending[future] = chunk
     stored: set[str] = set()
 
@@ -134,7 +134,7 @@ def run_missing(client: Any, jobs: list[EpisodeJob], scenes: list[GradeScene],
     return progress
 
 
-def run_batch_task(jobs: list[EpisodeJob], grids: list[np.ndarray],
+def run_batch_task(jobs: list[BatchJob], grids: list[np.ndarray | None],
                    queue_name: str) -> list[dict[str, Any]]:
     """The Dask task: a batch, its start and each row sent to the grader's queue."""
     from distributed import Queue
@@ -144,8 +144,8 @@ def run_batch_task(jobs: list[EpisodeJob], grids: list[np.ndarray],
     return run_batch(jobs, grids, on_row=queue.put)
 
 
-def _batches(jobs: list[EpisodeJob], size: int) -> list[list[EpisodeJob]]:
-    by_submission: dict[str, list[EpisodeJob]] = {}
+def _batches(jobs: list[BatchJob], size: int) -> list[list[BatchJob]]:
+    by_submission: dict[str, list[BatchJob]] = {}
     for job in jobs:
         by_submission.setdefault(job.submission, []).append(job)
     return [group[i:i + size] for group in by_submission.values()

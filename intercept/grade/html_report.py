@@ -11,6 +11,7 @@ from pathlib import Path
 
 import numpy as np
 
+from intercept.grade.paper_check import verdict
 from intercept.grade.report import ratio_text
 from intercept.grade.results import ClassResults, Standing
 from intercept.grade.scoring import Scoring
@@ -86,12 +87,14 @@ def write_html(path: Path, results: ClassResults, board: list[Standing], scoring
              f"<p>Scoring: {e(scoring.rules())}</p>",
              "<table><tr><th>rank</th><th>student</th><th>score</th><th>caught</th>"
              "<th>mean moves/optimum</th><th>worst p95 ms</th><th>target moves lost</th>"
-             "<th>problem</th></tr>"]
+             "<th>problem</th>" + ("<th>paper check</th>" if results.checked else "") + "</tr>"]
     for rank, s in enumerate(board, 1):
+        check = (f"<td>{e(verdict(results.checks.get(s.student))[:400])}</td>"
+                 if results.checked else "")
         parts.append(f"<tr><td>{rank}</td><td>{e(s.student)}</td><td>{s.score:.1f}</td>"
                      f"<td>{s.caught}/{s.scenes}</td><td>{ratio_text(s.mean_ratio)}</td>"
                      f"<td>{s.worst_p95_ms:.1f}</td><td>{s.lost_moves}</td>"
-                     f"<td>{e(s.problem[:200])}</td></tr>")
+                     f"<td>{e(s.problem[:200])}</td>{check}</tr>")
     parts.append("</table>")
     for caption, data in figures(results):
         parts.append(f"<h2>{e(caption)}</h2><img alt='{e(caption)}' "

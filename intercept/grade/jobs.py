@@ -25,7 +25,7 @@ import time
 from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any
+from typing import Any, Protocol
 
 import numpy as np
 
@@ -36,6 +36,29 @@ STARTUP_SECONDS = 60.0  # Python, numpy and the fork server, before the first ep
 STDERR_CHARS = 1500
 
 Row = dict[str, Any]
+
+
+class BatchJob(Protocol):
+    """What a batch runs: an episode (EpisodeJob) or the paper check
+    (intercept.grade.paper_check.CheckJob) of one submission."""
+
+    student: str
+    submission: str
+    entry: str
+    files: tuple[tuple[str, bytes], ...]
+    scene_digest: str  # the grid it needs ("": none)
+
+    @property
+    def key(self) -> str: ...
+
+    @property
+    def budget_seconds(self) -> float: ...
+
+    def row(self, result: dict[str, Any]) -> Row: ...
+
+    def child_request(self, spec: str, grid: np.ndarray | None) -> tuple[Any, ...]: ...
+
+    def lost(self, reason: str, stderr: str) -> dict[str, Any]: ...
 
 
 @dataclass(frozen=True)
@@ -62,8 +85,22 @@ class EpisodeJob:
                 "scene": self.scene, "scene_digest": self.scene_digest,
                 "settings": self.settings.digest(), **result}
 
+    @property
+    def budget_seconds(self) -> float:
+        """This job's share of its batch child's time limit."""
+        return self.settings.episode_seconds + self.settings.move_seconds
 
-def run_batch(jobs: list[EpisodeJob], grids: list[np.ndarray],
+    def child_request(self, spec: str, grid: np.ndarray | None) -> tuple[Any, ...]:
+        """What the child (intercept.grade.episode_child) is sent to play this episode."""
+        return ("episode", spec, grid, self.robot, self.target, self.settings)
+
+    def lost(self, reason: str, stderr: str) -> dict[str, Any]:
+        """The result when the child ended before reporting this episode."""
+        return {"kind": "played", "caught": False, "moves": 0, "reason": reason,
+                "stderr": stderr}
+
+
+def run_batch(jobs: list[BatchJob], grids: list[np.ndarray | None],
               on_row: Callable[[Row], None] = lambda row: None) -> list[Row]:
     """Play the jobs (one submission's) in a child process in a temporary folder; their rows,
     each also given to ``on_row`` as soon as it is known."""
@@ -82,7 +119,7 @@ def run_batch(jobs: list[EpisodeJob], grids: list[np.ndarray],
         _write_files(work, jobs[0].files)
         path, _, name = jobs[0].entry.partition(":")
         spec = f"{work / path}:{name}"
-        request = pickle.dumps([(spec, grid, job.robot, job.target, job.settings)
+        request = pickle.dumps([job.child_request(spec, grid)
                                 for job, grid in zip(jobs, grids, strict=True)])
         _run_child(folder, work, request, jobs, keep)
         shutil.rmtree(work, ignore_errors=True)  # even files the planner made read-only
@@ -99,15 +136,14 @@ def _write_files(work: Path, files: tuple[tuple[str, bytes], ...]) -> None:
         target.write_bytes(data)
 
 
-def _run_child(folder: Path, work: Path, request: bytes, jobs: list[EpisodeJob],
+def _run_child(folder: Path, work: Path, request: bytes, jobs: list[BatchJob],
                keep: Callable[[dict[str, Any]], None]) -> None:
     project = str(Path(intercept.__file__).resolve().parents[1])
     env = {"PATH": os.environ.get("PATH", "/usr/bin:/bin"), "HOME": str(folder),
            "TMPDIR": str(folder), "PYTHONPATH": project, "PYTHONDONTWRITEBYTECODE": "1",
            "MPLBACKEND": "Agg", "LANG": "C.UTF-8"}
     stderr_path = folder / "stderr.txt"
-    settings = jobs[0].settings
-    limit = STARTUP_SECONDS + len(jobs) * (settings.episode_seconds + settings.move_seconds)
+    limit = STARTUP_SECONDS + sum(job.budget_seconds for job in jobs)
     with open(stderr_path, "wb") as stderr:
         child = subprocess.Popen(  # noqa: S603  # our own module, with the system's python
             [sys.executable, "-m", "intercept.grade.episode_child"], cwd=work, env=env,
@@ -132,9 +168,8 @@ def _run_child(folder: Path, work: Path, request: bytes, jobs: list[EpisodeJob],
             reason = (f"the episode's process ended ({_how(child.returncode)}) before its "
                       "result: killed by the submission's code?")
         tail = _printed(stderr_path, 0)[0]
-        for _ in range(len(jobs) - done):
-            keep({"kind": "played", "caught": False, "moves": 0, "reason": reason,
-                  "stderr": tail})
+        for job in jobs[done:]:
+            keep(job.lost(reason, tail))
 
 
 def _read_rows(child: subprocess.Popen[bytes], deadline: float, stderr_path: Path,

@@ -7,6 +7,7 @@ import csv
 import io
 from pathlib import Path
 
+from intercept.grade.paper_check import feedback_lines, verdict
 from intercept.grade.results import ClassResults, Standing
 from intercept.grade.scoring import Scoring
 from intercept.grade.settings import Settings
@@ -22,19 +23,26 @@ def ratio_text(value: float | None) -> str:
 
 def leaderboard_markdown(results: ClassResults, board: list[Standing], scoring: Scoring,
                          settings: Settings) -> str:
+    check = " paper check |" if results.checked else ""
     lines = ["# Leaderboard", "", f"Settings: {settings.describe()}.", "",
              f"Scoring: {scoring.rules()}", "",
              "| rank | student | score | caught | mean moves/optimum | worst p95 ms | "
-             "target moves lost to slow planning | problem |",
-             "|---|---|---|---|---|---|---|---|"]
+             f"target moves lost to slow planning | problem |{check}",
+             "|---|---|---|---|---|---|---|---|" + ("---|" if check else "")]
     for rank, s in enumerate(board, 1):
+        verdict_cell = (f" {_cell(verdict(results.checks.get(s.student)), 240)} |"
+                        if results.checked else "")
         lines.append(f"| {rank} | {s.student} | {s.score:.1f} | {s.caught}/{s.scenes} | "
                      f"{ratio_text(s.mean_ratio)} | {s.worst_p95_ms:.1f} | {s.lost_moves} | "
-                     f"{s.problem.replace('|', '/')[:120]} |")
+                     f"{_cell(s.problem)} |{verdict_cell}")
     missing = results.missing()
     if missing:
         lines += ["", f"{missing} episodes have no result yet (run the command again)."]
     return "\n".join(lines) + "\n"
+
+
+def _cell(text: str, limit: int = 120) -> str:
+    return text.replace("|", "/")[:limit]
 
 
 def rows_csv(results: ClassResults) -> str:
@@ -56,15 +64,17 @@ def rows_csv(results: ClassResults) -> str:
     return out.getvalue()
 
 
-def leaderboard_csv(board: list[Standing]) -> str:
+def leaderboard_csv(results: ClassResults, board: list[Standing]) -> str:
     out = io.StringIO()
     writer = csv.writer(out)
+    check = ("paper_check",) if results.checked else ()
     writer.writerow(("rank", "student", "score", "caught", "scenes", "mean_ratio",
-                     "worst_p95_ms", "lost_moves", "problem"))
+                     "worst_p95_ms", "lost_moves", "problem", *check))
     for rank, s in enumerate(board, 1):
+        said = (verdict(results.checks.get(s.student)),) if results.checked else ()
         writer.writerow((rank, s.student, f"{s.score:.2f}", s.caught, s.scenes,
                          ratio_text(s.mean_ratio), f"{s.worst_p95_ms:.2f}", s.lost_moves,
-                         s.problem))
+                         s.problem, *said))
     return out.getvalue()
 
 
@@ -78,6 +88,11 @@ def feedback(results: ClassResults, standing: Standing, rank: int, scoring: Scor
              f"Settings: {settings.describe()}.", "", f"Scoring: {scoring.rules()}", ""]
     if standing.problem:
         lines += [f"**Could not be run:** {standing.problem}", ""]
+    if results.checked:
+        row = results.checks.get(student)
+        lines += (feedback_lines(row) if row is not None else
+                  ["## Your planner beside the paper's (limited-astar)", "",
+                   "not checked: " + (standing.problem or "no result yet (run again)"), ""])
     lines += ["| scene | caught | moves | optimum | moves/optimum | p95 ms | max ms | "
               "target moves lost | how it ended |", "|---|---|---|---|---|---|---|---|---|"]
     first_fault = None
@@ -110,7 +125,7 @@ def write_reports(out: Path, results: ClassResults, scoring: Scoring,
     board = results.standings(scoring)
     files = {
         "leaderboard.md": leaderboard_markdown(results, board, scoring, settings),
-        "leaderboard.csv": leaderboard_csv(board),
+        "leaderboard.csv": leaderboard_csv(results, board),
         "results.csv": rows_csv(results),
     }
     for rank, standing in enumerate(board, 1):

@@ -3,10 +3,12 @@ scene, and the leaderboard under a scoring rule. Pure: reads the stored rows, co
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from collections.abc import Sequence
+from dataclasses import dataclass, field
 from typing import Any
 
 from intercept.grade.jobs import EpisodeJob
+from intercept.grade.paper_check import CheckJob
 from intercept.grade.scoring import Scoring
 from intercept.grade.submissions import Submission
 
@@ -29,14 +31,17 @@ class ClassResults:
     scene_names: list[str]
     optima: dict[str, int | None]
     cells: dict[tuple[str, str], dict[str, Any]]  # (student, scene) -> stored row
+    checked: bool = False  # the paper check was asked for (--check-paper)
+    checks: dict[str, dict[str, Any]] = field(default_factory=dict)  # student -> its row
 
     @classmethod
     def of(cls, submissions: list[Submission], scene_names: list[str],
            oracle: dict[str, dict[str, Any]], jobs: list[EpisodeJob],
-           stored: dict[str, dict[str, Any]]) -> ClassResults:
+           stored: dict[str, dict[str, Any]], checks: Sequence[CheckJob] = ()) -> ClassResults:
         cells = {(job.student, job.scene): stored[job.key] for job in jobs if job.key in stored}
         optima = {name: oracle.get(name, {}).get("optimum") for name in scene_names}
-        return cls(submissions, scene_names, optima, cells)
+        checked = {job.student: stored[job.key] for job in checks if job.key in stored}
+        return cls(submissions, scene_names, optima, cells, bool(checks), checked)
 
     def reference(self, scene: str) -> int | None:
         if self.optima.get(scene) is not None:

@@ -4,6 +4,7 @@ then the leaderboard (Markdown, CSV, HTML with plots) and one feedback file per 
 Results are kept in OUT/results.jsonl as each episode finishes, keyed by the submission's
 content hash, the scene's and the settings'; running the command again runs only what is
 missing or changed (and rewrites the reports, so new scoring rules need no rerun).
+``--check-paper`` adds lesson 11's check against limited-astar (intercept.grade.paper_check).
 """
 
 from __future__ import annotations

@@ -23,8 +23,8 @@ from intercept.options import OptionError
 from intercept.planner_check import CheckScene, check_planner, default_scenes
 from planners.errors import InterceptError
 
-SKELETON_SHAPE = ("a Planner class with lesson 11's skeleton's node limit n (a subclass of "
-                  "planners.paper_skeleton.PaperPlannerSkeleton)")
+SKELETON_SHAPE = ("a Planner class with lesson 11's skeleton's node limit n (as a subclass "
+                  "of planners.paper_skeleton.PaperPlannerSkeleton is)")
 
 
 def check_scenes(names: str | None) -> tuple[list[CheckScene], list[str]]:
@@ -36,8 +36,9 @@ def check_scenes(names: str | None) -> tuple[list[CheckScene], list[str]]:
         known = {scene.name: scene for scene in scenes}
         unknown = [name for name in wanted if name not in known]
         if unknown:
+            skipped = "".join(f" ({note})" for note in notes)
             raise OptionError(f"--check-paper: no check scene {', '.join(unknown)}; the check "
-                              f"has {', '.join(known)}")
+                              f"has {', '.join(known)}{skipped}")
         scenes = [known[name] for name in wanted]
     return [replace(s, scenario=replace(s.scenario, map_path=None)) for s in scenes], notes
 

@@ -14,17 +14,16 @@ from planners.registry import create_planner
 
 def course_planner(name: str, **params: Any) -> CourseFunction:
     """A course-style planner function backed by a registered planner, keeping its state
-    between calls; a new map (another array object or other contents) starts it afresh."""
+    between calls on one map array. Another array starts it afresh, even with the same
+    contents: a student looping over the course's scenes in one process gets each scene's
+    fresh result (a learning planner would otherwise carry what it learnt on the last one)."""
     planner = create_planner(name, **params)
-    state: dict[str, Any] = {"envmap": None, "grid": None}
+    state: dict[str, Any] = {"envmap": None}
 
     def robotplanner(envmap: np.ndarray, robotpos: Any, targetpos: Any) -> np.ndarray:
         robot, target = as_cell(robotpos), as_cell(targetpos)
-        if state["envmap"] is not envmap:
-            grid = Grid(np.asarray(envmap) != 0)
-            if grid != state["grid"]:
-                planner.reset(grid, robot, target)
-                state["grid"] = grid
+        if state["envmap"] is not envmap:  # held, so no later array can take its id
+            planner.reset(Grid(np.asarray(envmap) != 0), robot, target)
             state["envmap"] = envmap
         return np.array(planner.next_move(robot, target), dtype=int)
 

@@ -58,3 +58,12 @@ def test_a_course_function_works_as_a_planner(tmp_path):
     episode.run()
     assert episode.rounds[0].robot_after == (1, 1)
     assert all(not r.expansions for r in episode.rounds)
+
+
+def test_course_planner_starts_afresh_on_another_map_array_with_the_same_contents():
+    envmap = random_envmap(1, (30, 30))
+    fresh = course_loop(course_planner("rtaa", n=5), envmap, (0, 0), (29, 29), limit=2000)
+    reused = course_planner("rtaa", n=5)
+    first = course_loop(reused, envmap, (0, 0), (29, 29), limit=2000)
+    again = course_loop(reused, envmap.copy(), (0, 0), (29, 29), limit=2000)
+    assert fresh == first == again == 46

@@ -6,13 +6,16 @@ only on the (robot, target) pair before the move, so the robot can simulate the 
 to any path and a breadth-first search over joint states (planners.joint_search) finds the
 fewest moves to catch it. Such a search can take millions of states, too many for one move, so:
 
-- The first call searches from the start with a large budget: most scenes are solved there
-  and the robot follows the optimal joint trajectory.
+- The course's clock charges one target move for any call under 2 s, as for an instant one. So
+  the first ``heavy_calls`` calls that have a search to run may each search up to
+  ``call_states`` states or ``call_seconds`` of wall-clock time, whichever comes first; later
+  calls search ``budget`` states. Most scenes are solved in the first call and the robot
+  follows the optimal joint trajectory.
 - Otherwise the robot plays the breadth-first chase (planners.target_field) for k moves, which
   it can predict exactly under the model, while a joint search rooted at the state those k moves
-  lead to runs ``budget`` states per move. If the search is done when the robot arrives there,
-  the robot follows its optimal trajectory; if not, it looks 2k moves ahead and tries again. As
-  the catch comes nearer the searches get smaller, so the end of the chase is played exactly.
+  lead to runs on over those moves. If the search is done when the robot arrives there, the
+  robot follows its optimal trajectory; if not, it looks 2k moves ahead and tries again. As the
+  catch comes nearer the searches get smaller, so the end of the chase is played exactly.
 - Each call checks that the target is where the model said. When it is not, the plan and the
   pending search are dropped and planning starts again from the state seen (it re-roots). A
   model that was wrong is not trusted again until it has predicted ``trust`` moves in a row;
@@ -20,14 +23,14 @@ fewest moves to catch it. Such a search can take millions of states, too many fo
 
 Models the compiled search cannot predict (flee, random) are played with the chase alone; their
 predicted trajectory is still shown. The planner never reads the episode's target: it sees only
-(grid, robot, target) on each call. Budgets are counts of states and cells, not seconds; only
-the first call's is sized at reset from the machine's current speed (so that it answers within
-the course's 2 s on a loaded machine). An episode therefore replays exactly when rewound, while
-two runs on differently loaded machines may search differently on their first move.
+(grid, robot, target) on each call. Budgets are counts of states and cells; the seconds cap only
+binds on a slow or loaded machine (so that a call stays within the course's 2 s), so an episode
+replays exactly when rewound unless that cap cut a call short.
 """
 
 from __future__ import annotations
 
+import time
 from dataclasses import dataclass
 
 import numpy as np
@@ -50,13 +53,17 @@ from planners.protocol import Planner, SearchSteps
 from planners.target_field import TargetField
 from planners.targets import POLICIES, TargetPolicy, create_policy
 
-#: A joint state costs about as much time as this many cells of a distance field.
-_CELLS_PER_STATE = 6
 #: Cells of the first distance field built per call: a whole 5000 x 5000 map takes over a
 #: second, so on the largest maps the first moves are straight-line steps while it is built.
 _FIELD_CELLS_PER_CALL = 4_000_000
 #: The longest look-ahead of a pending search, in moves.
 _MAX_AHEAD = 1 << 10
+#: A large call's search runs in chunks of this many states, the clock read between them.
+_CHUNK_STATES = 100_000
+#: On maps of fewer cells than this a call never searches longer than _SMALL_MAP_SECONDS, so
+#: that small maps stay interactive (their searches are small: a few calls finish them).
+_SMALL_MAP_CELLS = 10_000
+_SMALL_MAP_SECONDS = 0.05
 #: The seed of the random stream a random model predicts with (predictions only).
 _MODEL_SEED = 0
 
@@ -76,6 +83,23 @@ class _Progress:
 
     def expanded_cells(self) -> list[Cell]:
         return self.search.robot_cells(self.index, self.search.index)
+
+
+@dataclass
+class _Allowance:
+    """What one call may still search: states, and wall-clock time until ``deadline``."""
+
+    def __init__(self, states: int, deadline: float | None) -> None:
+        self.states, self.deadline = states, deadline
+
+    def spend(self, search: JointSearch) -> None:
+        """Advance ``search`` until it ends or this call's allowance is used up."""
+        while search.status == SEARCHING and self.states > 0:
+            if self.deadline is not None and time.perf_counter() >= self.deadline:
+                return
+            before = search.count
+            search.advance(min(self.states, _CHUNK_STATES))
+            self.states -= max(search.count - before, 1)
 
 
 @dataclass
@@ -107,24 +131,22 @@ class Interceptor(Planner):
     summary = "exact joint-state search against a model of the target, spread over the moves"
 
     def __init__(self, model: str = "minimax", budget: int = 1000,
-                 first_budget: int = 1_500_000, first_seconds: float = 0.6,
-                 lookahead: int = 8,
-                 max_states: int = 2_000_000, near: int = 16,
+                 call_states: int = 1_500_000, call_seconds: float = 1.0,
+                 heavy_calls: int = 16, lookahead: int = 16,
+                 max_states: int = 24_000_000, near: int = 16,
                  rebuild_cells: int = 8192, trust: int = 16) -> None:
         """``model``: the target policy predicted. ``budget``: joint states searched per move;
-        ``first_budget`` on the first call (less the cost of a distance field when the map
-        needs one), and no more than this machine searches in ``first_seconds`` (measured at
-        reset, outside the timed moves, so that a loaded machine still moves within the
-        course's 2 s; 0: no such cap). ``lookahead``: moves ahead the first pending search
-        is rooted (doubling while searches do not finish, up to ``max_states`` states each).
-        ``near``: within this many cells of the target chase steps use exact distances;
-        farther, a field rebuilt ``rebuild_cells`` cells per move. ``trust``: after the target
-        surprised it, the planner only chases until the model has predicted this many moves in
-        a row."""
+        ``call_states`` (and at most ``call_seconds`` of wall-clock time, 0.05 s on maps under
+        10,000 cells) in each of the first ``heavy_calls`` calls that search. ``lookahead``:
+        moves ahead the first pending search is rooted (doubling while searches do not finish,
+        up to ``max_states`` states each: 24 million states take about 1 GB). ``near``: within
+        this many cells of the target chase steps use exact distances; farther, a field
+        rebuilt ``rebuild_cells`` cells per move. ``trust``: after the target surprised it,
+        the planner only chases until the model has predicted this many moves in a row."""
         super().__init__()
         if model not in POLICIES:
             raise ValueError(f"model must be one of {', '.join(POLICIES)}, got {model!r}")
-        for label, value in (("budget", budget), ("first_budget", first_budget),
+        for label, value in (("budget", budget), ("call_states", call_states),
                              ("lookahead", lookahead), ("max_states", max_states),
                              ("near", near), ("rebuild_cells", rebuild_cells),
                              ("trust", trust)):
@@ -132,11 +154,14 @@ class Interceptor(Planner):
                 raise ValueError(f"{label} must be positive, got {value}")
         self.model = model
         self.budget = int(budget)
-        self.first_budget = int(first_budget)
-        if first_seconds < 0:
-            raise ValueError(f"first_seconds must not be negative, got {first_seconds}")
-        self.first_seconds = float(first_seconds)
-        self._first_states = self.first_budget
+        self.call_states = int(call_states)
+        if call_seconds <= 0:
+            raise ValueError(f"call_seconds must be positive, got {call_seconds}")
+        self.call_seconds = float(call_seconds)
+        if heavy_calls < 0:
+            raise ValueError(f"heavy_calls must not be negative, got {heavy_calls}")
+        self.heavy_calls = int(heavy_calls)
+        self._heavy_left = self.heavy_calls
         self.lookahead = int(lookahead)
         self.max_states = int(max_states)
         self.near = int(near)
@@ -157,10 +182,7 @@ class Interceptor(Planner):
         distances.warm_up()
         if self._searchable:
             joint_search.warm_up()
-            self._first_states = self.first_budget
-            if self.first_seconds > 0:
-                rate = joint_search.states_per_second()
-                self._first_states = min(self.first_budget, int(rate * self.first_seconds))
+        self._heavy_left = self.heavy_calls
         self._chase = TargetField(grid, self.near, self.rebuild_cells)
         self._policy = create_policy(self.model)
         self._policy.reset(grid, target, robot)
@@ -177,17 +199,21 @@ class Interceptor(Planner):
             emit(SearchStarted(robot, target, self.budget))
         state = (robot, target)
         searched: list[_Progress] = []
+        allowance = self._allowance()
         self._observe(state)
         if not self._chase.prepare(robot, target, _FIELD_CELLS_PER_CALL):
             plan = self._plan = self._greedy(robot, target)
         elif self.surprises and self._streak < self.trust:
             plan = self._plan = self._predicted_chase(robot, target, 1)
         else:
-            plan = self._follow(state) or self._replan(state, searched, record=emit is not None)
+            plan = self._follow(state) or self._replan(state, searched, allowance,
+                                                       record=emit is not None)
         pending = self._pending
         if pending is not None and pending.status == SEARCHING and pending.root != state:
             searched.append(_Progress(pending))
-            pending.advance(self.budget)
+            allowance.spend(pending)
+        if allowance.deadline is not None and searched:
+            self._heavy_left -= 1
         if not plan.catches:  # an exact plan to the catch needs no chase steps
             self._chase.refresh(robot, target)
         self._calls += 1
@@ -223,8 +249,18 @@ class Interceptor(Planner):
             return self._adopt(pending)
         return None
 
+    def _allowance(self) -> _Allowance:
+        """This call's search: large while heavy calls are left, else ``budget`` states."""
+        assert self.grid is not None
+        if not self._heavy_left:
+            return _Allowance(self.budget, None)
+        seconds = self.call_seconds
+        if self.grid.width * self.grid.height < _SMALL_MAP_CELLS:
+            seconds = min(seconds, _SMALL_MAP_SECONDS)
+        return _Allowance(max(self.call_states, self.budget), time.perf_counter() + seconds)
+
     def _replan(self, state: tuple[Cell, Cell], searched: list[_Progress],
-                record: bool) -> _Plan:
+                allowance: _Allowance, record: bool) -> _Plan:
         """A plan from ``state``: an exact search if it finishes within this call's budget,
         else a predicted chase of the next moves with a search rooted where it leads."""
         assert self.grid is not None
@@ -236,12 +272,15 @@ class Interceptor(Planner):
                 self._ahead = min(2 * self._ahead, _MAX_AHEAD)
             search = pending or self._search_from(robot, target)
             searched.append(_Progress(search))
-            search.advance(self._call_budget(robot, target))
+            allowance.spend(search)
             if search.status == OPTIMAL:
                 return self._adopt(search)
         # Unsearchable models play the chase whatever is predicted: predict only what is shown.
         ahead = self._ahead if self._searchable or record else 1
-        plan = self._predicted_chase(robot, target, ahead, to_root=self._searchable)
+        # With large calls left the pending search's size is not guessed (a few states per
+        # robot cell or millions): it is rooted ``ahead`` moves on.
+        plan = self._predicted_chase(robot, target, ahead,
+                                     to_root=self._searchable and self._heavy_left <= 1)
         self._plan = plan
         if self._searchable:
             root = len(plan.robots) - (2 if plan.catches else 1)
@@ -264,15 +303,6 @@ class Interceptor(Planner):
         if pending is not None and pending.root == state and pending.status == SEARCHING:
             return pending
         return None
-
-    def _call_budget(self, robot: Cell, target: Cell) -> int:
-        """This call's joint states: the per-move budget, or on the first call the large one
-        less what the distance field will cost if the map is too large for local searches."""
-        if self._calls:
-            return self.budget
-        free_cells = int(self.grid.width * self.grid.height - self.grid.blocked.sum())
-        field_cost = free_cells // _CELLS_PER_STATE if free_cells > (2 * self.near + 3) ** 2 else 0
-        return max(self.budget, self._first_states - field_cost)
 
     def _adopt(self, search: JointSearch) -> _Plan:
         robots, targets = search.trajectory()

@@ -10,7 +10,6 @@ lets the robot start on a wall, and its moves are checked where they land.
 
 from __future__ import annotations
 
-import time
 from types import ModuleType
 
 import numpy as np
@@ -40,24 +39,6 @@ def warm_up() -> None:
         search = JointSearch(Grid.empty(64, 64), (0, 0), (63, 63))
         search.advance()
         search.trajectory()
-
-
-_measured: tuple[float, float] | None = None  # (when, states per second)
-#: A measured speed is reused for this many seconds (resets come in bursts: tests, restarts).
-_SPEED_KEPT = 30.0
-
-
-def states_per_second() -> float:
-    """How fast this machine searches now (it may be shared): joint states per second of a
-    search on an open 256 x 256 map, a stand-in for the first moves of a real one."""
-    global _measured
-    now = time.monotonic()
-    if _measured is None or now - _measured[0] > _SPEED_KEPT:
-        search = JointSearch(Grid.empty(256, 256), (0, 0), (255, 255))
-        started = time.perf_counter()
-        search.advance(50_000)
-        _measured = (now, search.count / max(time.perf_counter() - started, 1e-6))
-    return _measured[1]
 
 
 def _kernels() -> ModuleType:

@@ -21,7 +21,7 @@ from tests.strategies import worlds
 
 #: Small budgets, so that the first call cannot solve a 24 x 24 map and the spread search, the
 #: predicted chase and the re-rooting all run.
-TIGHT = {"first_budget": 400, "budget": 200, "lookahead": 4}
+TIGHT = {"call_states": 400, "budget": 200, "lookahead": 4}
 
 
 def play(world: World, planner: str, policy: TargetPolicy, max_moves: int = 2000,

@@ -59,11 +59,11 @@ _FIELD_CELLS_PER_CALL = 4_000_000
 #: The longest look-ahead of a pending search, in moves.
 _MAX_AHEAD = 1 << 10
 #: A large call's search runs in chunks of this many states, the clock read between them.
-_CHUNK_STATES = 100_000
+_CHUNK_STATES = 50_000
 #: On maps of fewer cells than this a call never searches longer than _SMALL_MAP_SECONDS, so
 #: that small maps stay interactive (their searches are small: a few calls finish them).
 _SMALL_MAP_CELLS = 10_000
-_SMALL_MAP_SECONDS = 0.05
+_SMALL_MAP_SECONDS = 0.06
 #: The seed of the random stream a random model predicts with (predictions only).
 _MODEL_SEED = 0
 
@@ -89,8 +89,8 @@ class _Progress:
 class _Allowance:
     """What one call may still search: states, and wall-clock time until ``deadline``."""
 
-    def __init__(self, states: int, deadline: float | None) -> None:
-        self.states, self.deadline = states, deadline
+    def __init__(self, states: int, deadline: float | None, chunk: int = _CHUNK_STATES) -> None:
+        self.states, self.deadline, self.chunk = states, deadline, chunk
 
     def spend(self, search: JointSearch) -> None:
         """Advance ``search`` until it ends or this call's allowance is used up."""
@@ -98,7 +98,7 @@ class _Allowance:
             if self.deadline is not None and time.perf_counter() >= self.deadline:
                 return
             before = search.count
-            search.advance(min(self.states, _CHUNK_STATES))
+            search.advance(min(self.states, self.chunk))
             self.states -= max(search.count - before, 1)
 
 
@@ -136,7 +136,7 @@ class Interceptor(Planner):
                  max_states: int = 24_000_000, near: int = 16,
                  rebuild_cells: int = 8192, trust: int = 16) -> None:
         """``model``: the target policy predicted. ``budget``: joint states searched per move;
-        ``call_states`` (and at most ``call_seconds`` of wall-clock time, 0.05 s on maps under
+        ``call_states`` (and at most ``call_seconds`` of wall-clock time, 0.06 s on maps under
         10,000 cells) in each of the first ``heavy_calls`` calls that search. ``lookahead``:
         moves ahead the first pending search is rooted (doubling while searches do not finish,
         up to ``max_states`` states each: 24 million states take about 1 GB). ``near``: within
@@ -254,10 +254,11 @@ class Interceptor(Planner):
         assert self.grid is not None
         if not self._heavy_left:
             return _Allowance(self.budget, None)
-        seconds = self.call_seconds
+        seconds, chunk = self.call_seconds, _CHUNK_STATES
         if self.grid.width * self.grid.height < _SMALL_MAP_CELLS:
-            seconds = min(seconds, _SMALL_MAP_SECONDS)
-        return _Allowance(max(self.call_states, self.budget), time.perf_counter() + seconds)
+            seconds, chunk = min(seconds, _SMALL_MAP_SECONDS), _CHUNK_STATES // 25
+        return _Allowance(max(self.call_states, self.budget), time.perf_counter() + seconds,
+                          chunk)
 
     def _replan(self, state: tuple[Cell, Cell], searched: list[_Progress],
                 allowance: _Allowance, record: bool) -> _Plan:

@@ -5,7 +5,10 @@ block counts as blocked is a parameter). The inner planner, any registered one, 
 the robot's block to the target's; the robot then walks into the next block of that small path
 with a local A* on the real cells of the blocks around it, so it never steps into a wall even
 where a block the small map calls free is partly blocked. Within one block of the target the
-local search heads for the target itself. The paper accepts a longer path for a much smaller
+local search heads for the target itself. Where the small map misleads (a block it calls free
+cannot be crossed, or it has no path at all) the local search can end where the robot stands;
+the robot then follows an A* path on the whole map towards the target instead of standing
+still. The paper accepts a longer path for a much smaller
 search; ``intercept sweep --planner desized --param m`` measures how much longer.
 """
 
@@ -17,6 +20,7 @@ from collections import deque
 from collections.abc import Callable, Generator
 from dataclasses import replace
 
+from planners.astar_kernel import compiled_astar
 from planners.bounded_astar import Heuristic, bounded_astar, check_choice
 from planners.events import (
     CoarseMap,
@@ -72,6 +76,7 @@ class Desized(Planner):
         self._step: tuple[Cell, Cell] | None = None  # (robot's block when asked, next block)
         self._coarse_path: tuple[Cell, ...] = ()
         self._walk: deque[Cell] = deque()  # the rest of the local path into ``_step[1]``
+        self._detour: deque[Cell] = deque()  # the rest of a whole-map path, where it stalled
 
     def reset(self, grid: Grid, robot: Cell, target: Cell) -> None:
         super().reset(grid, robot, target)
@@ -79,6 +84,7 @@ class Desized(Planner):
         self._coarse = Grid(small, grid.corner_cutting)
         self._inner.reset(self._coarse, block_of(robot, self.m), block_of(target, self.m))
         self._step, self._coarse_path, self._walk = None, (), deque()
+        self._detour = deque()
 
     @property
     def coarse_grid(self) -> Grid | None:
@@ -86,6 +92,28 @@ class Desized(Planner):
         return self._coarse
 
     def plan(self, robot: Cell, target: Cell, emit: Emit) -> SearchSteps:
+        assert self.grid is not None
+        if self._detour and self.grid.is_legal_robot_move(robot, self._detour[0]):
+            return (yield from immediate(self._detour.popleft()))
+        self._detour.clear()
+        move = yield from self._coarse_move(robot, target, emit)
+        if move == robot and chebyshev(robot, target) > 1:
+            move = self._start_detour(robot, target, emit)
+        return move
+
+    def _start_detour(self, robot: Cell, target: Cell, emit: Emit) -> Cell:
+        """The first step of an A* path on the whole map towards the target, the rest kept
+        for the next moves: where the small map's plan left the robot standing still."""
+        assert self.grid is not None
+        path, _ = compiled_astar(self.grid, robot, target, 1.0)
+        if emit is not None:
+            emit(PathPlanned(tuple(path)))
+        self._detour = deque(path[2:])
+        self._step, self._walk = None, deque()
+        return path[1] if len(path) > 1 else robot
+
+    def _coarse_move(self, robot: Cell, target: Cell, emit: Emit) -> SearchSteps:
+        """The move the small map's plan and the local search give."""
         assert self.grid is not None and self._coarse is not None
         here, there = block_of(robot, self.m), block_of(target, self.m)
         if emit is not None:

@@ -83,3 +83,18 @@ def test_both_front_ends_get_the_small_map_and_its_path_as_layer_codes():
     codes = layer_codes(world.grid, episode.robot, episode.target, stepper.overlay)
     assert codes[8, 1] == Layer.COARSE_BLOCKED and codes[9, 1] == Layer.OBSTACLE
     assert (codes == Layer.COARSE_PATH).any()
+
+
+@pytest.mark.parametrize("rule", ["any", "majority", "passable"])
+@pytest.mark.parametrize("policy", [Stationary, Minimax])
+def test_the_desized_robot_never_stands_still_where_the_small_map_misleads(rule, policy):
+    """A one-cell wall along a block's edge: `passable` calls its blocks free, so the small
+    path runs through a wall the local search cannot cross; the robot used to stand still
+    there for good. It walks round on the whole map instead and catches."""
+    blocked = np.zeros((100, 120), dtype=bool)
+    blocked[50, :110] = True
+    world = World(Grid(blocked), (30, 20), (70, 20))
+    episode = Episode(world, create_planner("desized", blocked=rule), policy(), max_moves=600,
+                      rewindable=False)
+    assert episode.run().caught
+    assert all(r.robot_after != r.robot_before for r in episode.rounds)

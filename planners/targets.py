@@ -7,13 +7,14 @@ one of its free 4-neighbours or its own cell.
 
 from __future__ import annotations
 
+import threading
 from abc import ABC, abstractmethod
-from collections import deque
 from collections.abc import Callable, Sequence
 from typing import Any, ClassVar
 
 import numpy as np
 
+from planners.distances import Reach
 from planners.errors import InterceptError
 from planners.maps.grid import ROBOT_STEPS, Cell, Grid
 
@@ -126,19 +127,26 @@ class Flee(TargetPolicy):
 
 
 def robot_move_distances(grid: Grid, robot: Cell, wanted: Sequence[Cell]) -> dict[Cell, float]:
-    """Fewest robot moves from ``robot`` to each wanted cell (inf when unreachable)."""
-    remaining = set(wanted)
-    distance: dict[Cell, float] = {robot: 0}
-    remaining.discard(robot)
-    frontier = deque([robot])
-    while frontier and remaining:
-        cell = frontier.popleft()
-        for neighbour, _ in grid.robot_neighbours(cell):
-            if neighbour not in distance:
-                distance[neighbour] = distance[cell] + 1
-                remaining.discard(neighbour)
-                frontier.append(neighbour)
-    return {c: distance.get(c, float("inf")) for c in wanted}
+    """Fewest robot moves from ``robot`` to each wanted cell (inf when unreachable), by the
+    compiled breadth-first search, which stops once every wanted cell is reached."""
+    reach = _reach_for(grid)
+    reach.start(robot)
+    reach.extend(wanted=wanted)
+    distances = {c: reach.distance(c) for c in wanted}
+    return {c: float("inf") if d is None else float(d) for c, d in distances.items()}
+
+
+_reaches = threading.local()
+
+
+def _reach_for(grid: Grid) -> Reach:
+    """One search's arrays per grid and thread, kept between moves: allocating them is what
+    a move would otherwise cost on a large map. Kept outside the policy, which is copied for
+    every rewind snapshot."""
+    kept = getattr(_reaches, "kept", None)
+    if kept is None or kept[0] is not grid:
+        kept = _reaches.kept = (grid, Reach(grid))
+    return kept[1]
 
 
 class Steered(TargetPolicy):

@@ -36,6 +36,8 @@ CACHE = Path(__file__).with_name("oracle_pairs.json")
 #: Random maps: (width, height, obstacle density), ``--random`` of each.
 RANDOM_MAPS = ((16, 16, 0.1), (32, 32, 0.2), (48, 48, 0.3), (96, 96, 0.25))
 MAX_MOVES = 20000
+#: A near pair's target is at most this many robot moves away.
+NEAR = 40
 
 
 @dataclass
@@ -60,15 +62,45 @@ class Row:
 
 def suite(per_map: int, random_count: int, seed: int) -> list:
     """The scenes: course scenes but map7, start pairs on the map files, random maps."""
-    from intercept.suites import course_scenes, default_pair_maps, pair_scenes, random_scenes
+    from intercept.suites import (
+        BenchScene,
+        course_scenes,
+        default_pair_maps,
+        random_scenes,
+    )
 
     scenes = [s for s in course_scenes() if s.name != "map7"]
-    scenes += pair_scenes(default_pair_maps(), per_map, seed, 0, (0, 0), 0.0)
+    for number, path in enumerate(default_pair_maps()):
+        rng = np.random.default_rng([seed, number])
+        stem = path.name.split(".")[0]
+        for pair in range(per_map):
+            robot, target = start_pair(path, rng, near=pair % 2 == 1)
+            scenes.append(BenchScene(f"{stem}-{pair}", robot, target, map_path=path))
     for number, (width, height, density) in enumerate(RANDOM_MAPS):
         for scene in random_scenes(width, height, density, random_count, seed + number):
-            scenes.append(type(scene)(f"{scene.name}-{width}x{height}-{density:g}", scene.robot,
-                                      scene.target, blocked=scene.blocked))
+            scenes.append(BenchScene(f"{scene.name}-{width}x{height}-{density:g}", scene.robot,
+                                     scene.target, blocked=scene.blocked))
     return scenes
+
+
+def start_pair(path: Path, rng: np.random.Generator, near: bool) -> tuple:
+    """A random free robot cell and a target it can reach, more than two cells away; a
+    ``near`` one within NEAR robot moves."""
+    from intercept.suites import _grid
+    from planners.distances import Reach
+
+    grid = _grid(path)
+    free = np.argwhere(~grid.blocked)
+    while True:
+        robot = tuple(int(v) for v in free[rng.integers(len(free))])
+        reach = Reach(grid)
+        reach.start(robot)
+        reach.extend()
+        moves = reach.dist.reshape(grid.width + 2, -1)[1:-1, 1:-1] - 1  # -1: not reached
+        region = np.argwhere((moves > 2) & ((moves <= NEAR) if near else True))
+        if len(region):
+            target = tuple(int(v) for v in region[rng.integers(len(region))])
+            return robot, target
 
 
 def scene_key(scene) -> str:

@@ -51,7 +51,7 @@ class Desized(Planner):
     name = "desized"
     summary = "the paper's map de-sizing: plan on m x m blocks, walk with a local A*"
 
-    def __init__(self, m: int = 10, inner: str = "astar", blocked: str = "any") -> None:
+    def __init__(self, m: int = 10, inner: str = "astar", blocked: str = "passable") -> None:
         """``m``: the block size; ``inner``: the planner that plans on the small map;
         ``blocked``: when a block is blocked: "any" cell, the "majority" of its cells, or
         unless a path crosses it ("passable")."""

@@ -16,10 +16,12 @@ fewest moves to catch it. Such a search can take millions of states, too many fo
   lead to runs on over those moves. If the search is done when the robot arrives there, the
   robot follows its optimal trajectory; if not, it looks 2k moves ahead and tries again. As the
   catch comes nearer the searches get smaller, so the end of the chase is played exactly.
-- Each call checks that the target is where the model said. When it is not, the plan and the
-  pending search are dropped and planning starts again from the state seen (it re-roots). A
-  model that was wrong is not trusted again until it has predicted ``trust`` moves in a row;
-  until then the robot plays the chase, so a wrong model costs no more than chasing.
+- Meanwhile the peers' whole episodes (chase, A* every move) from the pending root are
+  simulated (planners.rollouts); if the search is not done there, the robot follows the one
+  that catches sooner.
+- Each call checks that the target is where the model said; if not, it re-roots: the plan and
+  the pending search are dropped, and the robot chases until the model has predicted
+  ``trust`` moves in a row, so a wrong model costs no more than chasing.
 
 Models the compiled search cannot predict (flee, random) are played with the chase alone; their
 predicted trajectory is still shown. The planner never reads the episode's target: it sees only
@@ -30,7 +32,6 @@ replays exactly when rewound unless that cap cut a call short.
 
 from __future__ import annotations
 
-import time
 from dataclasses import dataclass
 
 import numpy as np
@@ -47,9 +48,17 @@ from planners.events import (
     SearchStarted,
     TargetPredicted,
 )
-from planners.joint_search import MODELS, OPTIMAL, SEARCHING, JointSearch
+from planners.joint_search import (
+    CHUNK_STATES,
+    MODELS,
+    OPTIMAL,
+    SEARCHING,
+    Allowance,
+    JointSearch,
+)
 from planners.maps.grid import Cell, Grid, chebyshev, is_caught
 from planners.protocol import Planner, SearchSteps
+from planners.rollouts import Rollout, Step, astar_rule, best, chase_rule
 from planners.target_field import TargetField
 from planners.targets import POLICIES, TargetPolicy, create_policy
 
@@ -58,14 +67,15 @@ from planners.targets import POLICIES, TargetPolicy, create_policy
 _FIELD_CELLS_PER_CALL = 4_000_000
 #: The longest look-ahead of a pending search, in moves.
 _MAX_AHEAD = 1 << 10
-#: A large call's search runs in chunks of this many states, the clock read between them.
-_CHUNK_STATES = 50_000
 #: On maps of fewer cells than this a call never searches longer than _SMALL_MAP_SECONDS, so
 #: that small maps stay interactive (their searches are small: a few calls finish them).
 _SMALL_MAP_CELLS = 10_000
 _SMALL_MAP_SECONDS = 0.06
-#: The seed of the random stream a random model predicts with (predictions only).
-_MODEL_SEED = 0
+#: The share of a large call a pending search gets first; the peers' rollouts get the rest.
+_SEARCH_SHARE = 0.75
+#: The longest rollout of a peer, in moves (the course's move limit).
+_ROLLOUT_MOVES = 20_000
+_MODEL_SEED = 0  # the seed of a random model's predictions
 
 
 class _Progress:
@@ -83,23 +93,6 @@ class _Progress:
 
     def expanded_cells(self) -> list[Cell]:
         return self.search.robot_cells(self.index, self.search.index)
-
-
-@dataclass
-class _Allowance:
-    """What one call may still search: states, and wall-clock time until ``deadline``."""
-
-    def __init__(self, states: int, deadline: float | None, chunk: int = _CHUNK_STATES) -> None:
-        self.states, self.deadline, self.chunk = states, deadline, chunk
-
-    def spend(self, search: JointSearch) -> None:
-        """Advance ``search`` until it ends or this call's allowance is used up."""
-        while search.status == SEARCHING and self.states > 0:
-            if self.deadline is not None and time.perf_counter() >= self.deadline:
-                return
-            before = search.count
-            search.advance(min(self.states, self.chunk))
-            self.states -= max(search.count - before, 1)
 
 
 @dataclass
@@ -172,6 +165,8 @@ class Interceptor(Planner):
         self._chase: TargetField | None = None
         self._plan: _Plan | None = None
         self._pending: JointSearch | None = None
+        self._rollouts: list[Rollout] = []  # the peers' episodes from the pending root
+        self._rules: list[Step] = []  # their move rules on this grid, made on first use
         self._ahead = self.lookahead
         self._calls = 0
         self.surprises = 0  # times the target was not where the model said
@@ -186,7 +181,7 @@ class Interceptor(Planner):
         self._chase = TargetField(grid, self.near, self.rebuild_cells)
         self._policy = create_policy(self.model)
         self._policy.reset(grid, target, robot)
-        self._plan, self._pending = None, None
+        self._plan, self._pending, self._rollouts, self._rules = None, None, [], []
         self._ahead = self.lookahead
         self._calls = 0
         self.surprises = self._streak = 0
@@ -211,7 +206,10 @@ class Interceptor(Planner):
         pending = self._pending
         if pending is not None and pending.status == SEARCHING and pending.root != state:
             searched.append(_Progress(pending))
-            allowance.spend(pending)
+            allowance.spend(pending, _SEARCH_SHARE)
+            if pending.status == SEARCHING and allowance.deadline is not None:
+                for rollout in self._rollouts:  # the fallback, should the search not finish
+                    rollout.advance(allowance.deadline)
         if allowance.deadline is not None and searched:
             self._heavy_left -= 1
         if not plan.catches:  # an exact plan to the catch needs no chase steps
@@ -234,7 +232,7 @@ class Interceptor(Planner):
             return
         self.surprises += 1
         self._streak = 0
-        self._plan, self._pending = None, None
+        self._plan, self._pending, self._rollouts = None, None, []
         self._ahead = self.lookahead
 
     def _follow(self, state: tuple[Cell, Cell]) -> _Plan | None:
@@ -242,26 +240,27 @@ class Interceptor(Planner):
         plan = self._plan
         if plan is None:
             return None
-        if not plan.at_end:
-            return plan
         pending = self._pending
-        if pending is not None and pending.root == state and pending.status == OPTIMAL:
-            return self._adopt(pending)
-        return None
+        if pending is not None and pending.root == state:
+            if pending.status == OPTIMAL:
+                return self._adopt(pending)
+            if not plan.at_end:  # a followed rollout passes a root unfinished: look further
+                self._ahead = min(2 * self._ahead, _MAX_AHEAD)
+                self._root_ahead(plan)
+        return None if plan.at_end else plan
 
-    def _allowance(self) -> _Allowance:
+    def _allowance(self) -> Allowance:
         """This call's search: large while heavy calls are left, else ``budget`` states."""
         assert self.grid is not None
         if not self._heavy_left:
-            return _Allowance(self.budget, None)
-        seconds, chunk = self.call_seconds, _CHUNK_STATES
+            return Allowance(self.budget)
+        seconds, chunk = self.call_seconds, CHUNK_STATES
         if self.grid.width * self.grid.height < _SMALL_MAP_CELLS:
-            seconds, chunk = min(seconds, _SMALL_MAP_SECONDS), _CHUNK_STATES // 25
-        return _Allowance(max(self.call_states, self.budget), time.perf_counter() + seconds,
-                          chunk)
+            seconds, chunk = min(seconds, _SMALL_MAP_SECONDS), CHUNK_STATES // 25
+        return Allowance(max(self.call_states, self.budget), seconds, chunk)
 
     def _replan(self, state: tuple[Cell, Cell], searched: list[_Progress],
-                allowance: _Allowance, record: bool) -> _Plan:
+                allowance: Allowance, record: bool) -> _Plan:
         """A plan from ``state``: an exact search if it finishes within this call's budget,
         else a predicted chase of the next moves with a search rooted where it leads."""
         assert self.grid is not None
@@ -276,6 +275,11 @@ class Interceptor(Planner):
             allowance.spend(search)
             if search.status == OPTIMAL:
                 return self._adopt(search)
+            fallback = best(self._rollouts)
+            if fallback is not None and (fallback.robots[0], fallback.targets[0]) == state:
+                plan = self._plan = _Plan(list(fallback.robots), list(fallback.targets))
+                self._root_ahead(plan)
+                return plan
         # Unsearchable models play the chase whatever is predicted: predict only what is shown.
         ahead = self._ahead if self._searchable or record else 1
         # With large calls left the pending search's size is not guessed (a few states per
@@ -287,8 +291,24 @@ class Interceptor(Planner):
             root = len(plan.robots) - (2 if plan.catches else 1)
             if root >= 1:
                 del plan.robots[root + 1:], plan.targets[root + 1:]
-                self._pending = self._search_from(plan.robots[root], plan.targets[root])
+                self._root_ahead(plan)
         return plan
+
+    def _root_ahead(self, plan: _Plan) -> None:
+        """Root the pending search ``ahead`` moves on along ``plan`` (before its catch), with
+        the peers' rollouts from there while large calls are left."""
+        assert self.grid is not None
+        root = min(plan.index + self._ahead, len(plan.robots) - (2 if plan.catches else 1))
+        self._pending, self._rollouts = None, []
+        if root <= plan.index:
+            return
+        robot, target = plan.robots[root], plan.targets[root]
+        self._pending = self._search_from(robot, target)
+        if self._heavy_left > 1:
+            if not self._rules:
+                self._rules = [chase_rule(self.grid), astar_rule(self.grid)]
+            self._rollouts = [Rollout(self.grid, robot, target, rule, self._policy,
+                                      _ROLLOUT_MOVES) for rule in self._rules]
 
     def _search_from(self, robot: Cell, target: Cell) -> JointSearch:
         """A joint search that prefers the chase's move among equally fast ones: when the
@@ -308,7 +328,7 @@ class Interceptor(Planner):
     def _adopt(self, search: JointSearch) -> _Plan:
         robots, targets = search.trajectory()
         self._plan = _Plan(robots, targets)
-        self._pending = None
+        self._pending, self._rollouts = None, []
         self._ahead = self.lookahead
         return self._plan
 

@@ -10,6 +10,7 @@ lets the robot start on a wall, and its moves are checked where they land.
 
 from __future__ import annotations
 
+import time
 from types import ModuleType
 
 import numpy as np
@@ -24,6 +25,8 @@ MODELS = ("minimax", "stationary")
 #: towards the target as a chase does (what holds up when the model is wrong); later levels
 #: keep the kernel's faster order.
 ORDERED_LEVELS = 32
+#: A timed search runs in chunks of this many states, the clock read between them.
+CHUNK_STATES = 50_000
 _FIRST_CAPACITY = 1 << 12
 _FIRST_TABLE_BITS = 13
 
@@ -218,3 +221,27 @@ class JointSearch:
         chain.reverse()
         return ([grid.cell(int(self.robots[i])) for i in chain],
                 [grid.cell(int(self.targets[i])) for i in chain])
+
+
+class Allowance:
+    """What one planning call may still search: states, and wall-clock time until
+    ``deadline`` (None: no time limit)."""
+
+    def __init__(self, states: int, seconds: float | None = None,
+                 chunk: int = CHUNK_STATES) -> None:
+        self.states, self.chunk = states, chunk
+        self.started = time.perf_counter()
+        self.deadline = None if seconds is None else self.started + seconds
+
+    def spend(self, search: JointSearch, share: float = 1.0) -> None:
+        """Advance ``search`` until it ends or this call's allowance (``share`` of its time)
+        is used up."""
+        deadline = self.deadline
+        if deadline is not None:
+            deadline = self.started + share * (deadline - self.started)
+        while search.status == SEARCHING and self.states > 0:
+            if deadline is not None and time.perf_counter() >= deadline:
+                return
+            before = search.count
+            search.advance(min(self.states, self.chunk))
+            self.states -= max(search.count - before, 1)

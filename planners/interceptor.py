@@ -58,21 +58,22 @@ from planners.joint_search import (
 )
 from planners.maps.grid import Cell, Grid, chebyshev, is_caught
 from planners.protocol import Planner, SearchSteps
-from planners.rollouts import Rollout, Step, astar_rule, best, chase_rule
+from planners.rollouts import Rollout, Step, advance_all, astar_rule, best, chase_rule
 from planners.target_field import TargetField
 from planners.targets import POLICIES, TargetPolicy, create_policy
 
 #: Cells of the first distance field built per call: a whole 5000 x 5000 map takes over a
 #: second, so on the largest maps the first moves are straight-line steps while it is built.
 _FIELD_CELLS_PER_CALL = 4_000_000
-#: The longest look-ahead of a pending search, in moves.
-_MAX_AHEAD = 1 << 10
+_MAX_AHEAD = 1 << 10  # the longest look-ahead of a pending search, in moves
 #: On maps of fewer cells than this a call never searches longer than _SMALL_MAP_SECONDS, so
 #: that small maps stay interactive (their searches are small: a few calls finish them).
 _SMALL_MAP_CELLS = 10_000
 _SMALL_MAP_SECONDS = 0.06
 #: The share of a large call a pending search gets first; the peers' rollouts get the rest.
 _SEARCH_SHARE = 0.75
+#: Large calls are at most this share of the moves the episode is proven to last.
+_HEAVY_SHARE = 0.04
 #: The longest rollout of a peer, in moves (the course's move limit).
 _ROLLOUT_MOVES = 20_000
 _MODEL_SEED = 0  # the seed of a random model's predictions
@@ -103,9 +104,7 @@ class _Plan:
     targets: list[Cell]
     index: int = 0
 
-    @property
-    def state(self) -> tuple[Cell, Cell]:
-        return self.robots[self.index], self.targets[self.index]
+    state = property(lambda self: (self.robots[self.index], self.targets[self.index]))
 
     @property
     def catches(self) -> bool:
@@ -154,7 +153,8 @@ class Interceptor(Planner):
         if heavy_calls < 0:
             raise ValueError(f"heavy_calls must not be negative, got {heavy_calls}")
         self.heavy_calls = int(heavy_calls)
-        self._heavy_left = self.heavy_calls
+        self._heavy_used = 0  # large calls made
+        self._horizon = 0  # moves the episode is proven to last at least, under the model
         self.lookahead = int(lookahead)
         self.max_states = int(max_states)
         self.near = int(near)
@@ -166,6 +166,7 @@ class Interceptor(Planner):
         self._plan: _Plan | None = None
         self._pending: JointSearch | None = None
         self._rollouts: list[Rollout] = []  # the peers' episodes from the pending root
+        self._pending_move = 0  # the move at which the robot reaches the pending root
         self._rules: list[Step] = []  # their move rules on this grid, made on first use
         self._ahead = self.lookahead
         self._calls = 0
@@ -177,7 +178,8 @@ class Interceptor(Planner):
         distances.warm_up()
         if self._searchable:
             joint_search.warm_up()
-        self._heavy_left = self.heavy_calls
+        self._heavy_used = 0  # large calls made
+        self._horizon = 0  # moves the episode is proven to last at least, under the model
         self._chase = TargetField(grid, self.near, self.rebuild_cells)
         self._policy = create_policy(self.model)
         self._policy.reset(grid, target, robot)
@@ -207,11 +209,11 @@ class Interceptor(Planner):
         if pending is not None and pending.status == SEARCHING and pending.root != state:
             searched.append(_Progress(pending))
             allowance.spend(pending, _SEARCH_SHARE)
+            self._horizon = max(self._horizon, self._pending_move + pending.lower_bound)
             if pending.status == SEARCHING and allowance.deadline is not None:
-                for rollout in self._rollouts:  # the fallback, should the search not finish
-                    rollout.advance(allowance.deadline)
+                advance_all(self._rollouts, allowance.deadline)  # the fallback
         if allowance.deadline is not None and searched:
-            self._heavy_left -= 1
+            self._heavy_used += 1
         if not plan.catches:  # an exact plan to the catch needs no chase steps
             self._chase.refresh(robot, target)
         self._calls += 1
@@ -246,13 +248,20 @@ class Interceptor(Planner):
                 return self._adopt(pending)
             if not plan.at_end:  # a followed rollout passes a root unfinished: look further
                 self._ahead = min(2 * self._ahead, _MAX_AHEAD)
-                self._root_ahead(plan)
+                self._root_ahead(plan, self._ahead)
         return None if plan.at_end else plan
+
+    def _heavy_allowed(self) -> bool:
+        """Whether this call may be large: at most ``heavy_calls`` of them, and at most
+        HEAVY_SHARE of the moves the episode is proven to last (so that the 95th
+        percentile of calls stays small), the first call always."""
+        return self._heavy_used < min(self.heavy_calls,
+                                      max(1, int(_HEAVY_SHARE * self._horizon)))
 
     def _allowance(self) -> Allowance:
         """This call's search: large while heavy calls are left, else ``budget`` states."""
         assert self.grid is not None
-        if not self._heavy_left:
+        if not self._heavy_allowed():
             return Allowance(self.budget)
         seconds, chunk = self.call_seconds, CHUNK_STATES
         if self.grid.width * self.grid.height < _SMALL_MAP_CELLS:
@@ -273,38 +282,45 @@ class Interceptor(Planner):
             search = pending or self._search_from(robot, target)
             searched.append(_Progress(search))
             allowance.spend(search)
+            self._horizon = max(self._horizon, self._calls + search.lower_bound)
             if search.status == OPTIMAL:
                 return self._adopt(search)
             fallback = best(self._rollouts)
+            if search.status == SEARCHING and search.depth and self._heavy_allowed():
+                # Walk towards the reached state nearest the target, searching from ahead.
+                plan = self._plan = _Plan(*search.path_to(search.nearest_in_level(),
+                                                          search.depth))
+                self._root_ahead(plan, self._ahead)
+                return plan
             if fallback is not None and (fallback.robots[0], fallback.targets[0]) == state:
                 plan = self._plan = _Plan(list(fallback.robots), list(fallback.targets))
-                self._root_ahead(plan)
+                self._root_ahead(plan, self._ahead)
                 return plan
         # Unsearchable models play the chase whatever is predicted: predict only what is shown.
         ahead = self._ahead if self._searchable or record else 1
-        # With large calls left the pending search's size is not guessed (a few states per
-        # robot cell or millions): it is rooted ``ahead`` moves on.
+        # With large calls left the pending search's size is not guessed: ``ahead`` moves on.
         plan = self._predicted_chase(robot, target, ahead,
-                                     to_root=self._searchable and self._heavy_left <= 1)
+                                     to_root=self._searchable and not self._heavy_allowed())
         self._plan = plan
         if self._searchable:
             root = len(plan.robots) - (2 if plan.catches else 1)
             if root >= 1:
                 del plan.robots[root + 1:], plan.targets[root + 1:]
-                self._root_ahead(plan)
+                self._root_ahead(plan, self._ahead)
         return plan
 
-    def _root_ahead(self, plan: _Plan) -> None:
-        """Root the pending search ``ahead`` moves on along ``plan`` (before its catch), with
-        the peers' rollouts from there while large calls are left."""
+    def _root_ahead(self, plan: _Plan, moves: int) -> None:
+        """Root the pending search ``moves`` on along ``plan`` (before its catch), with the
+        peers' rollouts from there while large calls are left."""
         assert self.grid is not None
-        root = min(plan.index + self._ahead, len(plan.robots) - (2 if plan.catches else 1))
+        root = min(plan.index + moves, len(plan.robots) - (2 if plan.catches else 1))
         self._pending, self._rollouts = None, []
         if root <= plan.index:
             return
         robot, target = plan.robots[root], plan.targets[root]
         self._pending = self._search_from(robot, target)
-        if self._heavy_left > 1:
+        self._pending_move = self._calls + root - plan.index
+        if self._heavy_allowed():
             if not self._rules:
                 self._rules = [chase_rule(self.grid), astar_rule(self.grid)]
             self._rollouts = [Rollout(self.grid, robot, target, rule, self._policy,

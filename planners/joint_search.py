@@ -187,6 +187,17 @@ class JointSearch:
             if one_level:
                 return
 
+    def nearest_in_level(self) -> int:
+        """The state of the level being expanded (all of it is known) whose robot is nearest
+        its target (Chebyshev; the first in search order on ties): where a search that could
+        not finish in time roots the next one, the robot walking there meanwhile."""
+        start, stop = self.bounds[-2], self.bounds[-1]
+        stride = self.grid.stride
+        robots, targets = self.robots[start:stop], self.targets[start:stop]
+        gap = np.maximum(np.abs(robots // stride - targets // stride),
+                         np.abs(robots % stride - targets % stride))
+        return start + int(np.argmin(gap))
+
     def robot_cells(self, start: int, stop: int) -> list[Cell]:
         """Robot cells of the states numbered ``start`` to ``stop``, each once, in the order
         first visited: what a front end shows of the search."""

@@ -70,6 +70,13 @@ class Rollout:
             self.done = self.caught or len(self.robots) > self.limit
 
 
+def advance_all(rollouts: list[Rollout], deadline: float) -> None:
+    """Advance each rollout in turn, each for its share of the time left until ``deadline``."""
+    now = time.perf_counter()
+    for number, rollout in enumerate(rollouts, 1):
+        rollout.advance(now + (deadline - now) * number / len(rollouts))
+
+
 def best(rollouts: list[Rollout]) -> Rollout | None:
     """The rollout that catches in the fewest moves (the first on ties), if one is done."""
     caught = [r for r in rollouts if r.done and r.caught]

@@ -68,7 +68,7 @@ def test_its_parameters_are_checked():
     with pytest.raises(PlannerError, match="cannot be desized"):
         create_planner("desized", inner="desized")
     assert create_planner("desized", m="4").parameters() == {
-        "m": 4, "inner": "astar", "blocked": "any"}
+        "m": 4, "inner": "astar", "blocked": "passable"}
 
 
 def test_both_front_ends_get_the_small_map_and_its_path_as_layer_codes():
@@ -77,7 +77,7 @@ def test_both_front_ends_get_the_small_map_and_its_path_as_layer_codes():
     blocked = np.zeros((20, 12), dtype=bool)
     blocked[9, 0:9] = True  # blocks (2, 0), (2, 1) of 4 x 4 are blocked on the small map
     world = World(Grid(blocked), (1, 1), (18, 2))
-    stepper = Stepper(Episode(world, create_planner("desized", m=4), Stationary()))
+    stepper = Stepper(Episode(world, create_planner("desized", m=4, blocked="any"), Stationary()))
     stepper.step_move()
     episode = stepper.episode
     codes = layer_codes(world.grid, episode.robot, episode.target, stepper.overlay)

@@ -69,8 +69,11 @@ def test_moves_are_legal_against_every_target(planner, policy, world):
 @pytest.mark.parametrize("params", [{}, TIGHT], ids=["default", "tight"])
 def test_interceptor_is_optimal_on_the_small_course_scenes(course_grid, scene, robot, target,
                                                             optimum, params):
+    """At its defaults the optimum; with budgets too small to finish the first search
+    (tight), within the issue's tolerance of it."""
     episode = play(World(course_grid(scene), robot, target), "interceptor", Minimax(), **params)
-    assert episode.ending.caught and episode.moves == optimum
+    assert episode.ending.caught
+    assert episode.moves == optimum if not params else _within(episode.moves, optimum)
 
 
 def _within(moves: int, best: int) -> bool:

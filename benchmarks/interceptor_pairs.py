@@ -69,17 +69,18 @@ def suite(per_map: int, random_count: int, seed: int) -> list:
         random_scenes,
     )
 
-    scenes = [s for s in course_scenes() if s.name != "map7"]
+    scenes = []  # the random maps first: quick, so a bounded run covers every density
+    for number, (width, height, density) in enumerate(RANDOM_MAPS):
+        for scene in random_scenes(width, height, density, random_count, seed + number):
+            scenes.append(BenchScene(f"{scene.name}-{width}x{height}-{density:g}", scene.robot,
+                                     scene.target, blocked=scene.blocked))
+    scenes += [s for s in course_scenes() if s.name != "map7"]
     for number, path in enumerate(default_pair_maps()):
         rng = np.random.default_rng([seed, number])
         stem = path.name.split(".")[0]
         for pair in range(per_map):
             robot, target = start_pair(path, rng, near=pair % 2 == 1)
             scenes.append(BenchScene(f"{stem}-{pair}", robot, target, map_path=path))
-    for number, (width, height, density) in enumerate(RANDOM_MAPS):
-        for scene in random_scenes(width, height, density, random_count, seed + number):
-            scenes.append(BenchScene(f"{scene.name}-{width}x{height}-{density:g}", scene.robot,
-                                     scene.target, blocked=scene.blocked))
     return scenes
 
 

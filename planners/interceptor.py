@@ -123,7 +123,7 @@ class Interceptor(Planner):
     summary = "exact joint-state search against a model of the target, spread over the moves"
 
     def __init__(self, model: str = "minimax", budget: int = 1000,
-                 call_states: int = 1_500_000, call_seconds: float = 1.0,
+                 call_states: int = 1_500_000, call_seconds: float = 0.8,
                  heavy_calls: int = 16, lookahead: int = 16,
                  max_states: int = 24_000_000, near: int = 16,
                  rebuild_cells: int = 8192, trust: int = 16) -> None:
@@ -286,14 +286,15 @@ class Interceptor(Planner):
             if search.status == OPTIMAL:
                 return self._adopt(search)
             fallback = best(self._rollouts)
+            if fallback is not None and (fallback.robots[0], fallback.targets[0]) == state:
+                plan = self._plan = _Plan(list(fallback.robots), list(fallback.targets))
+                self._root_ahead(plan, self._ahead)
+                return plan
             if search.status == SEARCHING and search.depth and self._heavy_allowed():
                 # Walk towards the reached state nearest the target, searching from ahead.
                 plan = self._plan = _Plan(*search.path_to(search.nearest_in_level(),
                                                           search.depth))
-                self._root_ahead(plan, self._ahead)
-                return plan
-            if fallback is not None and (fallback.robots[0], fallback.targets[0]) == state:
-                plan = self._plan = _Plan(list(fallback.robots), list(fallback.targets))
+                del plan.robots[self._ahead + 1:], plan.targets[self._ahead + 1:]
                 self._root_ahead(plan, self._ahead)
                 return plan
         # Unsearchable models play the chase whatever is predicted: predict only what is shown.

@@ -70,12 +70,11 @@ _MAX_AHEAD = 1 << 10  # the longest look-ahead of a pending search, in moves
 #: that small maps stay interactive (their searches are small: a few calls finish them).
 _SMALL_MAP_CELLS = 10_000
 _SMALL_MAP_SECONDS = 0.06
-#: The share of a large call a pending search gets first; the peers' rollouts get the rest.
-_SEARCH_SHARE = 0.75
-#: Large calls are at most this share of the moves the episode is proven to last.
-_HEAVY_SHARE = 0.04
-#: The longest rollout of a peer, in moves (the course's move limit).
-_ROLLOUT_MOVES = 20_000
+_SEARCH_SHARE = 0.75  # of a large call's time, for the pending search; the rest for rollouts
+_HEAVY_SHARE = 0.04  # large calls: at most this share of the moves the episode must last
+#: The longest rollout of a peer, in moves (the course's move limit); moves per large call; no
+#: rollouts on maps with more free cells than this (one chase step searches most of them).
+_ROLLOUT_MOVES, _ROLLOUT_STEPS, _ROLLOUT_CELLS = 20_000, 256, 2_000_000
 _MODEL_SEED = 0  # the seed of a random model's predictions
 
 
@@ -181,6 +180,7 @@ class Interceptor(Planner):
         self._heavy_used = 0  # large calls made
         self._horizon = 0  # moves the episode is proven to last at least, under the model
         self._chase = TargetField(grid, self.near, self.rebuild_cells)
+        self._free_cells = int(grid.blocked.size - grid.blocked.sum())
         self._policy = create_policy(self.model)
         self._policy.reset(grid, target, robot)
         self._plan, self._pending, self._rollouts, self._rules = None, None, [], []
@@ -211,7 +211,7 @@ class Interceptor(Planner):
             allowance.spend(pending, _SEARCH_SHARE)
             self._horizon = max(self._horizon, self._pending_move + pending.lower_bound)
             if pending.status == SEARCHING and allowance.deadline is not None:
-                advance_all(self._rollouts, allowance.deadline)  # the fallback
+                advance_all(self._rollouts, allowance.deadline, _ROLLOUT_STEPS)  # the fallback
         if allowance.deadline is not None and searched:
             self._heavy_used += 1
         if not plan.catches:  # an exact plan to the catch needs no chase steps
@@ -321,7 +321,7 @@ class Interceptor(Planner):
         robot, target = plan.robots[root], plan.targets[root]
         self._pending = self._search_from(robot, target)
         self._pending_move = self._calls + root - plan.index
-        if self._heavy_allowed():
+        if self._heavy_allowed() and self._free_cells <= _ROLLOUT_CELLS:
             if not self._rules:
                 self._rules = [chase_rule(self.grid), astar_rule(self.grid)]
             self._rollouts = [Rollout(self.grid, robot, target, rule, self._policy,

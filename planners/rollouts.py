@@ -59,10 +59,13 @@ class Rollout:
     def caught(self) -> bool:
         return is_caught(self.robots[-1], self.targets[-1])
 
-    def advance(self, deadline: float) -> None:
-        """Simulate moves until the catch, ``limit`` moves, or ``deadline`` (perf_counter)."""
+    def advance(self, deadline: float, steps: int) -> None:
+        """Simulate up to ``steps`` moves, until the catch, ``limit`` moves, or ``deadline``
+        (perf_counter; it binds only on a slow machine, so that rollouts replay exactly)."""
         rng = np.random.default_rng(0)
-        while not self.done and time.perf_counter() < deadline:
+        for _ in range(steps):
+            if self.done or time.perf_counter() >= deadline:
+                return
             robot, target = self.robots[-1], self.targets[-1]
             move = self.step(robot, target)
             self.targets.append(self.policy.next_cell(self.grid, target, robot, rng))
@@ -70,11 +73,12 @@ class Rollout:
             self.done = self.caught or len(self.robots) > self.limit
 
 
-def advance_all(rollouts: list[Rollout], deadline: float) -> None:
-    """Advance each rollout in turn, each for its share of the time left until ``deadline``."""
+def advance_all(rollouts: list[Rollout], deadline: float, steps: int) -> None:
+    """Advance each rollout in turn by ``steps`` moves, each within its share of the time left
+    until ``deadline``."""
     now = time.perf_counter()
     for number, rollout in enumerate(rollouts, 1):
-        rollout.advance(now + (deadline - now) * number / len(rollouts))
+        rollout.advance(now + (deadline - now) * number / len(rollouts), steps)
 
 
 def best(rollouts: list[Rollout]) -> Rollout | None:

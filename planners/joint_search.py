@@ -26,6 +26,8 @@ MODELS = ("minimax", "stationary")
 #: towards the target as a chase does (what holds up when the model is wrong); later levels
 #: keep the kernel's faster order.
 ORDERED_LEVELS = 32
+#: A timed search runs in chunks of this many states, the clock read between them.
+CHUNK_STATES = 50_000
 _FIRST_CAPACITY = 1 << 12
 _FIRST_TABLE_BITS = 13
 
@@ -41,24 +43,6 @@ def warm_up() -> None:
         search = JointSearch(Grid.empty(64, 64), (0, 0), (63, 63))
         search.advance()
         search.trajectory()
-
-
-_measured: tuple[float, float] | None = None  # (when, states per second)
-#: A measured speed is reused for this many seconds (resets come in bursts: tests, restarts).
-_SPEED_KEPT = 30.0
-
-
-def states_per_second() -> float:
-    """How fast this machine searches now (it may be shared): joint states per second of a
-    search on an open 256 x 256 map, a stand-in for the first moves of a real one."""
-    global _measured
-    now = time.monotonic()
-    if _measured is None or now - _measured[0] > _SPEED_KEPT:
-        search = JointSearch(Grid.empty(256, 256), (0, 0), (255, 255))
-        started = time.perf_counter()
-        search.advance(50_000)
-        _measured = (now, search.count / max(time.perf_counter() - started, 1e-6))
-    return _measured[1]
 
 
 def _kernels() -> ModuleType:
@@ -208,6 +192,17 @@ class JointSearch:
             if one_level:
                 return
 
+    def nearest_in_level(self) -> int:
+        """The state of the level being expanded (all of it is known) whose robot is nearest
+        its target (Chebyshev; the first in search order on ties): where a search that could
+        not finish in time roots the next one, the robot walking there meanwhile."""
+        start, stop = self.bounds[-2], self.bounds[-1]
+        stride = self.grid.stride
+        robots, targets = self.robots[start:stop], self.targets[start:stop]
+        gap = np.maximum(np.abs(robots // stride - targets // stride),
+                         np.abs(robots % stride - targets % stride))
+        return start + int(np.argmin(gap))
+
     def robot_cells(self, start: int, stop: int) -> list[Cell]:
         """Robot cells of the states numbered ``start`` to ``stop``, each once, in the order
         first visited: what a front end shows of the search."""
@@ -242,3 +237,27 @@ class JointSearch:
         chain.reverse()
         return ([grid.cell(int(self.robots[i])) for i in chain],
                 [grid.cell(int(self.targets[i])) for i in chain])
+
+
+class Allowance:
+    """What one planning call may still search: states, and wall-clock time until
+    ``deadline`` (None: no time limit)."""
+
+    def __init__(self, states: int, seconds: float | None = None,
+                 chunk: int = CHUNK_STATES) -> None:
+        self.states, self.chunk = states, chunk
+        self.started = time.perf_counter()
+        self.deadline = None if seconds is None else self.started + seconds
+
+    def spend(self, search: JointSearch, share: float = 1.0) -> None:
+        """Advance ``search`` until it ends or this call's allowance (``share`` of its time)
+        is used up."""
+        deadline = self.deadline
+        if deadline is not None:
+            deadline = self.started + share * (deadline - self.started)
+        while search.status == SEARCHING and self.states > 0:
+            if deadline is not None and time.perf_counter() >= deadline:
+                return
+            before = search.count
+            search.advance(min(self.states, self.chunk))
+            self.states -= max(search.count - before, 1)

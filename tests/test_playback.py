@@ -1,6 +1,7 @@
 """Pacing an episode for a person, as both front ends' keys and timers use it."""
 
 from game.engine.episode import Round
+from game.engine.overlay import SearchOverlay
 from game.engine.playback import DEFAULT_SPEED, SPEEDS, Playback, Speed, Stepper
 from game.engine.session import build_episode
 from planners.maps.builtin import builtin_scenario
@@ -64,3 +65,48 @@ def test_an_ended_episode_does_not_play() -> None:
         playback.step_move()
     playback.toggle_play()
     assert not playback.playing
+
+
+def _drawn(overlay: SearchOverlay) -> tuple[object, ...]:
+    return (set(overlay.expanded), set(overlay.open), set(overlay.outer), overlay.path,
+            overlay.frontier, overlay.full_after, overlay.sizes())
+
+
+def test_going_back_shows_the_search_of_the_move_gone_back_to_exactly() -> None:
+    """N, N, Left: the map and the panel show move 1's search as it was, not an empty one."""
+    playback = Playback(build_episode(builtin_scenario()))
+    playback.step_move()
+    playback.wait()
+    first = _drawn(playback.overlay)
+    first_round = playback.stepper.last_round
+    assert first_round is not None and first_round.expansions > 0
+    playback.step_move()
+    playback.wait()
+    playback.back()
+    playback.stepper.poll(None)
+    assert playback.episode.moves == 1
+    assert _drawn(playback.overlay) == first
+    assert playback.overlay.sizes()["expanded"] > 0
+    assert playback.stepper.searched_round == first_round
+
+
+def test_going_back_to_a_move_that_followed_a_path_shows_the_search_that_planned_it() -> None:
+    """limited-astar follows its path for several moves: going back to one of them shows the
+    search of the move that planned the path, as the panel says."""
+    playback = Playback(build_episode(builtin_scenario()))
+    while True:
+        playback.step_move()
+        playback.wait()
+        last = playback.stepper.last_round
+        assert last is not None
+        if last.expansions == 0:
+            break
+    searched = playback.stepper.searched_round
+    assert searched is not None and searched.number < last.number
+    drawn = _drawn(playback.overlay)
+    playback.step_move()
+    playback.wait()
+    playback.back()
+    playback.stepper.poll(None)
+    assert playback.stepper.searched_round == searched
+    assert _drawn(playback.overlay) == drawn

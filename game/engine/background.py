@@ -227,9 +227,10 @@ class BackgroundCall:
     def done(self) -> bool:
         return not self._thread.is_alive()
 
-    def wait(self) -> None:
-        """Wait for the work to end (headless use and tests; a front end polls ``done``)."""
-        self._thread.join()
+    def wait(self, timeout: float | None = None) -> None:
+        """Wait for the work to end, at most ``timeout`` seconds (None: however long it
+        takes; headless use and tests); a front end polls ``done``."""
+        self._thread.join(timeout)
 
     def stop(self) -> None:
         """Ask the work to stop at its next look at the flag (it is not waited for)."""

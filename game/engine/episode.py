@@ -340,6 +340,20 @@ class Episode:
         for played in self.rounds[checkpoint:keep]:
             self.planner.next_move(played.robot_before, played.target_before)
 
+    def planner_before(self, number: int) -> Planner:
+        """A copy of the planner as it was just before it planned move ``number`` (1-based,
+        a played move), to run that move's search again exactly (a rewind shows it)."""
+        if not self.rewindable:
+            raise RuntimeError("this episode keeps no snapshots (rewindable=False)")
+        keep = number - 1
+        checkpoint = keep - keep % CHECKPOINT_EVERY
+        stored = self._snapshots[checkpoint].planner
+        assert stored is not None
+        planner = self._copy_planner(stored)
+        for played in self.rounds[checkpoint:keep]:
+            planner.next_move(played.robot_before, played.target_before)
+        return planner
+
     def planner_at_start(self) -> Planner:
         """A copy of the planner as it was before the first move, to run the episode's
         searches again exactly (a GIF of them); only a rewindable episode keeps one."""

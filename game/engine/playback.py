@@ -10,10 +10,11 @@ from __future__ import annotations
 import time
 from dataclasses import dataclass
 
-from game.engine.background import BackgroundSearch
+from game.engine.background import BackgroundCall, BackgroundSearch
 from game.engine.episode import Episode, Round
 from game.engine.overlay import SearchOverlay
 from planners.events import Event, SearchStarted
+from planners.protocol import Planner
 
 
 @dataclass(frozen=True)
@@ -71,6 +72,8 @@ class Stepper:
         self._search: BackgroundSearch | None = None
         self._stopping: BackgroundSearch | None = None  # cancelled, inside a long expansion
         self._shown_move: int | None = None  # the move whose SearchStarted the overlay shows
+        #: After going back: the move whose search is being run again, and that run.
+        self._research: tuple[Round, BackgroundCall] | None = None
 
     @property
     def finished(self) -> bool:
@@ -111,6 +114,7 @@ class Stepper:
         if self.episode.finished or self.stuck:
             return [], None
         if self._search is None:
+            self._stop_research()  # the move rewound to is left: its search gives way
             self._search = BackgroundSearch(self.episode.begin(record=True))
         events = self._search.take(limit, deadline)
         for event in events:
@@ -174,11 +178,57 @@ class Stepper:
         self._reset_view()
 
     def _reset_view(self) -> None:
+        """After going back: the overlay shows the search of the last move that searched,
+        run again on a copy of the planner as it was then (in the background; see
+        :meth:`poll`), so a rewind shows exactly what that move saw."""
+        self._stop_research()
         self.overlay.clear()
         self.overlay.learned.update(self.episode.planner.learned_heuristic())
-        self.last_round = self.episode.rounds[-1] if self.episode.rounds else None
+        rounds = self.episode.rounds
+        self.last_round = rounds[-1] if rounds else None
         self.searched_round = None
         self._shown_move = None
+        searched = next((r for r in reversed(rounds) if r.expansions > 0), None)
+        if searched is None or not self.episode.rewindable:
+            return
+        episode = self.episode
+        self._research = (searched, BackgroundCall(
+            lambda stop: _search_events(episode.planner_before(searched.number), searched)))
+
+    @property
+    def researching(self) -> bool:
+        """A rewound-to move's search is being run again for the overlay."""
+        return self._research is not None
+
+    def poll(self, timeout: float | None = 0.0) -> bool:
+        """Show the rewound-to move's search once it has been run again, waiting at most
+        ``timeout`` seconds (None: however long it takes); True when the overlay changed."""
+        if self._research is None:
+            return False
+        searched, call = self._research
+        call.wait(timeout)
+        if not call.done:
+            return False
+        self._research = None
+        if call.error is not None:
+            return False  # a plug-in failing on its copy: the overlay stays empty
+        self.overlay.clear_search()
+        for event in call.result:
+            self.overlay.apply(event)
+        self.searched_round = searched
+        return True
+
+    def _stop_research(self) -> None:
+        if self._research is not None:
+            self._research[1].stop()
+            self._research = None
+
+
+def _search_events(planner: Planner, played: Round) -> list[Event]:
+    """The events of ``played``'s search, run again by ``planner`` (as it was then)."""
+    search = planner.search(played.robot_before, played.target_before, record=True)
+    search.run()
+    return search.take_events()
 
 
 class Playback:
@@ -212,8 +262,9 @@ class Playback:
 
     @property
     def busy(self) -> bool:
-        """Playing, or finishing a move: the front end must keep calling :meth:`advance`."""
-        return self.playing or self.finishing
+        """Playing, finishing a move, or running a rewound-to move's search again: the front
+        end must keep calling :meth:`advance`."""
+        return self.playing or self.finishing or self.stepper.researching
 
     @property
     def speed_label(self) -> str:
@@ -237,7 +288,7 @@ class Playback:
     def toggle_play(self) -> bool:
         """Play, or pause whatever runs (playing, or a move finishing after N: its search
         then waits too); an ended episode stays paused (returns False then)."""
-        if self.busy:
+        if self.playing or self.finishing:
             self.playing = self.finishing = False
         else:
             self.playing = not self.finished
@@ -264,11 +315,16 @@ class Playback:
     def cancel(self) -> bool:
         """Stop the search of the move being planned (Esc); True if there was one."""
         self.playing = self.finishing = False
-        return self.stepper.cancel()
+        cancelled = self.stepper.cancel()
+        self.stepper.poll(SETTLE_SECONDS)
+        return cancelled
 
     def back(self) -> None:
+        """Back one move; the overlay shows that move's search again (at once when it is
+        quick to run again, else from a later :meth:`advance`)."""
         self.playing = self.finishing = False
         self.stepper.back()
+        self.stepper.poll(SETTLE_SECONDS)
 
     def restart(self) -> None:
         self.playing = self.finishing = False
@@ -302,23 +358,24 @@ class Playback:
         Each call works for at most ``MAX_SECONDS_PER_ADVANCE`` (waiting for the search's
         events included), so the front end keeps drawing and answering keys; a search slower
         than the speed slows the animation, not the front end."""
+        shown = self.stepper.poll()
         if self.finished:
             self.playing = self.finishing = False
             self._budget = 0.0
-            return False
+            return shown
         deadline = time.perf_counter() + MAX_SECONDS_PER_ADVANCE
         if self.finishing:
-            return self._finish(deadline)[0]
+            return self._finish(deadline)[0] or shown
         if not self.playing:
             self._budget = 0.0
-            return False
+            return shown
         speed = SPEEDS[self.speed]
         self._budget += speed.rate * elapsed_seconds
         count = int(self._budget)
         if count <= 0:
-            return False
+            return shown
         self._budget -= count  # what the search cannot supply in time is dropped, not owed
-        changed = False
+        changed = shown
         while count > 0 and not self.finished and time.perf_counter() < deadline:
             limit = min(count, MAX_EVENTS_PER_ADVANCE) if speed.unit == "event" else \
                 MAX_EVENTS_PER_ADVANCE

@@ -15,7 +15,7 @@ import pygame
 from game.desktop import export, palette
 from game.desktop.dialogs import HelpSection, draw_confirm, draw_help, draw_prompt
 from game.desktop.keys import Binding, dispatch
-from game.desktop.modes.base import EpisodeMode, Line, Mode
+from game.desktop.modes.base import ControlledMode, Line, Mode
 from game.desktop.modes.edit import EditMode
 from game.desktop.modes.evade import EvadeMode
 from game.desktop.modes.lesson import LessonMode
@@ -26,6 +26,8 @@ from game.desktop.prompt import Prompt
 from game.desktop.render import MapRenderer
 from game.desktop.text import TextPainter
 from game.desktop.viewport import Rect, Viewport
+from game.engine.controllers.base import EpisodeController
+from game.engine.controllers.base import Prompt as EnginePrompt
 from game.engine.lessons.run import LessonRun
 from game.engine.session import Session
 from planners.maps.grid import Cell, Grid
@@ -51,7 +53,10 @@ MIN_MAP_SIZE = 200
 HIGHLIGHT_WIDTH = 3
 
 
-class Clock(Protocol):
+class FrameClock(Protocol):
+    """The window's frame clock (not the episode's target clock): ``tick`` waits for the
+    next frame and returns the milliseconds since the last one."""
+
     def tick(self, framerate: int = 0) -> int: ...
 
 
@@ -88,7 +93,7 @@ class App:
     )
 
     def __init__(self, session: Session, screen: pygame.Surface | None = None,
-                 clock: Clock | None = None, start_mode: int = 1,
+                 clock: FrameClock | None = None, start_mode: int = 1,
                  lesson: LessonRun | None = None, present: bool = False) -> None:
         """With a ``lesson`` the window plays it and has no other mode; ``present`` is the
         projector mode (large text and cells, slower runs)."""
@@ -160,6 +165,10 @@ class App:
 
     def notify(self, text: str, error: bool = False) -> None:
         self.toast = (text, error, self.now + TOAST_MS * (2 if error else 1))
+
+    def ask(self, prompt: EnginePrompt) -> None:
+        self.prompt(prompt.label, prompt.text, prompt.on_submit, prompt.choices,
+                    prompt.alternate)
 
     def prompt(self, label: str, text: str, on_submit: Callable[[str], None],
                choices: Sequence[str] = (),
@@ -236,6 +245,7 @@ class App:
     # -- global actions -------------------------------------------------------------------------
 
     def action_switch(self, index: int) -> None:
+        self.mode.deactivate()
         self.active = index % len(self.modes)
         self.mode.activate()
 
@@ -269,16 +279,17 @@ class App:
 
     def action_gif(self, searches: bool) -> None:
         mode = self.mode
-        if not isinstance(mode, EpisodeMode):
+        controller = mode.controller if isinstance(mode, ControlledMode) else None
+        if not isinstance(controller, EpisodeController):
             self.notify("GIFs record an episode: switch to Watch, Evade or Race first")
             return
         label = "with its searches " if searches else ""
         self.prompt(f"Save GIF of this episode {label}as", "intercept-episode.gif",
-                    lambda path: self._save_gif(mode, path.strip(), searches))
+                    lambda path: self._save_gif(controller, path.strip(), searches))
 
-    def _save_gif(self, mode: EpisodeMode, path: str, searches: bool) -> None:
+    def _save_gif(self, controller: EpisodeController, path: str, searches: bool) -> None:
         try:
-            frames = export.save_gif(mode.episode, path, searches=searches)
+            frames = export.save_gif(controller.episode, path, searches=searches)
         except (OSError, ValueError) as error:
             self.notify(f"cannot save {path}: {error}", error=True)
             return
@@ -310,7 +321,7 @@ class App:
         def rows(bindings: Sequence[Binding]) -> list[tuple[str, str]]:
             seen: dict[str, str] = {}
             for b in bindings:
-                seen.setdefault(b.label, b.help)
+                seen.setdefault(b.label, b.text)
             return list(seen.items())
 
         sections: list[HelpSection] = [("Everywhere", rows(self.bindings) + list(self.mouse_help))]

@@ -1,5 +1,7 @@
-"""Key bindings as data: the same table dispatches a key to a controller's ``action_*`` method
-and writes the help overlay, so the help can never disagree with what the keys do."""
+"""The desktop's keys as data: each binding names an action of the engine's action table
+(:mod:`game.engine.controllers.actions`), which a mode's controller or the app then does; the
+same bindings write the help overlay and docs/desktop.md, so the help can never disagree with
+what the keys do."""
 
 from __future__ import annotations
 
@@ -7,6 +9,7 @@ from dataclasses import dataclass
 
 import pygame
 
+from game.engine.controllers.actions import ACTIONS
 from planners.maps.grid import Cell
 
 CTRL = pygame.KMOD_CTRL | pygame.KMOD_META
@@ -16,12 +19,17 @@ SHIFT = pygame.KMOD_SHIFT
 @dataclass(frozen=True)
 class Binding:
     keys: tuple[int, ...]
-    action: str  # the controller's method is action_<action>
+    action: str  # an id of the action table (the app's own: its method action_<action>)
     label: str  # how the help names the keys
-    help: str
+    help: str = ""  # "": the action table's
     ctrl: bool = False
     shift: bool | None = None  # None: either
     args: tuple[object, ...] = ()  # passed to the action, so one method serves a family of keys
+
+    @property
+    def text(self) -> str:
+        """What the help says the keys do."""
+        return self.help or ACTIONS[self.action].help
 
     def matches(self, event: pygame.event.Event) -> bool:
         mod = getattr(event, "mod", 0)
@@ -35,11 +43,12 @@ def find(bindings: tuple[Binding, ...], event: pygame.event.Event) -> Binding | 
     return next((b for b in bindings if b.matches(event)), None)
 
 
-def dispatch(controller: object, bindings: tuple[Binding, ...], event: pygame.event.Event) -> bool:
+def dispatch(app: object, bindings: tuple[Binding, ...], event: pygame.event.Event) -> bool:
+    """Do the app's own action a key names (a mode's go to its controller's ``handle``)."""
     binding = find(bindings, event)
     if binding is None:
         return False
-    getattr(controller, f"action_{binding.action}")(*binding.args)
+    getattr(app, f"action_{binding.action}")(*binding.args)
     return True
 
 

@@ -87,9 +87,3 @@ def comparison_runs(session: Session, player_moves: int,
             report(f"oracle failed: {type(error).__name__}: {error}")
     return runs
 
-
-def compare(session: Session, player_moves: int,
-            report: Callable[[str], None] = lambda _text: None) -> list[Result]:
-    """The comparison played at once, on the caller's thread."""
-    return [result for label, episode in comparison_runs(session, player_moves, report)
-            if (result := chase(label, episode)) is not None]

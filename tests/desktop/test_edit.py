@@ -82,6 +82,7 @@ def test_resize_through_the_prompt(make_app):
     type_text(app, "30x20")
     app.handle(key(pygame.K_RETURN))
     assert editor.shape == (30, 20)
+    app.frame(16)  # the view follows the drawn world's size
     assert app.view.map_size == (30, 20)
 
 

@@ -48,9 +48,11 @@ def test_a_planner_that_cannot_be_built_is_reported_and_the_mode_kept(make_app, 
     scenario.write_text('[map]\ninline = """\n....\n....\n"""\n[robot]\nstart = [0, 0]\n'
                         '[target]\nstart = [3, 1]\n[planner]\nname = "limited-astar"\nn = "many"\n')
     app = make_app(mode=0)
-    app.mode.load(str(scenario))  # the file loads; its planner cannot be built
+    app.mode.load(str(scenario))  # the world loads; its planner cannot be built
+    assert app.toast[1] and "'n'" in app.toast[0] and "keeping the current planner" in app.toast[0]
+    assert app.session.world().grid.shape == (4, 2)
     app.handle(key(pygame.K_F3))
-    assert app.toast[1] and "'n'" in app.toast[0]
+    assert app.mode.episode.planner.name == app.session.planner_name
     app.handle(key(pygame.K_UP))
     app.frame(16)
 

@@ -1,23 +1,23 @@
-"""What the app asks of a mode, and the part every episode-playing mode shares."""
+"""What the app asks of a mode, and the desktop side of a mode run by an engine controller:
+its keys and mouse mapped to the controller's actions, its scene and rows drawn."""
 
 from __future__ import annotations
 
 from abc import ABC, abstractmethod
-from collections.abc import Callable, Hashable, Sequence
-from typing import ClassVar, Protocol
+from collections.abc import Callable, Sequence
+from typing import Any, ClassVar, Protocol
 
 import pygame
 
-from game.desktop.keys import Binding, dispatch
+from game.desktop.keys import Binding, dispatch, find
 from game.desktop.render import WindowScene
 from game.desktop.viewport import Viewport
-from game.engine.episode import Episode
-from game.engine.playback import DEFAULT_SPEED, PRESENT_SPEED, Playback
+from game.engine.controllers.base import Controller, Prompt, Row
 from game.engine.session import Session
 from planners.maps.grid import Cell
 
 #: A panel line: its text and a style the panel turns into a colour.
-Line = tuple[str, str]
+Line = Row
 
 
 class UI(Protocol):
@@ -27,6 +27,8 @@ class UI(Protocol):
     present: bool  # projector mode: slower play
 
     def notify(self, text: str, error: bool = False) -> None: ...
+
+    def ask(self, prompt: Prompt) -> None: ...
 
     def prompt(self, label: str, text: str, on_submit: Callable[[str], None],
                choices: Sequence[str] = (),
@@ -50,8 +52,12 @@ class Mode(ABC):
     def activate(self) -> None:
         """The mode was switched to."""
 
+    def deactivate(self) -> None:
+        """Another mode was switched to."""
+
     def handle(self, event: pygame.event.Event) -> bool:
-        """Handle an input event; True when it was used."""
+        """Handle an input event; True when it was used (a key: the mode's own
+        ``action_*`` method its binding names)."""
         if event.type == pygame.KEYDOWN:
             return dispatch(self, self.bindings, event)
         return self.handle_mouse(event)
@@ -80,108 +86,58 @@ class Mode(ABC):
     def panel(self) -> list[Line]: ...
 
 
-#: Every episode mode stops a search with Esc (its worker runs between two frames).
-CANCEL = Binding((pygame.K_ESCAPE,), "cancel", "Esc", "stop the search being planned")
+class ControlledMode(Mode):
+    """A mode whose rules are an engine controller's: keys become its action ids, frames its
+    ticks; what it draws is its scene and rows. Its attributes (``playback``, ``episode``,
+    ...) read through to the controller."""
 
-
-class EpisodeMode(Mode):
-    """A mode that plays an episode on the edited world, rebuilt whenever the world or the
-    planner changes. Its searches run in the engine's background worker: the mode's
-    ``update`` shows their events as they come, so the window never waits for a planner."""
+    controller_class: ClassVar[type[Controller]]
 
     def __init__(self, session: Session, ui: UI) -> None:
         super().__init__(session, ui)
-        self._setup: Hashable = None
-        self._reported = False
-        self.playback = self._new_playback()
+        self.controller = self.controller_class(session, ui)
 
-    @abstractmethod
-    def new_episode(self, start: tuple[Cell, Cell] | None = None) -> Episode:
-        """A fresh episode; ``start`` (robot, target) continues from other cells than the
-        world's starts."""
-
-    def _new_playback(self, start: tuple[Cell, Cell] | None = None) -> Playback:
-        episode = self.new_episode(start)
-        old = getattr(self, "playback", None)
-        if old is not None:
-            old.cancel()  # its worker must not go on searching for an episode nobody shows
-        self._setup = self.session.setup()
-        self._reported = False
-        if old is not None:
-            return Playback(episode, old.speed)
-        return Playback(episode, PRESENT_SPEED if self.ui.present else DEFAULT_SPEED)
-
-    def update(self, elapsed_ms: float) -> None:
-        if self.playback.advance(elapsed_ms / 1000.0):
-            self.changed()
-
-    def action_cancel(self) -> None:
-        if self.playback.cancel():
-            self.ui.notify("Search stopped: this move will be planned again")
+    def __getattr__(self, name: str) -> Any:
+        if name == "controller":  # not set yet: no recursion
+            raise AttributeError(name)
+        return getattr(self.controller, name)
 
     @property
-    def episode(self) -> Episode:
-        return self.playback.episode
+    def name(self) -> str:  # type: ignore[override]
+        return self.controller.name
+
+    def handle(self, event: pygame.event.Event) -> bool:
+        if event.type == pygame.KEYDOWN:
+            binding = find(self.bindings, event)
+            if binding is None:
+                return False
+            self.controller.handle(binding.action, *binding.args)
+            return True
+        return self.handle_mouse(event)
 
     def activate(self) -> None:
-        if self._setup != self.session.setup():  # the world or the planner changed meanwhile
-            self.rebuild()
+        self.controller.activate()
 
-    def rebuild(self, start: tuple[Cell, Cell] | None = None) -> None:
-        """A fresh episode from the current world and planner (from ``start`` instead of the
-        world's starts when given); a planner that cannot be built (a bad parameter in a
-        loaded scenario) is reported and the old episode kept."""
-        try:
-            self.playback = self._new_playback(start)
-        except ValueError as error:
-            self.ui.notify(str(error), error=True)
-            return
-        self.changed()
+    def deactivate(self) -> None:
+        self.controller.deactivate()
 
-    def continue_here(self) -> None:
-        """A fresh episode with the current planner from the robot's and target's current
-        cells: the chase goes on from here instead of from the start."""
-        self.rebuild((self.episode.robot, self.episode.target))
-
-    def changed(self) -> None:
-        """The episode moved on: report its ending once."""
-        if self.episode.finished and not self._reported:
-            self._reported = True
-            self.finished()
-
-    def finished(self) -> None:
-        """The episode just ended; say why."""
-        ending = self.episode.ending
-        assert ending is not None
-        self.ui.notify(ending.reason, error=not ending.caught)
-
-    def action_restart(self) -> None:
-        self.playback.restart()
-        self._reported = False
-        self.changed()
+    def update(self, elapsed_ms: float) -> None:
+        self.controller.tick(elapsed_ms / 1000.0)
 
     def values_at(self, cell: Cell) -> tuple[float, float, float] | None:
-        return self.playback.overlay.values_at(cell)
+        return self.controller.values_at(cell)
 
     def scene(self) -> WindowScene:
-        episode = self.episode
-        return WindowScene(
-            episode.world.grid, episode.robot, episode.target, self.playback.overlay,
-            episode.trail("robot"), episode.trail("target"),
-            version=(id(episode), episode.moves, episode.robot, episode.target),
-        )
+        scene = self.controller.scene()
+        return WindowScene(scene.grid, scene.robot, scene.target, scene.overlay,
+                           scene.robot_trail, scene.target_trail, other_trail=scene.route,
+                           version=scene.version)
 
-    def status_lines(self) -> list[Line]:
-        """Moves so far, how the episode stands, and a search under way."""
-        episode = self.episode
-        lines: list[Line] = [(f"Moves so far: {episode.moves}", "text")]
-        progress = self.playback.progress()
-        if progress is not None:
-            lines += [(progress, "title"), ("  Esc stops the search", "dim")]
-        if episode.ending is None:
-            lines.append(("Not caught yet", "dim"))
-        elif episode.ending.caught:
-            lines.append(("CAUGHT: " + episode.ending.reason, "good"))
-        else:
-            lines.append(("Ended: " + episode.ending.reason, "warn"))
-        return lines
+    def panel(self) -> list[Line]:
+        return self.controller.panel()
+
+
+#: Every episode mode stops a search with Esc (its worker runs between two frames).
+CANCEL = Binding((pygame.K_ESCAPE,), "cancel", "Esc")
+#: Back one move, in every episode mode.
+BACK = Binding((pygame.K_b,), "back", "B")

@@ -1,0 +1,1 @@
+"""One controller per mode, shared by both front ends (see base.py)."""

@@ -25,6 +25,9 @@ PAN_STEP = 4
 class GridView(Widget, can_focus=True):
     """Half-block picture of the scene; follows the robot unless the user pans away."""
 
+    #: A drag on the grid paints (or pans); it must not start selecting the panels' text.
+    ALLOW_SELECT = False
+
     BINDINGS = [
         Binding("shift+left", "pan(-1, 0)", "Pan", show=False),
         Binding("shift+right", "pan(1, 0)", "Pan", show=False),
@@ -76,14 +79,31 @@ class GridView(Widget, can_focus=True):
     # -- drawing ---------------------------------------------------------------------------
 
     def show(self, scene: TerminalScene) -> None:
-        """Draw a new scene (follows the robot if following)."""
+        """Draw a new scene (follows the robot if following). A new map that fits the view
+        is fitted to it (enlarged when small); a map already shown keeps its place unless
+        the robot leaves the view, so a click after zooming lands where it was aimed."""
         first = self.scene is None or self.scene.grid.shape != scene.grid.shape  # a new map
         self.scene = scene
         if first:
+            self._fit_small()
             self._place(recentre=True)
-        elif self.following:
+        elif self.following and not self._fits():
             self._place(recentre=False)
         self._redraw()
+
+    def _fits(self) -> bool:
+        assert self.scene is not None
+        span_x, span_y = self.viewport.span
+        return span_x >= self.scene.grid.width and span_y >= self.scene.grid.height
+
+    def _fit_small(self) -> None:
+        """A map that fits at one character per two cells is shown as large as fits."""
+        assert self.scene is not None
+        grid = self.scene.grid
+        view = self.viewport
+        if view.level == (1, 1) and view.fit_zoom(grid.width, grid.height) == 1:
+            zoom, magnify = view.fit_level(grid.width, grid.height)
+            view.set_zoom(zoom, (grid.width // 2, grid.height // 2), magnify)
 
     def _place(self, recentre: bool) -> None:
         """Centre a map that fits in the view; otherwise keep the robot in view."""
@@ -123,6 +143,7 @@ class GridView(Widget, can_focus=True):
         centre = self.viewport.centre()
         self.viewport.cols, self.viewport.rows = max(1, event.size.width), max(1, event.size.height)
         if self.scene is not None and self.following:
+            self._fit_small()
             self._place(recentre=True)
         else:
             self.viewport.centre_on(centre)
@@ -163,11 +184,11 @@ class GridView(Widget, can_focus=True):
             self._redraw()
 
     def action_fit(self) -> None:
-        """Zoom out just enough to show the whole map."""
+        """Show the whole map, as large as fits (zoomed out, or in for a small map)."""
         if self.scene is not None:
             grid = self.scene.grid
-            self.viewport.set_zoom(self.viewport.fit_zoom(grid.width, grid.height),
-                                   (grid.width // 2, grid.height // 2))
+            zoom, magnify = self.viewport.fit_level(grid.width, grid.height)
+            self.viewport.set_zoom(zoom, (grid.width // 2, grid.height // 2), magnify)
             self.following = False
             self._redraw()
 

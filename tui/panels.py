@@ -9,7 +9,6 @@ from __future__ import annotations
 from collections.abc import Sequence
 from typing import Any
 
-from rich.table import Table
 from rich.text import Text
 from textual import events
 from textual.app import ComposeResult
@@ -21,7 +20,6 @@ from textual.widgets.input import Selection
 from game.engine.guard import UI_LIMITS, planner_info
 from game.engine.layers import Layer
 from game.engine.palette import palette as project_palette
-from game.engine.playback import Stepper
 from planners.registry import PlannerInfo, planner_names, planner_parameters
 from planners.targets import POLICIES
 from tui.render import HEAT_BASE, HEAT_LEVELS, HIGHLIGHT, paint_colour, palette_for
@@ -137,59 +135,25 @@ class SettingsPanel(Vertical):
         self._report()
 
 
-def stats_table(stepper: Stepper, mode: str, speed: str,
-                extra: Sequence[tuple[str, str]] = ()) -> Table:
-    """The numbers a student watches: this move's cost, the set sizes, the outcome, and the
-    mode's own rows (``extra``: the evade score, the race's comparison)."""
-    episode = stepper.episode
-    planning = stepper.planning()  # as far as shown: the background search runs ahead
-    if planning is not None:
-        expansions, ms, label = planning[0], planning[1] * 1000, "planning"
-    elif stepper.last_round is not None:
-        last = stepper.last_round
-        expansions, ms, label = last.expansions, last.seconds * 1000, "last move"
-    else:
-        expansions, ms, label = 0, 0.0, "none yet"
-    sizes = stepper.overlay.sizes()
-    table = Table.grid(padding=(0, 1))
-    table.add_column(style="bold")
-    table.add_column()
-    rows = [
-        ("mode", mode),
-        ("speed", speed),
-        ("moves", str(episode.moves)),
-        ("robot", f"{episode.robot}"),
-        ("target", f"{episode.target}"),
-        ("this move", label),
-        ("expansions", str(expansions)),
-        ("ms", f"{ms:.1f}"),
-        ("OPEN", str(sizes["open"])),
-        ("EXPANDED", str(sizes["expanded"])),
-        ("OUTER", str(sizes["outer"])),
-    ]
-    full_after = stepper.overlay.full_after
-    if full_after is not None:  # the paper's flag Full: OPEN only drains from here on
-        rows.append(("OPEN full", f"after {full_after} expansion{'' if full_after == 1 else 's'}"))
-    for name, value in rows:
-        table.add_row(name, value)
-    ending = episode.ending
-    if ending is None:
-        table.add_row("status", "chasing")
-    else:
-        table.add_row("status", Text("CAUGHT", style="bold green") if ending.caught
-                      else Text("ENDED", style="bold red"))
-        table.add_row("", ending.reason)
-    for name, value in extra:
-        table.add_row(name, value)
-    return table
+#: How each style of a controller's panel row looks in the terminal.
+ROW_STYLES = {"title": "bold", "text": "", "dim": "dim", "good": "bold green", "warn": "bold red",
+              "choice": "bold"}
+
+
+def rows_text(mode: str, rows: Sequence[tuple[str, str]]) -> Text:
+    """The mode's panel rows (text and style), under the mode's name."""
+    text = Text()
+    text.append(f"{mode} mode\n", style="bold reverse")
+    for line, style in rows:
+        text.append(line + "\n", style=ROW_STYLES.get(style, ""))
+    return text
 
 
 class StatsPanel(Static):
-    """Live figures of the episode, redrawn after every step."""
+    """The active mode's rows (its controller's), redrawn when they change."""
 
-    def show(self, stepper: Stepper, mode: str, speed: str,
-             extra: Sequence[tuple[str, str]] = ()) -> None:
-        self.update(stats_table(stepper, mode, speed, extra))
+    def show(self, mode: str, rows: Sequence[tuple[str, str]]) -> None:
+        self.update(rows_text(mode, rows))
 
 
 def legend_text(palette: str) -> Text:

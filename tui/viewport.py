@@ -70,6 +70,15 @@ class Viewport:
         self.centre_on(cell)
         return True
 
+    def fit_level(self, width: int, height: int) -> tuple[int, int]:
+        """The closest level (zoom, magnify) that shows a whole width x height map: a small
+        map gets cells several characters wide instead of a corner of the view."""
+        for zoom, magnify in LEVELS:
+            if (self.cols * zoom // magnify >= width
+                    and self.pixel_rows * zoom // magnify >= height):
+                return zoom, magnify
+        return LEVELS[-1]
+
     def fit_zoom(self, width: int, height: int) -> int:
         """The smallest zoom that shows a whole width x height map."""
         for zoom in ZOOMS:

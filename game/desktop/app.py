@@ -14,6 +14,7 @@ import pygame
 
 from game.desktop import export, palette
 from game.desktop.dialogs import HelpSection, draw_confirm, draw_help, draw_prompt
+from game.desktop.help import help_sections
 from game.desktop.keys import Binding, dispatch
 from game.desktop.modes.base import ControlledMode, Line, Mode
 from game.desktop.modes.edit import EditMode
@@ -62,30 +63,26 @@ class FrameClock(Protocol):
 
 class App:
     bindings = (
-        Binding((pygame.K_F1,), "switch", "F1", "Edit mode", args=(0,)),
-        Binding((pygame.K_F2,), "switch", "F2", "Watch mode", args=(1,)),
-        Binding((pygame.K_F3,), "switch", "F3", "Evade mode", args=(2,)),
-        Binding((pygame.K_F4,), "switch", "F4", "Race mode", args=(3,)),
-        Binding((pygame.K_TAB,), "next_mode", "Tab", "next mode"),
-        Binding((pygame.K_h, pygame.K_QUESTION), "help", "H or ?", "this help"),
-        Binding((pygame.K_SLASH,), "help", "H or ?", "this help", shift=True),
-        Binding((pygame.K_EQUALS, pygame.K_PLUS, pygame.K_KP_PLUS), "zoom", "+", "zoom in",
-                args=(ZOOM_STEP,)),
-        Binding((pygame.K_MINUS, pygame.K_KP_MINUS), "zoom", "-", "zoom out",
-                args=(1 / ZOOM_STEP,)),
-        Binding((pygame.K_HOME,), "fit", "Home", "show the whole map"),
-        Binding((pygame.K_f,), "follow", "F", "centre on the robot"),
-        Binding((pygame.K_LEFT,), "pan", "Ctrl+arrows", "pan", ctrl=True, args=(PAN_STEP, 0)),
-        Binding((pygame.K_RIGHT,), "pan", "Ctrl+arrows", "pan", ctrl=True, args=(-PAN_STEP, 0)),
-        Binding((pygame.K_UP,), "pan", "Ctrl+arrows", "pan", ctrl=True, args=(0, PAN_STEP)),
-        Binding((pygame.K_DOWN,), "pan", "Ctrl+arrows", "pan", ctrl=True, args=(0, -PAN_STEP)),
-        Binding((pygame.K_F5,), "screenshot", "F5", "save a PNG screenshot"),
-        Binding((pygame.K_F6,), "gif", "Shift+F6", "GIF of the episode with its searches",
-                shift=True, args=(True,)),
-        Binding((pygame.K_F6,), "gif", "F6", "save a GIF of the episode (trails)",
-                args=(False,)),
-        Binding((pygame.K_t,), "theme", "T", "dark / light theme"),
-        Binding((pygame.K_q,), "quit", "Ctrl+Q", "quit (asks if edits are unsaved)", ctrl=True),
+        Binding((pygame.K_F1,), "mode_edit", "F1"),
+        Binding((pygame.K_F2,), "mode_watch", "F2"),
+        Binding((pygame.K_F3,), "mode_evade", "F3"),
+        Binding((pygame.K_F4,), "mode_race", "F4"),
+        Binding((pygame.K_TAB,), "next_mode", "Tab"),
+        Binding((pygame.K_h, pygame.K_QUESTION), "help", "H or ?"),
+        Binding((pygame.K_SLASH,), "help", "H or ?", shift=True),
+        Binding((pygame.K_EQUALS, pygame.K_PLUS, pygame.K_KP_PLUS), "zoom_in", "+"),
+        Binding((pygame.K_MINUS, pygame.K_KP_MINUS), "zoom_out", "-"),
+        Binding((pygame.K_HOME,), "fit", "Home"),
+        Binding((pygame.K_f,), "follow", "F"),
+        Binding((pygame.K_LEFT,), "pan", "Ctrl+arrows", ctrl=True, args=(PAN_STEP, 0)),
+        Binding((pygame.K_RIGHT,), "pan", "Ctrl+arrows", ctrl=True, args=(-PAN_STEP, 0)),
+        Binding((pygame.K_UP,), "pan", "Ctrl+arrows", ctrl=True, args=(0, PAN_STEP)),
+        Binding((pygame.K_DOWN,), "pan", "Ctrl+arrows", ctrl=True, args=(0, -PAN_STEP)),
+        Binding((pygame.K_F5,), "export_png", "F5", "save a PNG screenshot of the window"),
+        Binding((pygame.K_F6,), "export_gif_searches", "Shift+F6", shift=True),
+        Binding((pygame.K_F6,), "export_gif", "F6"),
+        Binding((pygame.K_t,), "theme", "T"),
+        Binding((pygame.K_q,), "quit", "Ctrl+Q", ctrl=True),
     )
     mouse_help = (
         ("Mouse wheel", "zoom at the mouse"),
@@ -249,14 +246,29 @@ class App:
         self.active = index % len(self.modes)
         self.mode.activate()
 
+    def action_mode_edit(self) -> None:
+        self.action_switch(0)
+
+    def action_mode_watch(self) -> None:
+        self.action_switch(1)
+
+    def action_mode_evade(self) -> None:
+        self.action_switch(2)
+
+    def action_mode_race(self) -> None:
+        self.action_switch(3)
+
     def action_next_mode(self) -> None:
         self.action_switch(self.active + 1)
 
     def action_help(self) -> None:
         self.showing_help = True
 
-    def action_zoom(self, factor: float) -> None:
-        self.view.zoom_centre(factor)
+    def action_zoom_in(self) -> None:
+        self.view.zoom_centre(ZOOM_STEP)
+
+    def action_zoom_out(self) -> None:
+        self.view.zoom_centre(1 / ZOOM_STEP)
 
     def action_fit(self) -> None:
         self.fit()
@@ -267,7 +279,7 @@ class App:
     def action_pan(self, dx: int, dy: int) -> None:
         self.view.pan(dx, dy)
 
-    def action_screenshot(self) -> None:
+    def action_export_png(self) -> None:
         self.prompt("Save screenshot as", "intercept-screenshot.png", self._screenshot_later)
 
     def _screenshot_later(self, path: str) -> None:
@@ -277,7 +289,10 @@ class App:
         palette.use_theme(palette.other_theme())
         self.notify(f"{palette.THEME.name} theme")
 
-    def action_gif(self, searches: bool) -> None:
+    def action_export_gif_searches(self) -> None:
+        self.action_export_gif(True)
+
+    def action_export_gif(self, searches: bool = False) -> None:
         mode = self.mode
         controller = mode.controller if isinstance(mode, ControlledMode) else None
         if not isinstance(controller, EpisodeController):
@@ -318,16 +333,10 @@ class App:
         return cell, lines
 
     def help_sections(self) -> list[HelpSection]:
-        def rows(bindings: Sequence[Binding]) -> list[tuple[str, str]]:
-            seen: dict[str, str] = {}
-            for b in bindings:
-                seen.setdefault(b.label, b.text)
-            return list(seen.items())
-
-        sections: list[HelpSection] = [("Everywhere", rows(self.bindings) + list(self.mouse_help))]
-        for mode in self.modes:
-            sections.append((mode.name, rows(mode.bindings) + list(mode.extra_help)))
-        return sections
+        if self.lesson is not None:
+            return [section for section in help_sections()
+                    if section[0] in ("Everywhere", "Lesson")]
+        return [section for section in help_sections() if section[0] != "Lesson"]
 
     def draw(self) -> None:
         scene = self.mode.scene()

@@ -10,12 +10,12 @@ import math
 from collections.abc import Iterator
 from pathlib import Path
 
-import imageio.v3 as iio
 import numpy as np
 import pygame
 
 from game.desktop.render import MapRenderer, WindowScene
 from game.desktop.viewport import Rect, Viewport
+from game.engine import raster
 from game.engine.episode import Episode
 from game.engine.replay import Replay, replay_scenes
 
@@ -49,5 +49,5 @@ def episode_frames(episode: Episode, max_frames: int = GIF_FRAMES,
 def save_gif(episode: Episode, path: str | Path, searches: bool = False) -> int:
     """Write the GIF (with each move's search if ``searches``); returns the number of frames."""
     frames = list(episode_frames(episode, searches=searches))
-    iio.imwrite(Path(path), frames, extension=".gif", duration=GIF_FRAME_MS, loop=0)
+    raster.save_gif(frames, path, GIF_FRAME_MS)
     return len(frames)

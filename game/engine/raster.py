@@ -80,13 +80,21 @@ def episode_images(replay: Replay, theme: Theme,
         yield scene_image(scene, theme)
 
 
-def save_png(image: np.ndarray, path: Path) -> None:
-    import imageio.v3 as iio  # only when exporting: the engine stays light to import
+def save_png(image: np.ndarray, path: str | Path) -> None:
+    """One RGB picture (height, width, 3) as a PNG."""
+    from PIL import Image  # only when exporting: the engine stays light to import
 
-    iio.imwrite(path, image, extension=".png")
+    Image.fromarray(np.ascontiguousarray(image, dtype=np.uint8), "RGB").save(path, format="PNG")
 
 
-def save_gif(images: Sequence[np.ndarray], path: Path) -> None:
-    import imageio.v3 as iio
+def save_gif(images: Sequence[np.ndarray], path: str | Path,
+             frame_ms: int = GIF_FRAME_MS) -> None:
+    """The one GIF writer of the project (both front ends): RGB frames in, a looping GIF out."""
+    from PIL import Image
 
-    iio.imwrite(path, list(images), extension=".gif", duration=GIF_FRAME_MS, loop=0)
+    frames = [Image.fromarray(np.ascontiguousarray(image, dtype=np.uint8), "RGB")
+              for image in images]
+    if not frames:
+        raise ValueError("a GIF needs at least one frame")
+    frames[0].save(path, format="GIF", save_all=True, append_images=frames[1:],
+                   duration=frame_ms, loop=0)

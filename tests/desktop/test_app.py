@@ -2,7 +2,6 @@
 
 import argparse
 
-import imageio.v3 as iio
 import numpy as np
 import pygame
 
@@ -12,6 +11,7 @@ from game.engine.palette import palette
 from intercept import cli
 from intercept import play as command
 from tests.desktop.helpers import key, type_text
+from tests.gif_frames import read_frames
 
 
 def test_the_main_loop_runs_a_given_number_of_frames(make_app):
@@ -100,7 +100,7 @@ def test_screenshot_and_gif_exports(make_app, tmp_path):
     app.handle(key(pygame.K_F6))
     app.prompting.text = str(gif)
     app.handle(key(pygame.K_RETURN))
-    assert iio.imread(gif, index=None).shape[0] == 4  # the start and three moves
+    assert read_frames(gif).shape[0] == 4  # the start and three moves
 
 
 def _play_args(*argv: str) -> argparse.Namespace:
@@ -192,8 +192,8 @@ def test_shift_f6_gifs_show_each_moves_search(make_app, tmp_path):
         app.handle(key(pygame.K_F6, mod))
         app.prompting.text = str(tmp_path / name)
         app.handle(key(pygame.K_RETURN))
-    trails = iio.imread(tmp_path / "trails.gif", index=None)
-    searches = iio.imread(tmp_path / "searches.gif", index=None)
+    trails = read_frames(tmp_path / "trails.gif")
+    searches = read_frames(tmp_path / "searches.gif")
     assert len(trails) == len(searches) == 3
     assert _count(trails[1], expanded) == 0
     assert _count(searches[1], expanded) > 0  # move 1's search, drawn in the palette's blue

@@ -13,6 +13,7 @@ from planners.maps.builtin import builtin_scenario
 from planners.maps.scenario import Scenario
 from tui.app import InterceptApp
 from tui.grid_view import GridView
+from tui.keys import help_markdown
 from tui.render import PAINTS
 from tui.screens import ConfirmQuitScreen, HelpScreen, PathScreen
 
@@ -57,10 +58,10 @@ def test_play_runs_on_the_timer_and_space_pauses(app: InterceptApp) -> None:
         await pilot.press("right_square_bracket")  # one faster: 10 moves a second
         assert app.playback.speed_label == "10 moves/s"
         await pilot.press("space")
-        assert app.playing
+        assert app.control.playing
         await pilot.pause(0.3)
         await pilot.press("space")
-        assert not app.playing
+        assert not app.control.playing
         assert app.episode.moves > 0
 
     play(app, script)
@@ -76,7 +77,7 @@ def test_clicking_in_edit_mode_draws_a_wall(app: InterceptApp) -> None:
         # One character holds two cells; the click hits the upper one of the pair.
         hit = app.query_one(GridView).viewport.cell_at(x, y)
         assert app.editor.blocked[hit]
-        assert app.episode.world.grid.blocked[hit]  # the episode runs on the edited world
+        assert app.session.world().grid.blocked[hit]  # what the next episode plays on
         assert app.editor.dirty
 
     play(app, script)
@@ -86,7 +87,7 @@ def test_cursor_and_space_toggle_a_wall_and_undo_removes_it(app: InterceptApp) -
     async def script(pilot: Pilot) -> None:
         await pilot.press("e", "right", "right", "space")
         cell = (app.episode.world.robot[0] + 2, app.episode.world.robot[1])
-        assert app.cursor == cell
+        assert app.controllers["edit"].cursor == cell
         assert app.editor.blocked[cell]
         await pilot.press("u")
         assert not app.editor.blocked[cell]
@@ -100,7 +101,7 @@ def test_generators_and_placing_the_robot(app: InterceptApp) -> None:
         await pilot.press("e", "z")
         assert not np.array_equal(app.editor.blocked, before)
         await pilot.press("x", "up", "up", "r")
-        assert app.episode.world.robot == (2, 4)
+        assert app.session.world().robot == (2, 4)
 
     play(app, script)
 
@@ -120,7 +121,7 @@ def test_evade_arrow_moves_the_target(app: InterceptApp) -> None:
 def test_bad_map_path_notifies_and_keeps_the_world(app: InterceptApp, tmp_path: Path) -> None:
     async def script(pilot: Pilot) -> None:
         world = app.episode.world
-        await pilot.press("ctrl+o")
+        await pilot.press("e", "ctrl+o")
         assert isinstance(app.screen, PathScreen)
         app.screen.query_one("Input").value = str(tmp_path / "missing.txt")
         await pilot.press("enter")
@@ -137,10 +138,10 @@ def test_save_then_load_round_trips_the_map(app: InterceptApp, tmp_path: Path) -
     async def script(pilot: Pilot) -> None:
         await pilot.press("e", "right", "space")
         edited = app.editor.blocked.copy()
-        app.save_to(str(path))
+        app.controllers["edit"].save(str(path))
         assert not app.editor.dirty
         await pilot.press("x")
-        app.load_from(str(path))
+        app.controllers["edit"].load(str(path))
         await pilot.pause()
         assert np.array_equal(app.editor.blocked, edited)
 
@@ -204,7 +205,7 @@ def test_choosing_a_planner_and_a_parameter(app: InterceptApp) -> None:
         await pilot.press("enter")
         await pilot.pause()
         assert app.episode.planner.parameters() == {"epsilon": 2.5}
-        assert app.scenario.planner_params == {"epsilon": 2.5}
+        assert app.session.scenario.planner_params == {"epsilon": 2.5}
 
     play(app, script)
 
@@ -342,19 +343,19 @@ def test_loading_a_scenario_shows_its_planner_and_target(app: InterceptApp, tmp_
     )
 
     async def script(pilot: Pilot) -> None:
-        app.load_from(str(path))
-        await pilot.pause()
-        assert app.episode.world.grid.shape == (6, 3)
+        app.controllers["edit"].load(str(path))
+        await until(pilot, lambda: app.episode.world.grid.shape == (6, 3))
         assert app.episode.planner.name == "astar" and app.episode.policy.name == "stationary"
         assert app.query_one("#planner").value == "astar"
         assert app.query_one("#policy").value == "stationary"
+        await until(pilot, lambda: bool(app.query("#param-epsilon")))
         assert app.query_one("#param-epsilon").value == "2.0"
 
     play(app, script)
 
 
 def test_help_names_keys_as_they_are_typed(app: InterceptApp) -> None:
-    text = app.help_markdown()
+    text = help_markdown()
     assert "`[`" in text and "`?`" in text and "`ctrl+s`" in text
     assert "square_bracket" not in text and "question_mark" not in text and "^s" not in text
 
@@ -362,13 +363,15 @@ def test_help_names_keys_as_they_are_typed(app: InterceptApp) -> None:
 def test_after_the_planner_drop_down_space_plays(app: InterceptApp) -> None:
     async def script(pilot: Pilot) -> None:
         picker = app.query_one("#planner")
+        picker.scroll_visible(animate=False)  # the legend comes first in the side panel
+        await pilot.pause()
         await pilot.click("#planner")
         await until(pilot, lambda: picker.expanded)
         await pilot.press("down", "enter")  # the next planner in the list
         await until(pilot, lambda: app.session.planner_name != "limited-astar")
         await until(pilot, lambda: app.query_one(GridView).has_focus)
         await pilot.press("space")
-        assert app.playing
+        assert app.control.playing
 
     play(app, script)
 
@@ -376,6 +379,8 @@ def test_after_the_planner_drop_down_space_plays(app: InterceptApp) -> None:
 def test_clicking_a_parameter_box_selects_its_text(app: InterceptApp) -> None:
     async def script(pilot: Pilot) -> None:
         box = app.query_one("#param-n")
+        app.query_one("#param-n").scroll_visible(animate=False)
+        await pilot.pause()
         await pilot.click("#param-n")
         await pilot.pause()
         assert box.has_focus and box.selection == (0, len(box.value))
@@ -410,8 +415,8 @@ def test_the_file_prompt_offers_the_last_file_used(app: InterceptApp, tmp_path: 
     path = tmp_path / "recent.txt"
 
     async def script(pilot: Pilot) -> None:
-        app.save_to(str(path))
-        await pilot.press("ctrl+o")
+        app.controllers["edit"].save(str(path))
+        await pilot.press("e", "ctrl+o")
         assert isinstance(app.screen, PathScreen)
         assert app.screen.query_one("Input").value == str(path.resolve())
 
@@ -425,7 +430,7 @@ def test_after_a_change_of_planner_k_goes_on_from_where_the_chase_stood(app: Int
         app.query_one("#planner").value = "astar"
         await pilot.pause()
         assert app.session.planner_name == "astar"
-        assert app.episode.moves == 0 and app.episode.robot == app.scenario.world.robot
+        assert app.episode.moves == 0 and app.episode.robot == app.session.scenario.world.robot
         await pilot.press("k")
         assert (app.episode.robot, app.episode.target) == stood
         assert app.episode.planner.name == "astar" and app.episode.moves == 0
@@ -461,7 +466,7 @@ def test_a_robot_start_on_a_wall_is_a_notice_not_an_error() -> None:
     app = InterceptApp(Scenario(world=World(Grid(blocked), (0, 0), (7, 7))))
 
     async def script(pilot: Pilot) -> None:
-        messages = [n.message for n in app._notifications]
+        messages = [text for text, _error in app.messages]
         assert any("is on an obstacle" in m for m in messages) and not error_messages(app)
         await pilot.press("m")
         assert app.episode.moves == 1 and app.episode.world.grid.is_free(app.episode.robot)

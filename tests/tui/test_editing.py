@@ -15,10 +15,10 @@ from tui.screens import PathScreen
 def test_rooms_generator(app: InterceptApp) -> None:
     async def script(pilot: Pilot) -> None:
         await pilot.press("e", "o")
-        expected = generate("rooms", *app.editor.shape, seed=app.scenario.seed + 1)
+        expected = generate("rooms", *app.editor.shape, seed=app.session.scenario.seed + 1)
         expected[app.editor.robot] = expected[app.editor.target] = False
         assert np.array_equal(app.editor.blocked, expected)
-        assert app.episode.world.grid.blocked.sum() == expected.sum()
+        assert app.session.world().grid.blocked.sum() == expected.sum()
 
     play(app, script)
 
@@ -35,7 +35,7 @@ def test_resize_grows_the_map_and_refuses_a_huge_one(app: InterceptApp) -> None:
     async def script(pilot: Pilot) -> None:
         await pilot.press("e")
         await _resize(pilot, app, "60x30")
-        assert app.editor.shape == (60, 30) and app.episode.world.grid.shape == (60, 30)
+        assert app.editor.shape == (60, 30) and app.session.world().grid.shape == (60, 30)
         await _resize(pilot, app, "60000x60000")
         assert app.editor.shape == (60, 30)
         assert any("at most 25,000,000" in m for m in error_messages(app))
@@ -56,7 +56,7 @@ def test_dragging_the_robot_moves_it(app: InterceptApp) -> None:
         await pilot.hover(GridView, offset=grid_position(app, goal))
         assert not app.editor.blocked[goal]  # carrying the robot paints nothing
         await pilot.mouse_up(GridView, offset=grid_position(app, goal))
-        assert app.editor.robot == goal and app.episode.world.robot == goal
+        assert app.editor.robot == goal and app.session.world().robot == goal
         await pilot.press("u")
         assert app.editor.robot == robot
 
@@ -72,7 +72,7 @@ def test_dragging_the_target_onto_a_wall_keeps_it_and_says_why(app: InterceptApp
         await pilot.hover(GridView, offset=grid_position(app, wall))
         await pilot.mouse_up(GridView, offset=grid_position(app, wall))
         assert app.editor.target == target
-        assert any("needs a free cell" in n.message for n in app._notifications)
+        assert any("needs a free cell" in text for text, _error in app.messages)
 
     play(app, script)
 
@@ -128,7 +128,7 @@ def test_zoomed_in_a_click_paints_the_cell_under_it(app: InterceptApp) -> None:
 def test_a_bigger_brush_paints_squares_and_density_sets_the_random_map(app: InterceptApp) -> None:
     async def script(pilot: Pilot) -> None:
         await pilot.press("e", "x", "right_square_bracket", "right_square_bracket")
-        assert app.tools.brush_size == 3
+        assert app.controllers["edit"].brush_size == 3
         view = app.query_one(GridView).viewport
         cell = view.cell_at(*grid_position(app, (10, 8)))
         await pilot.click(GridView, offset=grid_position(app, cell))
@@ -137,8 +137,8 @@ def test_a_bigger_brush_paints_squares_and_density_sets_the_random_map(app: Inte
         assert app.editor.blocked.sum() == 9
         assert "3 x 3" in widget_text(app.query_one("#stats"))
         await pilot.press("full_stop", "full_stop", "g")  # density 0.30
-        assert app.tools.density == 0.3
-        expected = generate("random", *app.editor.shape, seed=app.scenario.seed + 1, density=0.3)
+        assert app.controllers["edit"].density == 0.3
+        expected = generate("random", *app.editor.shape, seed=app.session.scenario.seed + 1, density=0.3)
         expected[app.editor.robot] = expected[app.editor.target] = False
         assert np.array_equal(app.editor.blocked, expected)
 

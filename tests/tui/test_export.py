@@ -5,13 +5,13 @@ from __future__ import annotations
 
 from pathlib import Path
 
-import imageio.v3 as iio
 import numpy as np
 from textual.pilot import Pilot
 from tui_helpers import messages, play
 
 from game.engine.layers import Layer
 from game.engine.palette import palette
+from tests.gif_frames import read_frames, read_image
 from tui.app import InterceptApp
 
 
@@ -21,7 +21,7 @@ def test_png_of_the_whole_map_lands_in_the_working_directory(app: InterceptApp,
         await pilot.press("m", "p")
         [path] = list(tmp_path.glob("intercept-*.png"))
         assert f"Saved {path}" in messages(app)
-        image = iio.imread(path)
+        image = read_image(path)
         grid = app.episode.world.grid
         assert image.shape[1] / image.shape[0] == grid.width / grid.height
         dark = palette().theme(True)
@@ -40,7 +40,7 @@ def test_gif_of_the_episode_has_a_frame_per_move(app: InterceptApp, tmp_path: Pa
         await app.workers.wait_for_complete()
         await pilot.pause()
         [path] = list(tmp_path.glob("intercept-*.gif"))
-        frames = iio.imread(path, index=None)
+        frames = read_frames(path)
         assert len(frames) == 4  # the start and three moves
         assert not np.array_equal(frames[0], frames[-1])
         assert any(m.startswith(f"Saved {path}") for m in messages(app))
@@ -59,7 +59,7 @@ def test_svg_screenshot_goes_to_the_working_directory_without_downloads(
         app.deliver_screenshot()
         await pilot.pause(0.3)
         assert list(tmp_path.glob("*.svg"))
-        assert not any(n.severity == "error" for n in app._notifications)
+        assert not any(error for _text, error in app.messages)
 
     play(app, script)
 
@@ -85,7 +85,7 @@ def test_gif_with_searches_shows_the_search_of_each_move(app: InterceptApp,
         await app.workers.wait_for_complete()
         await pilot.pause()
         [path] = list(tmp_path.glob("intercept-*.gif"))
-        frames = iio.imread(path, index=None)
+        frames = read_frames(path)
         assert len(frames) == 3
         expanded = palette().theme(True).layers[Layer.EXPANDED]
         def has(frame, rgb) -> bool:

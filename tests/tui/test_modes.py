@@ -6,7 +6,7 @@ import json
 from pathlib import Path
 
 from textual.pilot import Pilot
-from tui_helpers import grid_position, messages, play, small_scenario, widget_text
+from tui_helpers import grid_position, messages, play, small_scenario, until, widget_text
 
 from game.engine import race
 from planners.astar import AStar
@@ -29,23 +29,22 @@ def test_race_moves_the_robot_and_compares_with_the_planner_afterwards(monkeypat
         await pilot.press("c")
         assert app.mode == "race" and app.episode.planner.name == "you"
         await pilot.press("4")  # into the map's edge
-        assert app.episode.moves == 0 and "That way is blocked." in messages(app)
+        assert app.episode.moves == 0 and "That way is blocked" in messages(app)
         await pilot.press("6")
         assert app.episode.robot == (1, 1)
         await pilot.press("5")  # stays
         assert app.episode.robot == (1, 1) and app.episode.moves == 2
         await pilot.press("space")  # nothing to play in a race: the robot is yours
-        assert not app.playing
+        assert not app.control.playing
         while not app.episode.finished:
             await pilot.press("right")
-        await app.workers.wait_for_complete()
-        await pilot.pause()
+        await until(pilot, lambda: app.control.comparison is None)
         assert app.episode.ending.caught
-        assert [r.label for r in app.race_results] == [app.session.planner_name]
+        assert [r.label for r in app.control.results] == [app.session.planner_name]
         text = widget_text(app.query_one("#stats"))
         assert "you" in text and f"{app.episode.moves} moves" in text
         # The planner's route is drawn in the palette's route colour.
-        route = app.race_results[0].trail
+        route = app.control.results[0].trail
         view = app.query_one(GridView)
         x, y = grid_position(app, route[1])
         colour = paint_colour(palette_for(app.current_theme.dark), ROUTE)
@@ -53,7 +52,7 @@ def test_race_moves_the_robot_and_compares_with_the_planner_afterwards(monkeypat
         segment_colours |= {seg.style.bgcolor.name for seg in view.render_line(y)}
         assert colour in segment_colours
         await pilot.press("r")  # race again
-        assert app.episode.moves == 0 and app.race_results is None
+        assert app.episode.moves == 0 and app.control.results == []
 
     play(app, script)
 
@@ -63,7 +62,7 @@ async def race_to_the_end(app: InterceptApp, pilot: Pilot) -> None:
     await pilot.press("c")
     while not app.episode.finished:
         await pilot.press("6")
-    await app.workers.wait_for_complete()
+    await until(pilot, lambda: app.control.comparison is None)
     await pilot.pause()
 
 
@@ -74,7 +73,7 @@ def test_race_shows_the_optimum_when_an_oracle_is_registered(monkeypatch) -> Non
 
     async def script(pilot: Pilot) -> None:
         await race_to_the_end(app, pilot)
-        assert [r.label for r in app.race_results][-1] == race.ORACLE_LABEL
+        assert [r.label for r in app.control.results][-1] == race.ORACLE_LABEL
 
     play(app, script)
 
@@ -89,7 +88,7 @@ def test_a_failing_oracle_is_reported_and_the_race_screen_stays(monkeypatch) -> 
 
     async def script(pilot: Pilot) -> None:
         await race_to_the_end(app, pilot)
-        assert [r.label for r in app.race_results] == [app.session.planner_name]
+        assert [r.label for r in app.control.results] == [app.session.planner_name]
         assert any("no optimum today" in m for m in messages(app))
 
     play(app, script)
@@ -111,7 +110,7 @@ def test_evade_scores_the_moves_survived_and_keeps_the_best(tmp_path: Path) -> N
         stored = json.loads((tmp_path / "scores.json").read_text())
         assert list(stored.values()) == [score]
         text = widget_text(app.query_one("#stats"))
-        assert f"{score} moves survived" in text
+        assert f"Score (moves survived): {score}" in text
         await pilot.press("r")
         while not app.episode.finished:  # no better this time: the best stays
             await pilot.press("5")

@@ -26,12 +26,12 @@ def test_a_scenario_naming_code_asks_first(tmp_path: Path) -> None:
     app = InterceptApp(builtin_scenario())
 
     async def script(pilot: Pilot) -> None:
-        app.load_from(str(path))
+        app.controllers["edit"].load(str(path))
         await pilot.pause()
         assert isinstance(app.screen, ConfirmScreen)
         await pilot.press("n")
         assert app.session.planner_name == "limited-astar"
-        app.load_from(str(path))
+        app.controllers["edit"].load(str(path))
         await pilot.pause()
         await pilot.press("y")
         await pilot.pause()
@@ -52,10 +52,10 @@ def test_a_served_session_stays_in_its_folder(tmp_path: Path) -> None:
 
     async def script(pilot: Pilot) -> None:
         for path in (str(secret), "../secret.txt", ".hidden.txt"):
-            app.load_from(path)
-            app.save_to(path)
-        app.load_from("bad.txt")  # inside, but unreadable: the message quotes nothing of it
-        app.load_from("code.toml")  # no question for a visitor: refused
+            app.controllers["edit"].load(path)
+            app.controllers["edit"].save(path)
+        app.controllers["edit"].load("bad.txt")  # inside, but unreadable: the message quotes nothing of it
+        app.controllers["edit"].load("code.toml")  # no question for a visitor: refused
         await pilot.pause()
         messages = error_messages(app)
         assert not any("$6$" in m for m in messages)
@@ -63,7 +63,7 @@ def test_a_served_session_stays_in_its_folder(tmp_path: Path) -> None:
         assert sum("hidden files" in m for m in messages) == 2
         assert any("names planner code" in m for m in messages)
         assert not isinstance(app.screen, ConfirmScreen) and not (root / ".hidden.txt").exists()
-        app.save_to("kept.txt")
+        app.controllers["edit"].save("kept.txt")
         await pilot.pause()
         assert isinstance(app.screen, ConfirmScreen)  # overwrite? asks first
         await pilot.press("n")

@@ -1,39 +1,57 @@
-"""SVG snapshots of three frames; regenerate with ``pytest tests/tui --snapshot-update``.
-
-Deterministic: the built-in world, the logical clock, planning time frozen at 0 ms (conftest),
-no timer running, a fixed terminal size.
-"""
+"""SVG snapshots of the terminal grid alone, in a small harness with fixed scenes (the panel's
+text is checked as text elsewhere: tests/test_controllers.py); regenerate with
+``pytest tests/tui/test_snapshots.py --snapshot-update``. Made with Textual 8.2 (pinned in
+the test extra)."""
 
 from __future__ import annotations
 
-from textual.pilot import Pilot
-from tui_helpers import SIZE
+from textual.app import App, ComposeResult
 
+from game.engine.playback import Stepper
+from game.engine.session import build_episode
 from planners.maps.builtin import builtin_scenario
-from tui.app import InterceptApp
+from tui.grid_view import GridView
+from tui.render import TerminalScene
+
+#: The built-in 40 x 24 world at one character per two cells, and a line to spare.
+HARNESS_SIZE = (44, 14)
 
 
-def test_start_screen(snap_compare) -> None:
-    assert snap_compare(InterceptApp(builtin_scenario()), terminal_size=SIZE)
+class GridHarness(App[None]):
+    """Only the grid widget, showing one scene."""
+
+    CSS = "GridView { width: 1fr; height: 1fr; }"
+
+    def __init__(self, scene: TerminalScene) -> None:
+        super().__init__()
+        self.scene = scene
+
+    def compose(self) -> ComposeResult:
+        yield GridView(id="grid")
+
+    def on_mount(self) -> None:
+        self.query_one(GridView).show(self.scene)
+
+
+def _scene(stepper: Stepper) -> TerminalScene:
+    episode = stepper.episode
+    return TerminalScene(episode.world.grid, episode.robot, episode.target, stepper.overlay,
+                         episode.trail("robot"), episode.trail("target"))
+
+
+def test_start(snap_compare) -> None:
+    stepper = Stepper(build_episode(builtin_scenario()))
+    assert snap_compare(GridHarness(_scene(stepper)), terminal_size=HARNESS_SIZE)
 
 
 def test_mid_search(snap_compare) -> None:
-    app = InterceptApp(builtin_scenario())
-
-    async def half_way(pilot: Pilot) -> None:
-        app.playback.stepper.step_events(740)  # the first search, past its node limit: OUTER shows
-        app._refresh_view()
-        await pilot.pause()
-
-    assert snap_compare(app, terminal_size=SIZE, run_before=half_way)
+    stepper = Stepper(build_episode(builtin_scenario()))
+    stepper.step_events(740)  # the first search, past its node limit: OUTER shows
+    assert snap_compare(GridHarness(_scene(stepper)), terminal_size=HARNESS_SIZE)
 
 
-def test_caught_screen(snap_compare) -> None:
-    app = InterceptApp(builtin_scenario())
-
-    async def chase(pilot: Pilot) -> None:
-        while not app.episode.finished:
-            app.playback.stepper.step_move()
-        await pilot.press("m")  # the key after the end changes nothing
-
-    assert snap_compare(app, terminal_size=SIZE, run_before=chase)
+def test_caught(snap_compare) -> None:
+    stepper = Stepper(build_episode(builtin_scenario()))
+    while not stepper.finished:
+        stepper.step_move()
+    assert snap_compare(GridHarness(_scene(stepper)), terminal_size=HARNESS_SIZE)

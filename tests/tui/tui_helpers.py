@@ -54,7 +54,7 @@ def widget_text(widget: Widget) -> str:
 
 
 def messages(app: InterceptApp) -> list[str]:
-    return [n.message for n in app._notifications]
+    return [text for text, _error in app.messages]
 
 
 def small_scenario(picture: str, robot: tuple[int, int], target: tuple[int, int],
@@ -63,4 +63,4 @@ def small_scenario(picture: str, robot: tuple[int, int], target: tuple[int, int]
 
 
 def error_messages(app: InterceptApp) -> list[str]:
-    return [n.message for n in app._notifications if n.severity == "error"]
+    return [text for text, error in app.messages if error]

@@ -15,7 +15,7 @@ PACING = (
     Binding((pygame.K_RIGHT,), "step_move", "Shift+Right", shift=True),
     Binding((pygame.K_RIGHT,), "step_event", "Right or S"),
     Binding((pygame.K_s,), "step_event", "Right or S"),
-    Binding((pygame.K_n,), "step_move", "N"),
+    Binding((pygame.K_m, pygame.K_n), "step_move", "M or N"),
     Binding((pygame.K_LEFT,), "back", "Left or B"),
     Binding((pygame.K_b,), "back", "Left or B"),
     Binding((pygame.K_UP,), "faster", "Up"),
@@ -26,7 +26,7 @@ PACING = (
 
 class WatchMode(ControlledMode):
     controller_class = WatchController
-    hint = "Space play/pause  Right event  N move  Left back  Up/Down speed  E planner  [ ] n"
+    hint = "Space play/pause  S event  M move  B back  Up/Down speed  E planner  [ ] n"
     bindings = (
         *PACING,
         Binding((pygame.K_p,), "next_planner", "P", shift=False),

@@ -17,6 +17,8 @@ PLAYING = frozenset({WATCH, EVADE, RACE, LESSON})
 #: The modes that pace a planner's search (the player's modes play move by move).
 PACED = frozenset({WATCH, LESSON})
 EVERYWHERE = frozenset(MODES)
+#: The modes a user switches between (a lesson is a window of its own).
+SWITCHED = EVERYWHERE - {LESSON}
 
 
 @dataclass(frozen=True)
@@ -27,6 +29,7 @@ class Action:
     #: Handled by the front end itself (the window, the view, files and pictures), not by a
     #: mode's controller.
     app: bool = False
+    short: str = ""  # a footer's word for it ("": not in a footer)
 
 
 def _table(*actions: Action) -> dict[str, Action]:
@@ -35,10 +38,11 @@ def _table(*actions: Action) -> dict[str, Action]:
 
 ACTIONS: dict[str, Action] = _table(
     # watching a search (and a lesson's runs)
-    Action("play", "play / pause", PACED),
-    Action("step_event", "one search event", PACED),
-    Action("step_move", "one whole move (the rest of its search shown at once)", PACED),
-    Action("back", "back one move (its search drawn again)", PLAYING),
+    Action("play", "play / pause", PACED, short="Play"),
+    Action("step_event", "one search event", PACED, short="Event"),
+    Action("step_move", "one whole move (the rest of its search shown at once)", PACED,
+           short="Move"),
+    Action("back", "back one move (its search drawn again)", PLAYING, short="Back"),
     Action("faster", "faster", PACED),
     Action("slower", "slower", PACED),
     Action("restart", "restart the episode (a lesson: replay the step)", PLAYING),
@@ -65,22 +69,22 @@ ACTIONS: dict[str, Action] = _table(
     Action("denser", "more random obstacles", frozenset({EDIT})),
     Action("sparser", "fewer random obstacles", frozenset({EDIT})),
     Action("clear", "clear all obstacles", frozenset({EDIT})),
-    Action("random", "random obstacles (a new seed each time)", frozenset({EDIT})),
-    Action("maze", "generate a maze", frozenset({EDIT})),
-    Action("rooms", "generate rooms and doors", frozenset({EDIT})),
-    Action("toggle_wall", "toggle the obstacle under the cursor", frozenset({EDIT})),
-    Action("place_robot", "put the robot at the cursor", frozenset({EDIT})),
-    Action("place_target", "put the target at the cursor", frozenset({EDIT})),
+    Action("random", "random obstacles (a new seed each time)", frozenset({EDIT}), short="Random"),
+    Action("maze", "generate a maze", frozenset({EDIT}), short="Maze"),
+    Action("rooms", "generate rooms and doors", frozenset({EDIT}), short="Rooms"),
+    Action("toggle_wall", "toggle the obstacle under the cursor", frozenset({EDIT}), short="Wall"),
+    Action("place_robot", "put the robot at the cursor", frozenset({EDIT}), short="Robot"),
+    Action("place_target", "put the target at the cursor", frozenset({EDIT}), short="Target"),
     # the lesson
     Action("next_step", "next step of the lesson", frozenset({LESSON})),
     Action("previous_step", "previous step of the lesson", frozenset({LESSON})),
     # the front end's own
-    Action("help", "this help", EVERYWHERE, app=True),
-    Action("quit", "quit (asks if edits are unsaved)", EVERYWHERE, app=True),
-    Action("mode_watch", "Watch mode", EVERYWHERE - {LESSON}, app=True),
-    Action("mode_edit", "Edit mode", EVERYWHERE - {LESSON}, app=True),
-    Action("mode_evade", "Evade mode: you are the target", EVERYWHERE - {LESSON}, app=True),
-    Action("mode_race", "Race mode: you are the robot", EVERYWHERE - {LESSON}, app=True),
+    Action("help", "this help", EVERYWHERE, app=True, short="Help"),
+    Action("quit", "quit (asks if edits are unsaved)", EVERYWHERE, app=True, short="Quit"),
+    Action("mode_watch", "Watch mode", SWITCHED, app=True),
+    Action("mode_edit", "Edit mode", SWITCHED, app=True, short="Edit"),
+    Action("mode_evade", "Evade mode: you are the target", SWITCHED, app=True, short="Evade"),
+    Action("mode_race", "Race mode: you are the robot", SWITCHED, app=True, short="Race"),
     Action("zoom_in", "zoom in", EVERYWHERE, app=True),
     Action("zoom_out", "zoom out", EVERYWHERE, app=True),
     Action("fit", "show the whole map", EVERYWHERE, app=True),
@@ -90,6 +94,9 @@ ACTIONS: dict[str, Action] = _table(
     Action("export_gif_searches", "save a GIF of the episode with each move's search",
            PLAYING, app=True),
     Action("theme", "dark / light theme", EVERYWHERE, app=True),
+    Action("narration", "show / hide what the planner does", SWITCHED, app=True),
+    Action("pan", "pan the map", EVERYWHERE, app=True),
+    Action("next_mode", "next mode", SWITCHED, app=True),
 )
 
 

@@ -30,13 +30,15 @@ Row = tuple[str, str]
 @dataclass(frozen=True)
 class Prompt:
     """A line of text asked of the user; ``alternate`` is a second way to submit it (the
-    desktop's Shift+Enter), ``choices`` what Up/Down offer."""
+    desktop's Shift+Enter), ``choices`` what Up/Down offer. A ``yes_no`` question may be
+    asked with two buttons instead: ``on_submit`` then gets "yes" or "no"."""
 
     label: str
     text: str
     on_submit: Callable[[str], None]
     choices: Sequence[str] = ()
     alternate: Callable[[str], None] | None = None
+    yes_no: bool = False
 
 
 class Host(Protocol):
@@ -101,6 +103,11 @@ class Controller(ABC):
         """Whether the mode advances by itself (the one answer both front ends show)."""
         return False
 
+    @property
+    def version(self) -> Hashable:
+        """Changes whenever anything drawn may have changed (front ends redraw on it)."""
+        return self._changes
+
     def values_at(self, cell: Cell) -> tuple[float, float, float] | None:
         """g, h and f of a searched cell, for the readout under the mouse."""
         return None
@@ -152,7 +159,9 @@ class EpisodeController(Controller):
         return self.playback.playing or self.playback.finishing
 
     def tick(self, seconds: float) -> bool:
-        if self.playback.advance(seconds):
+        """Play on; an episode that ended without showing anything new (a planner that
+        raised at once) is reported too."""
+        if self.playback.advance(seconds) or (self.episode.finished and not self._reported):
             self.changed()
             return True
         return False

@@ -244,8 +244,9 @@ class EditController(Controller):
             self.host.notify(f"not saved: {error}", error=True)
             return
         if self.serving and target.exists() and not overwrite:
-            self.host.ask(Prompt(f"{path} exists. Type yes to overwrite it", "",
-                                 lambda answer: self._overwrite_if_yes(path, answer)))
+            self.host.ask(Prompt(f"{path} exists. Overwrite it? (type yes)", "",
+                                 lambda answer: self._overwrite_if_yes(path, answer),
+                                 yes_no=True))
             return
         try:
             self.session.save(path)
@@ -299,9 +300,9 @@ class EditController(Controller):
             self.host.notify(f"not loaded: {name} names planner code ({refused.code.name}), "
                              "which is not run here", error=True)
             return
-        self.host.ask(Prompt(f"{name} runs the Python file {refused.code}. Type yes to run "
-                             "it (only if you trust it)", "",
-                             lambda answer: self._run_code_if_yes(path, answer)))
+        self.host.ask(Prompt(f"{name} runs the Python file {refused.code}. Run it? Only if "
+                             "you trust it (type yes)", "",
+                             lambda answer: self._run_code_if_yes(path, answer), yes_no=True))
 
     def _run_code_if_yes(self, path: str, answer: str) -> None:
         if answer.strip().lower() in YES:

@@ -58,8 +58,13 @@ class Stepper:
     first event is asked for); the stepper folds its events into the overlay and plays the
     move once the search is over and all of it is shown. :meth:`reveal` waits at most until a
     deadline; ``step_event``, ``step_events`` and ``step_move`` wait as long as the search
-    takes, for headless use and tests. Front ends go through :class:`Playback`, which never
-    waits longer than a frame's budget.
+    takes, for headless use, tests and a lesson's runs (:class:`LessonRun` steps its stepper
+    itself). The front ends' modes go through :class:`Playback` (their controllers own one),
+    which never waits longer than a frame's budget.
+
+    Going back shows the search of the move gone back to: it is run again on a copy of the
+    planner as it was then (``Episode.planner_before``), in the background; :meth:`poll`
+    folds it into the overlay once done.
     """
 
     def __init__(self, episode: Episode) -> None:
@@ -242,8 +247,9 @@ class Playback:
     def __init__(self, episode: Episode, speed: int = DEFAULT_SPEED) -> None:
         self.stepper = Stepper(episode)
         self.playing = False
-        #: N was pressed: the rest of this move's search is shown as fast as it comes, then the
-        #: move is played.
+        #: One whole move was asked for (``step_move``: the step_move action, whatever key a
+        #: front end gives it): the rest of this move's search is shown as fast as it comes,
+        #: then the move is played.
         self.finishing = False
         self.speed = speed
         self._budget = 0.0

@@ -13,7 +13,7 @@ from textual.containers import Horizontal, VerticalScroll
 from textual.timer import Timer
 from textual.widgets import Button, Footer, Header, Input, Markdown, OptionList
 
-from game.engine.lessons.pace import Pace
+from game.engine.controllers.lesson import LessonController
 from game.engine.lessons.page import Keys, page
 from game.engine.lessons.run import LessonRun
 from planners.maps.grid import ROBOT_STEPS, Cell
@@ -43,8 +43,15 @@ class LessonApp(App[None]):
     BINDINGS = [
         Binding("pagedown,n", "next", "Next", tooltip="Next step (or skip to the end of the run)"),
         Binding("pageup,p", "back", "Back", tooltip="Previous step"),
-        Binding("space", "space", "Start", tooltip="Start a run that waits (wait, in evade)"),
-        Binding("r", "restart_play", "Again", show=False),
+        Binding("space", "space", "Play",
+                tooltip="Start a run that waits, pause, play on (wait, in evade)"),
+        Binding("s", "lesson('step_event')", "Event", tooltip="One search event"),
+        Binding("m", "lesson('step_move')", "Move", tooltip="One whole move"),
+        Binding("b", "lesson('back')", "Back a move",
+                tooltip="Back one move of the run (its search drawn again)"),
+        Binding("left_square_bracket", "lesson('slower')", "Slower", show=False),
+        Binding("right_square_bracket", "lesson('faster')", "Faster", show=False),
+        Binding("r", "restart_play", "Again", show=False, tooltip="The step again"),
         *(Binding(str(d), f"digit('{d}')", "", show=False) for d in range(10)),
         *(Binding(k, f"arrow('{k}')", "", show=False) for k in ARROWS),
         Binding("question_mark,f1", "help", "Help"),
@@ -55,7 +62,7 @@ class LessonApp(App[None]):
         super().__init__()
         self.lesson = run
         self.present = present
-        self.pace = Pace(present)
+        self.pace = LessonController(run, present)
         self._timer: Timer | None = None
         self._shown_question: tuple[int, bool] | None = None
         self._shown_page = ""
@@ -101,6 +108,7 @@ class LessonApp(App[None]):
         scene = self._scene()
         if scene is not None:
             self.query_one(GridView).show(scene)
+        self.sub_title = self.pace.speed_line()
         text = page(self.lesson, KEYS, choices=False)
         if text != self._shown_page:  # re-laying out Markdown is slow: only when it changed
             self._shown_page = text
@@ -131,7 +139,7 @@ class LessonApp(App[None]):
     # -- the lesson ----------------------------------------------------------------------
 
     def _tick(self) -> None:
-        if self.pace.tick(self.lesson, 1 / TICKS_PER_SECOND):
+        if self.pace.tick(1 / TICKS_PER_SECOND):
             self._refresh_view()
 
     def action_next(self) -> None:
@@ -146,11 +154,16 @@ class LessonApp(App[None]):
         if self.lesson.playing == "evade":
             self.lesson.press(None)
         else:
-            self.lesson.start()
+            self.pace.handle("play")
         self._refresh_view()
 
+    def action_lesson(self, action: str) -> None:
+        """A watch-mode action on the step's run (one event, one move, back, speed)."""
+        if self.pace.handle(action):
+            self._refresh_view()
+
     def action_restart_play(self) -> None:
-        self.lesson.restart_play()
+        self.pace.handle("restart")
         self._refresh_view()
 
     def action_digit(self, digit: str) -> None:

@@ -50,8 +50,13 @@ def play(app: App, run: LessonRun) -> None:
             return
 
 
-@pytest.mark.parametrize("path", LESSONS, ids=lambda p: p.stem)
-def test_every_lesson_plays_through_in_the_window(path):
+#: One key-driven smoke walk per front end: the lesson with play steps (evade, race, typed
+#: answers); every lesson is walked through the engine in tests/lessons/test_lessons.py.
+SMOKE = [path for path in LESSONS if 'play = "race"' in path.read_text()][:1] or LESSONS[-1:]
+
+
+@pytest.mark.parametrize("path", SMOKE, ids=lambda p: p.stem)
+def test_a_lesson_plays_through_by_keys_in_the_window(path):
     pygame.display.init()
     screen = pygame.display.set_mode((1280, 800))
     run = LessonRun(load_lesson(path))
@@ -114,7 +119,7 @@ def test_projector_mode_has_large_text_and_a_wide_panel():
                  lesson=LessonRun(load_lesson(LESSONS[0])))
     assert app.text.line_height > 1.5 * normal.text.line_height
     assert app.panel_rect.width > normal.panel_rect.width
-    assert app.modes[0].pace.rate(run) < normal.modes[0].pace.rate(run)
+    assert app.modes[0].pace.rate() < normal.modes[0].pace.rate()
 
 
 def test_play_in_projector_mode_plays_slower():
@@ -144,3 +149,27 @@ def test_next_and_back_are_also_clicked():
     assert run.index == 1
     click("[ < Back ]")
     assert run.index == 0
+
+
+def test_a_steps_run_takes_watch_modes_keys():
+    """Space pauses, M plays one move, B goes back one with its search, Up is faster."""
+    pygame.display.init()
+    screen = pygame.display.set_mode((1280, 800))
+    run = LessonRun(load_lesson(LESSONS[3]))  # lesson 4: runs move by move
+    app = App(Session(builtin_scenario()), screen, clock=FakeClock(), lesson=run)
+    if not run.started:
+        app.handle(key(pygame.K_SPACE))
+    app.handle(key(pygame.K_SPACE))  # pause
+    mode = app.modes[0]
+    assert mode.pace.paused
+    moves = run.episode.moves
+    app.handle(key(pygame.K_m))
+    assert run.episode.moves == moves + 1
+    app.handle(key(pygame.K_m))
+    app.handle(key(pygame.K_b))
+    assert run.episode.moves == moves + 1 and run.running
+    rate = mode.pace.rate()
+    app.handle(key(pygame.K_UP))
+    assert mode.pace.rate() > rate
+    app.frame(16)
+    assert any(text.startswith("Speed:") for text, _ in mode.panel())

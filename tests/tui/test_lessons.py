@@ -88,8 +88,13 @@ def walk(app: LessonApp, present: bool = False):
     return script
 
 
-@pytest.mark.parametrize("path", LESSONS, ids=lambda p: p.stem)
-def test_every_lesson_plays_through_in_the_terminal(path):
+#: One key-driven smoke walk per front end: the lesson with play steps (evade, race, typed
+#: answers); every lesson is walked through the engine in tests/lessons/test_lessons.py.
+SMOKE = [path for path in LESSONS if 'play = "race"' in path.read_text()][:1] or LESSONS[-1:]
+
+
+@pytest.mark.parametrize("path", SMOKE, ids=lambda p: p.stem)
+def test_a_lesson_plays_through_by_keys_in_the_terminal(path):
     app = LessonApp(LessonRun(load_lesson(path)))
     play(app, walk(app), size=SIZE)
 
@@ -132,5 +137,27 @@ def test_next_and_back_are_also_buttons():
         assert run.index == 1
         await pilot.click("#lesson-back")
         assert run.index == 0
+
+    play(app, script, size=SIZE)
+
+
+def test_a_steps_run_takes_watch_modes_keys():
+    """Space pauses, m plays one move, b goes back one with its search, ] is faster."""
+    app = LessonApp(LessonRun(load_lesson(LESSONS[3])))  # lesson 4: runs move by move
+
+    async def script(pilot: Pilot) -> None:
+        run = app.lesson
+        if not run.started:
+            await pilot.press("space")
+        await pilot.press("space")  # pause
+        assert app.pace.paused
+        moves = run.episode.moves
+        await pilot.press("m")
+        assert run.episode.moves == moves + 1
+        await pilot.press("m", "b")
+        assert run.episode.moves == moves + 1 and run.running
+        rate = app.pace.rate()
+        await pilot.press("right_square_bracket")
+        assert app.pace.rate() > rate and "Speed:" in app.sub_title
 
     play(app, script, size=SIZE)

@@ -12,7 +12,7 @@ from game.desktop.keys import ROBOT_KEYS, TARGET_KEYS, Binding, direction_of
 from game.desktop.modes.base import UI, Line, Mode
 from game.desktop.narration import CHOICE, markdown_lines
 from game.desktop.render import WindowScene
-from game.engine.lessons.pace import Pace
+from game.engine.controllers.lesson import LessonController
 from game.engine.lessons.page import Keys, page
 from game.engine.lessons.run import LessonRun
 from game.engine.session import Session
@@ -32,13 +32,20 @@ NUMBER_KEYS = "0123456789.-"
 
 class LessonMode(Mode):
     name = "Lesson"
-    hint = "Right/PageDown next  Left/PageUp back  Space start  1-9 answer  click a cell"
+    hint = ("Right/PageDown next  Left/PageUp back  Space play/pause  S event  M move  B back  "
+            "1-9 answer")
     bindings = (
         Binding((pygame.K_PAGEDOWN,), "next", "PageDown or Right", "next step (or skip the run)"),
         Binding((pygame.K_PAGEUP,), "back", "PageUp or Left", "previous step"),
         Binding((pygame.K_RIGHT,), "next", "PageDown or Right", "next step (or skip the run)"),
         Binding((pygame.K_LEFT,), "back", "PageUp or Left", "previous step"),
-        Binding((pygame.K_SPACE,), "start", "Space", "start a run that waits"),
+        Binding((pygame.K_SPACE,), "play", "Space", "start a run that waits, pause, play on"),
+        Binding((pygame.K_s,), "step_event", "S", "one search event"),
+        Binding((pygame.K_m,), "step_move", "M", "one whole move"),
+        Binding((pygame.K_b,), "back_move", "B", "back one move (its search drawn again)"),
+        Binding((pygame.K_UP,), "faster", "Up", "faster"),
+        Binding((pygame.K_DOWN,), "slower", "Down", "slower"),
+        Binding((pygame.K_r,), "restart", "R", "the step again"),
         Binding((pygame.K_RETURN, pygame.K_KP_ENTER), "enter", "Enter",
                 "answer with the number typed, or next step"),
         Binding((pygame.K_BACKSPACE,), "erase", "Backspace", "erase the last digit typed"),
@@ -50,7 +57,7 @@ class LessonMode(Mode):
     def __init__(self, session: Session, ui: UI, run: LessonRun, present: bool = False) -> None:
         super().__init__(session, ui)
         self.run = run
-        self.pace = Pace(present)
+        self.pace = LessonController(run, present)
         self.typed = ""
         self._last_scene: WindowScene | None = None
 
@@ -73,7 +80,7 @@ class LessonMode(Mode):
 
     def _play_key(self, playing: str, event: pygame.event.Event) -> bool:
         if event.key == pygame.K_r:
-            self.run.restart_play()
+            self.pace.handle("restart")
             return True
         if playing == "evade":
             direction = direction_of(event, TARGET_KEYS)
@@ -129,8 +136,26 @@ class LessonMode(Mode):
         self.typed = ""
         self.run.back()
 
-    def action_start(self) -> None:
-        self.run.start()
+    def action_play(self) -> None:
+        self.pace.handle("play")
+
+    def action_step_event(self) -> None:
+        self.pace.handle("step_event")
+
+    def action_step_move(self) -> None:
+        self.pace.handle("step_move")
+
+    def action_back_move(self) -> None:
+        self.pace.handle("back")
+
+    def action_faster(self) -> None:
+        self.pace.handle("faster")
+
+    def action_slower(self) -> None:
+        self.pace.handle("slower")
+
+    def action_restart(self) -> None:
+        self.pace.handle("restart")
 
     def action_enter(self) -> None:
         if self.typed:
@@ -144,7 +169,7 @@ class LessonMode(Mode):
     # -- the frame --------------------------------------------------------------------------
 
     def update(self, elapsed_ms: float) -> None:
-        self.pace.tick(self.run, elapsed_ms / 1000.0)
+        self.pace.tick(elapsed_ms / 1000.0)
 
     def values_at(self, cell: Cell) -> tuple[float, float, float] | None:
         return self.run.stepper.overlay.values_at(cell) if self.run.available else None
@@ -169,4 +194,6 @@ class LessonMode(Mode):
         if self.run.asking and self.run.step.question is not None \
                 and self.run.step.question.kind == "number":
             lines.append((f"Your answer: {self.typed}_", "title"))
+        if self.run.available and self.run.step.run is not None and self.run.playing is None:
+            lines.append((self.pace.speed_line(), "dim"))
         return [*lines, ("", "text"), (NEXT_LABEL, "choice"), (BACK_LABEL, "choice")]

@@ -309,6 +309,44 @@ class LessonRun:
                 break
         return True
 
+    def step_event(self) -> bool:
+        """One search event of the step's run, as watch mode's key does (past the point too);
+        False in a play step or an absent world."""
+        if not self.available or self.playing is not None or self.episode.finished:
+            return False
+        assert self.stepper is not None
+        self.started = True
+        self._check_reached(self.stepper.step_event())
+        return True
+
+    def step_move(self) -> bool:
+        """The rest of this move's search and the move (watch mode's one move)."""
+        if not self.available or self.playing is not None or self.episode.finished:
+            return False
+        assert self.stepper is not None
+        self.started = True
+        self._check_reached(self.stepper.step_move())
+        return True
+
+    def back_move(self) -> bool:
+        """Back one move of the step's run (its search drawn again); the point is to be
+        reached again."""
+        if not self.available or self.playing is not None or self.episode.moves == 0 and \
+                self.episode.pending is None:
+            return False
+        assert self.stepper is not None
+        self.stepper.back()
+        self.stepper.poll(None)
+        if self.step.run is not None:
+            self.reached, self.failure = False, None
+            self._check_reached(None)
+        return True
+
+    def replay_step(self) -> None:
+        """The step again from its start."""
+        if self.available:
+            self.goto(self.index)
+
     def finish(self) -> None:
         """Reach the step's point now (Next while a run is shown, and every replay)."""
         if not self.running or self.step.world.play is not None:

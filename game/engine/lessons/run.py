@@ -13,13 +13,14 @@ saw before, and no snapshot of a step has to be kept.
 from __future__ import annotations
 
 from collections.abc import Iterator
-from dataclasses import dataclass, field
 
 from game.engine.episode import UI_TIME_LIMIT, Episode
 from game.engine.lessons import answers
-from game.engine.lessons.figures import Figure, Quantity, Value, figures, format_value, matches
+from game.engine.lessons.figures import figures
 from game.engine.lessons.figures import render as render_markers
 from game.engine.lessons.format import Lesson, LessonError, Step
+from game.engine.lessons.play_steps import PlaySteps
+from game.engine.lessons.progress import Attempt, FigureCheck, Progress, Verdict
 from game.engine.lessons.quantities import Facts, QuantityError
 from game.engine.lessons.worlds import WorldMissing, build_scenario
 from game.engine.playback import Stepper
@@ -31,50 +32,7 @@ from planners.registry import create_planner
 from planners.targets import Steered
 
 
-@dataclass(frozen=True)
-class Verdict:
-    """What the learner is told after an answer."""
-
-    correct: bool
-    text: str
-
-
-@dataclass(frozen=True)
-class Attempt:
-    answer: str
-    correct: bool
-
-
-@dataclass(frozen=True)
-class FigureCheck:
-    """A quoted figure beside what the project computes at that point of the lesson."""
-
-    figure: Figure
-    value: Value | None
-    error: str | None = None
-
-    @property
-    def ok(self) -> bool:
-        return self.error is None and self.value is not None and matches(self.figure.quoted,
-                                                                         self.value)
-
-    def __str__(self) -> str:
-        found = format_value(self.value) if self.value is not None else self.error
-        return f"{{{{{self.figure.quantity} = {self.figure.quoted}}}}}: computed {found}"
-
-
-@dataclass
-class Progress:
-    """What the learner has done while the lesson is open."""
-
-    attempts: dict[int, list[Attempt]] = field(default_factory=dict)
-    solved: set[int] = field(default_factory=set)
-    visited: set[int] = field(default_factory=set)
-    presses: dict[int, list[Cell | None]] = field(default_factory=dict)  # play steps' moves
-    best: dict[int, int] = field(default_factory=dict)  # play steps: the learner's best score
-
-
-class LessonRun:
+class LessonRun(PlaySteps):
     """Plays a :class:`Lesson` step by step over the engine's own Episode and Stepper."""
 
     def __init__(self, lesson: Lesson, make_planner: PlannerFactory = create_planner,
@@ -398,82 +356,6 @@ class LessonRun:
             return f"the next {point.event.__name__} event"
         return f"{point.count} {'expansions' if point.kind == 'expansions' else 'moves'}"
 
-    # -- the learner plays ------------------------------------------------------------------
-
-    def press(self, direction: Cell | None) -> bool:
-        """One move of the learner in a play step: the target's step (evade; None waits) or
-        the robot's (race). Returns False when the move is not allowed."""
-        if self.playing is None or self.failure is not None:
-            return False
-        if self.playing == "race" and direction is None:
-            direction = (0, 0)
-        if not self._play_move(direction):
-            return False
-        self.progress.presses[self.index].append(direction)
-        return True
-
-    def _play_move(self, direction: Cell | None) -> bool:
-        episode = self.episode
-        if episode.finished:
-            return False
-        if isinstance(episode.planner, HumanRobot):
-            assert direction is not None
-            robot = episode.robot
-            if not episode.world.grid.is_legal_robot_move(
-                    robot, (robot[0] + direction[0], robot[1] + direction[1])):
-                return False
-            episode.planner.direction = direction
-        elif isinstance(episode.policy, Steered) and direction is not None:
-            episode.policy.press(direction)
-        assert self.stepper is not None
-        self._check_reached(self.stepper.step_move())
-        self._record_score()
-        return True
-
-    def restart_play(self) -> None:
-        """Play the step again from its start (the best score so far is kept)."""
-        if self.step.world.play is not None and self.available:
-            self.goto(self.index)
-
-    def _record_score(self) -> None:
-        episode = self.episode
-        if episode.ending is None:
-            return
-        if isinstance(episode.planner, HumanRobot):  # race: fewer is better
-            if episode.ending.caught:
-                best = self.progress.best.get(self.index, episode.moves)
-                self.progress.best[self.index] = min(best, episode.moves)
-        else:  # evade: more is better
-            best = self.progress.best.get(self.index, episode.moves)
-            self.progress.best[self.index] = max(best, episode.moves)
-
-    def score_table(self) -> list[tuple[str, str]]:
-        """After a play step: the learner beside the project's own players on the same world
-        (empty while playing, and outside play)."""
-        if not self.available or self.episode.ending is None:
-            return []
-        episode, facts = self.episode, self.facts
-        play = next((self.lesson.steps[k].world.play for k in range(self.index, -1, -1)
-                     if not self.lesson.steps[k].world.empty), None)
-        ending = episode.ending
-        best = next((self.progress.best[k] for k in range(self.index, -1, -1)
-                     if k in self.progress.best), None)
-        if play == "evade":
-            caught = f"{episode.moves} moves" + ("" if ending.caught else " (never caught)")
-            rows = [("you survived", caught),
-                    ("the minimax rule survives", _moves(facts.value(Quantity("catch"))))]
-        elif play == "race":
-            rows = [("you", f"{episode.moves} moves" if ending.caught
-                     else f"not caught in {episode.moves} moves"),
-                    (self.scenario.planner if self.scenario else "planner",
-                     _moves(facts.value(Quantity("catch")))),
-                    ("optimum (oracle)", _moves(facts.value(Quantity("optimum"))))]
-        else:
-            return []
-        if best is not None:
-            rows.append(("your best in this lesson", f"{best} moves"))
-        return rows
-
     # -- questions --------------------------------------------------------------------------
 
     def answer(self, given: str | Cell) -> Verdict:
@@ -512,7 +394,3 @@ class LessonRun:
         """The answer the question accepts (for a teacher's reveal and for tests)."""
         assert self.step.question is not None
         return answers.right_answer(self.step.question, self.facts)
-
-
-def _moves(value: Value) -> str:
-    return "never caught" if value == "never" else f"{format_value(value)} moves"

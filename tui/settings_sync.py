@@ -7,7 +7,6 @@ from __future__ import annotations
 from collections.abc import Hashable
 from typing import Any
 
-from textual import on
 from textual.widgets import Markdown
 
 from game.engine.controllers.actions import EVADE, RACE, WATCH
@@ -22,8 +21,9 @@ class SettingsSync:
 
     _setup: Hashable
 
-    @on(SettingsPanel.Changed)
-    def settings_changed(self, event: SettingsPanel.Changed) -> None:
+    def on_settings_panel_changed(self, event: SettingsPanel.Changed) -> None:
+        """A choice made in the panel (Textual finds the handler by its name: ``@on`` is not
+        seen on a mixin)."""
         try:
             self._apply_settings(event.planner, event.params, event.policy)
         except ValueError as error:

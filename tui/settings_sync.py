@@ -5,6 +5,7 @@ shows in the panel. Mixed into :class:`tui.app.InterceptApp`."""
 from __future__ import annotations
 
 from collections.abc import Hashable
+from functools import partial
 from typing import Any
 
 from textual.widgets import Markdown
@@ -61,9 +62,11 @@ class SettingsSync:
         """Bring the settings panel in line with choices made elsewhere (a file, evade mode)."""
         self._setup = self._choice()
         policy = {EVADE: "keyboard", RACE: RACE_POLICY}.get(self.mode, self.session.target_policy)
-        self.run_worker(self.query_one(SettingsPanel).show(
-            self.session.planner_name, self.session.planner_params, policy),
-            group="settings", exclusive=True)
+        panel, planner = self.query_one(SettingsPanel), self.session.planner_name
+        params = self.session.planner_params
+        # A callable, not a coroutine: a show cancelled by a newer one is then never created.
+        self.run_worker(partial(panel.show, planner, params, policy),
+                        group="settings", exclusive=True)
 
     def _choice(self) -> Hashable:
         """What the settings panel shows."""

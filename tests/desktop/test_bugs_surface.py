@@ -36,6 +36,6 @@ def test_an_internal_value_error_while_rebuilding_is_not_a_notice(make_app, monk
     def broken(*args, **kwargs):
         raise ValueError("bug: too many values to unpack")
 
-    monkeypatch.setattr(app.mode, "_new_playback", broken)
+    monkeypatch.setattr(app.mode.controller, "_new_playback", broken)
     with pytest.raises(ValueError, match="bug"):
-        app.mode.rebuild()
+        app.mode.controller.rebuild()

@@ -18,12 +18,12 @@ def test_an_internal_value_error_while_resizing_is_not_a_notice(
     escaped: list[BaseException] = []
 
     async def script(pilot: Pilot) -> None:
-        app.resize_to("sixty")
+        app.controllers["edit"].resize("sixty")
         await pilot.pause()
         assert any("WIDTHxHEIGHT" in m for m in error_messages(app))
         monkeypatch.setattr(app.editor, "resize", broken)
         try:
-            app.resize_to("60x30")
+            app.controllers["edit"].resize("60x30")
         except ValueError as error:
             escaped.append(error)
         await pilot.pause()
@@ -43,7 +43,7 @@ def test_an_internal_value_error_while_loading_is_not_a_notice(
     async def script(pilot: Pilot) -> None:
         monkeypatch.setattr(app.session, "load", broken)
         try:
-            app.load_from(str(tmp_path / "map.txt"))
+            app.controllers["edit"].load(str(tmp_path / "map.txt"))
         except ValueError as error:
             escaped.append(error)
         await pilot.pause()

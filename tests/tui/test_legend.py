@@ -44,7 +44,7 @@ def test_the_stats_say_what_each_count_counts_and_when_nothing_is_reported(tmp_p
         await until(pilot, lambda: app.episode.moves == 1, pauses=1000)
         await pilot.pause()
         text = " ".join(widget_text(stats).split())
-        assert "searched 0 states" in text and "EXPANDED 0 cells" in text
+        assert "0 states searched" in text and "Cells drawn: OPEN 0 EXPANDED 0 OUTER 0" in text
         assert "this planner reports no search" in text
 
     play(app, script)

@@ -15,6 +15,7 @@ from __future__ import annotations
 from collections.abc import Iterator
 
 from game.engine.episode import UI_TIME_LIMIT, Episode
+from game.engine.guard import move_time_limit
 from game.engine.lessons import answers
 from game.engine.lessons.figures import figures
 from game.engine.lessons.figures import render as render_markers
@@ -229,7 +230,7 @@ class LessonRun(PlaySteps):
                    else build_planner(scenario, self.make_planner))
         policy = Steered() if play == "evade" else None
         return build_episode(scenario, planner=planner, policy=policy,
-                             time_limit=self.time_limit)
+                             time_limit=move_time_limit(planner, self.time_limit))
 
     def _open_step(self, replaying: bool = False) -> None:
         """Set the open step's run going; a replay starts at once and keeps the learner's

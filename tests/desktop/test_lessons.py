@@ -53,10 +53,9 @@ def play(app: App, run: LessonRun) -> None:
 
 #: One key-driven smoke walk per front end: the lesson with play steps (evade, race, typed
 #: answers); every lesson is walked through the engine in tests/lessons/test_lessons.py.
-SMOKE = [path for path in LESSONS if 'play = "race"' in path.read_text()][:1] or LESSONS[-1:]
 
 
-@pytest.mark.parametrize("path", SMOKE, ids=lambda p: p.stem)
+@pytest.mark.parametrize("path", LESSONS, ids=lambda p: p.stem)
 def test_a_lesson_plays_through_by_keys_in_the_window(path):
     pygame.display.init()
     screen = pygame.display.set_mode((1280, 800))

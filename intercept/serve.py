@@ -18,7 +18,13 @@ from pathlib import Path
 
 from intercept import tui_command
 from intercept.lesson_files import find_lesson
-from intercept.options import OptionError, check_planner, limits_from_args, scenario_from_args
+from intercept.options import (
+    OptionError,
+    check_planner,
+    limits_from_args,
+    positive_int,
+    scenario_from_args,
+)
 from intercept.serve_guard import DEFAULT_MAX_SESSIONS, GuardedServer
 from tui.present import PRESENT_FONT_SIZE
 
@@ -45,20 +51,9 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--host", default=DEFAULT_HOST, help="address to listen on (127.0.0.1)")
     parser.add_argument("--port", type=port_number, default=DEFAULT_PORT,
                         help="port to listen on (8000)")
-    parser.add_argument("--max-sessions", type=session_count, default=DEFAULT_MAX_SESSIONS,
+    parser.add_argument("--max-sessions", type=positive_int, default=DEFAULT_MAX_SESSIONS,
                         metavar="N", help="browser tabs served at once; more are refused "
                         f"({DEFAULT_MAX_SESSIONS}; each runs a terminal app of its own)")
-
-
-def session_count(text: str) -> int:
-    """An argparse type: how many sessions may run at once, at least 1."""
-    try:
-        count = int(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"expected a number of sessions, got {text!r}") from None
-    if count < 1:
-        raise argparse.ArgumentTypeError(f"at least 1 session, got {count}")
-    return count
 
 
 def _serve_only_parser() -> argparse.ArgumentParser:

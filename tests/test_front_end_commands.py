@@ -120,7 +120,7 @@ def test_serve_checks_its_options_before_serving(tmp_path: Path, capsys, monkeyp
         (["--planner", "nope"], "unknown planner 'nope'"),
         (["--map", "absent.txt", "--robot", "0,0", "--target", "1,1"], "absent.txt: no such file"),
         (["--root", "nowhere"], "--root"),
-        (["--max-sessions", "0"], "at least 1 session, got 0"),
+        (["--max-sessions", "0"], "expected a whole number of at least 1, got '0'"),
     ]:
         assert main(["serve", *argv]) == 2
         (line,) = capsys.readouterr().err.splitlines()

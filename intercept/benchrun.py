@@ -20,6 +20,7 @@ from typing import Any, TypeVar
 from game.engine.guard import Limits, planner_factory
 from game.engine.session import build_episode
 from game.engine.stats import EpisodeStats
+from game.engine.worker_processes import worker_context
 from intercept.options import OptionError
 from intercept.suites import BenchScene
 from planners.course_rules import MOVE_LIMIT
@@ -173,8 +174,7 @@ def run_tasks(
     """
     if workers < 1:
         raise OptionError(f"--workers must be at least 1, got {workers}")
-    context = multiprocessing.get_context("spawn")
-    pool = ProcessPoolExecutor(workers, mp_context=context, max_tasks_per_child=1,
+    pool = ProcessPoolExecutor(workers, mp_context=worker_context(), max_tasks_per_child=1,
                                initializer=_ignore_interrupts)
     try:
         futures = [pool.submit(function, task) for task in tasks]

@@ -17,8 +17,6 @@ fresh worker and replays the calls made since the last reset, so it decides as t
 from __future__ import annotations
 
 import contextlib
-import multiprocessing
-import multiprocessing.context
 import os
 import secrets
 import signal
@@ -34,6 +32,7 @@ from game.engine import planner_output, planner_worker
 from game.engine.episode import RAISE_LIMIT
 from game.engine.faults import PlannerFault
 from game.engine.process_tree import end_tree
+from game.engine.worker_processes import worker_context
 from planners.code_spec import code_file
 from planners.events import Emit
 from planners.maps.grid import Cell, Grid
@@ -158,7 +157,7 @@ class Worker:
     raised as a PlannerFault saying so."""
 
     def __init__(self, name: str, memory_mb: int | None) -> None:
-        context = _context()
+        context = worker_context()
         connection, child = context.Pipe()
         output, output_end = context.Pipe(duplex=False)
         tag = secrets.token_hex(8)
@@ -258,17 +257,6 @@ def info_in_worker(spec: str, memory_mb: int | None = None) -> PlannerInfo:
         worker.stop()
     return PlannerInfo(name, summary, doc, tuple(
         Parameter(key, default, type(default)) for key, default in parameters))
-
-
-def _context() -> multiprocessing.context.BaseContext:
-    """Workers come from a fork server where there is one: a fresh worker then takes about
-    0.1 s instead of 0.7 s (spawning re-imports numpy every time), and unlike a plain fork it
-    does not copy a parent that runs threads (the terminal app does)."""
-    if "forkserver" in multiprocessing.get_all_start_methods():
-        context = multiprocessing.get_context("forkserver")
-        context.set_forkserver_preload([planner_worker.__name__])
-        return context
-    return multiprocessing.get_context("spawn")
 
 
 def _absolute(spec: str) -> str:

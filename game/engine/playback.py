@@ -1,13 +1,12 @@
 """Playing an episode at a person's pace: one search event, one move, back, restart, and
-playing on at a chosen speed.
-
-Both front ends drive their episodes through a :class:`Playback`, so the speeds, what a step
-means and what "back" does after the end are the same in the window and in the terminal.
-"""
+playing on at a chosen speed. Both front ends (their modes and a lesson's runs) drive their
+episodes through a :class:`Playback`, so the speeds, what a step means and what "back" does
+after the end are the same everywhere."""
 
 from __future__ import annotations
 
 import time
+from collections.abc import Callable
 from dataclasses import dataclass
 
 from game.engine.background import BackgroundCall, BackgroundSearch
@@ -58,9 +57,8 @@ class Stepper:
     first event is asked for); the stepper folds its events into the overlay and plays the
     move once the search is over and all of it is shown. :meth:`reveal` waits at most until a
     deadline; ``step_event``, ``step_events`` and ``step_move`` wait as long as the search
-    takes, for headless use, tests and a lesson's runs (:class:`LessonRun` steps its stepper
-    itself). The front ends' modes go through :class:`Playback` (their controllers own one),
-    which never waits longer than a frame's budget.
+    takes, for headless use and tests; the front ends (a lesson's runs too) go through
+    :class:`Playback`, which never waits longer than a frame's budget.
 
     Going back shows the search of the move gone back to: it is run again on a copy of the
     planner as it was then (``Episode.planner_before``), in the background; :meth:`poll`
@@ -241,7 +239,7 @@ class Playback:
 
     The front end calls :meth:`advance` with the time since its last frame or tick, while
     :attr:`busy`; every other method is one key, and none waits longer than a moment: a long
-    search goes on in the background, its events shown as they come.
+    search goes on in the background, its events shown as they come (:attr:`halt` may stop it).
     """
 
     def __init__(self, episode: Episode, speed: int = DEFAULT_SPEED) -> None:
@@ -252,6 +250,7 @@ class Playback:
         #: then the move is played.
         self.finishing = False
         self.speed = speed
+        self.halt: Callable[[Event | Round | None], bool] | None = None  # a lesson's point
         self._budget = 0.0
 
     @property
@@ -383,10 +382,13 @@ class Playback:
         self._budget -= count  # what the search cannot supply in time is dropped, not owed
         changed = shown
         while count > 0 and not self.finished and time.perf_counter() < deadline:
-            limit = min(count, MAX_EVENTS_PER_ADVANCE) if speed.unit == "event" else \
-                MAX_EVENTS_PER_ADVANCE
+            limit = MAX_EVENTS_PER_ADVANCE if speed.unit == "move" else 1 if self.halt else \
+                min(count, MAX_EVENTS_PER_ADVANCE)
             events, played = self.stepper.reveal(limit, deadline)
             changed = changed or bool(events) or played is not None
+            if self.halt is not None and self.halt(played or (events[-1] if events else None)):
+                self.playing = False
+                break
             if speed.unit == "event":
                 count -= len(events) + (played is not None)
             elif played is not None:

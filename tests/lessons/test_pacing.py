@@ -30,7 +30,12 @@ def test_a_run_to_a_move_goes_move_by_move_and_projector_mode_is_slower():
     pace = LessonController(run)
     assert pace.speed().unit == "move"
     assert LessonController(run, present=True).rate() < pace.rate()
-    pace.tick(3 / pace.rate())
+    for _ in range(1000):  # ticks of one move each: a slow search spreads over more ticks
+        before = run.episode.moves
+        pace.tick(1 / pace.rate())
+        assert run.episode.moves - before <= 1
+        if run.episode.moves == 3:
+            break
     assert run.episode.moves == 3
 
 
@@ -38,15 +43,20 @@ def test_pause_step_back_and_speed_with_watch_modes_actions():
     run = LessonRun(load_lesson(LESSONS / "04-oscillation.md"))
     pace = LessonController(run)
     pace.handle("play")
-    pace.tick(2 / pace.rate())
-    assert run.episode.moves == 2
+    for _ in range(1000):
+        pace.tick(1 / pace.rate())
+        if run.episode.moves == 2:
+            break
     pace.handle("play")  # pause
     assert not pace.tick(10.0) and run.episode.moves == 2
     pace.handle("step_move")
+    _tick_until_still(pace, run)
     assert run.episode.moves == 3
     drawn = set(run.stepper.overlay.expanded)
     pace.handle("step_move")
+    _tick_until_still(pace, run)
     pace.handle("back")
+    _tick_until_still(pace, run)
     assert run.episode.moves == 3 and run.running
     assert set(run.stepper.overlay.expanded) == drawn  # that move's search, drawn again
     pace.handle("step_event")  # one event (a move that follows its path has none: it plays)
@@ -59,3 +69,40 @@ def test_pause_step_back_and_speed_with_watch_modes_actions():
     assert pace.rate() < rate
     pace.handle("restart")  # the step again
     assert run.episode.moves == 0 and not pace.paused
+
+
+def _tick_until_still(pace, run, ticks=2000):
+    """The front end's timer: ticks of a twentieth of a second while anything goes on."""
+    for _ in range(ticks):
+        pace.tick(0.05)
+        if not (pace.playing or run.playback.busy):
+            return
+    raise AssertionError("the run never came to rest")
+
+
+def test_a_run_played_on_by_ticks_stops_exactly_at_its_point_mid_search():
+    lesson = load_lesson(LESSONS / "03-node-limit.md")
+    run = LessonRun(lesson)
+    run.goto(1)  # "expansions 9", played on as soon as the step opens
+    pace = LessonController(run)
+    for _ in range(len(SPEEDS)):
+        pace.handle("faster")  # the fastest event speed: thousands of events a tick
+    _tick_until_still(pace, run)
+    assert run.reached and not run.running
+    assert len(run.stepper.overlay.expanded) == 9 and run.episode.pending is not None
+    finished = LessonRun(lesson)
+    finished.goto(1)
+    finished.finish()  # the check's and handouts' synchronous way: the same point
+    assert set(finished.stepper.overlay.expanded) == set(run.stepper.overlay.expanded)
+
+
+def test_one_move_is_asked_by_the_key_and_played_by_the_ticks():
+    run = LessonRun(load_lesson(LESSONS / "04-oscillation.md"))
+    pace = LessonController(run)
+    pace.handle("step_move")  # a search longer than a moment goes on in the background
+    assert run.episode.moves == 1 or run.playback.finishing
+    _tick_until_still(pace, run)
+    assert run.episode.moves == 1 and pace.paused and run.running
+    pace.handle("back")
+    _tick_until_still(pace, run)  # the move gone back to: its search run again, drawn
+    assert run.episode.moves == 0 and run.running

@@ -7,6 +7,7 @@ import pytest
 from game.engine.episode import Episode
 from game.engine.lessons.format import LessonError, load_lesson, parse_lesson
 from game.engine.lessons.run import LessonRun
+from game.engine.playback import DEFAULT_SPEED
 from planners.events import OuterAdded
 from planners.registry import create_planner
 from planners.targets import Minimax
@@ -71,8 +72,8 @@ answer = "b"
 def test_each_step_runs_to_its_point_and_quotes_what_was_computed(tmp_path):
     run = lesson(SMALL, tmp_path)
     assert run.running
-    while run.running:
-        run.advance(1)
+    while run.running:  # the front end's timer: the run played on through its Playback
+        run.tick(0.05, DEFAULT_SPEED, True)
     assert run.reached
     assert run.next() and run.index == 1
     run.finish()
@@ -121,9 +122,13 @@ def test_going_back_shows_the_step_as_it_ended(tmp_path):
 def test_a_paused_run_waits_to_be_started(tmp_path):
     run = lesson(SMALL.replace('run = "next outer"', 'run = "next outer"\npause = true'),
                  tmp_path)
-    assert not run.running and not run.advance(5)
+    assert not run.running and not run.tick(5.0, DEFAULT_SPEED, True)
     run.start()
-    assert run.running and run.advance(50) and run.reached
+    assert run.running
+    for _ in range(1000):
+        if run.tick(0.05, DEFAULT_SPEED, True) and run.reached:
+            break
+    assert run.reached
     assert len(run.stepper.overlay.outer) == 1
 
 

@@ -29,13 +29,15 @@ class LessonController:
         self.paused = False
         self.event_speed = PRESENT_EVENT_SPEED if present else EVENT_SPEED
         self.move_speed = PRESENT_MOVE_SPEED if present else MOVE_SPEED
-        self._budget = 0.0
 
     def speed(self) -> Speed:
         """The speed the step's run is shown at."""
+        return SPEEDS[self._speed_index()]
+
+    def _speed_index(self) -> int:
         point = self.run.step.run
         by_moves = point is not None and point.kind in ("move", "end")
-        return SPEEDS[self.move_speed if by_moves else self.event_speed]
+        return self.move_speed if by_moves else self.event_speed
 
     def rate(self) -> float:
         return self.speed().rate
@@ -45,16 +47,9 @@ class LessonController:
         return self.run.running and not self.paused and self.run.playing is None
 
     def tick(self, seconds: float) -> bool:
-        """Advance the run by what ``seconds`` allows; True when anything was shown."""
-        if not self.playing:
-            self._budget = 0.0
-            return False
-        self._budget += self.rate() * seconds
-        count = int(self._budget)
-        if count == 0:
-            return False
-        self._budget -= count
-        return self.run.advance(count)
+        """Play the run on for ``seconds`` (through its Playback: a search never waits on the
+        front end's thread), or go on with a move asked for; True when anything was shown."""
+        return self.run.tick(seconds, self._speed_index(), self.playing)
 
     def handle(self, action: str) -> bool:
         """Do a watch-mode action on the lesson's run; False when it does not apply."""

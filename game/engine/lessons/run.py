@@ -1,7 +1,7 @@
 """A lesson being played: which step is open, its episode, how far it has run, the answers.
 
 :class:`LessonRun` is the one state machine both front ends drive: they draw its episode
-through its :class:`Stepper` like any other, show its narration, call :meth:`advance` on their
+through its :class:`Playback` like any other, show its narration, call :meth:`tick` on their
 timer, and pass on Next, Back, answers, clicks and (in play steps) the learner's moves. It
 imports no UI library, so a test can play a whole lesson without a window.
 
@@ -20,11 +20,12 @@ from game.engine.lessons import answers
 from game.engine.lessons.figures import figures
 from game.engine.lessons.figures import render as render_markers
 from game.engine.lessons.format import Lesson, LessonError, Step
+from game.engine.lessons.paced import PacedRun
 from game.engine.lessons.play_steps import PlaySteps
 from game.engine.lessons.progress import Attempt, FigureCheck, Progress, Verdict
 from game.engine.lessons.quantities import Facts
 from game.engine.lessons.worlds import WorldMissing, build_scenario
-from game.engine.playback import Stepper
+from game.engine.playback import Playback, Stepper
 from game.engine.players import HumanRobot
 from game.engine.session import PlannerFactory, build_episode, build_planner, build_policy
 from planners.errors import InterceptError
@@ -34,8 +35,8 @@ from planners.registry import create_planner
 from planners.targets import Steered
 
 
-class LessonRun(PlaySteps):
-    """Plays a :class:`Lesson` step by step over the engine's own Episode and Stepper."""
+class LessonRun(PlaySteps, PacedRun):
+    """Plays a :class:`Lesson` step by step over the engine's own Episode and Playback."""
 
     def __init__(self, lesson: Lesson, make_planner: PlannerFactory = create_planner,
                  time_limit: float | None = UI_TIME_LIMIT) -> None:
@@ -46,7 +47,7 @@ class LessonRun(PlaySteps):
         self.feedback: Verdict | None = None
         self.index = 0
         self.scenario: Scenario | None = None
-        self.stepper: Stepper | None = None
+        self.playback: Playback | None = None
         self.missing: str | None = None  # why the step's world is absent
         self.started = self.reached = False
         self.failure: str | None = None  # why the run cannot reach its point
@@ -71,6 +72,10 @@ class LessonRun(PlaySteps):
     def available(self) -> bool:
         """False when the step's world is absent (an optional course map): it is skipped."""
         return self.stepper is not None
+
+    @property
+    def stepper(self) -> Stepper | None:
+        return self.playback.stepper if self.playback is not None else None
 
     @property
     def running(self) -> bool:
@@ -172,9 +177,9 @@ class LessonRun(PlaySteps):
     def _enter(self, index: int, reached: bool = False) -> None:
         self.index = index
         self.progress.visited.add(index)
-        self.scenario, self.stepper, self.missing = None, None, None
+        self.scenario, self.playback, self.missing = None, None, None
         first = self._build_world(index)
-        if self.stepper is not None:
+        if self.playback is not None:
             for earlier in range(first, index):
                 self._replay(earlier)
         self.index = index
@@ -208,7 +213,8 @@ class LessonRun(PlaySteps):
         """Set up the world of the last step up to ``index`` that set one; returns it."""
         first, self.scenario, self.missing = list(self._worlds(index))[-1]
         if self.scenario is not None:
-            self.stepper = Stepper(self._episode(self.scenario, self.lesson.steps[first]))
+            self.playback = Playback(self._episode(self.scenario, self.lesson.steps[first]))
+            self.playback.halt = self._halt
         return first
 
     def _check_worlds(self) -> None:
@@ -255,37 +261,23 @@ class LessonRun(PlaySteps):
 
     # -- running ----------------------------------------------------------------------------
 
-    def advance(self, budget: int = 1) -> bool:
-        """Run towards the step's point by up to ``budget`` search events (or whole moves, for
-        "move N" and "end"); returns whether anything was shown."""
-        if not self.running or self.step.world.play is not None:
-            return False
-        assert self.stepper is not None and self.step.run is not None
-        by_moves = self.step.run.kind in ("move", "end")
-        for _ in range(budget):
-            result = self.stepper.step_move() if by_moves else self.stepper.step_event()
-            self._check_reached(result)
-            if not self.running:
-                break
-        return True
-
     def step_event(self) -> bool:
         """One search event of the step's run, as watch mode's key does (past the point too);
         False in a play step or an absent world."""
         if not self.available or self.playing is not None or self.episode.finished:
             return False
-        assert self.stepper is not None
+        assert self.playback is not None
         self.started = True
-        self._check_reached(self.stepper.step_event())
+        self._check_reached(self.playback.step_event())
         return True
 
     def step_move(self) -> bool:
         """The rest of this move's search and the move (watch mode's one move)."""
         if not self.available or self.playing is not None or self.episode.finished:
             return False
-        assert self.stepper is not None
+        assert self.playback is not None
         self.started = True
-        self._check_reached(self.stepper.step_move())
+        self._check_reached(self.playback.step_move())  # a long search goes on in tick
         return True
 
     def back_move(self) -> bool:
@@ -294,9 +286,8 @@ class LessonRun(PlaySteps):
         if not self.available or self.playing is not None or self.episode.moves == 0 and \
                 self.episode.pending is None:
             return False
-        assert self.stepper is not None
-        self.stepper.back()
-        self.stepper.poll(None)
+        assert self.playback is not None
+        self.playback.back()  # its search drawn again at once, or from a later tick
         if self.step.run is not None:
             self.reached, self.failure = False, None
             self._check_reached(None)
@@ -311,7 +302,8 @@ class LessonRun(PlaySteps):
         """Reach the step's point now (Next while a run is shown, and every replay)."""
         if not self.running or self.step.world.play is not None:
             return
-        assert self.stepper is not None and self.step.run is not None
+        assert self.playback is not None and self.step.run is not None
+        self.playback.playing = self.playback.finishing = False  # all of it happens here
         point = self.step.run
         if point.kind not in ("move", "end"):
             while self.running:

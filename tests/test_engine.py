@@ -1,10 +1,13 @@
 import math
+from dataclasses import replace
 
 import numpy as np
 import pytest
 
-from game.engine.episode import Episode, LogicalClock, RealTimeClock
+from game.engine.episode import Episode, LogicalClock, PlanningTimer, RealTimeClock
+from game.engine.session import build_episode
 from planners.events import Emit
+from planners.maps.builtin import builtin_scenario
 from planners.maps.grid import Cell, Grid
 from planners.maps.world import World, WorldError
 from planners.protocol import Planner, SearchSteps
@@ -186,3 +189,16 @@ def test_stepping_runs_exactly_the_expansions_asked_for(time_limit):
     pending.step(1000)
     pending.step(300)
     assert pending.expansions == 1300 and not pending.decided
+
+
+def test_planning_seconds_come_from_the_timer_the_episode_is_given():
+    scenario = replace(builtin_scenario(), clock="realtime")
+    frozen = build_episode(scenario, time_limit=1e-9,
+                           timer=PlanningTimer(wall=lambda: 0.0, thread=lambda: 0.0))
+    played = frozen.play_round()
+    assert played is not None and played.seconds == 0.0 and played.movetime == 1
+    reads = iter(range(0, 10**6, 5))  # every look at the clock: five seconds later
+    slow = build_episode(scenario, timer=PlanningTimer(wall=lambda: float(next(reads))))
+    played = slow.play_round()
+    assert played is not None and played.seconds > 0 and played.seconds % 5 == 0
+    assert played.movetime == math.ceil(played.seconds / RealTimeClock().period)

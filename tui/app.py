@@ -27,6 +27,7 @@ from game.engine.controllers.edit import EditController
 from game.engine.controllers.evade import EvadeController
 from game.engine.controllers.race import RaceController
 from game.engine.controllers.watch import WatchController
+from game.engine.episode import WALL_TIMER, PlanningTimer
 from game.engine.guard import UI_LIMITS, Limits, planner_factory, planner_info
 from game.engine.scores import ScoreBook
 from game.engine.session import Session
@@ -78,16 +79,18 @@ class InterceptApp(Pictures, SettingsSync, App[None]):
     mode: reactive[str] = reactive(WATCH, bindings=True, init=False)
 
     def __init__(self, scenario: Scenario, limits: Limits = UI_LIMITS, root: Path | None = None,
-                 present: bool = False, scores: ScoreBook | None = None) -> None:
+                 present: bool = False, scores: ScoreBook | None = None,
+                 timer: PlanningTimer = WALL_TIMER) -> None:
         """``root``: served to a browser (``intercept serve``): files only inside that folder
         (pictures are saved there too), no file contents in messages, overwrites confirmed and
         nothing run from a scenario's code. ``present``: projector mode (high contrast, cells
-        two characters wide, slower). ``scores``: the best evade scores (default: the user's)."""
+        two characters wide, slower). ``scores``: the best evade scores (default: the user's).
+        ``timer``: where episodes read planning seconds (a test's stands still)."""
         super().__init__()
         self.serving = root is not None
         self.session = Session(scenario, scores if scores is not None else ScoreBook(),
                                make_planner=planner_factory(limits), time_limit=limits.seconds,
-                               root=root)
+                               root=root, timer=timer)
         self.session.planner()  # a bad planner or parameter fails here, before the app runs
         self.present = present
         #: Every message told to the user, in order: (text, error) (a public record for tests

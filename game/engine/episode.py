@@ -55,6 +55,18 @@ class RealTimeClock:
 Clock = LogicalClock | RealTimeClock
 
 
+@dataclass(frozen=True)
+class PlanningTimer:
+    """Where an episode reads planning seconds: the wall clock, and the CPU time of the
+    thread of a background search. Passed in, so a test can give one that stands still."""
+
+    wall: Callable[[], float] = time.perf_counter
+    thread: Callable[[], float] = time.thread_time
+
+
+WALL_TIMER = PlanningTimer()  # the real clocks: what every user's episode is timed by
+
+
 class ClockError(InterceptError):
     """A clock name that is neither logical nor realtime."""
 
@@ -114,7 +126,8 @@ class PendingMove:
     """
 
     def __init__(
-        self, search: Search | None, error: str | None = None, time_limit: float | None = None
+        self, search: Search | None, error: str | None = None, time_limit: float | None = None,
+        timer: PlanningTimer = WALL_TIMER,
     ) -> None:
         self.search = search
         self.seconds = 0.0
@@ -122,12 +135,13 @@ class PendingMove:
         self.traceback: str | None = None
         self.time_limit = time_limit
         self.move: Cell | None = None
-        self.timer: Callable[[], float] = time.perf_counter
+        self.timer: Callable[[], float] = timer.wall
+        self._thread_timer = timer.thread
 
     def charge_thread_time(self) -> None:
         """From now on, time the planner by the CPU time of the thread stepping it (a
         background search: the front end's drawing meanwhile is not the planner's time)."""
-        self.timer = time.thread_time
+        self.timer = self._thread_timer
 
     @property
     def decided(self) -> bool:
@@ -187,6 +201,7 @@ class Episode:
     seed: int = 0
     time_limit: float | None = None
     rewindable: bool = True
+    timer: PlanningTimer = WALL_TIMER
     rounds: list[Round] = field(default_factory=list, init=False)
     ending: Ending | None = field(default=None, init=False)
 
@@ -229,7 +244,8 @@ class Episode:
             self._before_round = self._snapshot() if self.rewindable else None
             try:
                 search = self.planner.search(self.robot, self.target, record=record)
-                self._pending = PendingMove(search, time_limit=self.time_limit)
+                self._pending = PendingMove(search, time_limit=self.time_limit,
+                                            timer=self.timer)
             except (Exception, SystemExit) as error:  # plug-in code
                 self._pending = PendingMove(None)
                 self._pending.error, self._pending.traceback = planner_fault(error)

@@ -17,7 +17,13 @@ from pathlib import Path
 from typing import Any
 
 from game.engine.editor import WorldEditor
-from game.engine.episode import UI_TIME_LIMIT, Episode, make_clock
+from game.engine.episode import (
+    UI_TIME_LIMIT,
+    WALL_TIMER,
+    Episode,
+    PlanningTimer,
+    make_clock,
+)
 from game.engine.guard import Limits, move_time_limit, planner_factory, planner_info
 from game.engine.scores import ScoreBook, map_key
 from planners.errors import InterceptError
@@ -61,9 +67,11 @@ def build_episode(
     rewindable: bool = True,
     time_limit: float | None = None,
     make_planner: PlannerFactory = create_planner,
+    timer: PlanningTimer = WALL_TIMER,
 ) -> Episode:
     """An episode of the scenario by the course protocol: its world, clock, move limit and
-    seed. Headless runs pass ``rewindable=False`` (no snapshots for a UI to rewind to)."""
+    seed. Headless runs pass ``rewindable=False`` (no snapshots for a UI to rewind to);
+    ``timer`` is where planning seconds are read (a test passes one that stands still)."""
     return Episode(
         scenario.world,
         planner if planner is not None else build_planner(scenario, make_planner),
@@ -73,6 +81,7 @@ def build_episode(
         seed=scenario.seed,
         rewindable=rewindable,
         time_limit=time_limit,
+        timer=timer,
     )
 
 
@@ -90,16 +99,19 @@ class Session:
         make_planner: PlannerFactory | None = None,
         time_limit: float | None = UI_TIME_LIMIT,
         root: Path | None = None,
+        timer: PlanningTimer = WALL_TIMER,
     ) -> None:
         """``make_planner`` defaults to built-ins in-process and plug-ins in a worker stopped
         past ``time_limit`` (game.engine.guard). With ``root``, files are loaded and saved only
-        inside that folder (``intercept serve``: whoever reaches the page is not trusted)."""
+        inside that folder (``intercept serve``: whoever reaches the page is not trusted).
+        ``timer``: where every episode's planning seconds are read."""
         self.editor = WorldEditor(scenario.world, scenario.map_path)
         self.scores = scores
         self.make_planner = make_planner or planner_factory(Limits(seconds=time_limit))
         self.time_limit = time_limit
         self.limits = Limits(seconds=time_limit)
         self.root = root.resolve() if root is not None else None
+        self.timer = timer
         self._chosen = scenario  # its world is the editor's starting point, not kept in step
         self._params_by_planner: dict[str, dict[str, Any]] = {
             scenario.planner: dict(scenario.planner_params)
@@ -272,4 +284,5 @@ class Session:
             scenario = replace(scenario, world=scenario.world.moved(*start))
         planner = planner or self.planner()
         return build_episode(scenario, planner=planner, policy=policy or self.policy(),
-                             time_limit=move_time_limit(planner, self.time_limit))
+                             time_limit=move_time_limit(planner, self.time_limit),
+                             timer=self.timer)

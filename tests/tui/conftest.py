@@ -1,27 +1,13 @@
-"""Shared set-up of the terminal app tests: a fixed size, the built-in world, no wall clock."""
+"""Shared set-up of the terminal app tests: a fixed size, the built-in world, no wall clock
+(the app is given a frozen planning timer: tui_helpers.frozen_app)."""
 
 from __future__ import annotations
 
 import pytest
+from tui_helpers import frozen_app
 
 from planners.maps.builtin import builtin_scenario
 from tui.app import InterceptApp
-
-
-class FrozenTime:
-    """Stands in for the ``time`` module inside the engine: planning always takes 0 s."""
-
-    @staticmethod
-    def perf_counter() -> float:
-        return 0.0
-
-    thread_time = perf_counter  # a background search's clock
-
-
-@pytest.fixture(autouse=True)
-def frozen_planning_time(monkeypatch: pytest.MonkeyPatch) -> None:
-    """Make the ms figures shown by the app deterministic."""
-    monkeypatch.setattr("game.engine.episode.time", FrozenTime)
 
 
 @pytest.fixture(autouse=True)
@@ -38,4 +24,4 @@ def exports_in_tmp(monkeypatch: pytest.MonkeyPatch, tmp_path) -> None:
 
 @pytest.fixture
 def app() -> InterceptApp:
-    return InterceptApp(builtin_scenario())
+    return frozen_app(builtin_scenario())

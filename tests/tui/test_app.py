@@ -6,7 +6,7 @@ from pathlib import Path
 
 import numpy as np
 from textual.pilot import Pilot
-from tui_helpers import error_messages, grid_position, play, until
+from tui_helpers import error_messages, frozen_app, grid_position, play, until
 
 from game.engine.playback import SPEEDS, Speed
 from planners.maps.builtin import builtin_scenario
@@ -170,7 +170,7 @@ def test_planner_exception_ends_the_episode_with_the_reason(tmp_path: Path) -> N
         "        yield\n"
     )
     scenario = builtin_scenario().with_planner(f"{plugin}:Boom")
-    app = InterceptApp(scenario)
+    app = frozen_app(scenario)
     async def script(pilot: Pilot) -> None:
         await pilot.press("m")
         assert app.episode.ending is not None and not app.episode.ending.caught
@@ -240,7 +240,7 @@ def test_large_map_zooms_out_and_stays_small_in_time() -> None:
     from planners.maps.world import World
 
     grid = Grid(np.zeros((3000, 2000), dtype=bool))
-    app = InterceptApp(Scenario(World(grid, (1, 1), (2900, 1900)), planner_params={"n": 50}))
+    app = frozen_app(Scenario(World(grid, (1, 1), (2900, 1900)), planner_params={"n": 50}))
     async def script(pilot: Pilot) -> None:
         view = app.query_one(GridView)
         await pilot.press("minus", "minus")
@@ -400,7 +400,7 @@ def test_an_illegal_move_ends_the_episode_with_the_reason(tmp_path: Path) -> Non
         "    def plan(self, robot, target, emit):\n"
         "        return (yield from immediate((robot[0] + 5, robot[1])))\n"
     )
-    app = InterceptApp(builtin_scenario().with_planner(f"{plugin}:Jump"))
+    app = frozen_app(builtin_scenario().with_planner(f"{plugin}:Jump"))
 
     async def script(pilot: Pilot) -> None:
         await pilot.press("m")
@@ -463,7 +463,7 @@ def test_a_robot_start_on_a_wall_is_a_notice_not_an_error() -> None:
 
     blocked = np.zeros((8, 8), dtype=bool)
     blocked[0, 0] = True
-    app = InterceptApp(Scenario(world=World(Grid(blocked), (0, 0), (7, 7))))
+    app = frozen_app(Scenario(world=World(Grid(blocked), (0, 0), (7, 7))))
 
     async def script(pilot: Pilot) -> None:
         messages = [text for text, _error in app.messages]
@@ -482,7 +482,7 @@ def test_the_stats_say_when_open_became_full() -> None:
     from planners.maps.scenario import load_scenario
     from tui.panels import StatsPanel
 
-    app = InterceptApp(load_scenario(Path(__file__).parents[2] / "maps" / "node-limit.toml"))
+    app = frozen_app(load_scenario(Path(__file__).parents[2] / "maps" / "node-limit.toml"))
 
     def stats() -> str:
         console = Console(width=60, file=io.StringIO())

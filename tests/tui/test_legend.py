@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 from textual.pilot import Pilot
-from tui_helpers import play, until, widget_text
+from tui_helpers import frozen_app, play, until, widget_text
 
 from planners.maps.builtin import builtin_scenario
 from tui.app import InterceptApp
@@ -16,7 +16,7 @@ def _lines(app: InterceptApp) -> list[str]:
 
 
 def test_the_legend_lists_what_the_planner_draws_with_the_papers_sets_first() -> None:
-    app = InterceptApp(builtin_scenario())  # limited-astar
+    app = frozen_app(builtin_scenario())  # limited-astar
 
     async def script(pilot: Pilot) -> None:
         assert _lines(app) == ["robot", "target", "robot trail", "target trail", "obstacle",
@@ -35,7 +35,7 @@ def test_the_legend_lists_what_the_planner_draws_with_the_papers_sets_first() ->
 def test_the_stats_say_what_each_count_counts_and_when_nothing_is_reported(tmp_path) -> None:
     code = tmp_path / "course.py"
     code.write_text("def robotplanner(envmap, robotpos, targetpos):\n    return robotpos\n")
-    app = InterceptApp(builtin_scenario().with_planner(f"{code}:robotplanner"))
+    app = frozen_app(builtin_scenario().with_planner(f"{code}:robotplanner"))
 
     async def script(pilot: Pilot) -> None:
         stats = app.query_one("#stats")

@@ -6,7 +6,15 @@ import json
 from pathlib import Path
 
 from textual.pilot import Pilot
-from tui_helpers import grid_position, messages, play, small_scenario, until, widget_text
+from tui_helpers import (
+    frozen_app,
+    grid_position,
+    messages,
+    play,
+    small_scenario,
+    until,
+    widget_text,
+)
 
 from game.engine import race
 from planners.astar import AStar
@@ -23,7 +31,7 @@ CORRIDOR = """
 
 def test_race_moves_the_robot_and_compares_with_the_planner_afterwards(monkeypatch) -> None:
     monkeypatch.setattr(race, "planner_names", lambda: ["astar"])  # no oracle: left out quietly
-    app = InterceptApp(small_scenario(CORRIDOR, (0, 1), (4, 1)))
+    app = frozen_app(small_scenario(CORRIDOR, (0, 1), (4, 1)))
 
     async def script(pilot: Pilot) -> None:
         await pilot.press("c")
@@ -69,7 +77,7 @@ async def race_to_the_end(app: InterceptApp, pilot: Pilot) -> None:
 def test_race_shows_the_optimum_when_an_oracle_is_registered(monkeypatch) -> None:
     monkeypatch.setattr(race, "planner_names", lambda: ["astar", "oracle"])
     monkeypatch.setattr(race, "create_planner", lambda name: AStar())
-    app = InterceptApp(small_scenario(CORRIDOR, (0, 1), (4, 1)))
+    app = frozen_app(small_scenario(CORRIDOR, (0, 1), (4, 1)))
 
     async def script(pilot: Pilot) -> None:
         await race_to_the_end(app, pilot)
@@ -84,7 +92,7 @@ def test_a_failing_oracle_is_reported_and_the_race_screen_stays(monkeypatch) -> 
 
     monkeypatch.setattr(race, "planner_names", lambda: ["astar", "oracle"])
     monkeypatch.setattr(race, "create_planner", broken)
-    app = InterceptApp(small_scenario(CORRIDOR, (0, 1), (4, 1)))
+    app = frozen_app(small_scenario(CORRIDOR, (0, 1), (4, 1)))
 
     async def script(pilot: Pilot) -> None:
         await race_to_the_end(app, pilot)
@@ -95,7 +103,7 @@ def test_a_failing_oracle_is_reported_and_the_race_screen_stays(monkeypatch) -> 
 
 
 def test_evade_scores_the_moves_survived_and_keeps_the_best(tmp_path: Path) -> None:
-    app = InterceptApp(small_scenario(CORRIDOR, (0, 1), (4, 1), planner="astar"))
+    app = frozen_app(small_scenario(CORRIDOR, (0, 1), (4, 1), planner="astar"))
 
     async def script(pilot: Pilot) -> None:
         await pilot.press("v")

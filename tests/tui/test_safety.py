@@ -13,8 +13,7 @@ from game.engine import planner_output
 from game.engine.guard import Limits
 from planners.maps.builtin import builtin_scenario
 from tests.data.planners import faulty
-from tests.tui.tui_helpers import error_messages, messages, play
-from tui.app import InterceptApp
+from tests.tui.tui_helpers import error_messages, frozen_app, messages, play
 from tui.screens import ConfirmScreen
 
 FAULTY = Path(faulty.__file__)
@@ -25,7 +24,7 @@ SCENARIO = ('[map]\ninline = """\n......\n......\n"""\n[robot]\nstart = [0, 0]\n
 def test_a_scenario_naming_code_asks_first(tmp_path: Path) -> None:
     path = tmp_path / "s.toml"
     path.write_text(SCENARIO.format(spec=f"{FAULTY}:Good"))
-    app = InterceptApp(builtin_scenario())
+    app = frozen_app(builtin_scenario())
 
     async def script(pilot: Pilot) -> None:
         app.controllers["edit"].load(str(path))
@@ -50,7 +49,7 @@ def test_a_served_session_stays_in_its_folder(tmp_path: Path) -> None:
     (root / "bad.txt").write_text("root:$6$hash:19000\n")
     (root / "code.toml").write_text(SCENARIO.format(spec=f"{FAULTY}:Good"))
     (root / "kept.txt").write_text("0 0\n0 0\n")
-    app = InterceptApp(builtin_scenario(), root=root)
+    app = frozen_app(builtin_scenario(), root=root)
 
     async def script(pilot: Pilot) -> None:
         for path in (str(secret), "../secret.txt", ".hidden.txt"):
@@ -77,7 +76,7 @@ def test_a_served_session_stays_in_its_folder(tmp_path: Path) -> None:
 
 def test_a_sleeping_plug_in_does_not_freeze_the_app(tmp_path: Path) -> None:
     scenario = builtin_scenario().with_planner(f"{FAULTY}:Sleeps")
-    app = InterceptApp(scenario, limits=Limits(seconds=0.5))
+    app = frozen_app(scenario, limits=Limits(seconds=0.5))
 
     async def script(pilot: Pilot) -> None:
         await pilot.press("space")  # play: the timer's ticks return while the worker sleeps
@@ -96,7 +95,7 @@ def test_a_plug_in_s_prints_go_to_a_log_the_app_names(
     monkeypatch.setattr(planner_output, "_log", None)
     log = planner_output.send_to_log(tmp_path / "planners.log")
     scenario = builtin_scenario().with_planner(f"{FAULTY}:Prints")
-    app = InterceptApp(scenario, limits=Limits(seconds=5))
+    app = frozen_app(scenario, limits=Limits(seconds=5))
 
     async def script(pilot: Pilot) -> None:
         await pilot.press("space")

@@ -5,17 +5,16 @@ from __future__ import annotations
 
 from textual.command import CommandPalette
 from textual.pilot import Pilot
-from tui_helpers import grid_position, play, until, widget_text
+from tui_helpers import frozen_app, grid_position, play, until, widget_text
 
 from planners.maps.builtin import builtin_scenario
-from tui.app import InterceptApp
 from tui.grid_view import GridView
 from tui.panels import Legend
 
 
 def test_a_small_map_opens_large() -> None:
     """The 40 x 24 arena in a 180 x 50 terminal: cells two characters wide, not a corner."""
-    app = InterceptApp(builtin_scenario())
+    app = frozen_app(builtin_scenario())
 
     async def script(pilot: Pilot) -> None:
         view = app.query_one(GridView).viewport
@@ -27,7 +26,7 @@ def test_a_small_map_opens_large() -> None:
 
 
 def test_the_legend_is_in_view_with_five_parameter_boxes() -> None:
-    app = InterceptApp(builtin_scenario())
+    app = frozen_app(builtin_scenario())
 
     async def script(pilot: Pilot) -> None:
         await pilot.pause()
@@ -44,7 +43,7 @@ def test_the_legend_is_in_view_with_five_parameter_boxes() -> None:
 
 
 def test_ctrl_t_switches_the_apps_light_and_dark_palette() -> None:
-    app = InterceptApp(builtin_scenario())
+    app = frozen_app(builtin_scenario())
 
     async def script(pilot: Pilot) -> None:
         dark = app.current_theme.dark
@@ -59,7 +58,7 @@ def test_ctrl_t_switches_the_apps_light_and_dark_palette() -> None:
 
 
 def test_after_zooming_the_next_refresh_keeps_the_view() -> None:
-    app = InterceptApp(builtin_scenario())
+    app = frozen_app(builtin_scenario())
 
     async def script(pilot: Pilot) -> None:
         grid = app.query_one(GridView)
@@ -73,7 +72,7 @@ def test_after_zooming_the_next_refresh_keeps_the_view() -> None:
 
 
 def test_a_paint_drag_selects_no_panel_text() -> None:
-    app = InterceptApp(builtin_scenario())
+    app = frozen_app(builtin_scenario())
 
     async def script(pilot: Pilot) -> None:
         await pilot.press("e")

@@ -7,7 +7,7 @@ from dataclasses import replace
 
 import numpy as np
 from textual.pilot import Pilot
-from tui_helpers import play
+from tui_helpers import frozen_app, play
 
 from game.engine.layers import Layer
 from game.engine.overlay import SearchOverlay
@@ -16,7 +16,6 @@ from planners.maps.builtin import builtin_scenario
 from planners.maps.grid import Grid
 from planners.maps.scenario import Scenario
 from planners.maps.world import World
-from tui.app import InterceptApp
 from tui.grid_view import GridView
 from tui.render import (
     HALF_BLOCK,
@@ -74,7 +73,7 @@ def test_a_zoomed_in_cell_covers_magnify_squared_pixels() -> None:
 
 
 def test_learned_h_of_rtaa_is_drawn_as_a_heat_map() -> None:
-    app = InterceptApp(replace(builtin_scenario(), planner="rtaa", planner_params={"n": 5}))
+    app = frozen_app(replace(builtin_scenario(), planner="rtaa", planner_params={"n": 5}))
 
     async def script(pilot: Pilot) -> None:
         for _ in range(6):
@@ -104,7 +103,7 @@ def test_zoomed_out_blocks_are_shaded_by_how_much_of_them_is_blocked() -> None:
 def test_the_whole_map_view_of_a_big_map_shows_partly_blocked_blocks_lighter() -> None:
     rng = np.random.default_rng(3)
     grid = Grid(rng.random((1200, 800)) < 0.1)  # a wall in nearly every block, few full ones
-    app = InterceptApp(Scenario(World(grid, *_free_pair(grid))))
+    app = frozen_app(Scenario(World(grid, *_free_pair(grid))))
 
     async def script(pilot: Pilot) -> None:
         await pilot.press("0")

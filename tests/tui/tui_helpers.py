@@ -4,10 +4,12 @@ from __future__ import annotations
 
 import asyncio
 from collections.abc import Awaitable, Callable
+from typing import Any
 
 from textual.pilot import Pilot
 from textual.widget import Widget
 
+from game.engine.episode import PlanningTimer
 from planners.maps.grid import Grid
 from planners.maps.scenario import Scenario, parse_inline_map
 from planners.maps.world import World
@@ -15,6 +17,13 @@ from tui.app import InterceptApp
 from tui.grid_view import GridView
 
 SIZE = (100, 34)
+#: Planning always takes 0 s: the ms figures the app shows are the same on every machine.
+FROZEN_TIMER = PlanningTimer(wall=lambda: 0.0, thread=lambda: 0.0)
+
+
+def frozen_app(scenario: Scenario, **options: Any) -> InterceptApp:
+    """The terminal app as the command line builds it, its episodes timed by a frozen clock."""
+    return InterceptApp(scenario, timer=FROZEN_TIMER, **options)
 
 
 def play(app: InterceptApp, script: Callable[[Pilot], Awaitable[None]],

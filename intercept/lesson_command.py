@@ -28,7 +28,7 @@ def run(args: argparse.Namespace) -> int:
     if args.check:
         return report(lesson)
     return open_app(Session(builtin_scenario()), args.present,
-                    lesson=LessonRun(lesson, time_limit=UI_TIME_LIMIT))
+                    lesson=LessonRun(lesson, time_limit=UI_TIME_LIMIT), debug=args.debug)
 
 
 def report(lesson: Lesson) -> int:

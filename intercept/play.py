@@ -46,7 +46,8 @@ def run(args: argparse.Namespace) -> int:
     build_planner(scenario, make_planner)  # a bad planner or parameter fails here, in one line
     session = Session(scenario, ScoreBook(args.scores), make_planner=make_planner,
                       time_limit=limits.seconds)
-    return open_app(session, args.present, start_mode=MODES.index(args.mode))
+    return open_app(session, args.present, start_mode=MODES.index(args.mode),
+                    debug=args.debug)
 
 
 def open_app(session: Session, present: bool, **app_options: Any) -> int:

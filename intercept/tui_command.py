@@ -55,5 +55,5 @@ def _run_app(args: argparse.Namespace) -> int:
     from tui.app import InterceptApp
 
     InterceptApp(scenario_from_args(args), limits=limits_from_args(args), root=args.root,
-                 present=args.present).run()
+                 present=args.present, debug=args.debug).run()
     return 0

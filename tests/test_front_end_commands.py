@@ -131,3 +131,24 @@ def test_serve_checks_its_options_before_serving(tmp_path: Path, capsys, monkeyp
     assert "warning: --host 0.0.0.0 serves the app to anyone" in err
     (server,) = served
     assert f"--root {tmp_path}" in server.command  # each tab stays in the working directory
+
+
+@pytest.mark.parametrize("debug", [False, True])
+def test_debug_reaches_the_terminal_app(monkeypatch: pytest.MonkeyPatch, debug: bool) -> None:
+    from tui.app import InterceptApp
+
+    built: list[bool] = []
+    monkeypatch.setattr(InterceptApp, "run", lambda self: built.append(self.bug_tracebacks))
+    args = parse_command("tui", ["--debug"] if debug else [])
+    assert args.handler(args) == 0 and built == [debug]
+
+
+@pytest.mark.parametrize("debug", [False, True])
+def test_debug_reaches_the_desktop_app(monkeypatch: pytest.MonkeyPatch, debug: bool) -> None:
+    monkeypatch.setenv("SDL_VIDEODRIVER", "dummy")
+    from game.desktop.app import App
+
+    built: list[bool] = []
+    monkeypatch.setattr(App, "run", lambda self: built.append(self.bug_tracebacks) or 0)
+    args = parse_command("play", ["--debug"] if debug else [])
+    assert args.handler(args) == 0 and built == [debug]

@@ -10,7 +10,8 @@ rows do. Drawing never starts anything.
 
 from __future__ import annotations
 
-from collections.abc import Hashable
+from collections.abc import Hashable, Iterator
+from contextlib import contextmanager
 from pathlib import Path
 from typing import Any
 
@@ -22,7 +23,13 @@ from textual.widgets import Footer, Header, Markdown
 
 from game.engine import planner_output
 from game.engine.controllers.actions import ACTIONS, EDIT, EVADE, RACE, WATCH, applies
-from game.engine.controllers.base import Controller, EpisodeController, Prompt, Row
+from game.engine.controllers.base import (
+    Controller,
+    EpisodeController,
+    Prompt,
+    Row,
+    bug_notice,
+)
 from game.engine.controllers.edit import EditController
 from game.engine.controllers.evade import EvadeController
 from game.engine.controllers.race import RaceController
@@ -30,6 +37,7 @@ from game.engine.controllers.watch import WatchController
 from game.engine.guard import UI_LIMITS, Limits, planner_factory, planner_info
 from game.engine.scores import ScoreBook
 from game.engine.session import Session
+from planners.errors import InterceptError
 from planners.maps.grid import Cell
 from planners.maps.scenario import Scenario
 from planners.registry import is_builtin
@@ -61,10 +69,14 @@ class TerminalHost:
         if prompt.yes_no:
             question = prompt.label.removesuffix(" (type yes)")
             self.app.push_screen(ConfirmScreen(question),
-                                 lambda yes: prompt.on_submit("yes" if yes else "no"))
+                                 lambda yes: self._submit(prompt, "yes" if yes else "no"))
             return
         self.app.push_screen(PathScreen(prompt.label, prompt.text, placeholder=""),
-                             lambda text: prompt.on_submit(text) if text is not None else None)
+                             lambda text: self._submit(prompt, text) if text is not None else None)
+
+    def _submit(self, prompt: Prompt, text: str) -> None:
+        with self.app.reporting_bugs():
+            prompt.on_submit(text)
 
 
 class InterceptApp(Pictures, SettingsSync, App[None]):
@@ -78,11 +90,14 @@ class InterceptApp(Pictures, SettingsSync, App[None]):
     mode: reactive[str] = reactive(WATCH, bindings=True, init=False)
 
     def __init__(self, scenario: Scenario, limits: Limits = UI_LIMITS, root: Path | None = None,
-                 present: bool = False, scores: ScoreBook | None = None) -> None:
+                 present: bool = False, scores: ScoreBook | None = None,
+                 debug: bool = False) -> None:
         """``root``: served to a browser (``intercept serve``): files only inside that folder
         (pictures are saved there too), no file contents in messages, overwrites confirmed and
         nothing run from a scenario's code. ``present``: projector mode (high contrast, cells
-        two characters wide, slower). ``scores``: the best evade scores (default: the user's)."""
+        two characters wide, slower). ``scores``: the best evade scores (default: the user's).
+        ``debug`` (``--debug``): a bug in an action escapes with its traceback instead of
+        becoming a notice."""
         super().__init__()
         self.serving = root is not None
         self.session = Session(scenario, scores if scores is not None else ScoreBook(),
@@ -90,6 +105,7 @@ class InterceptApp(Pictures, SettingsSync, App[None]):
                                root=root)
         self.session.planner()  # a bad planner or parameter fails here, before the app runs
         self.present = present
+        self.bug_tracebacks = debug  # not `debug`: Textual's own devtools flag
         #: Every message told to the user, in order: (text, error) (a public record for tests
         #: and the browser's log).
         self.messages: list[tuple[str, bool]] = []
@@ -104,6 +120,19 @@ class InterceptApp(Pictures, SettingsSync, App[None]):
         """Tell the user (every message of the app and its controllers comes here)."""
         self.messages.append((text, error))
         self.notify(text, title="Intercept", severity="error" if error else "information")
+
+    @contextmanager
+    def reporting_bugs(self) -> Iterator[None]:
+        """Around every action given to a controller: a bug in it is told in one line and the
+        app plays on (nothing the user made is lost), unless ``debug`` asks for its traceback."""
+        try:
+            yield
+        except InterceptError as error:  # the project's own, not caught where it was raised
+            self.tell(str(error), error=True)
+        except Exception as error:
+            if self.bug_tracebacks:
+                raise
+            self.tell(bug_notice(error), error=True)
 
     @property
     def control(self) -> Controller:
@@ -206,7 +235,8 @@ class InterceptApp(Pictures, SettingsSync, App[None]):
         return True if found is None else self.mode in found.modes
 
     def action_act(self, action: str, *args: object) -> None:
-        self.control.handle(action, *args)
+        with self.reporting_bugs():
+            self.control.handle(action, *args)
         self.refresh_view()
 
     def action_arrow(self, dx: int, dy: int) -> None:
@@ -215,7 +245,8 @@ class InterceptApp(Pictures, SettingsSync, App[None]):
             control.move_cursor((dx, dy))
             self.query_one(GridView).reveal(control.cursor)
         elif self.mode in (EVADE, RACE):
-            control.handle("move", (dx, dy))
+            with self.reporting_bugs():
+                control.handle("move", (dx, dy))
         else:
             self.query_one(GridView).action_pan(dx, dy)
         self.refresh_view()
@@ -276,21 +307,24 @@ class InterceptApp(Pictures, SettingsSync, App[None]):
     def cell_pressed(self, event: GridView.CellPressed) -> None:
         edit = self._edit()
         if edit is not None:
-            edit.press(event.cell)
+            with self.reporting_bugs():
+                edit.press(event.cell)
             self.refresh_view()
 
     @on(GridView.CellDragged)
     def cell_dragged(self, event: GridView.CellDragged) -> None:
         edit = self._edit()
         if edit is not None:
-            edit.drag(event.cell)
+            with self.reporting_bugs():
+                edit.drag(event.cell)
             self.refresh_view()
 
     @on(GridView.DragEnded)
     def drag_ended(self) -> None:
         edit = self._edit()
         if edit is not None:
-            edit.release()
+            with self.reporting_bugs():
+                edit.release()
             self.refresh_view()
 
     @on(GridView.CellHovered)

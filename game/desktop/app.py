@@ -27,7 +27,7 @@ from game.desktop.prompt import Prompt
 from game.desktop.render import MapRenderer
 from game.desktop.text import TextPainter
 from game.desktop.viewport import Rect, Viewport
-from game.engine.controllers.base import EpisodeController
+from game.engine.controllers.base import EpisodeController, bug_notice
 from game.engine.controllers.base import Prompt as EnginePrompt
 from game.engine.legend import legend_entries
 from game.engine.lessons.run import LessonRun
@@ -93,9 +93,11 @@ class App:
 
     def __init__(self, session: Session, screen: pygame.Surface | None = None,
                  clock: FrameClock | None = None, start_mode: int = 1,
-                 lesson: LessonRun | None = None, present: bool = False) -> None:
+                 lesson: LessonRun | None = None, present: bool = False,
+                 debug: bool = False) -> None:
         """With a ``lesson`` the window plays it and has no other mode; ``present`` is the
-        projector mode (large text and cells, slower runs)."""
+        projector mode (large text and cells, slower runs); with ``debug`` (``--debug``) a bug
+        in an action escapes with its traceback instead of becoming a notice."""
         pygame.display.init()  # not pygame.init(): the game has no sound to open
         self.screen = screen if screen is not None else pygame.display.set_mode(
             WINDOW_SIZE, pygame.RESIZABLE)
@@ -104,6 +106,7 @@ class App:
         self.session = session
         self.present = present
         self.lesson = lesson
+        self.bug_tracebacks = debug
         self.view = Viewport(session.editor.shape, Rect(0, 0, *WINDOW_SIZE))
         self.lay_out()
         self.text = TextPainter(PRESENT_TEXT_SIZE if present else TEXT_SIZE)
@@ -204,6 +207,18 @@ class App:
     # -- input --------------------------------------------------------------------------------
 
     def handle(self, event: pygame.event.Event) -> None:
+        """Route one event; a bug in the action it starts is told in one line and the window
+        plays on (nothing the user made is lost), unless ``debug`` asks for its traceback."""
+        try:
+            self._route(event)
+        except InterceptError as error:  # the project's own, not caught where it was raised
+            self.notify(str(error), error=True)
+        except Exception as error:
+            if self.bug_tracebacks:
+                raise
+            self.notify(bug_notice(error), error=True)
+
+    def _route(self, event: pygame.event.Event) -> None:
         if event.type == pygame.QUIT:
             self.action_quit()
         elif event.type == pygame.VIDEORESIZE:

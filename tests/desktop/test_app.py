@@ -158,9 +158,7 @@ def test_a_gif_that_cannot_be_written_says_why(make_app, tmp_path):
 
 
 def _play_args(*argv: str) -> argparse.Namespace:
-    parser = argparse.ArgumentParser()
-    command.add_arguments(parser)
-    return parser.parse_args(list(argv))
+    return cli.parse_command("play", list(argv))
 
 
 def test_no_display_says_so_in_one_line(monkeypatch, capsys):

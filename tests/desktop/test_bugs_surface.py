@@ -1,9 +1,14 @@
-"""A bug inside a desktop action is not dressed up as a notice: only the project's own errors
-(InterceptError) become one, anything else reaches the command line with its traceback."""
+"""A bug inside a desktop action is not dressed up as a user's mistake: the controllers turn only
+the project's own errors (InterceptError) into their messages; anything else reaching the window
+is told as a bug in one line while the window plays on, and with --debug escapes with its
+traceback."""
 
+import pygame
 import pytest
 
 from game.desktop.modes.edit import EditMode
+from planners.errors import InterceptError
+from tests.desktop.helpers import key
 
 
 def _edit_mode(make_app):
@@ -39,3 +44,40 @@ def test_an_internal_value_error_while_rebuilding_is_not_a_notice(make_app, monk
     monkeypatch.setattr(app.mode.controller, "_new_playback", broken)
     with pytest.raises(ValueError, match="bug"):
         app.mode.controller.rebuild()
+
+
+def _broken_play(app, monkeypatch) -> None:
+    def broken(action: str, *args: object) -> None:
+        raise ValueError("operands could not be broadcast")
+
+    monkeypatch.setattr(app.mode.controller, "handle", broken)
+
+
+def test_a_bug_in_a_key_action_is_shown_as_a_bug_and_the_window_plays_on(make_app, monkeypatch):
+    app = make_app(mode=1)
+    _broken_play(app, monkeypatch)
+    app.handle(key(pygame.K_SPACE))
+    assert app.toast is not None and app.toast[1]
+    assert app.toast[0] == ("internal error (a bug in Intercept): ValueError: operands could "
+                            "not be broadcast — run with --debug for the traceback")
+    assert app.running
+    app.frame(16)  # and the next frame draws as usual
+
+
+def test_with_debug_a_bug_in_a_key_action_escapes_with_its_traceback(make_app, monkeypatch):
+    app = make_app(mode=1)
+    app.bug_tracebacks = True
+    _broken_play(app, monkeypatch)
+    with pytest.raises(ValueError, match="broadcast"):
+        app.handle(key(pygame.K_SPACE))
+
+
+def test_a_user_error_through_a_key_keeps_its_own_message(make_app, monkeypatch):
+    app = make_app(mode=1)
+
+    def refused(action: str, *args: object) -> None:
+        raise InterceptError("no planner named 'astra'")
+
+    monkeypatch.setattr(app.mode.controller, "handle", refused)
+    app.handle(key(pygame.K_SPACE))
+    assert app.toast is not None and app.toast[:2] == ("no planner named 'astra'", True)

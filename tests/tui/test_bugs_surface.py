@@ -1,5 +1,6 @@
-"""A bug inside a terminal action is not dressed up as a notice: only the project's own errors
-(InterceptError) become one; anything else escapes with its traceback."""
+"""A bug inside a terminal action is not dressed up as a user's mistake: the controllers turn only
+the project's own errors (InterceptError) into their messages; anything else reaching the app is
+told as a bug in one line while the app plays on, and with --debug escapes with its traceback."""
 
 from __future__ import annotations
 
@@ -7,6 +8,7 @@ import pytest
 from textual.pilot import Pilot
 from tui_helpers import error_messages, play
 
+from planners.maps.builtin import builtin_scenario
 from tui.app import InterceptApp
 
 
@@ -51,3 +53,44 @@ def test_an_internal_value_error_while_loading_is_not_a_notice(
 
     play(app, script)
     assert len(escaped) == 1
+
+
+def _break_handle(app: InterceptApp, monkeypatch: pytest.MonkeyPatch) -> None:
+    def broken(action: str, *args: object) -> None:
+        raise ValueError("operands could not be broadcast")
+
+    monkeypatch.setattr(app.controllers["watch"], "handle", broken)
+
+
+def test_a_bug_in_a_key_action_is_shown_as_a_bug_and_the_app_plays_on(
+        app: InterceptApp, monkeypatch: pytest.MonkeyPatch) -> None:
+    async def script(pilot: Pilot) -> None:
+        _break_handle(app, monkeypatch)
+        await pilot.press("space")
+        await pilot.pause()
+        assert error_messages(app)[-1] == (
+            "internal error (a bug in Intercept): ValueError: operands could not be "
+            "broadcast — run with --debug for the traceback")
+        assert app.is_running
+        await pilot.press("e")  # and the app still takes keys: edit mode
+        await pilot.pause()
+        assert app.mode == "edit"
+
+    play(app, script)
+
+
+def test_with_debug_a_bug_in_a_key_action_escapes_with_its_traceback(
+        monkeypatch: pytest.MonkeyPatch) -> None:
+    app = InterceptApp(builtin_scenario(), debug=True)
+    escaped: list[BaseException] = []
+
+    async def script(pilot: Pilot) -> None:
+        _break_handle(app, monkeypatch)
+        try:
+            app.action_act("play")
+        except ValueError as error:
+            escaped.append(error)
+        assert not any("internal error" in m for m in error_messages(app))
+
+    play(app, script)
+    assert len(escaped) == 1 and "broadcast" in str(escaped[0])

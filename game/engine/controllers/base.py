@@ -20,12 +20,19 @@ from game.engine.episode import Episode
 from game.engine.playback import DEFAULT_SPEED, PRESENT_SPEED, Playback
 from game.engine.scene import Scene
 from game.engine.session import Session
-from planners.errors import InterceptError
+from planners.errors import InterceptError, one_line
 from planners.maps.grid import Cell
 
 #: A panel row: its text and a style ("title", "text", "dim", "good", "warn") each front end
 #: turns into its colours.
 Row = tuple[str, str]
+
+
+def bug_notice(error: Exception) -> str:
+    """The one line a front end shows, and keeps running, when an action raised something no
+    part of the project raises on purpose (not an InterceptError): a bug, named as one."""
+    return (f"internal error (a bug in Intercept): {type(error).__name__}: "
+            f"{one_line(str(error))} — run with --debug for the traceback")
 
 
 @dataclass(frozen=True)

@@ -143,7 +143,7 @@ class BackgroundSearch:
         self._thread.start()
 
     @property
-    def finished(self) -> bool:
+    def drained(self) -> bool:
         """The search is over and every one of its events has been taken."""
         return self._ended and not self._events and not self._expansions
 
@@ -172,7 +172,7 @@ class BackgroundSearch:
                 self.shown_expansions, self.shown_seconds = expansion.expansions, expansion.seconds
             count = min(limit - len(taken), len(self._events))
             taken += [self._events.popleft() for _ in range(count)]
-        if self.finished:
+        if self.drained:
             self.shown_expansions, self.shown_seconds = self.pending.expansions, \
                 self.pending.seconds  # the worker is done: its figures are final
         return taken

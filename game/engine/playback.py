@@ -126,7 +126,7 @@ class Stepper:
             if isinstance(event, SearchStarted):
                 self._shown_move = self.episode.moves + 1
             self.overlay.apply(event)
-        if len(events) < limit and self._search.finished:
+        if len(events) < limit and self._search.drained:
             return events, self._commit()
         return events, None
 

@@ -51,7 +51,7 @@ class GifExport:
 
     @property
     def done(self) -> bool:
-        return self._call.done
+        return self._call.ended
 
     @property
     def frames(self) -> int | None:

@@ -225,12 +225,13 @@ class BackgroundCall:
             self.error = error
 
     @property
-    def done(self) -> bool:
+    def ended(self) -> bool:
+        """The worker thread has ended: ``result`` or ``error`` is there to collect."""
         return not self._thread.is_alive()
 
     def wait(self, timeout: float | None = None) -> None:
         """Wait for the work to end, at most ``timeout`` seconds (None: however long it
-        takes; headless use and tests); a front end polls ``done``."""
+        takes; headless use and tests); a front end polls ``ended``."""
         self._thread.join(timeout)
 
     def stop(self) -> None:

@@ -212,7 +212,7 @@ class Stepper:
             return False
         searched, call = self._research
         call.wait(timeout)
-        if not call.done:
+        if not call.ended:
             return False
         self._research = None
         if call.error is not None:

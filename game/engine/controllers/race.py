@@ -66,7 +66,7 @@ class RaceController(EpisodeController):
     def tick(self, seconds: float) -> bool:
         changed = super().tick(seconds)
         comparison = self.comparison
-        if comparison is None or not comparison.done:
+        if comparison is None or not comparison.ended:
             return changed
         self.comparison = None
         if comparison.error is not None:

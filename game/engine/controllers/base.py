@@ -179,9 +179,9 @@ class EpisodeController(Controller):
         super().changed()
         if self.episode.finished and not self._reported:
             self._reported = True
-            self.finished()
+            self.on_finished()
 
-    def finished(self) -> None:
+    def on_finished(self) -> None:
         """The episode just ended; say why."""
         ending = self.episode.ending
         assert ending is not None

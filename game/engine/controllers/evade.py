@@ -45,10 +45,10 @@ class EvadeController(EpisodeController):
     def score(self) -> int:
         return evade_score(self.episode)
 
-    def finished(self) -> None:
+    def on_finished(self) -> None:
         result = record_evade(self.session, self.episode)
         if result is None:
-            super().finished()  # the planner failed: no score
+            super().on_finished()  # the planner failed: no score
             return
         if result.notice is not None:  # the scores file was unusable: say so, never crash
             self.host.notify(f"Caught after {result.score} moves. {result.notice}", error=True)

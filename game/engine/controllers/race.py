@@ -51,9 +51,9 @@ class RaceController(EpisodeController):
         self.results = []
         super().do_back()
 
-    def finished(self) -> None:
+    def on_finished(self) -> None:
         """Say why, and start the planner's and the optimum's runs on the same scene."""
-        super().finished()
+        super().on_finished()
         try:
             runs = comparison_runs(self.session, self.episode.moves,
                                    lambda text: self.host.notify(text, error=True))

@@ -152,7 +152,7 @@ class LessonApp(App[None]):
         self._refresh_view()
 
     def action_space(self) -> None:
-        if self.lesson.playing == "evade":
+        if self.lesson.play_mode == "evade":
             self.lesson.press(None)
         else:
             self.pace.handle("play")
@@ -169,7 +169,7 @@ class LessonApp(App[None]):
 
     def action_digit(self, digit: str) -> None:
         run = self.lesson
-        if run.playing == "race":
+        if run.play_mode == "race":
             if not run.press(NUMPAD[digit]):
                 self.notify("That way is blocked", severity="warning")
         elif run.asking and run.step.question is not None:
@@ -182,7 +182,7 @@ class LessonApp(App[None]):
         self._refresh_view()
 
     def action_arrow(self, key: str) -> None:
-        if self.lesson.playing == "evade":
+        if self.lesson.play_mode == "evade":
             self.lesson.press(ARROWS[key])
             self._refresh_view()
         else:

@@ -41,11 +41,11 @@ def give(app: App, run: LessonRun, answer) -> None:
 
 def play(app: App, run: LessonRun) -> None:
     for _ in range(300):
-        if run.playing == "evade":
+        if run.play_mode == "evade":
             direction = evade_moves(run)
             app.handle(key(pygame.K_SPACE) if direction is None
                        else key(key_for(TARGET_KEYS, direction)))
-        elif run.playing == "race":
+        elif run.play_mode == "race":
             app.handle(key(key_for(ROBOT_KEYS, race_moves(run))))
         else:
             return

@@ -52,7 +52,7 @@ def play_step(run: LessonRun, press: Callable[[Cell | None], bool] | None = None
     if not run.started:
         run.start()
     for _ in range(2000):
-        if run.playing is None:
+        if run.play_mode is None:
             break
-        press(evade_moves(run) if run.playing == "evade" else race_moves(run))
+        press(evade_moves(run) if run.play_mode == "evade" else race_moves(run))
     run.finish()

@@ -70,7 +70,7 @@ def test_a_learner_who_skips_the_evade_step_has_no_score_to_give():
     from game.engine.lessons.run import LessonRun
 
     run = LessonRun(load_lesson(REPO / "lessons" / "08-play.md"))
-    assert run.playing == "evade"
+    assert run.play_mode == "evade"
     run.next()  # skip the evade step without playing
     verdict = run.answer("0")
     assert not verdict.correct and "play the step before this one to its end" in verdict.text

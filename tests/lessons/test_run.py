@@ -170,8 +170,8 @@ def test_evade_the_learner_moves_the_target(tmp_path):
     steps = ('## Evade\n```step\nmap = "open.txt"\nrobot = [0, 0]\ntarget = [7, 5]\n'
              'planner = "astar"\nplay = "evade"\nrun = "end"\n```\nRun!\n## After\nDone.\n')
     run = lesson(steps, tmp_path)
-    assert run.playing == "evade"
-    while run.playing:
+    assert run.play_mode == "evade"
+    while run.play_mode:
         assert run.press((1, 0) if run.episode.target[0] < 7 else None)
     assert run.episode.ending.caught and run.reached
     moves = run.episode.moves
@@ -186,7 +186,7 @@ def test_race_the_learner_moves_the_robot(tmp_path):
     run = lesson(steps, tmp_path)
     assert not run.press((-1, 0))  # off the map
     assert run.press((1, 1)) and run.press((1, 1))
-    assert run.episode.ending.caught and run.episode.moves == 2 and run.playing is None
+    assert run.episode.ending.caught and run.episode.moves == 2 and run.play_mode is None
 
 
 def test_a_search_event_run_point_by_class_name(tmp_path):
@@ -211,7 +211,7 @@ def test_after_a_race_the_score_table_puts_the_learner_beside_the_planner_and_th
     run = lesson(steps, tmp_path)
     assert run.score_table() == []
     for _ in range(20):
-        if run.playing is None:
+        if run.play_mode is None:
             break
         run.press((1, 1))
     table = dict(run.score_table())
@@ -219,7 +219,7 @@ def test_after_a_race_the_score_table_puts_the_learner_beside_the_planner_and_th
     assert table["astar"].endswith("moves") and table["optimum (oracle)"].endswith("moves")
     assert table["your best in this lesson"] == f"{run.episode.moves} moves"
     run.restart_play()
-    assert run.episode.moves == 0 and run.playing == "race"
+    assert run.episode.moves == 0 and run.play_mode == "race"
     assert dict(run.score_table()) == {}
 
 

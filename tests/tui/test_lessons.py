@@ -42,12 +42,12 @@ async def give(pilot: Pilot, app: LessonApp, run: LessonRun, answer) -> None:
 
 async def play_step(pilot: Pilot, run: LessonRun) -> None:
     for _ in range(300):
-        if run.playing == "evade":
+        if run.play_mode == "evade":
             direction = evade_moves(run)
             key = "space" if direction is None else next(
                 k for k, d in ARROWS.items() if d == direction)
             await pilot.press(key)
-        elif run.playing == "race":
+        elif run.play_mode == "race":
             move = race_moves(run)
             await pilot.press(next(k for k, d in NUMPAD.items() if d == move))
         else:

@@ -67,7 +67,7 @@ class LessonMode(Mode):
     def handle(self, event: pygame.event.Event) -> bool:
         if event.type != pygame.KEYDOWN:
             return self.handle_mouse(event)
-        playing = self.run.playing
+        playing = self.run.play_mode
         if playing is not None:
             return self._play_key(playing, event)
         question = self.run.step.question if self.run.asking else None
@@ -195,6 +195,6 @@ class LessonMode(Mode):
         if self.run.asking and self.run.step.question is not None \
                 and self.run.step.question.kind == "number":
             lines.append((f"Your answer: {self.typed}_", "title"))
-        if self.run.available and self.run.step.run is not None and self.run.playing is None:
+        if self.run.available and self.run.step.run is not None and self.run.play_mode is None:
             lines.append((self.pace.speed_line(), "dim"))
         return [*lines, ("", "text"), (NEXT_LABEL, "choice"), (BACK_LABEL, "choice")]

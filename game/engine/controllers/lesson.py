@@ -42,7 +42,7 @@ class LessonController:
 
     @property
     def playing(self) -> bool:
-        return self.run.running and not self.paused and self.run.playing is None
+        return self.run.running and not self.paused and self.run.play_mode is None
 
     def tick(self, seconds: float) -> bool:
         """Advance the run by what ``seconds`` allows; True when anything was shown."""

@@ -45,8 +45,8 @@ def play_to_point(run: LessonRun) -> None:
     a learner who does nothing would (the target waits, the robot stays)."""
     run.start()
     run.finish()
-    for _ in range(run.episode.max_moves + 1 if run.playing else 0):
-        if run.playing is None or not run.press(None):
+    for _ in range(run.episode.max_moves + 1 if run.play_mode else 0):
+        if run.play_mode is None or not run.press(None):
             break
 
 
@@ -56,7 +56,7 @@ def _step_problems(run: LessonRun) -> list[str]:
     found = []
     if run.failure is not None:
         found.append(run.failure)
-    elif not run.reached and run.playing is None:
+    elif not run.reached and run.play_mode is None:
         found.append("its run did not reach its point")
     found += [f"quotes {figure}" for figure in run.check_figures() if not figure.ok]
     if run.step.question is not None and run.reached:

@@ -137,9 +137,9 @@ def _escaped(text: str) -> str:
 def _status(run: LessonRun, keys: Keys) -> str:
     if run.failure is not None:
         return f"This step could not run: {run.failure}. {keys.next}: go on."
-    if run.playing == "evade":
+    if run.play_mode == "evade":
         return f"Your move: {keys.evade}. {keys.restart}: start again."
-    if run.playing == "race":
+    if run.play_mode == "race":
         return f"Your move: {keys.race}. {keys.restart}: start again."
     if run.available and not run.started:
         return f"{keys.start}: start. {keys.back}: back."

@@ -13,9 +13,9 @@ from planners.targets import Steered
 
 
 class PlaySteps:
-    """Needs the run's ``playing``, ``episode``, ``stepper``, ``progress``, ``facts``..."""
+    """Needs the run's ``play_mode``, ``episode``, ``stepper``, ``progress``, ``facts``..."""
 
-    playing: Any
+    play_mode: Any
     failure: Any
     progress: Any
     index: int
@@ -26,9 +26,9 @@ class PlaySteps:
     def press(self, direction: Cell | None) -> bool:
         """One move of the learner in a play step: the target's step (evade; None waits) or
         the robot's (race). Returns False when the move is not allowed."""
-        if self.playing is None or self.failure is not None:
+        if self.play_mode is None or self.failure is not None:
             return False
-        if self.playing == "race" and direction is None:
+        if self.play_mode == "race" and direction is None:
             direction = (0, 0)
         if not self._play_move(direction):
             return False

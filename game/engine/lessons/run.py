@@ -84,7 +84,7 @@ class LessonRun(PlaySteps):
                 and self.index not in self.progress.solved)
 
     @property
-    def playing(self) -> str | None:
+    def play_mode(self) -> str | None:
         """"evade" or "race" while the learner plays this step's episode."""
         return self.step.world.play if self.available and not self.reached else None
 
@@ -272,7 +272,7 @@ class LessonRun(PlaySteps):
     def step_event(self) -> bool:
         """One search event of the step's run, as watch mode's key does (past the point too);
         False in a play step or an absent world."""
-        if not self.available or self.playing is not None or self.episode.finished:
+        if not self.available or self.play_mode is not None or self.episode.finished:
             return False
         assert self.stepper is not None
         self.started = True
@@ -281,7 +281,7 @@ class LessonRun(PlaySteps):
 
     def step_move(self) -> bool:
         """The rest of this move's search and the move (watch mode's one move)."""
-        if not self.available or self.playing is not None or self.episode.finished:
+        if not self.available or self.play_mode is not None or self.episode.finished:
             return False
         assert self.stepper is not None
         self.started = True
@@ -291,7 +291,7 @@ class LessonRun(PlaySteps):
     def back_move(self) -> bool:
         """Back one move of the step's run (its search drawn again); the point is to be
         reached again."""
-        if not self.available or self.playing is not None or self.episode.moves == 0 and \
+        if not self.available or self.play_mode is not None or self.episode.moves == 0 and \
                 self.episode.pending is None:
             return False
         assert self.stepper is not None

@@ -143,7 +143,7 @@ class BackgroundSearch:
         self._thread.start()
 
     @property
-    def finished(self) -> bool:
+    def drained(self) -> bool:
         """The search is over and every one of its events has been taken."""
         return self._ended and not self._events and not self._expansions
 
@@ -172,7 +172,7 @@ class BackgroundSearch:
                 self.shown_expansions, self.shown_seconds = expansion.expansions, expansion.seconds
             count = min(limit - len(taken), len(self._events))
             taken += [self._events.popleft() for _ in range(count)]
-        if self.finished:
+        if self.drained:
             self.shown_expansions, self.shown_seconds = self.pending.expansions, \
                 self.pending.seconds  # the worker is done: its figures are final
         return taken
@@ -225,12 +225,13 @@ class BackgroundCall:
             self.error = error
 
     @property
-    def done(self) -> bool:
+    def ended(self) -> bool:
+        """The worker thread has ended: ``result`` or ``error`` is there to collect."""
         return not self._thread.is_alive()
 
     def wait(self, timeout: float | None = None) -> None:
         """Wait for the work to end, at most ``timeout`` seconds (None: however long it
-        takes; headless use and tests); a front end polls ``done``."""
+        takes; headless use and tests); a front end polls ``ended``."""
         self._thread.join(timeout)
 
     def stop(self) -> None:

@@ -124,7 +124,7 @@ class Stepper:
             if isinstance(event, SearchStarted):
                 self._shown_move = self.episode.moves + 1
             self.overlay.apply(event)
-        if len(events) < limit and self._search.finished:
+        if len(events) < limit and self._search.drained:
             return events, self._commit()
         return events, None
 
@@ -210,7 +210,7 @@ class Stepper:
             return False
         searched, call = self._research
         call.wait(timeout)
-        if not call.done:
+        if not call.ended:
             return False
         self._research = None
         if call.error is not None:

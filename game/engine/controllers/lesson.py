@@ -44,7 +44,7 @@ class LessonController:
 
     @property
     def playing(self) -> bool:
-        return self.run.running and not self.paused and self.run.playing is None
+        return self.run.running and not self.paused and self.run.play_mode is None
 
     def tick(self, seconds: float) -> bool:
         """Play the run on for ``seconds`` (through its Playback: a search never waits on the

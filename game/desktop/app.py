@@ -14,9 +14,10 @@ import pygame
 
 from game.desktop import export, palette
 from game.desktop.dialogs import HelpSection, draw_confirm, draw_help, draw_prompt
+from game.desktop.export_actions import ExportActions
 from game.desktop.help import help_sections
 from game.desktop.keys import Binding, dispatch
-from game.desktop.modes.base import ControlledMode, Line, Mode
+from game.desktop.modes.base import Line, Mode
 from game.desktop.modes.edit import EditMode
 from game.desktop.modes.evade import EvadeMode
 from game.desktop.modes.lesson import LessonMode
@@ -27,8 +28,8 @@ from game.desktop.prompt import Prompt
 from game.desktop.render import MapRenderer
 from game.desktop.text import TextPainter
 from game.desktop.viewport import Rect, Viewport
-from game.engine.controllers.base import EpisodeController, bug_notice
 from game.engine.controllers.base import Prompt as EnginePrompt
+from game.engine.controllers.base import bug_notice
 from game.engine.legend import legend_entries
 from game.engine.lessons.run import LessonRun
 from game.engine.session import Session
@@ -63,7 +64,7 @@ class FrameClock(Protocol):
     def tick(self, framerate: int = 0) -> int: ...
 
 
-class App:
+class App(ExportActions):
     bindings = (
         Binding((pygame.K_F1,), "mode_edit", "F1"),
         Binding((pygame.K_F2,), "mode_watch", "F2"),
@@ -298,45 +299,9 @@ class App:
     def action_pan(self, dx: int, dy: int) -> None:
         self.view.pan(dx, dy)
 
-    def action_export_png(self) -> None:
-        self.prompt("Save screenshot as", "intercept-screenshot.png", self._screenshot_later)
-
-    def _screenshot_later(self, path: str) -> None:
-        self._screenshot_to = path.strip()  # taken after the next frame, without the prompt
-
     def action_theme(self) -> None:
         palette.use_theme(palette.other_theme())
         self.notify(f"{palette.THEME.name} theme")
-
-    def action_export_gif_searches(self) -> None:
-        self.action_export_gif(True)
-
-    def action_export_gif(self, searches: bool = False) -> None:
-        mode = self.mode
-        controller = mode.controller if isinstance(mode, ControlledMode) else None
-        if not isinstance(controller, EpisodeController):
-            self.notify("GIFs record an episode: switch to Watch, Evade or Race first")
-            return
-        if self.gif is not None:
-            self.notify(f"wait: {self.gif.progress()}")
-            return
-        label = "with its searches " if searches else ""
-        self.prompt(f"Save GIF of this episode {label}as", "intercept-episode.gif",
-                    lambda path: self._save_gif(controller, path.strip(), searches))
-
-    def _save_gif(self, controller: EpisodeController, path: str, searches: bool) -> None:
-        """Start writing the GIF in the background; the status bar shows how far it got."""
-        try:
-            self.gif = export.GifExport(controller.episode, path, palette.THEME, searches)
-        except (OSError, RuntimeError, InterceptError) as error:  # a planner that cannot be copied
-            self.notify(f"cannot save {path}: {error}", error=True)
-
-    def _gif_written(self, gif: export.GifExport) -> None:
-        self.gif = None
-        if gif.error is not None:
-            self.notify(f"cannot save {gif.path}: {gif.error}", error=True)
-        elif gif.frames is not None:
-            self.notify(f"saved {gif.path} ({gif.frames} frames)")
 
     def action_quit(self) -> None:
         """Quit, but ask first when edits are unsaved."""
@@ -411,12 +376,3 @@ class App:
         self.screen.set_clip(self.map_rect.as_tuple())
         pygame.draw.rect(self.screen, colour or palette.ACCENT, area, width)
         self.screen.set_clip(None)
-
-    def _take_screenshot(self, path: str) -> None:
-        self._screenshot_to = None
-        try:
-            export.save_png(self.screen, path)
-        except (pygame.error, OSError) as error:
-            self.notify(f"cannot save {path}: {error}", error=True)
-            return
-        self.notify(f"saved {path}")

@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import asyncio
 import base64
+import contextlib
 import io
 import itertools
 import os
@@ -20,7 +21,7 @@ import socket
 import subprocess
 import sys
 import time
-from collections.abc import Iterator
+from collections.abc import AsyncIterator, Iterator
 from pathlib import Path
 from typing import Any
 
@@ -166,7 +167,9 @@ class Page:
                             code=f"Key{key.upper()}", windowsVirtualKeyCode=code)
 
 
-async def _play_one_move(devtools_port: int, url: str) -> None:
+@contextlib.asynccontextmanager
+async def _browser_tab(devtools_port: int, url: str) -> AsyncIterator[Page]:
+    """Chromium's open tab, driven over its DevTools socket, sent to ``url``."""
     async with aiohttp.ClientSession() as http:
         async with http.get(f"http://127.0.0.1:{devtools_port}/json/list") as response:
             targets = await response.json()
@@ -175,28 +178,33 @@ async def _play_one_move(devtools_port: int, url: str) -> None:
             page = Page(ws)
             await page.call("Page.enable")
             await page.call("Page.navigate", url=url)
-            await page.until(lambda: page.evaluate(
-                "document.body !== null && document.body.classList.contains('-first-byte')"),
-                "the app's first bytes in the page")
+            yield page
 
-            async def settled() -> Image.Image | None:
-                """The grid once it is drawn (several colours) and no longer changing."""
-                first = await page.grid_picture()
-                await asyncio.sleep(1.0)
-                second = await page.grid_picture()
-                drawn = len(second.getcolors(1 << 24)) > 3
-                still = ImageChops.difference(first, second).getbbox() is None
-                return second if drawn and still else None
 
-            before = await page.until(settled, "the grid to be drawn and still")
-            await page.evaluate("document.querySelector('.xterm-helper-textarea')?.focus()")
-            await page.press("m")
+async def _play_one_move(devtools_port: int, url: str) -> None:
+    async with _browser_tab(devtools_port, url) as page:
+        await page.until(lambda: page.evaluate(
+            "document.body !== null && document.body.classList.contains('-first-byte')"),
+            "the app's first bytes in the page")
 
-            async def changed() -> bool:
-                after = await page.grid_picture()
-                return ImageChops.difference(before, after).getbbox() is not None
+        async def settled() -> Image.Image | None:
+            """The grid once it is drawn (several colours) and no longer changing."""
+            first = await page.grid_picture()
+            await asyncio.sleep(1.0)
+            second = await page.grid_picture()
+            drawn = len(second.getcolors(1 << 24)) > 3
+            still = ImageChops.difference(first, second).getbbox() is None
+            return second if drawn and still else None
 
-            await page.until(changed, "the grid to change after the key m")
+        before = await page.until(settled, "the grid to be drawn and still")
+        await page.evaluate("document.querySelector('.xterm-helper-textarea')?.focus()")
+        await page.press("m")
+
+        async def changed() -> bool:
+            after = await page.grid_picture()
+            return ImageChops.difference(before, after).getbbox() is not None
+
+        await page.until(changed, "the grid to change after the key m")
 
 
 def test_serve_in_a_headless_browser_plays_a_move_on_a_key(server: str, devtools: int) -> None:
@@ -237,22 +245,15 @@ def _page_server(folder: Path) -> Iterator[str]:
 
 
 async def _attempts_from(devtools_port: int, page_url: str, sockets: list[str]) -> list[str]:
-    async with aiohttp.ClientSession() as http:
-        async with http.get(f"http://127.0.0.1:{devtools_port}/json/list") as response:
-            targets = await response.json()
-        [page_target] = [t for t in targets if t["type"] == "page"][:1]
-        async with http.ws_connect(page_target["webSocketDebuggerUrl"], max_msg_size=0) as ws:
-            page = Page(ws)
-            await page.call("Page.enable")
-            await page.call("Page.navigate", url=page_url)
-            await page.until(lambda: page.evaluate("typeof attempt === 'function'"),
-                             "the other site's page")
-            results = []
-            for url in sockets:
-                answer = await page.call("Runtime.evaluate", expression=f"attempt({url!r})",
-                                         awaitPromise=True, returnByValue=True)
-                results.append(answer["result"]["value"])
-            return results
+    async with _browser_tab(devtools_port, page_url) as page:
+        await page.until(lambda: page.evaluate("typeof attempt === 'function'"),
+                         "the other site's page")
+        results = []
+        for url in sockets:
+            answer = await page.call("Runtime.evaluate", expression=f"attempt({url!r})",
+                                     awaitPromise=True, returnByValue=True)
+            results.append(answer["result"]["value"])
+        return results
 
 
 def test_a_page_of_another_site_cannot_open_a_session(

@@ -50,7 +50,7 @@ def _run_app(args: argparse.Namespace) -> int:
         from tui.lesson_app import LessonApp
 
         lesson = LessonRun(load_lesson(find_lesson(args.lesson)), time_limit=UI_TIME_LIMIT)
-        LessonApp(lesson, present=args.present).run()
+        LessonApp(lesson, present=args.present, debug=args.debug).run()
         return 0
     from tui.app import InterceptApp
 

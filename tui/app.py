@@ -10,8 +10,8 @@ rows do. Drawing never starts anything.
 
 from __future__ import annotations
 
-from collections.abc import Hashable, Iterator
-from contextlib import contextmanager
+from collections.abc import Hashable
+from contextlib import AbstractContextManager
 from pathlib import Path
 from typing import Any
 
@@ -28,7 +28,7 @@ from game.engine.controllers.base import (
     EpisodeController,
     Prompt,
     Row,
-    bug_notice,
+    reporting_bugs,
 )
 from game.engine.controllers.edit import EditController
 from game.engine.controllers.evade import EvadeController
@@ -38,7 +38,6 @@ from game.engine.episode import WALL_TIMER, PlanningTimer
 from game.engine.guard import UI_LIMITS, Limits, planner_factory, planner_info
 from game.engine.scores import ScoreBook
 from game.engine.session import Session
-from planners.errors import InterceptError
 from planners.maps.grid import Cell
 from planners.maps.scenario import Scenario
 from planners.registry import is_builtin
@@ -116,6 +115,7 @@ class InterceptApp(Pictures, SettingsSync, App[None]):
             WATCH: WatchController(self.session, host), EDIT: EditController(self.session, host),
             EVADE: EvadeController(self.session, host), RACE: RaceController(self.session, host)}
         self._shown: tuple[Hashable, list[Row]] | None = None
+        self._tick_bugs: set[str] = set()  # told once: a tick's bug comes back every tick
         self._setup = self._choice()
 
     def tell(self, text: str, error: bool = False) -> None:
@@ -123,18 +123,10 @@ class InterceptApp(Pictures, SettingsSync, App[None]):
         self.messages.append((text, error))
         self.notify(text, title="Intercept", severity="error" if error else "information")
 
-    @contextmanager
-    def reporting_bugs(self) -> Iterator[None]:
+    def reporting_bugs(self) -> AbstractContextManager[None]:
         """Around every action given to a controller: a bug in it is told in one line and the
         app plays on (nothing the user made is lost), unless ``debug`` asks for its traceback."""
-        try:
-            yield
-        except InterceptError as error:  # the project's own, not caught where it was raised
-            self.tell(str(error), error=True)
-        except Exception as error:
-            if self.bug_tracebacks:
-                raise
-            self.tell(bug_notice(error), error=True)
+        return reporting_bugs(self.tell, self.bug_tracebacks)
 
     @property
     def control(self) -> Controller:
@@ -197,7 +189,8 @@ class InterceptApp(Pictures, SettingsSync, App[None]):
 
     def _tick(self) -> None:
         if self.query(GridView):  # not a last tick while the app closes
-            self.control.tick(1 / TICKS_PER_SECOND)
+            with reporting_bugs(self.tell, self.bug_tracebacks, self._tick_bugs):
+                self.control.tick(1 / TICKS_PER_SECOND)
             self.refresh_view()
 
     def scene(self) -> TerminalScene:

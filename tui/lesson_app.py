@@ -1,10 +1,14 @@
 """A guided lesson in the terminal: the lesson's episode on the grid, its page beside it.
 
-The engine's :class:`LessonRun` holds the lesson (the same one the desktop game plays); this app
-turns keys, clicks and timer ticks into calls on it and shows its episode, highlights and page.
+The engine's :class:`LessonRun` holds the lesson (the same one the desktop game plays) and its
+:class:`LessonController` plays it (runs, step changes, answers, moves, all without waiting for
+a planner); this app turns keys, clicks and timer ticks into calls on them and shows the run's
+episode, highlights and page. A bug in any of them is told in one line and the app plays on.
 """
 
 from __future__ import annotations
+
+from collections.abc import Callable
 
 from textual import on
 from textual.app import App, ComposeResult
@@ -13,8 +17,9 @@ from textual.containers import Horizontal, VerticalScroll
 from textual.timer import Timer
 from textual.widgets import Button, Footer, Header, Input, Markdown, OptionList
 
+from game.engine.controllers.base import reporting_bugs
 from game.engine.controllers.lesson import LessonController
-from game.engine.lessons.page import Keys, page
+from game.engine.lessons.page import Keys
 from game.engine.lessons.run import LessonRun
 from planners.maps.grid import ROBOT_STEPS, Cell
 from tui.grid_view import GridView
@@ -26,7 +31,7 @@ from tui.screens import HelpScreen
 TICKS_PER_SECOND = 20
 KEYS = Keys(next="PageDown or n", back="PageUp or p", start="Space",
             evade="arrow keys, Space waits", race="the keys 1-9 as on a numpad (5 stays)",
-            restart="r")
+            restart="r", cancel="Esc")
 #: Race moves on the digits laid out as a numpad: 7 8 9 above, 1 2 3 below.
 NUMPAD: dict[str, Cell] = {
     str(digit): step for digit, step in zip((1, 4, 7, 2, 8, 3, 6, 9), ROBOT_STEPS, strict=True)
@@ -52,20 +57,37 @@ class LessonApp(App[None]):
         Binding("left_square_bracket", "lesson('slower')", "Slower", show=False),
         Binding("right_square_bracket", "lesson('faster')", "Faster", show=False),
         Binding("r", "restart_play", "Again", show=False, tooltip="The step again"),
+        Binding("escape", "lesson('cancel')", "Stop", show=False,
+                tooltip="Stop what is being computed: a search, a run finishing, steps replayed"),
         *(Binding(str(d), f"digit('{d}')", "", show=False) for d in range(10)),
         *(Binding(k, f"arrow('{k}')", "", show=False) for k in ARROWS),
         Binding("question_mark,f1", "help", "Help"),
         Binding("q,ctrl+q", "quit", "Quit"),
     ]
 
-    def __init__(self, run: LessonRun, present: bool = False) -> None:
+    def __init__(self, run: LessonRun, present: bool = False, debug: bool = False) -> None:
+        """``debug`` (``--debug``): a bug escapes with its traceback instead of a notice."""
         super().__init__()
         self.lesson = run
         self.present = present
+        self.bug_tracebacks = debug  # not `debug`: Textual's own devtools flag
+        #: Every message told to the user, in order: (text, error).
+        self.messages: list[tuple[str, bool]] = []
         self.pace = LessonController(run, present)
         self._timer: Timer | None = None
         self._shown_question: tuple[int, bool] | None = None
         self._shown_page = ""
+        self._tick_bugs: set[str] = set()  # told once: a tick's bug comes back every tick
+
+    def tell(self, text: str, error: bool = False) -> None:
+        self.messages.append((text, error))
+        self.notify(text, title="Intercept", severity="error" if error else "warning")
+
+    def _guarded(self, work: Callable[[], object]) -> None:
+        """Do one key's or click's work on the lesson, then redraw; a bug in it is told."""
+        with reporting_bugs(self.tell, self.bug_tracebacks):
+            work()
+        self._refresh_view()
 
     def compose(self) -> ComposeResult:
         yield Header()
@@ -109,8 +131,8 @@ class LessonApp(App[None]):
         if scene is not None:
             self.query_one(GridView).show(scene)
         self.sub_title = self.pace.speed_line()
-        text = page(self.lesson, KEYS, choices=False,
-                    theme="dark" if self.current_theme.dark else "light")
+        text = self.pace.page(KEYS, choices=False,
+                              theme="dark" if self.current_theme.dark else "light")
         if text != self._shown_page:  # re-laying out Markdown is slow: only when it changed
             self._shown_page = text
             self.query_one("#lesson-page", Markdown).update(text)
@@ -140,57 +162,60 @@ class LessonApp(App[None]):
     # -- the lesson ----------------------------------------------------------------------
 
     def _tick(self) -> None:
-        if self.pace.tick(1 / TICKS_PER_SECOND):
+        changed = False
+        with reporting_bugs(self.tell, self.bug_tracebacks, self._tick_bugs):
+            changed = self.pace.tick(1 / TICKS_PER_SECOND)
+        if changed:
             self._refresh_view()
 
     def action_next(self) -> None:
-        self.lesson.next()
-        self._refresh_view()
+        self._guarded(lambda: self.pace.handle("next_step"))
 
     def action_back(self) -> None:
-        self.lesson.back()
-        self._refresh_view()
+        self._guarded(lambda: self.pace.handle("previous_step"))
 
     def action_space(self) -> None:
         if self.lesson.play_mode == "evade":
-            self.lesson.press(None)
+            self._press(None)
         else:
-            self.pace.handle("play")
-        self._refresh_view()
+            self._guarded(lambda: self.pace.handle("play"))
 
     def action_lesson(self, action: str) -> None:
-        """A watch-mode action on the step's run (one event, one move, back, speed)."""
-        if self.pace.handle(action):
-            self._refresh_view()
+        """A watch-mode action on the step's run (one event, one move, back, speed, stop)."""
+        self._guarded(lambda: self.pace.handle(action))
 
     def action_restart_play(self) -> None:
-        self.pace.handle("restart")
-        self._refresh_view()
+        self._guarded(lambda: self.pace.handle("restart"))
+
+    def _press(self, direction: Cell | None) -> None:
+        """A learner's move in a play step; a refusal ("That way is blocked") is told."""
+        def press() -> None:
+            refusal = self.pace.press(direction)
+            if refusal is not None:
+                self.tell(refusal)
+
+        self._guarded(press)
 
     def action_digit(self, digit: str) -> None:
         run = self.lesson
         if run.play_mode == "race":
-            if not run.press(NUMPAD[digit]):
-                self.notify("That way is blocked", severity="warning")
+            self._press(NUMPAD[digit])
         elif run.asking and run.step.question is not None:
             if run.step.question.kind == "choice":
-                run.answer(digit)
+                self._answer(digit)
             elif run.step.question.kind == "number":
                 answer = self.query_one("#lesson-answer", Input)
                 answer.value += digit
                 answer.focus()
-        self._refresh_view()
 
     def action_arrow(self, key: str) -> None:
         if self.lesson.play_mode == "evade":
-            self.lesson.press(ARROWS[key])
-            self._refresh_view()
+            self._press(ARROWS[key])
         else:
             self.query_one(GridView).action_pan(*ARROWS[key])
 
     def _answer(self, given: str | Cell) -> None:
-        self.lesson.answer(given)
-        self._refresh_view()
+        self._guarded(lambda: self.pace.answer(given))
 
     @on(Button.Pressed, "#lesson-next")
     def next_pressed(self) -> None:
@@ -216,8 +241,8 @@ class LessonApp(App[None]):
         if self.lesson.asking and question is not None and question.kind == "cell":
             # A click cannot tell the two cells of a character apart: either may be meant.
             lower = event.lower
-            meant = lower if lower is not None and self.lesson.accepts(lower) else event.cell
-            self._answer(meant)
+            self._guarded(lambda: self.pace.answer(
+                lower if lower is not None and self.lesson.accepts(lower) else event.cell))
 
     def action_help(self) -> None:
         lines = [f"# {self.lesson.lesson.title}", "", "| key | what it does |", "|---|---|"]

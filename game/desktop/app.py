@@ -29,11 +29,10 @@ from game.desktop.render import MapRenderer
 from game.desktop.text import TextPainter
 from game.desktop.viewport import Rect, Viewport
 from game.engine.controllers.base import Prompt as EnginePrompt
-from game.engine.controllers.base import bug_notice
+from game.engine.controllers.base import reporting_bugs
 from game.engine.legend import legend_entries
 from game.engine.lessons.run import LessonRun
 from game.engine.session import Session
-from planners.errors import InterceptError
 from planners.maps.grid import Cell, Grid
 
 WINDOW_SIZE = (1280, 800)
@@ -131,6 +130,7 @@ class App(ExportActions):
         self.panning = False
         self._screenshot_to: str | None = None
         self.gif: export.GifExport | None = None  # being written in the background
+        self._tick_bugs: set[str] = set()  # told once: a frame's bug comes back every frame
         for notice in session.world().notices:
             self.notify(notice)
 
@@ -202,7 +202,8 @@ class App(ExportActions):
         if self.gif is not None and self.gif.done:
             self._gif_written(self.gif)
         if not (self.showing_help or self.confirming_quit or self.prompting):
-            self.mode.update(elapsed_ms)
+            with reporting_bugs(self.notify, self.bug_tracebacks, self._tick_bugs):
+                self.mode.update(elapsed_ms)
         self.draw()
 
     # -- input --------------------------------------------------------------------------------
@@ -210,14 +211,8 @@ class App(ExportActions):
     def handle(self, event: pygame.event.Event) -> None:
         """Route one event; a bug in the action it starts is told in one line and the window
         plays on (nothing the user made is lost), unless ``debug`` asks for its traceback."""
-        try:
+        with reporting_bugs(self.notify, self.bug_tracebacks):
             self._route(event)
-        except InterceptError as error:  # the project's own, not caught where it was raised
-            self.notify(str(error), error=True)
-        except Exception as error:
-            if self.bug_tracebacks:
-                raise
-            self.notify(bug_notice(error), error=True)
 
     def _route(self, event: pygame.event.Event) -> None:
         if event.type == pygame.QUIT:

@@ -16,7 +16,7 @@ from game.engine.lessons.run import LessonRun
 from game.engine.session import Session
 from planners.maps.builtin import builtin_scenario
 from tests.desktop.helpers import FakeClock, key, mouse, type_text
-from tests.lessons.play import evade_moves, race_moves, wrong_answer
+from tests.lessons.play import evade_moves, race_moves, settled, wait_for_opening, wrong_answer
 
 LESSONS = sorted((Path(__file__).resolve().parents[2] / "lessons").glob("[0-9]*.md"))
 pytestmark = pytest.mark.usefixtures("compiled_kernels")  # no compile in a timed move
@@ -39,6 +39,17 @@ def give(app: App, run: LessonRun, answer) -> None:
         app.handle(mouse(pygame.MOUSEBUTTONDOWN, app.view.cell_centre(answer)))
 
 
+def settle(app: App) -> None:
+    """Frames until nothing of the lesson is being computed (a step opened, a move planned)."""
+    pace = app.mode.pace
+    for _ in range(5000):
+        if settled(pace):
+            return
+        wait_for_opening(pace)
+        app.frame(16)
+    raise AssertionError("the lesson never came to rest")
+
+
 def play(app: App, run: LessonRun) -> None:
     for _ in range(300):
         if run.play_mode == "evade":
@@ -49,6 +60,7 @@ def play(app: App, run: LessonRun) -> None:
             app.handle(key(key_for(ROBOT_KEYS, race_moves(run))))
         else:
             return
+        settle(app)
 
 
 #: One key-driven smoke walk per front end: the lesson with play steps (evade, race, typed
@@ -70,6 +82,7 @@ def test_a_lesson_plays_through_by_keys_in_the_window(path):
         play(app, run)
         if run.running:
             app.handle(key(pygame.K_PAGEDOWN))  # skip to the end of the run
+            settle(app)
         app.frame(16)
         if not run.available:
             assert "skipped" in run.narration()
@@ -82,6 +95,7 @@ def test_a_lesson_plays_through_by_keys_in_the_window(path):
             assert run.index == index and not run.feedback.correct
             app.frame(16)
             give(app, run, run.right_answer())
+            settle(app)
             assert index in run.progress.solved
             if run.index == index:  # the last step
                 break
@@ -90,6 +104,7 @@ def test_a_lesson_plays_through_by_keys_in_the_window(path):
             break
         before = run.index
         app.handle(key(pygame.K_PAGEDOWN))
+        settle(app)
         assert run.index == before + 1
     assert questions >= 2
 
@@ -106,6 +121,7 @@ def test_a_choice_is_answered_by_clicking_it():
     number = question.choices.index(question.answer) + 1
     y = next(top for top, _, text in app.panel.drawn if text.startswith(f"{number}. "))
     app.handle(mouse(pygame.MOUSEBUTTONDOWN, (app.panel_rect.left + 20, y + 2)))
+    settle(app)
     assert 1 in run.progress.solved and run.index == 2
 
 
@@ -141,6 +157,7 @@ def test_next_and_back_are_also_clicked():
     def click(label: str) -> None:
         y = next(top for top, _, text in app.panel.drawn if text == label)
         app.handle(mouse(pygame.MOUSEBUTTONDOWN, (app.panel_rect.left + 20, y + 2)))
+        settle(app)
         app.frame(16)
 
     click("[ Next step > ]")  # skips the run shown

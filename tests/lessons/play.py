@@ -4,6 +4,7 @@ from __future__ import annotations
 
 from collections.abc import Callable
 
+from game.engine.controllers.lesson import LessonController
 from game.engine.lessons.run import LessonRun
 from planners.maps.grid import Cell, chebyshev
 
@@ -56,3 +57,16 @@ def play_step(run: LessonRun, press: Callable[[Cell | None], bool] | None = None
             break
         press(evade_moves(run) if run.play_mode == "evade" else race_moves(run))
     run.finish()
+
+
+def settled(pace: LessonController) -> bool:
+    """Nothing of the lesson is being computed: no step being opened in the background, no
+    learner's move being planned."""
+    playback = pace.run.playback
+    return pace.opening is None and not (playback is not None and playback.finishing)
+
+
+def wait_for_opening(pace: LessonController) -> None:
+    """Let the step being opened in the background be done (the next tick takes it over)."""
+    if pace.opening is not None:
+        pace.opening.call.wait(60)

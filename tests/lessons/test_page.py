@@ -9,7 +9,8 @@ from game.engine.palette import palette
 from planners.maps.grid import Cell
 
 LESSONS = Path(__file__).resolve().parents[2] / "lessons"
-KEYS = Keys(next="N", back="B", start="S", evade="arrows", race="digits", restart="R")
+KEYS = Keys(next="N", back="B", start="S", evade="arrows", race="digits", restart="R",
+            cancel="Esc")
 
 
 def test_the_page_says_where_the_learner_is_and_what_to_press():

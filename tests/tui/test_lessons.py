@@ -8,11 +8,11 @@ from pathlib import Path
 
 import pytest
 from textual.pilot import Pilot
-from tui_helpers import play
+from tui_helpers import play, until
 
 from game.engine.lessons.format import load_lesson
 from game.engine.lessons.run import LessonRun
-from tests.lessons.play import evade_moves, race_moves, wrong_answer
+from tests.lessons.play import evade_moves, race_moves, settled, wrong_answer
 from tui.grid_view import GridView
 from tui.lesson_app import ARROWS, NUMPAD, LessonApp
 
@@ -29,6 +29,12 @@ def grid_position(app: LessonApp, cell: tuple[int, int]) -> tuple[int, int]:
     return col, view.rows - 1 - pixel // 2
 
 
+async def settle(pilot: Pilot, app: LessonApp) -> None:
+    """Let the app tick until nothing of the lesson is being computed (a step opened in the
+    background, a move planned)."""
+    await until(pilot, lambda: settled(app.pace), pauses=6000)
+
+
 async def give(pilot: Pilot, app: LessonApp, run: LessonRun, answer) -> None:
     question = run.step.question
     if question.kind == "choice":
@@ -37,10 +43,10 @@ async def give(pilot: Pilot, app: LessonApp, run: LessonRun, answer) -> None:
         await pilot.press(*str(answer), "enter")
     else:
         await pilot.click(GridView, offset=grid_position(app, answer))
-    await pilot.pause()
+    await settle(pilot, app)
 
 
-async def play_step(pilot: Pilot, run: LessonRun) -> None:
+async def play_step(pilot: Pilot, app: LessonApp, run: LessonRun) -> None:
     for _ in range(300):
         if run.play_mode == "evade":
             direction = evade_moves(run)
@@ -52,6 +58,7 @@ async def play_step(pilot: Pilot, run: LessonRun) -> None:
             await pilot.press(next(k for k, d in NUMPAD.items() if d == move))
         else:
             return
+        await settle(pilot, app)
 
 
 def walk(app: LessonApp, present: bool = False):
@@ -63,9 +70,10 @@ def walk(app: LessonApp, present: bool = False):
             if run.available and not run.started:
                 await pilot.press("space")  # a run that waits for the teacher
                 assert run.started
-            await play_step(pilot, run)
+            await play_step(pilot, app, run)
             if run.running:
                 await pilot.press("pagedown")
+                await settle(pilot, app)
             await pilot.pause()
             if run.available:
                 assert run.reached, f"step {run.index + 1}: {run.failure}"
@@ -83,6 +91,7 @@ def walk(app: LessonApp, present: bool = False):
                 break
             before = run.index
             await pilot.press("pagedown")
+            await settle(pilot, app)
             assert run.index == before + 1
         assert questions >= 2
 
@@ -116,7 +125,7 @@ def test_the_page_shows_the_step_and_the_choices_to_pick():
         run = app.lesson
         await give(pilot, app, run, run.right_answer())  # step 1: click a cell
         await pilot.press("pagedown")  # step 2 asks a choice once its move is played
-        await pilot.pause()
+        await settle(pilot, app)
         assert run.index == 1 and run.asking
         page = app.query_one("#lesson-page").source
         assert run.step.title in page and "step 2 of" in page
@@ -132,10 +141,12 @@ def test_next_and_back_are_also_buttons():
     async def script(pilot: Pilot) -> None:
         run = app.lesson
         await pilot.click("#lesson-next")  # skips the run shown
+        await settle(pilot, app)
         assert run.reached and run.index == 0
         await give(pilot, app, run, run.right_answer())
         assert run.index == 1
         await pilot.click("#lesson-back")
+        await settle(pilot, app)
         assert run.index == 0
 
     play(app, script, size=SIZE)

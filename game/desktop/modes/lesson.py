@@ -1,7 +1,8 @@
 """Lesson: a guided lesson's steps over the map, its page in the panel, answers by keys or mouse.
 
-The engine's :class:`LessonRun` holds the lesson; this controller only turns keys, clicks and
-frames into calls on it and shows its episode, highlights and page.
+The engine's :class:`LessonRun` holds the lesson and its :class:`LessonController` plays it
+(runs, step changes, answers, moves, all without waiting for a planner); this mode only turns
+keys, clicks and frames into calls on them and shows the run's episode, highlights and page.
 """
 
 from __future__ import annotations
@@ -14,14 +15,14 @@ from game.desktop.modes.base import UI, Line, Mode
 from game.desktop.narration import CHOICE, markdown_lines
 from game.desktop.render import WindowScene
 from game.engine.controllers.lesson import LessonController
-from game.engine.lessons.page import Keys, page
+from game.engine.lessons.page import Keys
 from game.engine.lessons.run import LessonRun
 from game.engine.session import Session
 from planners.maps.grid import Cell, Grid
 
 KEYS = Keys(next="Right or PageDown", back="Left or PageUp", start="Space",
             evade="arrows or WASD, Space waits", race="Q W E / A S D / Z X C",
-            restart="R")
+            restart="R", cancel="Esc")
 #: The panel's last lines, which a click on them presses.
 NEXT_LABEL = "[ Next step > ]"
 BACK_LABEL = "[ < Back ]"
@@ -47,6 +48,8 @@ class LessonMode(Mode):
         Binding((pygame.K_UP,), "faster", "Up", "faster"),
         Binding((pygame.K_DOWN,), "slower", "Down", "slower"),
         Binding((pygame.K_r,), "restart", "R", "the step again"),
+        Binding((pygame.K_ESCAPE,), "cancel", "Esc",
+                "stop what is being computed: a search, a run finishing, steps replayed"),
         Binding((pygame.K_RETURN, pygame.K_KP_ENTER), "enter", "Enter",
                 "answer with the number typed, or next step"),
         Binding((pygame.K_BACKSPACE,), "erase", "Backspace", "erase the last digit typed"),
@@ -83,19 +86,15 @@ class LessonMode(Mode):
         if event.key == pygame.K_r:
             self.pace.handle("restart")
             return True
-        if playing == "evade":
-            direction = direction_of(event, TARGET_KEYS)
-            if direction is not None or event.key == pygame.K_SPACE:
-                self.run.press(direction)
-                return True
-        else:
-            direction = direction_of(event, ROBOT_KEYS)
-            if direction is not None:
-                if not self.run.press(direction):
-                    self.ui.notify("That way is blocked")
-                return True
-        if event.key in (pygame.K_PAGEDOWN, pygame.K_PAGEUP):  # arrows are moves here
-            return super().handle(event)
+        keys = TARGET_KEYS if playing == "evade" else ROBOT_KEYS
+        direction = direction_of(event, keys)
+        if direction is not None or (playing == "evade" and event.key == pygame.K_SPACE):
+            refusal = self.pace.press(direction)
+            if refusal is not None:
+                self.ui.notify(refusal)
+            return True
+        if event.key in (pygame.K_PAGEDOWN, pygame.K_PAGEUP, pygame.K_ESCAPE):
+            return super().handle(event)  # arrows are moves here
         return False
 
     def handle_mouse(self, event: pygame.event.Event) -> bool:
@@ -125,17 +124,20 @@ class LessonMode(Mode):
 
     def _answer(self, given: str | Cell) -> None:
         self.typed = ""
-        self.run.answer(given)
+        self.pace.answer(given)
 
     # -- actions ----------------------------------------------------------------------------
 
     def action_next(self) -> None:
         self.typed = ""
-        self.run.next()
+        self.pace.handle("next_step")
 
     def action_back(self) -> None:
         self.typed = ""
-        self.run.back()
+        self.pace.handle("previous_step")
+
+    def action_cancel(self) -> None:
+        self.pace.handle("cancel")
 
     def action_play(self) -> None:
         self.pace.handle("play")
@@ -191,7 +193,7 @@ class LessonMode(Mode):
         return self._last_scene
 
     def panel(self) -> list[Line]:
-        lines = markdown_lines(page(self.run, KEYS, theme=palette.THEME.name))
+        lines = markdown_lines(self.pace.page(KEYS, theme=palette.THEME.name))
         if self.run.asking and self.run.step.question is not None \
                 and self.run.step.question.kind == "number":
             lines.append((f"Your answer: {self.typed}_", "title"))

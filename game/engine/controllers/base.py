@@ -11,7 +11,8 @@ data to draw: a :class:`ModeScene` and panel rows. Every message a user reads ab
 from __future__ import annotations
 
 from abc import ABC, abstractmethod
-from collections.abc import Callable, Hashable, Sequence
+from collections.abc import Callable, Hashable, Iterator, Sequence
+from contextlib import contextmanager
 from dataclasses import dataclass
 from typing import ClassVar, Protocol
 
@@ -33,6 +34,26 @@ def bug_notice(error: Exception) -> str:
     part of the project raises on purpose (not an InterceptError): a bug, named as one."""
     return (f"internal error (a bug in Intercept): {type(error).__name__}: "
             f"{one_line(str(error))} — run with --debug for the traceback")
+
+
+@contextmanager
+def reporting_bugs(notify: Callable[[str, bool], None], debug: bool,
+                   told: set[str] | None = None) -> Iterator[None]:
+    """Around every action and tick a front end gives the engine: the project's own error is
+    told as its message, anything else as a bug (:func:`bug_notice`), and the front end plays
+    on (nothing the user made is lost); with ``debug`` (``--debug``) a bug escapes with its
+    traceback. ``told``: what this guard has told already, not told again (a tick's bug would
+    come back twenty times a second)."""
+    try:
+        yield
+    except Exception as error:
+        if debug and not isinstance(error, InterceptError):
+            raise
+        text = str(error) if isinstance(error, InterceptError) else bug_notice(error)
+        if told is None or text not in told:
+            notify(text, True)
+        if told is not None:
+            told.add(text)
 
 
 @dataclass(frozen=True)

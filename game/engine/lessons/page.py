@@ -26,6 +26,7 @@ class Keys:
     evade: str
     race: str
     restart: str
+    cancel: str
 
 
 def colour_words(theme: str = "light") -> dict[str, str]:
@@ -40,10 +41,12 @@ def colour_words(theme: str = "light") -> dict[str, str]:
     return words
 
 
-def page(run: LessonRun, keys: Keys, choices: bool = True, theme: str = "light") -> str:
+def page(run: LessonRun, keys: Keys, choices: bool = True, theme: str = "light",
+         working: str | None = None, stoppable: bool = False) -> str:
     """The panel's Markdown for the step that is open; ``choices=False`` leaves the choices
     out, for a front end that shows them as widgets of its own; colours are named as
-    ``theme`` draws them."""
+    ``theme`` draws them; ``working``: what is being computed (the controller's line), and
+    whether the cancel key stops it."""
     step = run.step
     asked = sum(1 for s in run.lesson.steps if s.question is not None)
     header = f"**{_escaped(run.lesson.title)}**, step {run.index + 1} of {run.count}"
@@ -61,7 +64,9 @@ def page(run: LessonRun, keys: Keys, choices: bool = True, theme: str = "light")
     table = run.score_table()
     if table:
         parts.append("| | moves |\n|---|---|\n" + "\n".join(f"| {a} | {b} |" for a, b in table))
-    parts.append(f"*{_status(run, keys)}*")
+    status = _status(run, keys) if working is None else (
+        f"{working} {keys.cancel}: stop." if stoppable else working)
+    parts.append(f"*{status}*")
     return "\n\n".join(part for part in parts if part)
 
 

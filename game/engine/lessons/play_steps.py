@@ -16,6 +16,7 @@ class PlaySteps:
     """Needs the run's ``play_mode``, ``episode``, ``stepper``, ``progress``, ``facts``..."""
 
     play_mode: Any
+    playback: Any
     failure: Any
     progress: Any
     index: int
@@ -23,19 +24,21 @@ class PlaySteps:
     lesson: Any
     scenario: Any
 
-    def press(self, direction: Cell | None) -> bool:
+    def press(self, direction: Cell | None, wait: bool = True) -> bool:
         """One move of the learner in a play step: the target's step (evade; None waits) or
-        the robot's (race). Returns False when the move is not allowed."""
-        if self.play_mode is None or self.failure is not None:
+        the robot's (race). Returns False when the move is not allowed (or, without ``wait``,
+        while the last one is still being planned). ``wait``: the move is played before this
+        returns; else the planner's reply is planned in the background, played by ``tick``."""
+        if self.play_mode is None or self.failure is not None or self.playback.finishing:
             return False
         if self.play_mode == "race" and direction is None:
             direction = (0, 0)
-        if not self._play_move(direction):
+        if not self._play_move(direction, wait):
             return False
         self.progress.presses[self.index].append(direction)
         return True
 
-    def _play_move(self, direction: Cell | None) -> bool:
+    def _play_move(self, direction: Cell | None, wait: bool = True) -> bool:
         episode = self.episode
         if episode.finished:
             return False
@@ -49,7 +52,7 @@ class PlaySteps:
         elif isinstance(episode.policy, Steered) and direction is not None:
             episode.policy.press(direction)
         assert self.stepper is not None
-        self._check_reached(self.stepper.step_move())
+        self._check_reached(self.stepper.step_move() if wait else self.playback.step_move())
         self._record_score()
         return True
 

@@ -7,11 +7,15 @@ imports no UI library, so a test can play a whole lesson without a window.
 
 Going back (or to any step) rebuilds the episode from the last step that set the world and
 replays the runs in between: episodes are deterministic, so the learner sees exactly what they
-saw before, and no snapshot of a step has to be kept.
+saw before, and no snapshot of a step has to be kept. That can take long (a course map's
+searches), so a front end's controller does it on a :meth:`twin` in a worker thread
+(:mod:`game.engine.lessons.opening`) and takes over the step it opened (:meth:`adopt`); the
+check and handouts call :meth:`goto` and :meth:`finish`, which do it on the caller's thread.
 """
 
 from __future__ import annotations
 
+import copy
 from collections.abc import Iterator
 
 from game.engine.episode import UI_TIME_LIMIT, Episode
@@ -149,16 +153,24 @@ class LessonRun(PlaySteps, PacedRun):
     def next(self) -> bool:
         """Go on: first to the end of an unfinished run, then (once a question is answered)
         to the next step. Returns whether anything changed."""
-        if self.running and self.step.world.play is None:
+        target = self.next_target()
+        if target is None:
+            return False
+        if target == (self.index, True):
             self.finish()
-            return True
+        else:
+            self.goto(*target)
+        return True
+
+    def next_target(self) -> tuple[int, bool] | None:
+        """Where Next goes, as (step, reached): this step with its run finished, or the next
+        step; None when it stays (a question waits, and ``feedback`` says so; the end)."""
+        if self.running and self.step.world.play is None:
+            return self.index, True
         if self.asking:
             self.feedback = Verdict(False, "Answer the question first.")
-            return False
-        if self.at_last:
-            return False
-        self.goto(self.index + 1)
-        return True
+            return None
+        return None if self.at_last else (self.index + 1, False)
 
     def back(self) -> bool:
         if self.index == 0:
@@ -181,12 +193,42 @@ class LessonRun(PlaySteps, PacedRun):
         first = self._build_world(index)
         if self.playback is not None:
             for earlier in range(first, index):
+                if self.stopped:
+                    return
                 self._replay(earlier)
         self.index = index
         if reached and self.available:
             self._replay(index)
         else:
             self._open_step()
+
+    def world_step(self, index: int) -> int:
+        """The last step up to ``index`` that sets the world (where opening ``index`` starts
+        replaying), read from the lesson alone."""
+        return max(k for k in range(index + 1) if k == 0 or not self.lesson.steps[k].world.empty)
+
+    def twin(self) -> LessonRun:
+        """A run of its own at the same place, with a copy of the learner's progress: it opens
+        a step in a worker thread, building its own episodes, while the front end keeps
+        drawing this one."""
+        twin = copy.copy(self)
+        twin.progress = copy.deepcopy(self.progress)
+        twin.playback = None
+        return twin
+
+    def adopt(self, twin: LessonRun) -> None:
+        """Take over the step ``twin`` opened (on the front end's thread, once it is done);
+        the episode shown until now is dropped, its search stopped."""
+        old = self.playback
+        self.index, self.scenario, self.playback = twin.index, twin.scenario, twin.playback
+        self.missing, self.started, self.reached = twin.missing, twin.started, twin.reached
+        self.failure = twin.failure
+        self.progress.visited |= twin.progress.visited
+        self.progress.presses = twin.progress.presses
+        if self.playback is not None:
+            self.playback.halt = self._halt
+        if old is not None:
+            old.cancel()
 
     def _worlds(self, last: int) -> Iterator[tuple[int, Scenario | None, str | None]]:
         """Each step up to ``last`` that sets the world, with its scenario, or None and why
@@ -255,6 +297,8 @@ class LessonRun(PlaySteps, PacedRun):
         self._open_step(replaying=True)
         if self.lesson.steps[index].world.play is not None:
             for direction in self.progress.presses.get(index, []):
+                if self.stopped:
+                    return
                 self._play_move(direction)
         else:
             self.finish()
@@ -298,63 +342,12 @@ class LessonRun(PlaySteps, PacedRun):
         if self.available:
             self.goto(self.index)
 
-    def finish(self) -> None:
-        """Reach the step's point now (Next while a run is shown, and every replay)."""
-        if not self.running or self.step.world.play is not None:
-            return
-        assert self.playback is not None and self.step.run is not None
-        self.playback.playing = self.playback.finishing = False  # all of it happens here
-        point = self.step.run
-        if point.kind not in ("move", "end"):
-            while self.running:
-                self._check_reached(self.stepper.step_event())
-            return
-        episode = self.episode
-        if episode.pending is not None:
-            self._check_reached(self.stepper.step_move())
-        played = None
-        while self.running and not episode.finished and (
-                point.kind == "end" or episode.moves < point.count):
-            played = episode.play_round()  # unwatched: fast; None when the planner failed
-        if played is not None:
-            # Show the last move's search, and learned h values in step with the planner (not
-            # after a fault: going back would undo the ending that says what went wrong).
-            self.stepper.back()
-            self.stepper.step_move()
-        self._check_reached(None)
-
-    def _check_reached(self, result: object) -> None:
-        """Update ``reached``/``failure`` after one event or move (``result``) of the run."""
-        point = self.step.run
-        if point is None or self.stepper is None or self.reached:
-            return
-        episode = self.episode
-        if point.kind == "next" and point.event is not None and isinstance(result, point.event):
-            self.reached = True
-        elif point.kind == "expansions":
-            self.reached = (episode.pending is not None and self.stepper.all_shown
-                            and len(self.stepper.overlay.expanded) >= point.count)
-        elif point.kind == "move":
-            self.reached = episode.moves >= point.count
-        elif point.kind == "end":
-            self.reached = episode.finished
-        if not self.reached and episode.finished:
-            assert episode.ending is not None
-            self.failure = f"the episode ended ({episode.ending.reason}) before {self._goal()}"
-
-    def _goal(self) -> str:
-        point = self.step.run
-        assert point is not None
-        if point.kind == "next":
-            assert point.event is not None
-            return f"the next {point.event.__name__} event"
-        return f"{point.count} {'expansions' if point.kind == 'expansions' else 'moves'}"
-
     # -- questions --------------------------------------------------------------------------
 
-    def answer(self, given: str | Cell) -> Verdict:
+    def answer(self, given: str | Cell, move_on: bool = True) -> Verdict:
         """Check an answer to the step's question: a choice (its text, number or letter), a
-        number, or a cell (clicked, or typed X,Y). Right moves on to the next step."""
+        number, or a cell (clicked, or typed X,Y). Right moves on to the next step (unless
+        ``move_on`` is False: a front end's controller opens it in the background)."""
         question = self.step.question
         if not self.asking or question is None:
             return Verdict(False, "There is no question to answer here.")
@@ -369,7 +362,7 @@ class LessonRun(PlaySteps, PacedRun):
             return self.feedback
         self.progress.solved.add(self.index)
         verdict = Verdict(True, f"Right. {answers.why_right(question)}".strip(), self.index)
-        if not self.at_last:
+        if move_on and not self.at_last:
             self.goto(self.index + 1)
         self.feedback = verdict
         return verdict

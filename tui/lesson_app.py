@@ -162,6 +162,8 @@ class LessonApp(App[None]):
     # -- the lesson ----------------------------------------------------------------------
 
     def _tick(self) -> None:
+        if not self.query(GridView):  # not a last tick while the app closes
+            return
         changed = False
         with reporting_bugs(self.tell, self.bug_tracebacks, self._tick_bugs):
             changed = self.pace.tick(1 / TICKS_PER_SECOND)

@@ -3,12 +3,19 @@ the project's own errors (InterceptError) into their messages; anything else rea
 is told as a bug in one line while the window plays on, and with --debug escapes with its
 traceback."""
 
+from pathlib import Path
+
 import pygame
 import pytest
 
+from game.desktop.app import App
 from game.desktop.modes.edit import EditMode
+from game.engine.lessons.format import load_lesson
+from game.engine.lessons.run import LessonRun
+from game.engine.session import Session
 from planners.errors import InterceptError
-from tests.desktop.helpers import key
+from planners.maps.builtin import builtin_scenario
+from tests.desktop.helpers import FakeClock, key
 
 
 def _edit_mode(make_app):
@@ -81,3 +88,42 @@ def test_a_user_error_through_a_key_keeps_its_own_message(make_app, monkeypatch)
     monkeypatch.setattr(app.mode.controller, "handle", refused)
     app.handle(key(pygame.K_SPACE))
     assert app.toast is not None and app.toast[:2] == ("no planner named 'astra'", True)
+
+
+def _broken_tick(seconds: float) -> bool:
+    raise ValueError("operands could not be broadcast")
+
+
+def test_a_bug_in_a_frames_tick_is_told_once_and_the_window_plays_on(make_app, monkeypatch):
+    app = make_app(mode=1)
+    monkeypatch.setattr(app.mode.controller, "tick", _broken_tick)
+    notices = []
+    monkeypatch.setattr(app, "notify", lambda text, error=False: notices.append((text, error)))
+    app.run(frames=5)  # five frames, each tick raising
+    assert notices == [("internal error (a bug in Intercept): ValueError: operands could "
+                        "not be broadcast — run with --debug for the traceback", True)]
+    assert app.running
+    monkeypatch.undo()
+    app.handle(key(pygame.K_n))  # and the window still plays: one move
+    assert app.mode.episode.moves == 1
+
+
+def test_a_bug_in_a_lessons_tick_is_told_once_too(monkeypatch):
+    pygame.display.init()
+    screen = pygame.display.set_mode((1280, 800))
+    lesson = load_lesson(Path(__file__).resolve().parents[2] / "lessons" / "01-astar.md")
+    app = App(Session(builtin_scenario()), screen, clock=FakeClock(), lesson=LessonRun(lesson))
+    monkeypatch.setattr(app.mode.pace, "tick", _broken_tick)
+    notices = []
+    monkeypatch.setattr(app, "notify", lambda text, error=False: notices.append((text, error)))
+    app.run(frames=5)
+    assert len(notices) == 1 and notices[0][1] and "ValueError" in notices[0][0]
+    assert app.running
+
+
+def test_with_debug_a_bug_in_a_frames_tick_escapes_with_its_traceback(make_app, monkeypatch):
+    app = make_app(mode=1)
+    app.bug_tracebacks = True
+    monkeypatch.setattr(app.mode.controller, "tick", _broken_tick)
+    with pytest.raises(ValueError, match="broadcast"):
+        app.frame(16)

@@ -16,6 +16,7 @@ from game.engine.lessons.run import LessonRun
 from game.engine.session import Session
 from planners.maps.builtin import builtin_scenario
 from tests.desktop.helpers import FakeClock, key, mouse, type_text
+from tests.lessons.held import held_lesson
 from tests.lessons.play import evade_moves, race_moves, settled, wait_for_opening, wrong_answer
 
 LESSONS = sorted((Path(__file__).resolve().parents[2] / "lessons").glob("[0-9]*.md"))
@@ -190,3 +191,65 @@ def test_a_steps_run_takes_watch_modes_keys():
     assert mode.pace.rate() > rate
     app.frame(16)
     assert any(text.startswith("Speed:") for text, _ in mode.panel())
+
+
+# -- the window never waits for a lesson's computing (a planner the test holds) -------------
+
+
+def _held_window(tmp_path, monkeypatch):
+    gate, run = held_lesson(tmp_path, monkeypatch)
+    pygame.display.init()
+    screen = pygame.display.set_mode((1280, 800))
+    app = App(Session(builtin_scenario()), screen, clock=FakeClock(), lesson=run)
+    return gate, run, app
+
+
+def _panel(app: App) -> list[str]:
+    """The lines the panel draws on the next frame."""
+    app.frame(16)
+    return [text for _, _, text in app.panel.drawn]
+
+
+def test_next_on_a_run_hands_the_window_back_at_once_and_shows_the_run_finishing(
+        tmp_path, monkeypatch):
+    gate, run, app = _held_window(tmp_path, monkeypatch)
+    app.handle(key(pygame.K_PAGEDOWN))  # the run's searches are held
+    assert not run.reached and run.episode.moves == 0
+    assert "Finishing the run… Esc: stop." in _panel(app)
+    app.handle(key(pygame.K_t))  # the window answers keys meanwhile
+    app.handle(key(pygame.K_ESCAPE))  # and Esc stops it: the lesson stays where it was
+    assert not run.reached and app.mode.pace.opening is None
+    app.handle(key(pygame.K_PAGEDOWN))
+    gate.opened.set()
+    settle(app)
+    assert run.reached and run.episode.moves == 3 and run.index == 0
+
+
+def test_going_to_a_step_replays_the_earlier_steps_while_the_window_plays_on(
+        tmp_path, monkeypatch):
+    gate, run, app = _held_window(tmp_path, monkeypatch)
+    gate.opened.set()
+    app.handle(key(pygame.K_PAGEDOWN))
+    settle(app)
+    gate.opened.clear()
+    app.handle(key(pygame.K_PAGEDOWN))  # to step 2: step 1's run replayed, held
+    assert run.index == 0 and "Replaying step 1… Esc: stop." in _panel(app)
+    gate.opened.set()
+    settle(app)
+    assert run.index == 1 and run.episode.moves == 3
+    assert any(line.startswith("Running...") for line in _panel(app))
+
+
+def test_a_play_steps_move_hands_the_window_back_while_the_robot_plans(tmp_path, monkeypatch):
+    gate, run, app = _held_window(tmp_path, monkeypatch)
+    gate.opened.set()
+    run.goto(2)  # the evade step
+    gate.opened.clear()
+    app.handle(key(key_for(TARGET_KEYS, (-1, 0))))  # the robot's reply is held
+    assert run.episode.moves == 0
+    assert any(line.startswith("searching:") for line in _panel(app))
+    app.handle(key(key_for(TARGET_KEYS, (-1, 0))))  # one move at a time
+    assert app.toast[0] == "Wait: the robot is still planning its move"
+    gate.opened.set()
+    settle(app)
+    assert run.episode.moves == 1 and run.progress.presses[2] == [(-1, 0)]

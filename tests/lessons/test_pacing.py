@@ -6,10 +6,14 @@ from pathlib import Path
 
 from game.engine.controllers.lesson import LessonController
 from game.engine.lessons.format import load_lesson
+from game.engine.lessons.page import Keys
 from game.engine.lessons.run import LessonRun
 from game.engine.playback import SPEEDS
+from tests.lessons.held import held_lesson
 
 LESSONS = Path(__file__).resolve().parents[2] / "lessons"
+KEYS = Keys(next="N", back="B", start="S", evade="arrows", race="digits", restart="R",
+            cancel="Esc")
 
 
 def test_a_run_to_an_event_is_shown_event_by_event_at_a_speed_of_the_table():
@@ -106,3 +110,81 @@ def test_one_move_is_asked_by_the_key_and_played_by_the_ticks():
     pace.handle("back")
     _tick_until_still(pace, run)  # the move gone back to: its search run again, drawn
     assert run.episode.moves == 0 and run.running
+
+
+# -- nothing waits on the front end's thread: a planner the test holds shows it --------------
+
+def _tick_until_settled(pace, ticks=2000):
+    for _ in range(ticks):
+        if pace.opening is None and not pace.run.playback.finishing:
+            return
+        if pace.opening is not None:
+            pace.opening.call.wait(10)
+        pace.tick(0.05)
+    raise AssertionError("the lesson never came to rest")
+
+
+def test_next_on_a_run_finishes_it_in_the_background_and_says_so(tmp_path, monkeypatch):
+    gate, run = held_lesson(tmp_path, monkeypatch)
+    pace = LessonController(run)
+    assert pace.handle("next_step")  # the run to move 3, its searches held
+    assert not run.reached and run.episode.moves == 0 and run.index == 0
+    assert pace.working() == "Finishing the run…"
+    assert "*Finishing the run… Esc: stop.*" in pace.page(KEYS)
+    assert not pace.handle("play")  # the run shown waits for the one being finished
+    gate.opened.set()
+    _tick_until_settled(pace)
+    assert run.reached and run.index == 0 and run.episode.moves == 3
+    assert pace.working() is None
+
+
+def test_going_to_a_step_replays_the_steps_before_in_the_background(tmp_path, monkeypatch):
+    gate, run = held_lesson(tmp_path, monkeypatch)
+    pace = LessonController(run)
+    pace.handle("next_step")  # finish step 1's run (in the background)
+    pace.handle("cancel")  # Esc: the lesson stays where it was
+    assert pace.opening is None and run.index == 0 and not run.reached
+    gate.opened.set()
+    pace.handle("next_step")
+    _tick_until_settled(pace)
+    gate.opened.clear()
+    assert pace.handle("next_step")  # to step 2: step 1's run replayed, held
+    assert run.index == 0 and pace.working() == "Replaying step 1…"
+    pace.tick(0.05)  # ticks go on meanwhile
+    assert run.index == 0 and pace.opening is not None
+    gate.opened.set()
+    _tick_until_settled(pace)
+    assert run.index == 1 and run.episode.moves == 3 and run.running
+    pace.handle("next_step")  # finishing step 2: steps 1 and 2 replayed
+    _tick_until_settled(pace)
+    gate.opened.clear()
+    pace.handle("previous_step")
+    assert run.index == 1 and pace.working() == "Replaying step 1…"
+    gate.opened.set()
+    _tick_until_settled(pace)
+    assert run.index == 0 and run.reached and run.episode.moves == 3
+
+
+def test_a_play_steps_move_is_planned_in_the_background(tmp_path, monkeypatch):
+    gate, run = held_lesson(tmp_path, monkeypatch)
+    pace = LessonController(run)
+    gate.opened.set()
+    run.goto(2)  # the evade step
+    gate.opened.clear()
+    assert pace.press((-1, 0)) is None  # the target steps left; the robot's search is held
+    assert run.episode.moves == 0 and run.playback.finishing
+    assert pace.working().startswith("searching:")
+    assert pace.page(KEYS).endswith(f"*{pace.working()}*")  # a learner's move is not stopped
+    assert pace.press((-1, 0)) == "Wait: the robot is still planning its move"
+    gate.opened.set()
+    _tick_until_settled(pace)
+    assert run.episode.moves == 1 and run.progress.presses[2] == [(-1, 0)]
+    assert pace.press((-1, 0)) is None
+    _tick_until_settled(pace)
+    assert run.episode.moves == 2
+    replayed = LessonRun(run.lesson)
+    replayed.goto(2)
+    for direction in run.progress.presses[2]:
+        replayed.press(direction)
+    assert (replayed.episode.robot, replayed.episode.target) == (run.episode.robot,
+                                                                 run.episode.target)

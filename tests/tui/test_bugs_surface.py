@@ -6,7 +6,7 @@ from __future__ import annotations
 
 import pytest
 from textual.pilot import Pilot
-from tui_helpers import error_messages, play
+from tui_helpers import error_messages, play, until
 
 from planners.maps.builtin import builtin_scenario
 from tui.app import InterceptApp
@@ -94,3 +94,23 @@ def test_with_debug_a_bug_in_a_key_action_escapes_with_its_traceback(
 
     play(app, script)
     assert len(escaped) == 1 and "broadcast" in str(escaped[0])
+
+
+def test_a_bug_in_the_timers_tick_is_told_once_and_the_app_plays_on(
+        app: InterceptApp, monkeypatch: pytest.MonkeyPatch) -> None:
+    def broken(seconds: float) -> bool:
+        raise ValueError("operands could not be broadcast")
+
+    async def script(pilot: Pilot) -> None:
+        monkeypatch.setattr(app.controllers["watch"], "tick", broken)
+        await until(pilot, lambda: bool(error_messages(app)))
+        await pilot.pause(0.3)  # several more ticks, each raising
+        assert error_messages(app) == [
+            "internal error (a bug in Intercept): ValueError: operands could not be "
+            "broadcast — run with --debug for the traceback"]
+        assert app.is_running
+        await pilot.press("e")  # and the app still takes keys: edit mode
+        await pilot.pause()
+        assert app.mode == "edit"
+
+    play(app, script)

@@ -12,6 +12,7 @@ from tui_helpers import play, until
 
 from game.engine.lessons.format import load_lesson
 from game.engine.lessons.run import LessonRun
+from tests.lessons.held import held_lesson
 from tests.lessons.play import evade_moves, race_moves, settled, wrong_answer
 from tui.grid_view import GridView
 from tui.lesson_app import ARROWS, NUMPAD, LessonApp
@@ -170,5 +171,135 @@ def test_a_steps_run_takes_watch_modes_keys():
         rate = app.pace.rate()
         await pilot.press("right_square_bracket")
         assert app.pace.rate() > rate and "Speed:" in app.sub_title
+
+    play(app, script, size=SIZE)
+
+
+# -- the terminal never waits for a lesson's computing (a planner the test holds) -----------
+
+
+def _page(app: LessonApp) -> str:
+    return app.query_one("#lesson-page").source
+
+
+def test_next_on_a_run_hands_the_terminal_back_and_shows_the_run_finishing(
+        tmp_path, monkeypatch):
+    gate, run = held_lesson(tmp_path, monkeypatch)
+    app = LessonApp(run)
+
+    async def script(pilot: Pilot) -> None:
+        await pilot.press("pagedown")  # the run's searches are held
+        await pilot.pause()
+        assert not run.reached and run.episode.moves == 0
+        assert "*Finishing the run… Esc: stop.*" in _page(app)
+        await pilot.press("question_mark")  # keys are answered meanwhile: the help
+        assert len(app.screen_stack) == 2
+        await pilot.press("escape", "escape")  # closes it; Esc then stops the run finishing
+        await pilot.pause()
+        assert app.pace.opening is None and not run.reached
+        await pilot.press("pagedown")
+        gate.opened.set()
+        await settle(pilot, app)
+        assert run.reached and run.episode.moves == 3
+
+    play(app, script, size=SIZE)
+
+
+def test_going_to_a_step_replays_the_earlier_steps_while_the_terminal_plays_on(
+        tmp_path, monkeypatch):
+    gate, run = held_lesson(tmp_path, monkeypatch)
+    app = LessonApp(run)
+
+    async def script(pilot: Pilot) -> None:
+        gate.opened.set()
+        await pilot.press("pagedown")
+        await settle(pilot, app)
+        gate.opened.clear()
+        await pilot.press("pagedown")  # to step 2: step 1's run replayed, held
+        await pilot.pause()
+        assert run.index == 0 and "*Replaying step 1… Esc: stop.*" in _page(app)
+        gate.opened.set()
+        await settle(pilot, app)
+        assert run.index == 1 and run.episode.moves == 3
+        await until(pilot, lambda: "step 2 of 3" in _page(app))
+
+    play(app, script, size=SIZE)
+
+
+def test_a_play_steps_move_hands_the_terminal_back_while_the_robot_plans(
+        tmp_path, monkeypatch):
+    gate, run = held_lesson(tmp_path, monkeypatch)
+    gate.opened.set()
+    run.goto(2)  # the evade step
+    gate.opened.clear()
+    app = LessonApp(run)
+
+    async def script(pilot: Pilot) -> None:
+        await pilot.press("left")  # the robot's reply is held
+        await pilot.pause()
+        assert run.episode.moves == 0 and "*searching:" in _page(app)
+        await pilot.press("left")  # one move at a time
+        assert app.messages[-1] == ("Wait: the robot is still planning its move", False)
+        gate.opened.set()
+        await settle(pilot, app)
+        assert run.episode.moves == 1 and run.progress.presses[2] == [(-1, 0)]
+
+    play(app, script, size=SIZE)
+
+
+# -- a bug is told, once, and the app plays on -----------------------------------------------
+
+BUG = ("internal error (a bug in Intercept): ValueError: operands could not be broadcast — "
+       "run with --debug for the traceback")
+
+
+def _broken(*args: object) -> None:
+    raise ValueError("operands could not be broadcast")
+
+
+def test_a_bug_in_a_lesson_action_is_shown_as_a_bug_and_the_app_plays_on(monkeypatch):
+    app = LessonApp(LessonRun(load_lesson(LESSONS[6])))  # lesson 7: its first step runs
+
+    async def script(pilot: Pilot) -> None:
+        monkeypatch.setattr(app.pace, "handle", _broken)
+        await pilot.press("pagedown")
+        await pilot.pause()
+        assert app.messages[-1] == (BUG, True) and app.is_running
+        monkeypatch.undo()
+        await pilot.press("pagedown")  # and the app still takes keys
+        await settle(pilot, app)
+        assert app.lesson.reached
+
+    play(app, script, size=SIZE)
+
+
+def test_with_debug_a_bug_in_a_lesson_action_escapes_with_its_traceback(monkeypatch):
+    app = LessonApp(LessonRun(load_lesson(LESSONS[6])), debug=True)
+    escaped: list[BaseException] = []
+
+    async def script(pilot: Pilot) -> None:
+        monkeypatch.setattr(app.pace, "handle", _broken)
+        try:
+            app.action_next()
+        except ValueError as error:
+            escaped.append(error)
+        assert app.messages == []
+
+    play(app, script, size=SIZE)
+    assert len(escaped) == 1
+
+
+def test_a_bug_in_the_lesson_apps_tick_is_told_once_and_the_app_plays_on(monkeypatch):
+    app = LessonApp(LessonRun(load_lesson(LESSONS[6])))
+
+    async def script(pilot: Pilot) -> None:
+        monkeypatch.setattr(app.pace, "tick", _broken)
+        await until(pilot, lambda: len(app.messages) > 0)
+        await pilot.pause(0.3)  # several more ticks, each raising
+        assert app.messages == [(BUG, True)] and app.is_running
+        monkeypatch.undo()
+        await pilot.press("pagedown")
+        await settle(pilot, app)
+        assert app.lesson.reached
 
     play(app, script, size=SIZE)

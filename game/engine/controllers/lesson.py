@@ -16,7 +16,8 @@ from game.engine.lessons.opening import Opening, open_in_background
 from game.engine.lessons.page import Keys, page
 from game.engine.lessons.progress import Verdict
 from game.engine.lessons.run import LessonRun
-from game.engine.playback import SETTLE_SECONDS, SPEEDS, Speed
+from game.engine import playback
+from game.engine.playback import SPEEDS, Speed
 from planners.maps.grid import Cell
 
 #: Where a lesson's runs start on the speed table (projector mode: slower, so a class can
@@ -67,8 +68,8 @@ class LessonController:
         opened, or the search of the move being planned."""
         if self.opening is not None:
             return self.opening.label.capitalize() + "…"
-        playback = self.run.playback
-        return playback.progress() if playback is not None and playback.busy else None
+        run = self.run.playback
+        return run.progress() if run is not None and run.busy else None
 
     def page(self, keys: Keys, choices: bool = True, theme: str = "light") -> str:
         """The panel's Markdown (:func:`game.engine.lessons.page.page`), its last line saying
@@ -153,7 +154,7 @@ class LessonController:
     def _open(self, index: int, reached: bool) -> None:
         """Open step ``index`` in the background; one opened within a moment is shown at once."""
         self.opening = open_in_background(self.run, index, reached)
-        self._poll(SETTLE_SECONDS)
+        self._poll(playback.SETTLE_SECONDS)
 
     def _poll(self, timeout: float = 0.0) -> bool:
         """Take over the step opened, once done (waiting at most ``timeout`` seconds); True

@@ -216,7 +216,9 @@ def test_next_on_a_run_hands_the_window_back_at_once_and_shows_the_run_finishing
     app.handle(key(pygame.K_PAGEDOWN))  # the run's searches are held
     assert not run.reached and run.episode.moves == 0
     assert "Finishing the run… Esc: stop." in _panel(app)
-    app.handle(key(pygame.K_t))  # the window answers keys meanwhile
+    zoom = app.view.zoom
+    app.handle(key(pygame.K_EQUALS))  # the window answers keys meanwhile
+    assert app.view.zoom > zoom
     app.handle(key(pygame.K_ESCAPE))  # and Esc stops it: the lesson stays where it was
     assert not run.reached and app.mode.pace.opening is None
     app.handle(key(pygame.K_PAGEDOWN))

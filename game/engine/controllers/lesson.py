@@ -11,12 +11,12 @@ saying what is being computed; Esc stops it."""
 
 from __future__ import annotations
 
+from game.engine import playback
 from game.engine.controllers.actions import LESSON, applies
 from game.engine.lessons.opening import Opening, open_in_background
 from game.engine.lessons.page import Keys, page
 from game.engine.lessons.progress import Verdict
 from game.engine.lessons.run import LessonRun
-from game.engine import playback
 from game.engine.playback import SPEEDS, Speed
 from planners.maps.grid import Cell
 

@@ -337,11 +337,6 @@ class LessonRun(PlaySteps, PacedRun):
             self._check_reached(None)
         return True
 
-    def replay_step(self) -> None:
-        """The step again from its start."""
-        if self.available:
-            self.goto(self.index)
-
     # -- questions --------------------------------------------------------------------------
 
     def answer(self, given: str | Cell, move_on: bool = True) -> Verdict:

@@ -152,3 +152,14 @@ def test_debug_reaches_the_desktop_app(monkeypatch: pytest.MonkeyPatch, debug: b
     monkeypatch.setattr(App, "run", lambda self: built.append(self.bug_tracebacks) or 0)
     args = parse_command("play", ["--debug"] if debug else [])
     assert args.handler(args) == 0 and built == [debug]
+
+
+@pytest.mark.parametrize("debug", [False, True])
+def test_debug_reaches_the_terminal_lesson_app(monkeypatch: pytest.MonkeyPatch,
+                                               debug: bool) -> None:
+    from tui.lesson_app import LessonApp
+
+    built: list[bool] = []
+    monkeypatch.setattr(LessonApp, "run", lambda self: built.append(self.bug_tracebacks))
+    args = parse_command("tui", ["--lesson", "1", *(["--debug"] if debug else [])])
+    assert args.handler(args) == 0 and built == [debug]

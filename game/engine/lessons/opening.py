@@ -7,7 +7,10 @@ twin of the run (:meth:`LessonRun.twin`, its own episodes built from the lesson)
 (:meth:`LessonRun.adopt`, on the front end's thread). Meanwhile nothing the front end draws
 is touched, keys are answered, and stopping (Esc) drops the twin: the lesson stays where it
 was. Episodes are deterministic, so the step opened is the one the synchronous
-:meth:`LessonRun.goto` and :meth:`LessonRun.finish` give.
+:meth:`LessonRun.goto` and :meth:`LessonRun.finish` give (but for a planner whose searches are
+bounded by time, as they are when a step is replayed). Next on a run opens its step again from
+the step that set its world rather than finishing the run in place: that costs the earlier
+steps' runs again, and keeps the episode drawn untouched by the worker.
 """
 
 from __future__ import annotations

@@ -4,6 +4,8 @@ with its search drawn again, faster and slower, the step again."""
 
 from pathlib import Path
 
+import pytest
+
 from game.engine.controllers.lesson import LessonController
 from game.engine.lessons.format import load_lesson
 from game.engine.lessons.page import Keys
@@ -188,3 +190,20 @@ def test_a_play_steps_move_is_planned_in_the_background(tmp_path, monkeypatch):
         replayed.press(direction)
     assert (replayed.episode.robot, replayed.episode.target) == (run.episode.robot,
                                                                  run.episode.target)
+
+
+def test_a_failure_opening_a_step_is_raised_on_the_front_ends_thread(monkeypatch):
+    """There the front end's guard tells it (a bug notice); the lesson stays where it was."""
+    run = LessonRun(load_lesson(LESSONS / "04-oscillation.md"))
+    pace = LessonController(run)
+
+    def broken(self, index, reached=False):
+        raise ValueError("operands could not be broadcast")
+
+    monkeypatch.setattr(LessonRun, "goto", broken)
+    with pytest.raises(ValueError, match="broadcast"):
+        pace.handle("next_step")
+    assert pace.opening is None and run.index == 0 and not run.reached
+    monkeypatch.undo()
+    pace.handle("next_step")
+    assert run.reached

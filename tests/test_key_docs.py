@@ -33,7 +33,8 @@ def test_the_desktop_key_list_is_the_games() -> None:
     assert _listed("desktop.md") == key_markdown()
 
 
-@pytest.mark.parametrize("action", ["play", "step_event", "step_move", "back", "help"])
+@pytest.mark.parametrize("action", ["play", "step_event", "step_move", "back", "help",
+                                    "next_planner", "previous_planner"])
 def test_watching_keys_are_the_same_in_both_front_ends(action: str) -> None:
     """Where both media allow, one key does one action in both front ends."""
     os.environ.setdefault("SDL_VIDEODRIVER", "dummy")
@@ -46,6 +47,6 @@ def test_watching_keys_are_the_same_in_both_front_ends(action: str) -> None:
     terminal = {key for keys, found, _ in TUI_KEYS if found == action for key in keys.split(",")}
     desktop = {pygame.key.name(code) for binding in (*WatchMode.bindings, *App.bindings)
                if binding.action == action and not binding.ctrl for code in binding.keys}
-    names = {"question_mark": "?"}
+    names = {"question_mark": "?", "full_stop": ".", "comma": ","}
     assert {names.get(key, key) for key in terminal} & desktop, (action, terminal, desktop)
     assert action in ACTIONS

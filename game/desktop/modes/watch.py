@@ -29,10 +29,11 @@ class WatchMode(ControlledMode):
     hint = "Space play/pause  S event  M move  B back  Up/Down speed  E planner  [ ] n"
     bindings = (
         *PACING,
-        Binding((pygame.K_p,), "next_planner", "P", shift=False),
-        Binding((pygame.K_p,), "previous_planner", "Shift+P", shift=True),
-        Binding((pygame.K_RIGHTBRACKET,), "larger_n", "]"),
-        Binding((pygame.K_LEFTBRACKET,), "smaller_n", "["),
+        Binding((pygame.K_p, pygame.K_PERIOD), "next_planner", "P or .", shift=False),
+        Binding((pygame.K_p,), "previous_planner", "Shift+P or ,", shift=True),
+        Binding((pygame.K_COMMA,), "previous_planner", "Shift+P or ,", shift=False),
+        Binding((pygame.K_RIGHTBRACKET,), "larger_n", "] or }"),  # Shift too: } on US keys
+        Binding((pygame.K_LEFTBRACKET,), "smaller_n", "[ or {"),
         Binding((pygame.K_e,), "edit_planner", "E"),
         Binding((pygame.K_k,), "resume", "K"),
     )

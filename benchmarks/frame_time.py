@@ -24,9 +24,9 @@ import pygame  # noqa: E402
 
 from game.desktop.app import WINDOW_SIZE, App  # noqa: E402
 from game.desktop.modes.watch import WatchMode  # noqa: E402
-from game.engine.playback import SPEEDS, Speed  # noqa: E402
 from game.engine.scores import ScoreBook  # noqa: E402
 from game.engine.session import Session  # noqa: E402
+from game.engine.speeds import SPEEDS, Speed  # noqa: E402
 from planners.maps.files import read_map  # noqa: E402
 from planners.maps.grid import Grid  # noqa: E402
 from planners.maps.scenario import Scenario  # noqa: E402

@@ -16,8 +16,8 @@ import time
 from pathlib import Path
 
 from game.engine.episode import Episode
-from game.engine.playback import Stepper
 from game.engine.pyramid import BlockCounts
+from game.engine.stepper import Stepper
 from planners.maps.files import read_map
 from planners.maps.grid import Grid
 from planners.maps.world import World

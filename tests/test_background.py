@@ -8,8 +8,9 @@ import numpy as np
 
 from game.engine import playback as pacing
 from game.engine.background import CHUNK_EXPANSIONS, QUEUE_CHUNKS
-from game.engine.playback import Playback, Stepper
+from game.engine.playback import Playback
 from game.engine.session import build_episode
+from game.engine.stepper import Stepper
 from planners.events import Emit
 from planners.maps.builtin import builtin_scenario
 from planners.maps.grid import Cell, Grid

@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 from game.engine.episode import Episode
-from game.engine.playback import Stepper
+from game.engine.stepper import Stepper
 from planners.maps.coarse import coarse_blocked
 from planners.maps.grid import Grid
 from planners.maps.world import World

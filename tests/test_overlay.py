@@ -1,7 +1,7 @@
 """What the search overlay folds from a search's events."""
 
 from game.engine.episode import Episode
-from game.engine.playback import Stepper
+from game.engine.stepper import Stepper
 from planners.maps.grid import Grid
 from planners.maps.world import World
 from planners.registry import create_planner

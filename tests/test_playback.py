@@ -2,8 +2,10 @@
 
 from game.engine.episode import Round
 from game.engine.overlay import SearchOverlay
-from game.engine.playback import DEFAULT_SPEED, SPEEDS, Playback, Speed, Stepper
+from game.engine.playback import Playback
 from game.engine.session import build_episode
+from game.engine.speeds import DEFAULT_SPEED, SPEEDS, Speed
+from game.engine.stepper import Stepper
 from planners.maps.builtin import builtin_scenario
 
 

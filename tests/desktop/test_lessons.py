@@ -123,7 +123,7 @@ def test_projector_mode_has_large_text_and_a_wide_panel():
 
 
 def test_play_in_projector_mode_plays_slower():
-    from game.engine.playback import DEFAULT_SPEED, PRESENT_SPEED
+    from game.engine.speeds import DEFAULT_SPEED, PRESENT_SPEED
 
     pygame.display.init()
     screen = pygame.display.set_mode((1920, 1080))

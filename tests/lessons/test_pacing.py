@@ -7,7 +7,7 @@ from pathlib import Path
 from game.engine.controllers.lesson import LessonController
 from game.engine.lessons.format import load_lesson
 from game.engine.lessons.run import LessonRun
-from game.engine.playback import SPEEDS
+from game.engine.speeds import SPEEDS
 
 LESSONS = Path(__file__).resolve().parents[2] / "lessons"
 

@@ -7,7 +7,7 @@ import pytest
 from game.engine.episode import Episode
 from game.engine.lessons.format import LessonError, load_lesson, parse_lesson
 from game.engine.lessons.run import LessonRun
-from game.engine.playback import DEFAULT_SPEED
+from game.engine.speeds import DEFAULT_SPEED
 from planners.events import OuterAdded
 from planners.registry import create_planner
 from planners.targets import Minimax

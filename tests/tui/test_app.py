@@ -8,7 +8,7 @@ import numpy as np
 from textual.pilot import Pilot
 from tui_helpers import error_messages, frozen_app, grid_position, play, until
 
-from game.engine.playback import SPEEDS, Speed
+from game.engine.speeds import SPEEDS, Speed
 from planners.maps.builtin import builtin_scenario
 from planners.maps.scenario import Scenario
 from tui.app import InterceptApp

@@ -7,8 +7,8 @@ from __future__ import annotations
 
 from textual.app import App, ComposeResult
 
-from game.engine.playback import Stepper
 from game.engine.session import build_episode
+from game.engine.stepper import Stepper
 from planners.maps.builtin import builtin_scenario
 from tui.grid_view import GridView
 from tui.render import TerminalScene

@@ -17,9 +17,10 @@ from typing import ClassVar, Protocol
 
 from game.engine.controllers.actions import applies
 from game.engine.episode import Episode
-from game.engine.playback import DEFAULT_SPEED, PRESENT_SPEED, Playback
+from game.engine.playback import Playback
 from game.engine.scene import Scene
 from game.engine.session import Session
+from game.engine.speeds import DEFAULT_SPEED, PRESENT_SPEED
 from planners.errors import InterceptError, one_line
 from planners.maps.grid import Cell
 

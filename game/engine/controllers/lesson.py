@@ -7,7 +7,7 @@ from __future__ import annotations
 
 from game.engine.controllers.actions import LESSON, applies
 from game.engine.lessons.run import LessonRun
-from game.engine.playback import SPEEDS, Speed
+from game.engine.speeds import SPEEDS, Speed
 
 #: Where a lesson's runs start on the speed table (projector mode: slower, so a class can
 #: follow what the teacher points at).

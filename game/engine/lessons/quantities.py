@@ -25,8 +25,8 @@ from game.engine.lessons.runs import (
     variant,
 )
 from game.engine.overlay import SearchOverlay
-from game.engine.playback import Stepper
 from game.engine.session import PlannerFactory
+from game.engine.stepper import Stepper
 from planners.course_rules import TARGET_PERIOD_SECONDS
 from planners.errors import InterceptError
 from planners.maps.grid import ROBOT_STEPS, TARGET_STEPS, Cell, GridError, parse_cell, step_cost

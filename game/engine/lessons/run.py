@@ -25,9 +25,10 @@ from game.engine.lessons.play_steps import PlaySteps
 from game.engine.lessons.progress import Attempt, FigureCheck, Progress, Verdict
 from game.engine.lessons.quantities import Facts
 from game.engine.lessons.worlds import WorldMissing, build_scenario
-from game.engine.playback import Playback, Stepper
+from game.engine.playback import Playback
 from game.engine.players import HumanRobot
 from game.engine.session import PlannerFactory, build_episode, build_planner, build_policy
+from game.engine.stepper import Stepper
 from planners.errors import InterceptError
 from planners.maps.grid import Cell
 from planners.maps.scenario import Scenario

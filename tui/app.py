@@ -15,7 +15,6 @@ from contextlib import contextmanager
 from pathlib import Path
 from typing import Any
 
-from textual import on
 from textual.app import App, ComposeResult
 from textual.containers import Horizontal, VerticalScroll
 from textual.reactive import reactive
@@ -23,13 +22,7 @@ from textual.widgets import Footer, Header, Markdown
 
 from game.engine import planner_output
 from game.engine.controllers.actions import ACTIONS, EDIT, EVADE, RACE, WATCH, applies
-from game.engine.controllers.base import (
-    Controller,
-    EpisodeController,
-    Prompt,
-    Row,
-    bug_notice,
-)
+from game.engine.controllers.base import Controller, EpisodeController, Row, bug_notice
 from game.engine.controllers.edit import EditController
 from game.engine.controllers.evade import EvadeController
 from game.engine.controllers.race import RaceController
@@ -39,48 +32,25 @@ from game.engine.guard import UI_LIMITS, Limits, planner_factory, planner_info
 from game.engine.scores import ScoreBook
 from game.engine.session import Session
 from planners.errors import InterceptError
-from planners.maps.grid import Cell
 from planners.maps.scenario import Scenario
 from planners.registry import is_builtin
+from tui.grid_mouse import GridMouse
 from tui.grid_view import GridView
+from tui.host import TerminalHost
 from tui.keys import bindings, help_markdown
 from tui.palette_commands import InterceptCommands
 from tui.panels import Legend, SettingsPanel, StatsPanel, planner_explanation
 from tui.pictures import Pictures
 from tui.present import PRESENT_MAGNIFY, PRESENT_THEME
 from tui.render import TerminalScene
-from tui.screens import ConfirmQuitScreen, ConfirmScreen, HelpScreen, PathScreen
+from tui.screens import ConfirmQuitScreen, HelpScreen
 from tui.settings_sync import RACE_POLICY, SettingsSync
 
 TICKS_PER_SECOND = 20
 THEMES = ("textual-dark", "textual-light")  # what ctrl+t switches between
 
 
-class TerminalHost:
-    """What the controllers ask of the terminal app: messages and prompts."""
-
-    def __init__(self, app: InterceptApp) -> None:
-        self.app = app
-        self.present = app.present
-
-    def notify(self, text: str, error: bool = False) -> None:
-        self.app.tell(text, error)
-
-    def ask(self, prompt: Prompt) -> None:
-        if prompt.yes_no:
-            question = prompt.label.removesuffix(" (type yes)")
-            self.app.push_screen(ConfirmScreen(question),
-                                 lambda yes: self._submit(prompt, "yes" if yes else "no"))
-            return
-        self.app.push_screen(PathScreen(prompt.label, prompt.text, placeholder=""),
-                             lambda text: self._submit(prompt, text) if text is not None else None)
-
-    def _submit(self, prompt: Prompt, text: str) -> None:
-        with self.app.reporting_bugs():
-            prompt.on_submit(text)
-
-
-class InterceptApp(Pictures, SettingsSync, App[None]):
+class InterceptApp(Pictures, SettingsSync, GridMouse, App[None]):
     """Watch, edit, evade and race on one world."""
 
     TITLE = "Intercept"
@@ -298,44 +268,3 @@ class InterceptApp(Pictures, SettingsSync, App[None]):
             self.exit()
             return
         self.push_screen(ConfirmQuitScreen(), lambda quit_: self.exit() if quit_ else None)
-
-    # -- the grid's mouse ------------------------------------------------------------------
-
-    def _edit(self) -> EditController | None:
-        control = self.control
-        return control if isinstance(control, EditController) else None
-
-    @on(GridView.CellPressed)
-    def cell_pressed(self, event: GridView.CellPressed) -> None:
-        edit = self._edit()
-        if edit is not None:
-            with self.reporting_bugs():
-                edit.press(event.cell)
-            self.refresh_view()
-
-    @on(GridView.CellDragged)
-    def cell_dragged(self, event: GridView.CellDragged) -> None:
-        edit = self._edit()
-        if edit is not None:
-            with self.reporting_bugs():
-                edit.drag(event.cell)
-            self.refresh_view()
-
-    @on(GridView.DragEnded)
-    def drag_ended(self) -> None:
-        edit = self._edit()
-        if edit is not None:
-            with self.reporting_bugs():
-                edit.release()
-            self.refresh_view()
-
-    @on(GridView.CellHovered)
-    def cell_hovered(self, event: GridView.CellHovered) -> None:
-        """Show the cell under the mouse and, if the search has seen it, its g, h and f."""
-        cell: Cell | None = event.cell
-        if cell is None:
-            self.sub_title = self._title()
-            return
-        values = self.control.values_at(cell)
-        readout = "" if values is None else "  g={:.1f} h={:.1f} f={:.1f}".format(*values)
-        self.sub_title = self._title(f"  {cell}{readout}")

@@ -1,0 +1,56 @@
+"""The grid's mouse in the terminal app: presses and drags go to the edit controller (paint,
+erase, drag a start), hovering names the cell and, once searched, its g, h and f. Mixed into
+:class:`tui.app.InterceptApp` (Textual finds the handlers by their names: ``@on`` is not seen
+on a mixin)."""
+
+from __future__ import annotations
+
+from typing import Any
+
+from game.engine.controllers.edit import EditController
+from planners.maps.grid import Cell
+from tui.grid_view import GridView
+
+
+class GridMouse:
+    """The mouse on the grid (``self`` is the app)."""
+
+    def _edit(self) -> EditController | None:
+        app: Any = self
+        control = app.control
+        return control if isinstance(control, EditController) else None
+
+    def on_grid_view_cell_pressed(self, event: GridView.CellPressed) -> None:
+        app: Any = self
+        edit = self._edit()
+        if edit is not None:
+            with app.reporting_bugs():
+                edit.press(event.cell)
+            app.refresh_view()
+
+    def on_grid_view_cell_dragged(self, event: GridView.CellDragged) -> None:
+        app: Any = self
+        edit = self._edit()
+        if edit is not None:
+            with app.reporting_bugs():
+                edit.drag(event.cell)
+            app.refresh_view()
+
+    def on_grid_view_drag_ended(self, event: GridView.DragEnded) -> None:
+        app: Any = self
+        edit = self._edit()
+        if edit is not None:
+            with app.reporting_bugs():
+                edit.release()
+            app.refresh_view()
+
+    def on_grid_view_cell_hovered(self, event: GridView.CellHovered) -> None:
+        """Show the cell under the mouse and, if the search has seen it, its g, h and f."""
+        app: Any = self
+        cell: Cell | None = event.cell
+        if cell is None:
+            app.sub_title = app._title()
+            return
+        values = app.control.values_at(cell)
+        readout = "" if values is None else "  g={:.1f} h={:.1f} f={:.1f}".format(*values)
+        app.sub_title = app._title(f"  {cell}{readout}")

@@ -128,3 +128,21 @@ def test_half_blocks_are_kept_at_zoom_one(app) -> None:
         assert all(set(s.text) <= {HALF_BLOCK} for s in view.render_line(3))
 
     play(app, script)
+
+
+def test_on_a_map7_sized_whole_view_robot_and_target_are_whole_characters() -> None:
+    """Starts in the map's corners, the whole 5000 x 5000 map shown: each marker fills both
+    halves of one character, inside the view."""
+    app = frozen_app(Scenario(World(Grid.empty(5000, 5000), (0, 0), (4999, 4999))))
+
+    async def script(pilot: Pilot) -> None:
+        await pilot.press("0")
+        view = app.query_one(GridView)
+        assert view.viewport.zoom > 100
+        for layer in (Layer.ROBOT, Layer.TARGET):
+            colour = paint_colour("dark", layer + 1)
+            whole = [segment for y in range(view.size.height) for segment in view.render_line(y)
+                     if segment.style.color.name == colour == segment.style.bgcolor.name]
+            assert len(whole) == 1 and len(whole[0].text) == 1, layer
+
+    play(app, script)

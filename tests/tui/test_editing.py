@@ -144,3 +144,36 @@ def test_a_bigger_brush_paints_squares_and_density_sets_the_random_map(app: Inte
         assert np.array_equal(app.editor.blocked, expected)
 
     play(app, script)
+
+
+def test_the_edit_panel_names_the_file_last_saved(app: InterceptApp, tmp_path) -> None:
+    async def script(pilot: Pilot) -> None:
+        await pilot.press("e", "right", "space")
+        assert "(unsaved)" in widget_text(app.query_one("#stats"))
+        await pilot.press("ctrl+s")
+        assert isinstance(app.screen, PathScreen)
+        app.screen.query_one("Input").value = str(tmp_path / "classroom.txt")
+        await pilot.press("enter")
+        await pilot.pause()
+        shown = widget_text(app.query_one("#stats"))
+        assert "Editing classroom.txt" in shown and "(unsaved)" not in shown
+
+    play(app, script)
+
+
+def test_putting_the_robot_on_the_targets_cell_keeps_it_and_says_why(app: InterceptApp) -> None:
+    async def script(pilot: Pilot) -> None:
+        await pilot.press("e")
+        robot, target = app.editor.robot, app.editor.target
+        edit = app.control
+        while edit.cursor != target:  # the cursor walked there by the arrow keys
+            dx = (target[0] > edit.cursor[0]) - (target[0] < edit.cursor[0])
+            dy = (target[1] > edit.cursor[1]) - (target[1] < edit.cursor[1])
+            await pilot.press({(1, 0): "right", (-1, 0): "left"}[(dx, 0)] if dx else
+                              {(0, 1): "up", (0, -1): "down"}[(0, dy)])
+        await pilot.press("r")
+        assert app.editor.robot == robot
+        assert error_messages(app)[-1] == (f"{target} is the target's cell: the robot stays at "
+                                           f"{robot}")
+
+    play(app, script)

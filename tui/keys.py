@@ -24,6 +24,7 @@ KEYS: tuple[tuple[str, str, bool], ...] = (
     ("comma", "previous_planner", False),
     ("right_curly_bracket", "larger_n", False),
     ("left_curly_bracket", "smaller_n", False),
+    ("o", "next_target", False),
     ("escape", "cancel", False),
     ("5", "wait", False),
     ("space", "toggle_wall", True),

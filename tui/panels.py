@@ -27,9 +27,9 @@ from game.engine.legend import (
 )
 from game.engine.legend import ROUTE as ROUTE_KEY
 from game.engine.palette import palette as project_palette
+from game.engine.session import TARGET_CHOICES
 from planners.errors import InterceptError
 from planners.registry import PlannerInfo, planner_names, planner_parameters
-from planners.targets import POLICIES
 from tui.grid_view import GridView
 from tui.render import (
     CROSS_COLOURS,
@@ -43,7 +43,7 @@ from tui.render import (
 )
 
 #: Policies the picker offers; the keyboard target is evade mode (key v).
-PICKABLE_POLICIES = [name for name in POLICIES if name != "keyboard"]
+PICKABLE_POLICIES = list(TARGET_CHOICES)
 
 
 class ParamInput(Input):

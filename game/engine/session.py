@@ -38,7 +38,7 @@ from planners.registry import (
     planner_names,
     planner_parameters,
 )
-from planners.targets import TargetPolicy, create_policy
+from planners.targets import POLICIES, TargetPolicy, create_policy
 
 PlannerFactory = Callable[..., Planner]
 
@@ -47,6 +47,8 @@ class OutsideRoot(InterceptError):
     """A path a served session may not open or save (outside its folder, or hidden)."""
 #: Planners a user does not switch to by cycling (the oracle is a yardstick, not a chaser).
 NOT_CYCLED = ("oracle",)
+#: Target policies a user picks while watching (the keyboard target is evade mode).
+TARGET_CHOICES = tuple(name for name in POLICIES if name != "keyboard")
 
 
 def build_planner(scenario: Scenario, make_planner: PlannerFactory = create_planner) -> Planner:
@@ -252,6 +254,12 @@ class Session:
         names = self.choices()
         index = names.index(self.planner_name) if self.planner_name in names else -1
         self.choose(planner=names[(index + step) % len(names)])
+
+    def next_target(self) -> None:
+        """The next of :data:`TARGET_CHOICES`, with its default settings."""
+        index = (TARGET_CHOICES.index(self.target_policy)
+                 if self.target_policy in TARGET_CHOICES else -1)
+        self.choose(policy=TARGET_CHOICES[(index + 1) % len(TARGET_CHOICES)])
 
     def node_limit(self) -> int | None:
         """The planner's n, if it has one."""

@@ -63,3 +63,17 @@ def test_in_edit_the_same_keys_set_the_density_not_the_planner(make_app):
     app.handle(key(pygame.K_PERIOD, unicode="."))
     assert app.session.planner_name == "limited-astar"
     assert app.mode.controller.density > density
+
+
+def test_o_chooses_the_next_target_policy_for_the_next_episode(make_app):
+    app, watch = _watch(make_app)
+    assert app.session.target_policy == "minimax"
+    app.handle(key(pygame.K_n))
+    app.handle(key(pygame.K_o, unicode="o"))
+    app.handle(key(pygame.K_o, unicode="o"))
+    assert app.session.target_policy == "stationary" and watch.episode.moves == 0
+    assert "Target: stationary" in _drawn(app)
+    target = watch.episode.target
+    app.handle(key(pygame.K_n))
+    app.handle(key(pygame.K_n))
+    assert watch.episode.moves == 2 and watch.episode.target == target

@@ -89,3 +89,21 @@ def test_planner_keys_do_nothing_in_edit_mode(app: InterceptApp) -> None:
         assert edit.density > density
 
     play(app, script)
+
+
+def test_o_chooses_the_next_target_policy_for_the_next_episode(app: InterceptApp) -> None:
+    async def script(pilot: Pilot) -> None:
+        assert app.session.target_policy == "minimax"
+        await pilot.press("m", "o")
+        assert app.session.target_policy == "random"
+        assert app.episode.moves == 0
+        await until(pilot, lambda: app.query_one("#policy", Select).value == "random")
+        await pilot.press("o")
+        assert app.session.target_policy == "stationary"
+        await until(pilot, lambda: app.query_one("#policy", Select).value == "stationary")
+        assert "Target: stationary" in widget_text(app.query_one(StatsPanel))
+        target = app.episode.target
+        await pilot.press("m", "m")
+        assert app.episode.target == target  # a stationary target stays put
+
+    play(app, script)

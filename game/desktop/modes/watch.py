@@ -34,6 +34,7 @@ class WatchMode(ControlledMode):
         Binding((pygame.K_COMMA,), "previous_planner", "Shift+P or ,", shift=False),
         Binding((pygame.K_RIGHTBRACKET,), "larger_n", "] or }"),  # Shift too: } on US keys
         Binding((pygame.K_LEFTBRACKET,), "smaller_n", "[ or {"),
+        Binding((pygame.K_o,), "next_target", "O"),
         Binding((pygame.K_e,), "edit_planner", "E"),
         Binding((pygame.K_k,), "resume", "K"),
     )

@@ -51,6 +51,8 @@ ACTIONS: dict[str, Action] = _table(
     Action("previous_planner", "previous planner", frozenset({WATCH})),
     Action("larger_n", "larger node limit n", frozenset({WATCH})),
     Action("smaller_n", "smaller node limit n", frozenset({WATCH})),
+    Action("next_target", "next target policy (minimax, random, stationary, ...)",
+           frozenset({WATCH})),
     Action("edit_planner", "choose the planner and edit its parameters", frozenset({WATCH})),
     Action("resume", "after a change of planner: go on from where the chase stood",
            frozenset({WATCH})),

@@ -60,6 +60,10 @@ class WatchController(EpisodeController):
         self.session.next_planner(-1)
         self.planner_changed()
 
+    def do_next_target(self) -> None:
+        self.session.next_target()
+        self.planner_changed()
+
     def do_larger_n(self) -> None:
         self._scale_nodes(N_FACTOR)
 

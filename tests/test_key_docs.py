@@ -34,7 +34,8 @@ def test_the_desktop_key_list_is_the_games() -> None:
 
 
 @pytest.mark.parametrize("action", ["play", "step_event", "step_move", "back", "help",
-                                    "next_planner", "previous_planner", "next_target"])
+                                    "next_planner", "previous_planner", "next_target",
+                                    "narration"])
 def test_watching_keys_are_the_same_in_both_front_ends(action: str) -> None:
     """Where both media allow, one key does one action in both front ends."""
     os.environ.setdefault("SDL_VIDEODRIVER", "dummy")

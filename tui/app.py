@@ -28,6 +28,7 @@ from game.engine.controllers.evade import EvadeController
 from game.engine.controllers.race import RaceController
 from game.engine.controllers.watch import WatchController
 from game.engine.episode import WALL_TIMER, PlanningTimer
+from game.engine.explanation import planner_explanation
 from game.engine.guard import UI_LIMITS, Limits, planner_factory, planner_info
 from game.engine.scores import ScoreBook
 from game.engine.session import Session
@@ -39,7 +40,7 @@ from tui.grid_view import GridView
 from tui.host import TerminalHost
 from tui.keys import bindings, help_markdown
 from tui.palette_commands import InterceptCommands
-from tui.panels import Legend, SettingsPanel, StatsPanel, planner_explanation
+from tui.panels import Legend, SettingsPanel, StatsPanel
 from tui.pictures import Pictures
 from tui.present import PRESENT_MAGNIFY, PRESENT_THEME
 from tui.render import TerminalScene

@@ -49,7 +49,7 @@ KEYS: tuple[tuple[str, str, bool], ...] = (
     ("f5,p", "export_png", False),
     ("f6,P", "export_gif", False),
     ("shift+f6,G", "export_gif_searches", False),
-    ("n", "narration", False),
+    ("n,i", "narration", False),
     ("ctrl+t", "theme", False),
     ("question_mark", "help", True),
     ("q", "quit", True),

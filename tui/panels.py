@@ -1,4 +1,4 @@
-"""Side panels: settings (planner, parameters, target policy), live stats, legend, narration.
+"""Side panels: settings (planner, parameters, target policy), live stats, legend.
 
 Panels show state they are handed and report the user's choices as messages; they never drive
 the episode themselves.
@@ -26,10 +26,9 @@ from game.engine.legend import (
     legend_entries,
 )
 from game.engine.legend import ROUTE as ROUTE_KEY
-from game.engine.palette import palette as project_palette
 from game.engine.session import TARGET_CHOICES
 from planners.errors import InterceptError
-from planners.registry import PlannerInfo, planner_names, planner_parameters
+from planners.registry import planner_names, planner_parameters
 from tui.grid_view import GridView
 from tui.render import (
     CROSS_COLOURS,
@@ -221,27 +220,3 @@ class Legend(Static):
 
 def _entries(scene: TerminalScene) -> list[Entry]:
     return legend_entries(scene, route=bool(scene.route), highlights=bool(scene.highlights))
-
-
-def planner_explanation(planner: PlannerInfo) -> str:
-    """The built-in narration: what the chosen planner does and how to read the picture."""
-    def plain(text: str) -> str:  # "A*" and "RTAA*" must not start emphasis
-        return text.replace("*", r"\*")
-
-    doc = plain(planner.doc)
-    word = {layer: look.word for layer, look in project_palette().looks.items()}
-    params = ", ".join(f"`{p.name}` = {p.default}" for p in planner_parameters(planner))
-    return "\n\n".join(part for part in (
-        f"# {planner.name}",
-        f"**{plain(planner.summary)}**" if planner.summary else "",
-        doc,
-        f"Parameters: {params}." if params else "",
-        "## Reading the picture",
-        "Before every move the robot searches towards the target. "
-        f"{word[Layer.OPEN].capitalize()} cells are **OPEN** (generated, waiting to be "
-        f"expanded), {word[Layer.EXPANDED]} cells are "
-        f"**EXPANDED**, {word[Layer.OUTER]} cells are **OUTER** (generated after the node limit "
-        f"was reached). The {word[Layer.FRONTIER]} cell is the chosen frontier node and the "
-        f"{word[Layer.PATH]} line the path the robot will follow. Press `s` to reveal one search "
-        "event, `m` for a whole move, `b` to go back.",
-    ) if part)

@@ -24,6 +24,7 @@ from game.desktop.modes.lesson import LessonMode
 from game.desktop.modes.race import RaceMode
 from game.desktop.modes.watch import WatchMode
 from game.desktop.panel import Panel, draw_status
+from game.desktop.planner_notes import PlannerNotes
 from game.desktop.prompt import Prompt
 from game.desktop.render import MapRenderer
 from game.desktop.text import TextPainter
@@ -64,7 +65,7 @@ class FrameClock(Protocol):
     def tick(self, framerate: int = 0) -> int: ...
 
 
-class App(ExportActions):
+class App(ExportActions, PlannerNotes):
     bindings = (
         Binding((pygame.K_F1,), "mode_edit", "F1"),
         Binding((pygame.K_F2,), "mode_watch", "F2"),
@@ -85,6 +86,7 @@ class App(ExportActions):
         Binding((pygame.K_F6,), "export_gif_searches", "Shift+F6", shift=True),
         Binding((pygame.K_F6,), "export_gif", "F6"),
         Binding((pygame.K_t,), "theme", "T"),
+        Binding((pygame.K_i,), "narration", "I"),
         Binding((pygame.K_q,), "quit", "Ctrl+Q", ctrl=True),
     )
     mouse_help = (
@@ -343,9 +345,9 @@ class App(ExportActions):
         brush = self.mode.brush_at(cell) if cell is not None else None
         if brush is not None:
             self.outline(*brush)
-        lines = self.mode.panel() + [("", "text")] + hover_lines
-        legend = legend_entries(scene, route=bool(scene.other_trail),
-                                highlights=bool(self.mode.highlights()))
+        lines = self.mode.panel() + self.narration_lines() + [("", "text")] + hover_lines
+        legend = [] if self.narrating else legend_entries(  # the narration says the colours
+            scene, route=bool(scene.other_trail), highlights=bool(self.mode.highlights()))
         self.panel.draw(self.screen, self.panel_rect, [m.name for m in self.modes], self.active,
                         lines, legend)
         toast = self.toast if self.toast and self.toast[2] > self.now else None

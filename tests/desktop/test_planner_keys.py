@@ -77,3 +77,28 @@ def test_o_chooses_the_next_target_policy_for_the_next_episode(make_app):
     app.handle(key(pygame.K_n))
     app.handle(key(pygame.K_n))
     assert watch.episode.moves == 2 and watch.episode.target == target
+
+
+def test_i_explains_the_planner_in_the_panel_and_follows_a_new_one(make_app):
+    from game.desktop.narration import markdown_lines
+    from game.desktop.panel import PADDING, wrap
+    from game.engine.explanation import planner_explanation
+    from game.engine.guard import planner_info
+
+    app, _watch_mode = _watch(make_app)
+    app.handle(key(pygame.K_n))  # a move played: the panel's figures take their full height
+    assert "Reading the picture" not in _drawn(app)
+    app.handle(key(pygame.K_i, unicode="i"))
+    drawn = _drawn(app)
+    assert "limited-astar" in drawn and "Reading the picture" in drawn
+    # the terminal's narration pane shows this same text, as Markdown
+    explained = planner_explanation(planner_info("limited-astar", app.session.limits))
+    notes = [text for text, _style in markdown_lines(explained) if text]
+    assert notes[-1].startswith("Before every move the robot searches")
+    assert all(line in drawn for line in notes)
+    parts = wrap(notes[-1], app.panel_rect.width - 2 * PADDING, app.text.width)
+    assert drawn.count(notes[-1]) == len(parts)  # the last paragraph whole: no legend below
+    app.handle(key(pygame.K_PERIOD, unicode="."))
+    assert "lrta" in _drawn(app)
+    app.handle(key(pygame.K_i, unicode="i"))
+    assert "Reading the picture" not in _drawn(app)

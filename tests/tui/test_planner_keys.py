@@ -107,3 +107,19 @@ def test_o_chooses_the_next_target_policy_for_the_next_episode(app: InterceptApp
         assert app.episode.target == target  # a stationary target stays put
 
     play(app, script)
+
+
+def test_i_or_n_shows_the_planners_explanation_and_it_follows_the_keys(app: InterceptApp) -> None:
+    async def script(pilot: Pilot) -> None:
+        pane = app.query_one("#narration")
+        assert not pane.display
+        await pilot.press("i")
+        assert pane.display
+        text = app.query_one("#narration-text")
+        assert "# limited-astar" in text.source and "## Reading the picture" in text.source
+        await pilot.press("full_stop")
+        await until(pilot, lambda: "# lrta" in text.source)
+        await pilot.press("n")
+        assert not pane.display
+
+    play(app, script)

@@ -83,3 +83,25 @@ def test_the_stats_panel_shows_the_controllers_live_figures(app: InterceptApp) -
         assert f"{app.episode.rounds[-1].expansions} states searched" in shown
 
     play(app, script)
+
+
+def test_r_restarts_an_episode_that_ended_on_its_first_move(tmp_path) -> None:
+    plugin = tmp_path / "fails.py"
+    plugin.write_text(
+        "from planners.protocol import Planner\n"
+        "class FailsAtOnce(Planner):\n"
+        "    name = 'fails-at-once'\n"
+        "    def plan(self, robot, target, emit):\n"
+        "        raise RuntimeError('no plan')\n"
+        "        yield\n"
+    )
+    app = frozen_app(builtin_scenario().with_planner(f"{plugin}:FailsAtOnce"))
+
+    async def script(pilot: Pilot) -> None:
+        await pilot.press("m")
+        await until(pilot, lambda: app.episode.finished)
+        assert app.episode.moves == 0 and "no plan" in app.episode.ending.reason
+        await pilot.press("r")
+        assert not app.episode.finished and app.episode.moves == 0
+
+    play(app, script)

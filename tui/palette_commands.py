@@ -12,6 +12,8 @@ from functools import partial
 from textual.binding import Binding
 from textual.command import DiscoveryHit, Hit, Hits, Provider
 
+from tui.keys import key_display
+
 #: Actions Textual's own palette entries already offer (Quit, Theme).
 SYSTEM_ACTIONS = {"quit", "change_theme"}
 
@@ -25,13 +27,14 @@ class InterceptCommands(Provider):
             if not isinstance(binding, Binding) or binding.action in seen:
                 continue
             seen.add(binding.action)
-            name = binding.action.partition("(")[0]
+            name, _, arguments = binding.action.partition("(")
+            parameters = (arguments.strip("')"),) if name == "act" else ()  # act('step_move')
             if (binding.description and name not in SYSTEM_ACTIONS
-                    and self.app.check_action(name, ())):
+                    and self.app.check_action(name, parameters)):
                 yield binding
 
     def _title(self, binding: Binding) -> str:
-        return f"{binding.description} ({binding.key.split(',')[0]})"
+        return f"{binding.description} ({key_display(binding.key.split(',')[0])})"
 
     def _run(self, action: str) -> None:
         self.app.call_later(self.app.run_action, action)

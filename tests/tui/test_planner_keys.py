@@ -123,3 +123,26 @@ def test_i_or_n_shows_the_planners_explanation_and_it_follows_the_keys(app: Inte
         assert not pane.display
 
     play(app, script)
+
+
+def test_the_command_palette_offers_a_modes_actions_with_their_keys_as_typed(
+        app: InterceptApp) -> None:
+    from tui.palette_commands import InterceptCommands
+
+    async def offered() -> list[str]:
+        provider = InterceptCommands(app.screen)
+        return [str(hit.text) async for hit in provider.discover()]
+
+    async def script(pilot: Pilot) -> None:
+        assert "next planner (.)" in await offered()
+        assert "bigger brush (])" not in await offered()
+        await pilot.press("ctrl+p")
+        await pilot.press(*"next planner (.)")
+        await pilot.pause(0.5)
+        await pilot.press("enter")
+        await until(pilot, lambda: app.session.planner_name == "lrta")
+        await pilot.press("e")
+        assert "bigger brush (])" in await offered()
+        assert "next planner (.)" not in await offered()
+
+    play(app, script)

@@ -163,23 +163,26 @@ def view_frame(scene: TerminalScene, view: Viewport, counts: BlockCounts | None 
     pixels = pixels[: view.cols - px, : view.pixel_rows - py]
     paints[px : px + pixels.shape[0], py : py + pixels.shape[1]] = pixels
     if z > 1:
-        _whole_characters(paints, (Layer.ROBOT + 1, Layer.TARGET + 1))
+        _whole_characters(paints, view, (scene.robot, scene.target))
     if m in CROSSES:
         _cross_glyphs(glyphs, paints, view, (px, py))
     return Frame(paints, glyphs)
 
 
-def _whole_characters(paints: np.ndarray, marks: tuple[int, ...]) -> None:
-    """Zoomed out, the robot's and the target's blocks fill their whole character (hiding the
+def _whole_characters(paints: np.ndarray, view: Viewport, cells: Sequence[Cell]) -> None:
+    """Zoomed out, the robot's and the target's pixels fill their whole character (hiding the
     block that shares it), so a big map's whole view shows each as a character, not half of
     one. A character's two pixels are rows 2k and 2k + 1 from the bottom."""
-    for paint in marks:
-        cols, rows = np.nonzero(paints == paint)
-        partner = rows ^ 1
-        inside = partner < paints.shape[1]
-        cols, partner = cols[inside], partner[inside]
-        free = ~np.isin(paints[cols, partner], marks)
-        paints[cols[free], partner[free]] = paint
+    marks = (Layer.ROBOT + 1, Layer.TARGET + 1)
+    for x, y in cells:
+        col = (x - view.origin[0]) * view.magnify // view.zoom
+        row = (y - view.origin[1]) * view.magnify // view.zoom
+        if not (0 <= col < paints.shape[0] and 0 <= row < paints.shape[1]):
+            continue
+        partner = row ^ 1
+        if paints[col, row] in marks and partner < paints.shape[1] \
+                and paints[col, partner] not in marks:
+            paints[col, partner] = paints[col, row]
 
 
 def _cross_glyphs(glyphs: np.ndarray, paints: np.ndarray, view: Viewport,

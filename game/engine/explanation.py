@@ -22,7 +22,7 @@ def planner_explanation(planner: PlannerInfo) -> str:
         f"# {planner.name}",
         f"**{plain(planner.summary)}**" if planner.summary else "",
         doc,
-        f"Parameters: {params}." if params else "",
+        f"Parameters (their defaults): {params}." if params else "",
         "## Reading the picture",
         "Before every move the robot searches towards the target. "
         f"{word[Layer.OPEN].capitalize()} cells are **OPEN** (generated, waiting to be "

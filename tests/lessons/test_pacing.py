@@ -10,7 +10,7 @@ from game.engine.controllers.lesson import LessonController
 from game.engine.lessons.format import load_lesson
 from game.engine.lessons.page import Keys
 from game.engine.lessons.run import LessonRun
-from game.engine.playback import SPEEDS
+from game.engine.speeds import SPEEDS
 from tests.lessons.held import held_lesson
 
 LESSONS = Path(__file__).resolve().parents[2] / "lessons"

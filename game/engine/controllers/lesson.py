@@ -17,7 +17,7 @@ from game.engine.lessons.opening import Opening, open_in_background
 from game.engine.lessons.page import Keys, page
 from game.engine.lessons.progress import Verdict
 from game.engine.lessons.run import LessonRun
-from game.engine.playback import SPEEDS, Speed
+from game.engine.speeds import SPEEDS, Speed
 from planners.maps.grid import Cell
 
 #: Where a lesson's runs start on the speed table (projector mode: slower, so a class can

@@ -33,7 +33,7 @@ def named_tests() -> list[tuple[str, str | None]]:
     return found
 
 
-def tests_defined_in(path: Path) -> set[str]:
+def defined_tests(path: Path) -> set[str]:
     tree = ast.parse(path.read_text(encoding="utf-8"))
     return {node.name for node in ast.walk(tree)
             if isinstance(node, (ast.FunctionDef, ast.AsyncFunctionDef))
@@ -48,6 +48,6 @@ def test_every_test_the_features_table_names_exists():
         path = ROOT / file
         if not path.is_file():
             missing.append(file)
-        elif test is not None and test not in tests_defined_in(path):
+        elif test is not None and test not in defined_tests(path):
             missing.append(f"{file}::{test}")
     assert missing == []

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from collections import deque
 
-from planners.astar_kernel import compiled_astar
+from planners.astar_kernel import compiled_astar, warm_up
 from planners.bounded_astar import (
     GOAL_TESTS,
     TIES,
@@ -36,7 +36,15 @@ def unwatched_astar(grid: Grid, robot: Cell, target: Cell, weight: float) -> Sea
     return first_step(path, robot)
 
 
-class AStar(Planner):
+class _Replanning(Planner):
+    """A planner whose unwatched calls run the flat-array A* (planners.astar_kernel)."""
+
+    def reset(self, grid: Grid, robot: Cell, target: Cell) -> None:
+        super().reset(grid, robot, target)
+        warm_up(grid)  # a large map's compiled search loads here, not in the first call
+
+
+class AStar(_Replanning):
     """A* to the target's current cell, replanned from scratch before every move.
     Hart, Nilsson & Raphael (1968); epsilon > 1 gives weighted A* (Pohl 1970)."""
 
@@ -60,7 +68,7 @@ class AStar(Planner):
         return first_step(tree.path, robot)
 
 
-class Dijkstra(Planner):
+class Dijkstra(_Replanning):
     """Dijkstra's uniform-cost search (1959) to the target, replanned every move:
     A* with h = 0, the baseline that shows what the heuristic saves."""
 

@@ -48,7 +48,7 @@ class Chase(Planner):
 
     def reset(self, grid: Grid, robot: Cell, target: Cell) -> None:
         super().reset(grid, robot, target)
-        warm_up()
+        warm_up(grid)
         self._reach = Reach(grid)
 
     def plan(self, robot: Cell, target: Cell, emit: Emit) -> SearchSteps:

@@ -20,7 +20,7 @@ from collections import deque
 from collections.abc import Callable, Generator
 from dataclasses import replace
 
-from planners.astar_kernel import compiled_astar
+from planners.astar_kernel import compiled_astar, warm_up
 from planners.bounded_astar import Heuristic, bounded_astar, check_choice
 from planners.events import (
     CoarseMap,
@@ -80,6 +80,7 @@ class Desized(Planner):
 
     def reset(self, grid: Grid, robot: Cell, target: Cell) -> None:
         super().reset(grid, robot, target)
+        warm_up(grid)  # the whole-map detour's search, compiled on a large map
         small = coarse_blocked(grid.blocked, self.m, self.blocked, grid.corner_cutting)
         self._coarse = Grid(small, grid.corner_cutting)
         self._inner.reset(self._coarse, block_of(robot, self.m), block_of(target, self.m))

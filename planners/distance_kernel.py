@@ -1,4 +1,4 @@
-"""Compiled breadth-first distances over the robot's moves, for chase and the interceptor.
+"""Breadth-first distances over the robot's moves, for chase, flee and the interceptor.
 
 Cells are flat indices of the grid's padded layout (``Grid.padded_free``: a blocked border, so no
 bounds checks). ``dist`` holds one more than the robot moves from the source (0: not reached
@@ -9,16 +9,19 @@ undone cheaply by resetting only the cells it reached. The robot's moves are sym
 the destination is checked, the same two orthogonal cells for a diagonal either way), so the
 distance from the target's cell to a robot cell is the robot's distance to the target's cell.
 
-Kept apart so that importing the planners does not load numba.
+Large maps run the compiled loops of planners.distance_loops; small ones (planners.kernel_choice)
+the numpy loop here, which pops the whole queue at once: the cells already queued are expanded
+in queue order, each one's moves in order, and only a child's first appearance is kept, which
+is the order a cell-by-cell search appends them in.
 """
 
 from __future__ import annotations
 
 import numpy as np
-from numba import njit
+
+from planners.kernel_choice import compiled, padded_is_small
 
 
-@njit(cache=True)
 def bfs(free: np.ndarray, offsets: np.ndarray, side_a: np.ndarray, side_b: np.ndarray,
         corner_cutting: bool, dist: np.ndarray, queue: np.ndarray, head: int, tail: int,
         max_pops: int, wanted: np.ndarray, remaining: int) -> tuple[int, int, int]:
@@ -30,30 +33,48 @@ def bfs(free: np.ndarray, offsets: np.ndarray, side_a: np.ndarray, side_b: np.nd
     the search stops as soon as that many of them have been reached (remaining < 0: no such
     stop). Returns (head, tail, remaining); the search is complete when head == tail.
     """
-    pops = 0
-    track = remaining > 0
-    while head < tail and pops < max_pops and remaining != 0:
-        cell = queue[head]
-        head += 1
-        pops += 1
-        level = dist[cell] + 1
-        for k in range(8):
-            child = cell + offsets[k]
-            if free[child] == 0 or dist[child] != 0:
-                continue
-            if not corner_cutting and side_a[k] != 0:
-                if free[cell + side_a[k]] == 0 or free[cell + side_b[k]] == 0:
-                    continue
-            dist[child] = level
-            queue[tail] = child
-            tail += 1
-            if track and wanted[child]:
-                remaining -= 1
-    return head, tail, remaining
+    stride = int(offsets.max()) - 1  # the move (1, 1)
+    loops = _numpy_bfs if padded_is_small(free.size, stride) else compiled("distance_loops").bfs
+    return loops(free, offsets, side_a, side_b, corner_cutting, dist, queue, head, tail,
+                 max_pops, wanted, remaining)
 
 
-@njit(cache=True)
 def forget(dist: np.ndarray, queue: np.ndarray, tail: int) -> None:
     """Mark the cells queue[:tail] unreached again."""
-    for i in range(tail):
-        dist[queue[i]] = 0
+    dist[queue[:tail]] = 0
+
+
+def _numpy_bfs(free: np.ndarray, offsets: np.ndarray, side_a: np.ndarray, side_b: np.ndarray,
+               corner_cutting: bool, dist: np.ndarray, queue: np.ndarray, head: int, tail: int,
+               max_pops: int, wanted: np.ndarray, remaining: int) -> tuple[int, int, int]:
+    """:func:`bfs` a queue's worth of cells at a time."""
+    pops = 0
+    track = remaining > 0
+    diagonal = side_a != 0
+    while head < tail and pops < max_pops and remaining != 0:
+        cells = queue[head:min(tail, head + max_pops - pops)].astype(np.int64)
+        children = cells[:, None] + offsets[None, :]
+        legal = (free[children] != 0) & (dist[children] == 0)
+        if not corner_cutting:
+            sides = cells[:, None]
+            legal[:, diagonal] &= ((free[sides + side_a[diagonal]] != 0)
+                                   & (free[sides + side_b[diagonal]] != 0))
+        owner = np.nonzero(legal)[0]
+        reached = children[legal]
+        first = np.sort(np.unique(reached, return_index=True)[1])
+        reached, owner = reached[first], owner[first]
+        popped = cells.size
+        if track:
+            hits = np.cumsum(np.bincount(owner[wanted[reached] != 0], minlength=popped))
+            done = np.nonzero(hits == remaining)[0]
+            if done.size:  # the cell whose children reach the last wanted one ends the search
+                popped = int(done[0]) + 1
+                keep = owner < popped
+                reached, owner = reached[keep], owner[keep]
+            remaining -= int(hits[popped - 1])
+        dist[reached] = dist[cells[owner]] + 1
+        queue[tail:tail + reached.size] = reached
+        tail += reached.size
+        head += popped
+        pops += popped
+    return head, tail, remaining

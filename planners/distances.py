@@ -2,7 +2,7 @@
 
 A :class:`Reach` keeps its arrays between searches and undoes only the cells a search touched,
 so many small searches on a large map cost what they explore, not the map's size. The loops are
-compiled (planners.distance_kernel).
+in planners.distance_kernel (compiled on large maps).
 """
 
 from __future__ import annotations
@@ -11,6 +11,7 @@ from collections.abc import Iterable
 
 import numpy as np
 
+from planners.kernel_choice import WARM_UP_SIDE, needs_compiled
 from planners.maps.grid import ROBOT_STEPS, Cell, Grid
 
 UNREACHED = 0  # dist holds moves + 1 (see planners.distance_kernel)
@@ -26,13 +27,14 @@ def _kernel():
 _warmed_up = False
 
 
-def warm_up() -> None:
-    """Load the compiled loops (numba's disk cache, or compile them) by one tiny search, so
-    that no timed move pays for it."""
+def warm_up(grid: Grid | None = None) -> None:
+    """Before planning on ``grid`` (None: some large map), load the compiled loops it will use
+    (numba's disk cache, or compile them) by one search on a map just large enough for them,
+    so that no timed move pays for it. A small map uses none, and numba is not loaded."""
     global _warmed_up
-    if not _warmed_up:
+    if not _warmed_up and needs_compiled(grid):
         _warmed_up = True
-        reach = Reach(Grid.empty(3, 3))
+        reach = Reach(Grid.empty(WARM_UP_SIDE, WARM_UP_SIDE))
         reach.start((0, 0))
         reach.extend()
         reach.start((0, 0))

@@ -174,9 +174,9 @@ class Interceptor(Planner):
 
     def reset(self, grid: Grid, robot: Cell, target: Cell) -> None:
         super().reset(grid, robot, target)
-        distances.warm_up()
+        distances.warm_up(grid)
         if self._searchable:
-            joint_search.warm_up()
+            joint_search.warm_up(grid)
         self._heavy_used = 0  # large calls made
         self._horizon = 0  # moves the episode is proven to last at least, under the model
         self._chase = TargetField(grid, self.near, self.rebuild_cells)

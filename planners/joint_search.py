@@ -4,7 +4,7 @@ A deterministic target's next cell depends only on the (robot, target) pair befo
 move, so the chase is a graph over joint states: the first level at which the robot can move
 next to the target's reply gives the fewest moves to catch it. The search can be run a budget of
 states at a time (the interceptor spreads one over many moves) or level by level (the oracle);
-the loops are compiled (planners.oracle_kernel). Cells may be blocked at the root: the course
+the loops are in planners.oracle_kernel (compiled on large maps). Cells may be blocked at the root: the course
 lets the robot start on a wall, and its moves are checked where they land.
 """
 
@@ -16,6 +16,7 @@ from types import ModuleType
 import numpy as np
 
 from planners.errors import InterceptError
+from planners.kernel_choice import WARM_UP_SIDE, needs_compiled
 from planners.maps.grid import Cell, Grid, is_caught
 
 SEARCHING, OPTIMAL, UNCATCHABLE, GAVE_UP = "searching", "optimal", "uncatchable", "gave up"
@@ -34,13 +35,15 @@ _FIRST_TABLE_BITS = 13
 _warmed_up = False
 
 
-def warm_up() -> None:
-    """Load the compiled kernels (from numba's disk cache, or compile them) by one small search
-    that grows the tables once, so that no timed search pays for it."""
+def warm_up(grid: Grid | None = None) -> None:
+    """Before searching on ``grid`` (None: some large map), load the compiled kernels (from
+    numba's disk cache, or compile them) by one search on a map just large enough for them
+    that grows the tables, so that no timed search pays for it. A small map needs none."""
     global _warmed_up
-    if not _warmed_up:
+    if not _warmed_up and needs_compiled(grid):
         _warmed_up = True
-        search = JointSearch(Grid.empty(64, 64), (0, 0), (63, 63))
+        side = WARM_UP_SIDE
+        search = JointSearch(Grid.empty(side, side), (0, 0), (side - 1, side - 1))
         search.advance()
         search.trajectory()
 

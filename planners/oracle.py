@@ -102,7 +102,7 @@ def solve_steps(
         search = JointSearch(grid, robot, target, "minimax", max_states)
     except MapTooLarge as error:
         raise OracleError(str(error)) from None
-    warm_up()
+    warm_up(grid)
     started = time.perf_counter()
     while True:
         search.advance(one_level=True)
@@ -164,6 +164,7 @@ class Oracle(Planner):
 
     def reset(self, grid: Grid, robot: Cell, target: Cell) -> None:
         super().reset(grid, robot, target)
+        warm_up(grid)  # a large map's compiled kernels load here, not in the first call
         self._trajectory, self._step = [], 0
 
     def plan(self, robot: Cell, target: Cell, emit: Emit) -> SearchSteps:

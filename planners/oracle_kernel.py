@@ -1,5 +1,5 @@
-"""The compiled inner loops of the joint-state search (planners.joint_search), behind the oracle
-and the interceptor.
+"""The inner loops of the joint-state search (planners.joint_search), behind the oracle and the
+interceptor.
 
 Cells are flat indices of the grid's padded layout (``Grid.padded_free``, a blocked border, so
 no bounds checks). A joint state is a (robot, target) pair of such indices, stored in two int32
@@ -7,14 +7,19 @@ arrays in breadth-first order, so each BFS level is a contiguous slice. The visi
 open-addressing hash table of int64 keys ``target * cells + robot`` (-1 = empty slot) with
 linear probing, kept at most half full.
 
-Kept apart so that registering the planners does not load numba (half a second); the first
-search compiles these functions once and caches them on disk.
+Large maps run the compiled loops of planners.oracle_loops; small ones (planners.kernel_choice)
+the numpy loops of planners.oracle_numpy, which give the same states in the same order. The
+table is valid for either (a key sits after an unbroken run of taken slots from its hash slot),
+so both can work on it.
 """
 
 from __future__ import annotations
 
+from types import ModuleType
+
 import numpy as np
-from numba import njit
+
+from planners.kernel_choice import compiled, is_loaded, padded_is_small
 
 EMPTY = -1
 #: expand_level's status codes.
@@ -24,130 +29,55 @@ MAX_SUCCESSORS = 9
 #: The target models the kernels can predict: the course's minimax rule, a target that stays.
 MINIMAX, STATIONARY = 0, 1
 
-_GOLDEN = np.uint64(0x9E3779B97F4A7C15)
+GOLDEN = np.uint64(0x9E3779B97F4A7C15)
 
 #: Gaps from robot to target are sorted into directions on a 7 x 7 square around the robot.
-_REACH = 3
+REACH = 3
 
 
 def _child_order() -> np.ndarray:
     """For each direction, the robot's 9 moves (bit numbers as in free_around) nearest first;
     CHILD_ORDER adds a last row in bit order."""
-    table = np.empty(((2 * _REACH + 1) ** 2, 9), np.int64)
-    for cx in range(-_REACH, _REACH + 1):
-        for cy in range(-_REACH, _REACH + 1):
-            row = (cx + _REACH) * (2 * _REACH + 1) + cy + _REACH
+    table = np.empty(((2 * REACH + 1) ** 2, 9), np.int64)
+    for cx in range(-REACH, REACH + 1):
+        for cy in range(-REACH, REACH + 1):
+            row = (cx + REACH) * (2 * REACH + 1) + cy + REACH
             table[row] = sorted(range(9), key=lambda k: (k // 3 - 1 - cx) ** 2
                                 + (k % 3 - 1 - cy) ** 2)
     return table
 
 
 CHILD_ORDER = np.vstack([_child_order(), np.arange(9, dtype=np.int64)])
-_KERNEL_ORDER = CHILD_ORDER.shape[0] - 1  # the last row: bit order
+KERNEL_ORDER = CHILD_ORDER.shape[0] - 1  # the last row: bit order
 
 
-@njit(cache=True, inline="always")
-def _direction(gap_x: int, gap_y: int) -> int:
-    """The row of CHILD_ORDER for a gap: scaled into the square when it is larger."""
-    far = max(abs(gap_x), abs(gap_y))
-    if far > _REACH:
-        gap_x = int(round(_REACH * gap_x / far))
-        gap_y = int(round(_REACH * gap_y / far))
-    return (gap_x + _REACH) * (2 * _REACH + 1) + gap_y + _REACH
+def _loops(free: np.ndarray, stride: int) -> ModuleType:
+    """The module whose loops search this map."""
+    if padded_is_small(free.size, stride):
+        from planners import oracle_numpy
+
+        return oracle_numpy
+    return compiled("oracle_loops")
 
 
-@njit(cache=True, inline="always")
-def _slot(key: int, shift: np.uint64) -> int:
-    # Keys that differ only in their last 3 bits (a robot's neighbours in y, same target cell)
-    # share a 64-byte line of the table: one state's successors touch few cache lines.
-    line = np.int64((np.uint64(key >> 3) * _GOLDEN) >> shift)
-    return (line << 3) | (key & 7)
-
-
-@njit(cache=True)
 def insert(table: np.ndarray, shift: np.uint64, key: int) -> bool:
-    """Add ``key``; True when it was not in the table yet."""
-    mask = np.int64(table.size - 1)
-    slot = _slot(key, shift)
-    while True:
-        found = table[slot]
-        if found == EMPTY:
-            table[slot] = key
-            return True
-        if found == key:
-            return False
-        slot = (slot + np.int64(1)) & mask
+    """Add ``key``; True when it was not in the table yet. (One key: Python on any map.)"""
+    from planners import oracle_numpy
+
+    return oracle_numpy.insert(table, shift, key)
 
 
-@njit(cache=True)
 def rehash(old: np.ndarray, table: np.ndarray, shift: np.uint64) -> None:
-    """Move every key of ``old`` into the empty ``table`` of twice its size.
+    """Move every key of ``old`` into the empty ``table`` of twice its size (compiled when a
+    large map has loaded the compiled loops, else with numpy)."""
+    if is_loaded("oracle_loops"):
+        compiled("oracle_loops").rehash(old, table, shift)
+    else:
+        from planners import oracle_numpy
 
-    A key's line in the larger table is its old line's index with one more hash bit, so walking
-    ``old`` in order writes ``table`` almost in order: a stream, not random accesses.
-    """
-    for key in old:
-        if key != EMPTY:
-            insert(table, shift, key)
-
-
-@njit(cache=True, inline="always")
-def free_around(free: np.ndarray, stride: int, cell: int) -> int:
-    """Bit 3 * (dx + 1) + (dy + 1) set when cell + (dx, dy) is free (bit 4: the cell itself)."""
-    bits = 0
-    for k in range(9):
-        if free[cell + (k // 3 - 1) * stride + k % 3 - 1]:
-            bits |= 1 << k
-    return bits
+        oracle_numpy.rehash(old, table, shift)
 
 
-@njit(cache=True, inline="always")
-def legal_steps(free_bits: int, corner_cutting: bool) -> int:
-    """The robot's legal moves (Grid.can_step, staying included) as bits like free_around's."""
-    if corner_cutting:
-        return free_bits
-    steps = free_bits
-    for k in (0, 2, 6, 8):  # diagonals pass between cells (dx, 0) and (0, dy)
-        dx, dy = k // 3 - 1, k % 3 - 1
-        if not (free_bits >> (3 * (dx + 1) + 1)) & 1 or not (free_bits >> (3 + dy + 1)) & 1:
-            steps &= ~(1 << k)
-    return steps
-
-
-@njit(cache=True, inline="always")
-def minimax_reply(free: np.ndarray, stride: int, robot: int, target: int, robot_bits: int) -> int:
-    """The course target's next cell (planners.targets.minimax_step) on flat indices;
-    ``robot_bits`` is free_around(robot): the cells the robot reaches, obstacles ignored."""
-    rx, ry = robot // stride, robot % stride
-    tx, ty = target // stride, target % stride
-    best, best_score = target, -1
-    for c in range(4):  # the protocol's tie order: x-1, y-1, y+1, x+1
-        cx = tx - 1 if c == 0 else (tx + 1 if c == 3 else tx)
-        cy = ty - 1 if c == 1 else (ty + 1 if c == 2 else ty)
-        candidate = cx * stride + cy
-        if not free[candidate]:
-            continue
-        score = (cx - rx) ** 2 + (cy - ry) ** 2
-        for k in range(9):
-            if (robot_bits >> k) & 1:
-                d = (cx - rx - k // 3 + 1) ** 2 + (cy - ry - k % 3 + 1) ** 2
-                if d < score:
-                    score = d
-        if score > best_score:
-            best, best_score = candidate, score
-    return best
-
-
-@njit(cache=True, inline="always")
-def reply(free: np.ndarray, stride: int, model: int, robot: int, target: int,
-          robot_bits: int) -> int:
-    """The modelled target's next cell: MINIMAX (minimax_reply) or STATIONARY (stays)."""
-    if model == STATIONARY:
-        return target
-    return minimax_reply(free, stride, robot, target, robot_bits)
-
-
-@njit(cache=True)
 def expand_level(free: np.ndarray, stride: int, corner_cutting: bool, model: int,
                  robots: np.ndarray, targets: np.ndarray, start: int, stop: int, count: int,
                  room: int, table: np.ndarray, shift: np.uint64,
@@ -164,55 +94,19 @@ def expand_level(free: np.ndarray, stride: int, corner_cutting: bool, model: int
     caller's bound: array capacity, half the table, or its state limit),
     LEVEL_DONE when the slice is expanded.
     """
-    cells = free.size
-    for i in range(start, stop):
-        if count + MAX_SUCCESSORS > room:
-            return LEVEL_FULL, i, count, -1
-        robot = np.int64(robots[i])
-        around = free_around(free, stride, robot)
-        steps = legal_steps(around, corner_cutting)
-        answer = reply(free, stride, model, robot, np.int64(targets[i]), around)
-        rx, ry = robot // stride, robot % stride
-        gap_x, gap_y = answer // stride - rx, answer % stride - ry
-        if abs(gap_x) <= 2 and abs(gap_y) <= 2:
-            for k in range(9):
-                near = abs(gap_x - k // 3 + 1) <= 1 and abs(gap_y - k % 3 + 1) <= 1
-                if (steps >> k) & 1 and near:
-                    return LEVEL_CAUGHT, i, count, robot + (k // 3 - 1) * stride + k % 3 - 1
-        base = answer * cells + robot
-        order = CHILD_ORDER[_direction(gap_x, gap_y) if ordered else _KERNEL_ORDER]
-        for j in range(9):
-            k = order[j]
-            if not (steps >> k) & 1:
-                continue
-            offset = (k // 3 - 1) * stride + k % 3 - 1
-            if insert(table, shift, base + offset):
-                robots[count] = robot + offset
-                targets[count] = answer
-                count += 1
-    return LEVEL_DONE, stop, count, -1
+    return _loops(free, stride).expand_level(free, stride, corner_cutting, model, robots,
+                                             targets, start, stop, count, room, table, shift,
+                                             ordered)
 
 
-@njit(cache=True)
 def find_predecessor(free: np.ndarray, stride: int, corner_cutting: bool, model: int,
                      robots: np.ndarray, targets: np.ndarray, start: int, stop: int, robot: int,
                      target: int) -> int:
     """Index in states[start:stop] of a state with (robot, target) as a successor, or -1."""
-    rx, ry = robot // stride, robot % stride
-    for i in range(start, stop):
-        source = np.int64(robots[i])
-        dx, dy = rx - source // stride, ry - source % stride
-        if abs(dx) > 1 or abs(dy) > 1:
-            continue
-        around = free_around(free, stride, source)
-        if not (legal_steps(around, corner_cutting) >> (3 * (dx + 1) + dy + 1)) & 1:
-            continue
-        if reply(free, stride, model, source, np.int64(targets[i]), around) == target:
-            return i
-    return -1
+    return _loops(free, stride).find_predecessor(free, stride, corner_cutting, model, robots,
+                                                 targets, start, stop, robot, target)
 
 
-@njit(cache=True)
 def reply_of(free: np.ndarray, stride: int, model: int, robot: int, target: int) -> int:
     """The modelled reply for one state, for callers outside the kernels."""
-    return reply(free, stride, model, robot, target, free_around(free, stride, robot))
+    return _loops(free, stride).reply_of(free, stride, model, robot, target)

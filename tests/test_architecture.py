@@ -70,7 +70,8 @@ def test_imports_go_one_way_in_planners():
                         "dataclasses", "sys",
                         "importlib.metadata", "math", "pathlib", "typing", "planners.errors",
                         "planners.code_spec", "planners.plugin_files",
-                        "planners.protocol", "planners.from_course", "planners.maps.grid"}
+                        "planners.protocol", "planners.from_course", "planners.maps.grid",
+                        "planners.kernel_warm_up"}
 
 
 def test_game_and_tui_never_import_each_other():
@@ -88,3 +89,29 @@ def test_the_command_line_is_the_only_top_layer():
 def test_engine_modules_import_no_pygame():
     engine = {(f, m) for f, m in imports_of("game") if f.startswith("game/engine")}
     assert not {(f, m) for f, m in engine if top(m) == "pygame"}
+
+
+def test_planning_on_a_small_map_never_loads_numba():
+    """Loading numba costs over a second in a fresh process: on maps of under 10,000 cells every
+    planner that has compiled kernels, and the flee target, plan in Python instead."""
+    code = (
+        "import sys\n"
+        "import numpy as np\n"
+        "from planners.maps.grid import Grid\n"
+        "from planners.targets import Flee\n"
+        "from planners.to_course import course_planner\n"
+        "envmap = (np.random.default_rng(4).random((96, 96)) < 0.25).astype(float)\n"
+        "envmap[0, 0] = envmap[95, 95] = 0\n"
+        "for name in ('chase', 'desized', 'interceptor', 'astar', 'dijkstra', 'oracle'):\n"
+        "    planner = course_planner(name)\n"
+        "    robot, target = np.array([0, 0]), np.array([95, 95])\n"
+        "    for _ in range(3):\n"
+        "        robot = planner(envmap, robot, target)\n"
+        "rng = np.random.default_rng(0)\n"
+        "Flee().next_cell(Grid(envmap != 0), (95, 95), (0, 0), rng)\n"
+        "print(','.join(sorted(m for m in sys.modules if m.split('.')[0] in "
+        "('numba', 'llvmlite'))))\n"
+    )
+    result = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                            cwd=ROOT, check=True)
+    assert result.stdout.strip() == ""

@@ -16,6 +16,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from planners.kernel_choice import is_small
 from planners.maps.grid import Cell
 
 BLOCK_RULES = ("any", "majority", "passable")
@@ -103,7 +104,11 @@ _PASSABLE = None
 
 
 def _passable_blocks(blocked: np.ndarray, m: int, corner_cutting: bool) -> np.ndarray:
+    """Compiled on a large map; in Python on a small one (planners.kernel_choice), where
+    loading numba would cost more than the loop."""
     global _PASSABLE
+    if is_small(*blocked.shape):
+        return _passable_python(blocked, m, corner_cutting)
     if _PASSABLE is None:
         _PASSABLE = _compiled()
     return _PASSABLE(blocked, m, corner_cutting)

@@ -1,0 +1,52 @@
+"""Which loops a kernel runs: plain Python and numpy on small maps, numba's compiled ones on
+large maps.
+
+Loading numba and its cached kernels costs over a second in a fresh process (1.1 to 1.7 s on
+the project's loaded test machine), more than any call on a small map costs in Python; on maps
+of under ``SMALL_MAP_CELLS`` cells the kernels therefore never import numba, and a first call
+costs what its work costs. Both versions of a kernel give the same results (the same
+algorithm and tie order; tests/test_kernel_paths.py compares them on random maps), so which
+one ran never changes a move.
+"""
+
+from __future__ import annotations
+
+import importlib
+import sys
+from types import ModuleType
+from typing import TYPE_CHECKING
+
+if TYPE_CHECKING:
+    from planners.maps.grid import Grid
+
+#: Maps with fewer cells than this run the Python loops.
+SMALL_MAP_CELLS = 10_000
+#: The side of the smallest square map that runs the compiled loops: warm-ups search one.
+WARM_UP_SIDE = 100
+
+
+def is_small(width: int, height: int) -> bool:
+    """Does a ``width`` x ``height`` map run the Python loops?"""
+    return width * height < SMALL_MAP_CELLS
+
+
+def needs_compiled(grid: Grid | None) -> bool:
+    """Will planning on ``grid`` (None: on some large map) run compiled loops? What a warm-up
+    asks before loading them."""
+    return grid is None or not is_small(grid.width, grid.height)
+
+
+def padded_is_small(size: int, stride: int) -> bool:
+    """The same for a padded flat layout (``Grid.padded_free``) of ``size`` cells, ``stride``
+    per column."""
+    return is_small(size // stride - 2, stride - 2)
+
+
+def compiled(module: str) -> ModuleType:
+    """The module of compiled loops ``planners.<module>``, imported (numba loads) on first use."""
+    return importlib.import_module(f"planners.{module}")
+
+
+def is_loaded(module: str) -> bool:
+    """Has a large map already loaded ``planners.<module>`` in this process?"""
+    return f"planners.{module}" in sys.modules

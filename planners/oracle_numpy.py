@@ -1,0 +1,210 @@
+"""The joint-state search's loops (planners.oracle_kernel) in numpy, for small maps.
+
+The same states in the same order as the compiled loops of planners.oracle_loops, a block of
+states at a time: every state's reply, legal moves and children come from array operations, the
+children are laid out in the order the compiled loop would insert them (state by state, each
+one's moves in its order), and a child is new when it is the first of its key in the block and
+not yet in the table. A block is never larger than the room left allows for, so a full level
+stops at the same state; a block with a catch is cut at the first catching state.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from planners.oracle_kernel import (
+    CHILD_ORDER,
+    EMPTY,
+    GOLDEN,
+    KERNEL_ORDER,
+    LEVEL_CAUGHT,
+    LEVEL_DONE,
+    LEVEL_FULL,
+    MAX_SUCCESSORS,
+    REACH,
+    STATIONARY,
+)
+
+#: The robot's 9 moves in bit order (bit 3 * (dx + 1) + (dy + 1), as in free_around).
+_DX = np.arange(9) // 3 - 1
+_DY = np.arange(9) % 3 - 1
+_DIAGONALS = (0, 2, 6, 8)
+#: The target's candidates in the protocol's tie order: x-1, y-1, y+1, x+1.
+_TARGET_DX = np.array([-1, 0, 0, 1])
+_TARGET_DY = np.array([0, -1, 1, 0])
+#: States per block: bounds the temporary arrays (36 int64 per state at most).
+_BLOCK = 1 << 15
+#: Keys still probing the table when array rounds give way to a loop.
+_FEW = 16
+
+
+def _slots(keys: np.ndarray, shift: np.uint64) -> np.ndarray:
+    """The hash slots of ``keys`` (planners.oracle_loops._slot)."""
+    line = ((keys >> 3).astype(np.uint64) * GOLDEN) >> shift
+    return (line.astype(np.int64) << 3) | (keys & 7)
+
+
+def _contains(table: np.ndarray, shift: np.uint64, keys: np.ndarray) -> np.ndarray:
+    """For each key, is it in the table? (The few keys still probing after some rounds,
+    in long runs of taken slots, finish one by one.)"""
+    found = np.zeros(keys.size, bool)
+    mask = table.size - 1
+    which, slots = np.arange(keys.size), _slots(keys, shift)
+    while which.size > _FEW:
+        held = table[slots]
+        hit = held == keys[which]
+        found[which[hit]] = True
+        going = ~hit & (held != EMPTY)
+        which, slots = which[going], (slots[going] + 1) & mask
+    for i, slot in zip(which.tolist(), slots.tolist()):
+        key = keys[i]
+        while table[slot] != EMPTY and table[slot] != key:
+            slot = (slot + 1) & mask
+        found[i] = table[slot] == key
+    return found
+
+
+def _add(table: np.ndarray, shift: np.uint64, keys: np.ndarray) -> None:
+    """Insert distinct keys none of which is in the table: each probes on from its slot until
+    an empty one, the first key of a round taking a slot several want (the last few one by
+    one)."""
+    mask = table.size - 1
+    slots = _slots(keys, shift)
+    while keys.size > _FEW:
+        empty = np.nonzero(table[slots] == EMPTY)[0]
+        winners = empty[np.unique(slots[empty], return_index=True)[1]]
+        table[slots[winners]] = keys[winners]
+        waiting = np.ones(keys.size, bool)
+        waiting[winners] = False
+        keys, slots = keys[waiting], (slots[waiting] + 1) & mask
+    for key, slot in zip(keys.tolist(), slots.tolist()):
+        while table[slot] != EMPTY:
+            slot = (slot + 1) & mask
+        table[slot] = key
+
+
+def insert(table: np.ndarray, shift: np.uint64, key: int) -> bool:
+    """Add ``key``; True when it was not in the table yet."""
+    keys = np.array([key], np.int64)
+    if _contains(table, shift, keys)[0]:
+        return False
+    _add(table, shift, keys)
+    return True
+
+
+def rehash(old: np.ndarray, table: np.ndarray, shift: np.uint64) -> None:
+    """Move every key of ``old`` into the empty ``table``."""
+    _add(table, shift, old[old != EMPTY])
+
+
+def _around(free: np.ndarray, stride: int, robots: np.ndarray) -> np.ndarray:
+    """free_around as a (states, 9) boolean array."""
+    return free[robots[:, None] + (_DX * stride + _DY)[None, :]] != 0
+
+
+def _legal(around: np.ndarray, corner_cutting: bool) -> np.ndarray:
+    """legal_steps as a (states, 9) boolean array."""
+    steps = around.copy()
+    if not corner_cutting:
+        for k in _DIAGONALS:
+            dx, dy = _DX[k], _DY[k]
+            steps[:, k] &= around[:, 3 * (dx + 1) + 1] & around[:, 3 + dy + 1]
+    return steps
+
+
+def _replies(free: np.ndarray, stride: int, model: int, robots: np.ndarray,
+             targets: np.ndarray, around: np.ndarray) -> np.ndarray:
+    """The modelled target's next cells (minimax_reply, or staying)."""
+    if model == STATIONARY:
+        return targets
+    rx, ry = robots // stride, robots % stride
+    cx = (targets // stride)[:, None] + _TARGET_DX[None, :]
+    cy = (targets % stride)[:, None] + _TARGET_DY[None, :]
+    candidates = cx * stride + cy
+    score = (cx - rx[:, None]) ** 2 + (cy - ry[:, None]) ** 2
+    gap_x = cx[:, :, None] - (rx[:, None] + _DX)[:, None, :]
+    gap_y = cy[:, :, None] - (ry[:, None] + _DY)[:, None, :]
+    reach = np.where(around[:, None, :], gap_x * gap_x + gap_y * gap_y, score[:, :, None])
+    score = np.minimum(score, reach.min(axis=2))
+    score = np.where(free[candidates] != 0, score, -1)
+    best = np.argmax(score, axis=1)  # the first candidate on ties
+    rows = np.arange(robots.size)
+    return np.where(score[rows, best] >= 0, candidates[rows, best], targets)
+
+
+def _directions(gap_x: np.ndarray, gap_y: np.ndarray) -> np.ndarray:
+    """The rows of CHILD_ORDER for gaps, scaled into the square when larger."""
+    far = np.maximum(np.abs(gap_x), np.abs(gap_y))
+    scale = far > REACH
+    safe = np.maximum(far, 1)
+    gap_x = np.where(scale, np.rint(REACH * gap_x / safe), gap_x).astype(np.int64)
+    gap_y = np.where(scale, np.rint(REACH * gap_y / safe), gap_y).astype(np.int64)
+    return (gap_x + REACH) * (2 * REACH + 1) + gap_y + REACH
+
+
+def expand_level(free: np.ndarray, stride: int, corner_cutting: bool, model: int,
+                 robots: np.ndarray, targets: np.ndarray, start: int, stop: int, count: int,
+                 room: int, table: np.ndarray, shift: np.uint64,
+                 ordered: bool) -> tuple[int, int, int, int]:
+    """planners.oracle_kernel.expand_level, a block of states at a time."""
+    cells = free.size
+    index = start
+    while index < stop:
+        size = min(stop - index, (room - count) // MAX_SUCCESSORS, _BLOCK)
+        if size <= 0:
+            return LEVEL_FULL, index, count, -1
+        robot = robots[index:index + size].astype(np.int64)
+        around = _around(free, stride, robot)
+        steps = _legal(around, corner_cutting)
+        answer = _replies(free, stride, model, robot, targets[index:index + size].astype(np.int64),
+                          around)
+        gap_x, gap_y = answer // stride - robot // stride, answer % stride - robot % stride
+        close = (np.abs(gap_x) <= 2) & (np.abs(gap_y) <= 2)
+        catching = (steps & close[:, None] & (np.abs(gap_x[:, None] - _DX) <= 1)
+                    & (np.abs(gap_y[:, None] - _DY) <= 1))
+        caught = np.nonzero(catching.any(axis=1))[0]
+        expanded = int(caught[0]) if caught.size else size
+        order = CHILD_ORDER[_directions(gap_x, gap_y) if ordered
+                            else np.full(size, KERNEL_ORDER)][:expanded]
+        legal = np.take_along_axis(steps[:expanded], order, axis=1)
+        children = (robot[:expanded, None] + (_DX * stride + _DY)[order])[legal]
+        replies = np.broadcast_to(answer[:expanded, None], order.shape)[legal]
+        keys = replies * cells + children
+        first = np.sort(np.unique(keys, return_index=True)[1])
+        first = first[~_contains(table, shift, keys[first])]
+        _add(table, shift, keys[first])
+        robots[count:count + first.size] = children[first]
+        targets[count:count + first.size] = replies[first]
+        count += first.size
+        if caught.size:
+            k = int(np.argmax(catching[expanded]))
+            return LEVEL_CAUGHT, index + expanded, count, int(robot[expanded] + _DX[k] * stride
+                                                              + _DY[k])
+        index += size
+    return LEVEL_DONE, stop, count, -1
+
+
+def find_predecessor(free: np.ndarray, stride: int, corner_cutting: bool, model: int,
+                     robots: np.ndarray, targets: np.ndarray, start: int, stop: int, robot: int,
+                     target: int) -> int:
+    """Index in states[start:stop] of a state with (robot, target) as a successor, or -1."""
+    sources = robots[start:stop].astype(np.int64)
+    dx, dy = robot // stride - sources // stride, robot % stride - sources % stride
+    near = np.nonzero((np.abs(dx) <= 1) & (np.abs(dy) <= 1))[0]
+    if not near.size:
+        return -1
+    sources, dx, dy = sources[near], dx[near], dy[near]
+    around = _around(free, stride, sources)
+    rows = np.arange(near.size)
+    legal = _legal(around, corner_cutting)[rows, 3 * (dx + 1) + dy + 1]
+    replies = _replies(free, stride, model, sources,
+                       targets[start:stop][near].astype(np.int64), around)
+    match = np.nonzero(legal & (replies == target))[0]
+    return int(start + near[match[0]]) if match.size else -1
+
+
+def reply_of(free: np.ndarray, stride: int, model: int, robot: int, target: int) -> int:
+    """The modelled reply for one state, for callers outside the kernels."""
+    robots = np.array([robot], np.int64)
+    return int(_replies(free, stride, model, robots, np.array([target], np.int64),
+                        _around(free, stride, robots))[0])

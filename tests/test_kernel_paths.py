@@ -1,0 +1,119 @@
+"""Each kernel's Python loop (small maps) and compiled loop (large maps) give identical results:
+which one ran never changes a move (planners.kernel_choice)."""
+
+import numpy as np
+import pytest
+
+from planners import astar_kernel, distance_kernel, joint_search, oracle_kernel, oracle_numpy
+from planners.kernel_choice import compiled, is_small
+from planners.maps import coarse
+from planners.maps.grid import Grid
+
+
+def random_grids(seed, count, max_side=36):
+    """Random maps of every density, with and without corner cutting, and two free cells."""
+    rng = np.random.default_rng(seed)
+    while count:
+        width, height = (int(v) for v in rng.integers(2, max_side, 2))
+        grid = Grid(rng.random((width, height)) < rng.random() * 0.5,
+                    corner_cutting=bool(rng.integers(2)))
+        free = [tuple(int(v) for v in c) for c in np.argwhere(~grid.blocked)]
+        if len(free) >= 2:
+            count -= 1
+            first, second = rng.choice(len(free), 2, replace=False)
+            yield rng, grid, free[first], free[second]
+
+
+def arrays(grid):
+    steps = grid.step_offsets()
+    return (np.frombuffer(grid.padded_free(), np.uint8),
+            *(np.array([s[i] for s in steps], np.int64) for i in (0, 2, 3)))
+
+
+@pytest.mark.parametrize("seed", range(3))
+def test_breadth_first_loops_agree_through_stops_and_resumes(seed):
+    for rng, grid, source, _ in random_grids(seed, 60):
+        free, offsets, side_a, side_b = arrays(grid)
+        wanted_cells = [i for i in rng.choice(free.size, 5, replace=False) if free[i]]
+        pops = [int(rng.integers(1, 40)), int(rng.integers(1, 40)), 2**62]
+        results = []
+        for bfs in (distance_kernel._numpy_bfs, compiled("distance_loops").bfs):
+            dist, queue = np.zeros(free.size, np.int32), np.empty(free.size, np.int32)
+            dist[grid.index(source)], queue[0] = 1, grid.index(source)
+            wanted = np.zeros(free.size, np.uint8)
+            wanted[wanted_cells] = 1
+            head, tail, steps = 0, 1, []
+            for number, max_pops in enumerate(pops):
+                remaining = len(wanted_cells) if number == 0 and wanted_cells else -1
+                head, tail, left = bfs(free, offsets, side_a, side_b, grid.corner_cutting, dist,
+                                       queue, head, tail, max_pops, wanted, remaining)
+                steps.append((head, tail, left))
+            results.append((steps, dist.tolist(), queue[:tail].tolist()))
+        assert results[0] == results[1]
+
+
+@pytest.mark.parametrize("weight", [0.0, 1.0, 2.5])
+def test_astar_loops_agree(weight):
+    for _, grid, start, goal in random_grids(int(weight * 10), 80):
+        free, offsets, side_a, side_b = arrays(grid)
+        costs = np.array([s[1] for s in grid.step_offsets()])
+        python = astar_kernel._python_search(grid.padded_free(), grid.stride, grid.index(start),
+                                             grid.index(goal), weight, grid.step_offsets(),
+                                             not grid.corner_cutting)
+        path, expansions = compiled("astar_loops").search(
+            free, grid.stride, grid.index(start), grid.index(goal), weight, offsets, costs,
+            side_a, side_b, not grid.corner_cutting)
+        assert python == (path.tolist(), expansions)
+
+
+def joint_run(monkeypatch, loops, grid, robot, target, model, limit, preferred, budgets):
+    """Everything a joint search shows, run by ``loops``: states after each budget, then the
+    whole search, its trajectory when it ends optimal."""
+    monkeypatch.setattr(oracle_kernel, "_loops", lambda free, stride: loops)
+    search = joint_search.JointSearch(grid, robot, target, model, limit, preferred)
+    seen = []
+    for budget in budgets:
+        search.advance(budget)
+        seen.append((search.status, search.count, search.index, list(search.bounds)))
+    search.advance()
+    seen.append((search.status, list(search.bounds), search.robots[:search.count].tolist(),
+                 search.targets[:search.count].tolist()))
+    if search.status == joint_search.OPTIMAL:
+        seen.append(search.trajectory())
+    return seen
+
+
+@pytest.mark.parametrize("seed", range(3))
+def test_joint_search_loops_agree_on_states_order_and_trajectory(monkeypatch, seed):
+    for rng, grid, robot, target in random_grids(100 + seed, 50):
+        model = "stationary" if rng.random() < 0.2 else "minimax"
+        limit = int(rng.integers(20, 5000)) if rng.random() < 0.3 else None
+        preferred = None
+        if rng.random() < 0.3:
+            preferred = (robot[0] + int(rng.integers(-1, 2)), robot[1] + int(rng.integers(-1, 2)))
+        budgets = [int(rng.integers(1, 300)) for _ in range(3)]
+        runs = [joint_run(monkeypatch, loops, grid, robot, target, model, limit, preferred,
+                          budgets) for loops in (oracle_numpy, compiled("oracle_loops"))]
+        assert runs[0] == runs[1]
+
+
+def test_numpy_rehash_keeps_every_key_findable():
+    rng = np.random.default_rng(3)
+    keys = np.unique(rng.integers(0, 10**9, 3000))
+    old = np.full(1 << 13, oracle_kernel.EMPTY, np.int64)
+    shift = np.uint64(64 - 13 + 3)
+    assert all(oracle_kernel.insert(old, shift, key) for key in keys)
+    table = np.full(1 << 14, oracle_kernel.EMPTY, np.int64)
+    oracle_numpy.rehash(old, table, np.uint64(64 - 14 + 3))
+    assert not any(compiled("oracle_loops").insert(table, np.uint64(64 - 14 + 3), key)
+                   for key in keys)
+    assert np.count_nonzero(table != oracle_kernel.EMPTY) == keys.size
+
+
+def test_passable_blocks_agree():
+    for rng, grid, _, _ in random_grids(7, 40, max_side=60):
+        m = int(rng.integers(2, 12))
+        compiled_blocks = coarse._compiled()(grid.blocked, m, grid.corner_cutting)
+        assert is_small(grid.width, grid.height)
+        assert (coarse._passable_blocks(grid.blocked, m, grid.corner_cutting)
+                == compiled_blocks).all()

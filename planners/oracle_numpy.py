@@ -4,9 +4,8 @@ The same states in the same order as the compiled loops of planners.oracle_loops
 states at a time: every state's reply, legal moves and children come from array operations, the
 children are laid out in the order the compiled loop would insert them (state by state, each
 one's moves in its order), and a child is new when it is the first of its key in the block and
-not yet in the table. A block is never larger than the room left allows for, so a full level
-stops at the same state; a block with a catch is cut at the first catching state.
-"""
+not yet in the table. The block is then cut where the compiled loop would stop: at the first
+state whose successors might not fit the room left, or at the first state that catches."""
 
 from __future__ import annotations
 
@@ -66,16 +65,14 @@ def _contains(table: np.ndarray, shift: np.uint64, keys: np.ndarray) -> np.ndarr
 
 def _add(table: np.ndarray, shift: np.uint64, keys: np.ndarray) -> None:
     """Insert distinct keys none of which is in the table: each probes on from its slot until
-    an empty one, the first key of a round taking a slot several want (the last few one by
-    one)."""
+    an empty one; of several keys writing one slot in a round one stays, the others probe on
+    (the last few one by one)."""
     mask = table.size - 1
     slots = _slots(keys, shift)
     while keys.size > _FEW:
-        empty = np.nonzero(table[slots] == EMPTY)[0]
-        winners = empty[np.unique(slots[empty], return_index=True)[1]]
-        table[slots[winners]] = keys[winners]
-        waiting = np.ones(keys.size, bool)
-        waiting[winners] = False
+        empty = table[slots] == EMPTY
+        table[slots[empty]] = keys[empty]
+        waiting = table[slots] != keys
         keys, slots = keys[waiting], (slots[waiting] + 1) & mask
     for key, slot in zip(keys.tolist(), slots.tolist()):
         while table[slot] != EMPTY:
@@ -150,9 +147,9 @@ def expand_level(free: np.ndarray, stride: int, corner_cutting: bool, model: int
     cells = free.size
     index = start
     while index < stop:
-        size = min(stop - index, (room - count) // MAX_SUCCESSORS, _BLOCK)
-        if size <= 0:
+        if count + MAX_SUCCESSORS > room:
             return LEVEL_FULL, index, count, -1
+        size = min(stop - index, _BLOCK)
         robot = robots[index:index + size].astype(np.int64)
         around = _around(free, stride, robot)
         steps = _legal(around, corner_cutting)
@@ -164,18 +161,28 @@ def expand_level(free: np.ndarray, stride: int, corner_cutting: bool, model: int
                     & (np.abs(gap_y[:, None] - _DY) <= 1))
         caught = np.nonzero(catching.any(axis=1))[0]
         expanded = int(caught[0]) if caught.size else size
-        order = CHILD_ORDER[_directions(gap_x, gap_y) if ordered
-                            else np.full(size, KERNEL_ORDER)][:expanded]
-        legal = np.take_along_axis(steps[:expanded], order, axis=1)
+        order = CHILD_ORDER[_directions(gap_x[:expanded], gap_y[:expanded]) if ordered
+                            else np.full(expanded, KERNEL_ORDER)]
+        legal = steps[np.arange(expanded)[:, None], order]
+        owner = np.nonzero(legal)[0]
         children = (robot[:expanded, None] + (_DX * stride + _DY)[order])[legal]
-        replies = np.broadcast_to(answer[:expanded, None], order.shape)[legal]
+        replies = answer[owner]
         keys = replies * cells + children
-        first = np.sort(np.unique(keys, return_index=True)[1])
-        first = first[~_contains(table, shift, keys[first])]
-        _add(table, shift, keys[first])
-        robots[count:count + first.size] = children[first]
-        targets[count:count + first.size] = replies[first]
-        count += first.size
+        new = np.sort(np.unique(keys, return_index=True)[1])
+        new = new[~_contains(table, shift, keys[new])]
+        # State i is expanded only if the count before it leaves room for all its successors.
+        added = np.bincount(owner[new], minlength=expanded)
+        before = count + np.cumsum(added) - added
+        full = np.nonzero(before + MAX_SUCCESSORS > room)[0]
+        if full.size:
+            expanded = int(full[0])
+            new = new[owner[new] < expanded]
+        _add(table, shift, keys[new])
+        robots[count:count + new.size] = children[new]
+        targets[count:count + new.size] = replies[new]
+        count += new.size
+        if full.size or (caught.size and count + MAX_SUCCESSORS > room):
+            return LEVEL_FULL, index + expanded, count, -1
         if caught.size:
             k = int(np.argmax(catching[expanded]))
             return LEVEL_CAUGHT, index + expanded, count, int(robot[expanded] + _DX[k] * stride

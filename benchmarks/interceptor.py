@@ -60,7 +60,7 @@ def measure(args: tuple) -> Measured:
 
     [scene] = course_scenes(maps, [name])
     world = _world(scene, robot_start if name == "map7" else None)
-    warm_up(planner, world.grid, **params)
+    warm_up(planner, **params)
     episode = Episode(world, create_planner(planner, **params), Minimax(), clock=RealTimeClock(),
                       rewindable=False)
     episode.run()

@@ -147,7 +147,7 @@ def measure(args: tuple) -> Row:
     world = scene.world()
     row = Row(scene.name, scene_key(scene).split()[0], world.robot, world.target)
     for name in planners:  # the interceptor first: the peak memory is read after it
-        warm_up(name, world.grid)
+        warm_up(name)
         row.played[name] = play(world, create_planner(name), seconds)
         if name == "interceptor":
             row.peak_mb = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024

@@ -45,7 +45,7 @@ def main() -> None:
     print("| planner | moves | in-process ms/move | worker ms/move | worker / in-process |")
     print("|---|---|---|---|---|")
     for name in PLANNERS:
-        warm_up(name, world.grid)
+        warm_up(name)
         inside, moves = ms_per_move(world, name, isolate=False)
         worker, _ = ms_per_move(world, name, isolate=True)
         print(f"| {name} | {moves} | {inside:.3f} | {worker:.3f} | {worker / inside:.1f}x |")

@@ -116,7 +116,7 @@ def run_episode(task: EpisodeTask) -> EpisodeResult:
     except WorldError as error:  # a listed scene that cannot be played: a row that says so
         return EpisodeResult.failed(task, f"scene not playable: {error}")
     if is_builtin(task.planner):
-        warm_up(task.planner, world.grid, **task.params)  # imports, kernels before the baseline
+        warm_up(task.planner, **task.params)  # imports and compiled kernels before the baseline
     memory = _Memory()
     scenario = Scenario(world, task.planner, task.params, clock=task.clock,
                         max_moves=task.max_moves)
@@ -148,11 +148,11 @@ def run_oracle(task: OracleTask) -> OracleSummary:
     """The exact optimum of the scene, within the task's state and time limits."""
     from planners.oracle import solve, warm_up
 
+    warm_up()
     try:
         world = task.scene.world()
     except WorldError as error:
         return OracleSummary(task.scene.name, f"scene not playable: {error}", None, 0, 0, 0.0, 0.0)
-    warm_up(world.grid)
     memory = _Memory()
     result = solve(world.grid, world.robot, world.target, task.max_states, task.max_seconds)
     return OracleSummary(task.scene.name, result.status, result.optimal_moves, result.lower_bound,

@@ -44,8 +44,7 @@ def run(args: argparse.Namespace) -> int:
         scenario = replace(scenario, max_moves=args.max_moves)
     limits = limits_from_args(args)
     if is_builtin(scenario.planner):
-        warm_up(scenario.planner, scenario.world.grid,  # not timed as the first move
-                **scenario.planner_params)
+        warm_up(scenario.planner, **scenario.planner_params)  # not timed as the first move
     episode = build_episode(scenario, rewindable=False, time_limit=limits.seconds,
                             make_planner=planner_factory(limits))
     with episode_progress(episode, enabled=not args.json and sys.stderr.isatty()) as on_round:

@@ -16,7 +16,7 @@ import math
 
 import numpy as np
 
-from planners.kernel_choice import WARM_UP_SIDE, compiled, is_small, needs_compiled
+from planners.kernel_choice import WARM_UP_SIDE, compiled, needs_compiled, runs_compiled
 from planners.maps.grid import Cell, Grid
 
 _warmed_up = False
@@ -36,7 +36,7 @@ def warm_up(grid: Grid | None = None) -> None:
 def compiled_astar(grid: Grid, start: Cell, goal: Cell, weight: float) -> tuple[list[Cell], int]:
     """The A* path from ``start`` to ``goal`` (``weight`` 0 for Dijkstra) and its expansions."""
     steps = grid.step_offsets()
-    if is_small(grid.width, grid.height):
+    if not runs_compiled("astar_loops", grid.width, grid.height):
         path, expansions = _python_search(grid.padded_free(), grid.stride, grid.index(start),
                                           grid.index(goal), float(weight), steps,
                                           not grid.corner_cutting)

@@ -19,7 +19,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from planners.kernel_choice import compiled, padded_is_small
+from planners.kernel_choice import compiled, padded_runs_compiled
 
 
 def bfs(free: np.ndarray, offsets: np.ndarray, side_a: np.ndarray, side_b: np.ndarray,
@@ -34,7 +34,8 @@ def bfs(free: np.ndarray, offsets: np.ndarray, side_a: np.ndarray, side_b: np.nd
     stop). Returns (head, tail, remaining); the search is complete when head == tail.
     """
     stride = int(offsets.max()) - 1  # the move (1, 1)
-    loops = _numpy_bfs if padded_is_small(free.size, stride) else compiled("distance_loops").bfs
+    compiled_loops = padded_runs_compiled("distance_loops", free.size, stride)
+    loops = compiled("distance_loops").bfs if compiled_loops else _numpy_bfs
     return loops(free, offsets, side_a, side_b, corner_cutting, dist, queue, head, tail,
                  max_pops, wanted, remaining)
 

@@ -4,9 +4,11 @@ large maps.
 Loading numba and its cached kernels costs over a second in a fresh process (1.1 to 1.7 s on
 the project's loaded test machine), more than any call on a small map costs in Python; on maps
 of under ``SMALL_MAP_CELLS`` cells the kernels therefore never import numba, and a first call
-costs what its work costs. Both versions of a kernel give the same results (the same
-algorithm and tie order; tests/test_kernel_paths.py compares them on random maps), so which
-one ran never changes a move.
+costs what its work costs. Once a process has loaded a compiled module anyway (a large map, or
+a benchmark's warm-up: planners.registry.warm_up), small maps use it too: it is 10 to 100 times
+faster there. Both versions of a kernel give the same results (the same algorithm and tie
+order; tests/test_kernel_paths.py compares them on random maps), so which one ran changes a
+move only where a planner's search is cut by the clock.
 """
 
 from __future__ import annotations
@@ -36,10 +38,16 @@ def needs_compiled(grid: Grid | None) -> bool:
     return grid is None or not is_small(grid.width, grid.height)
 
 
-def padded_is_small(size: int, stride: int) -> bool:
+def runs_compiled(module: str, width: int, height: int) -> bool:
+    """Do the loops of ``planners.<module>`` run compiled on a ``width`` x ``height`` map?
+    On a large map always; on a small one once this process has loaded them."""
+    return not is_small(width, height) or is_loaded(module)
+
+
+def padded_runs_compiled(module: str, size: int, stride: int) -> bool:
     """The same for a padded flat layout (``Grid.padded_free``) of ``size`` cells, ``stride``
     per column."""
-    return is_small(size // stride - 2, stride - 2)
+    return runs_compiled(module, size // stride - 2, stride - 2)
 
 
 def compiled(module: str) -> ModuleType:

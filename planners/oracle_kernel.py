@@ -19,7 +19,7 @@ from types import ModuleType
 
 import numpy as np
 
-from planners.kernel_choice import compiled, is_loaded, padded_is_small
+from planners.kernel_choice import compiled, is_loaded, padded_runs_compiled
 
 EMPTY = -1
 #: expand_level's status codes.
@@ -53,11 +53,11 @@ KERNEL_ORDER = CHILD_ORDER.shape[0] - 1  # the last row: bit order
 
 def _loops(free: np.ndarray, stride: int) -> ModuleType:
     """The module whose loops search this map."""
-    if padded_is_small(free.size, stride):
-        from planners import oracle_numpy
+    if padded_runs_compiled("oracle_loops", free.size, stride):
+        return compiled("oracle_loops")
+    from planners import oracle_numpy
 
-        return oracle_numpy
-    return compiled("oracle_loops")
+    return oracle_numpy
 
 
 def insert(table: np.ndarray, shift: np.uint64, key: int) -> bool:

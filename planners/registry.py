@@ -14,14 +14,11 @@ import math
 from dataclasses import dataclass
 from importlib.metadata import entry_points
 from pathlib import Path
-from typing import TYPE_CHECKING, Any
+from typing import Any
 
 from planners.code_spec import code_file
 from planners.plugin_files import PlannerError, find_entry, import_file, planner_from_object
 from planners.protocol import Planner
-
-if TYPE_CHECKING:
-    from planners.maps.grid import Grid
 
 ENTRY_POINT_GROUP = "intercept.planners"
 
@@ -217,18 +214,17 @@ def create_planner(spec: str, **params: Any) -> Planner:
                            f"{type(error).__name__}: {error}") from error
 
 
-def warm_up(spec: str, for_grid: Grid | None = None, **params: Any) -> None:
-    """Plan once with a throwaway planner on a tiny grid, so that one-off costs (imports) are
-    not timed as the first move of a measured episode, nor counted in its memory. Before an
-    episode on ``for_grid``, a large map, the compiled kernels load too (a small map runs
-    none: planners.kernel_choice). A planner that fails here is left for the episode itself to
+def warm_up(spec: str, **params: Any) -> None:
+    """Plan once with a throwaway planner on a tiny grid and load the compiled kernels, so that
+    one-off costs (imports, numba) are not timed as the first move of a measured episode nor
+    counted in its memory; once loaded, the kernels run compiled on small maps too
+    (planners.kernel_choice). A planner that fails here is left for the episode itself to
     report."""
     from planners.kernel_warm_up import warm_up as load_kernels
     from planners.maps.grid import Grid
 
     planner = create_planner(spec, **params)
-    if for_grid is not None:
-        load_kernels(for_grid)
+    load_kernels()
     try:
         planner.reset(Grid.empty(3, 3), (0, 0), (2, 2))
         planner.next_move((0, 0), (2, 2))

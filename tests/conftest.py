@@ -29,6 +29,17 @@ def _require(path: Path) -> Path:
     pytest.skip(message)
 
 
+@pytest.fixture(scope="session", autouse=True)
+def compiled_kernels() -> None:
+    """Load numba's kernels once, as a benchmark's warm-up does, so that they run on small maps
+    too: the interceptor's searches are cut by the clock, and the tests that play it assume
+    compiled speed. (test_kernel_paths.py checks that the Python loops small maps run in a
+    fresh process give the same results; test_architecture.py that they load no numba.)"""
+    from planners.kernel_warm_up import warm_up
+
+    warm_up()
+
+
 @pytest.fixture(scope="session")
 def course_maps() -> Path:
     return _require(COURSE_MAPS)

@@ -104,11 +104,52 @@ _PASSABLE = None
 
 
 def _passable_blocks(blocked: np.ndarray, m: int, corner_cutting: bool) -> np.ndarray:
-    """Compiled on a large map; in Python on a small one (planners.kernel_choice), where
-    loading numba would cost more than the loop."""
+    """Compiled on a large map, or once loaded; else with numpy (planners.kernel_choice), where
+    loading numba would cost more than the work."""
     global _PASSABLE
-    if is_small(*blocked.shape):
-        return _passable_python(blocked, m, corner_cutting)
+    if _PASSABLE is None and is_small(*blocked.shape):
+        return _passable_numpy(blocked, m, corner_cutting)
     if _PASSABLE is None:
         _PASSABLE = _compiled()
     return _PASSABLE(blocked, m, corner_cutting)
+
+
+def _passable_numpy(blocked: np.ndarray, m: int, corner_cutting: bool) -> np.ndarray:
+    """_passable_python's answer by labelling: each free cell takes the least cell number among
+    its neighbours in the same block until nothing changes, so a region's cells share one label.
+    Without corner cutting a diagonal step needs both orthogonal cells free, and they are in the
+    block too, so the regions are the 4-connected ones."""
+    width, height = blocked.shape
+    free = ~blocked
+    none = width * height
+    label = np.where(free, np.arange(none).reshape(width, height), none)
+    block_x, block_y = np.arange(width) // m, np.arange(height) // m
+    steps = [(dx, dy) for dx in (-1, 0, 1) for dy in (-1, 0, 1)
+             if (dx or dy) and (corner_cutting or not (dx and dy))]
+    links = []
+    for dx, dy in steps:
+        to = (slice(max(dx, 0), width + min(dx, 0)), slice(max(dy, 0), height + min(dy, 0)))
+        at = (slice(max(-dx, 0), width + min(-dx, 0)), slice(max(-dy, 0), height + min(-dy, 0)))
+        same = ((block_x[to[0]] == block_x[at[0]])[:, None]
+                & (block_y[to[1]] == block_y[at[1]])[None, :])
+        links.append((to, at, same & free[to] & free[at]))
+    while True:
+        before = label.copy()
+        for to, at, linked in links:
+            np.minimum(label[at], np.where(linked, label[to], none), out=label[at])
+        if (label == before).all():
+            break
+    x, y = np.arange(width), np.arange(height)
+    last_x = np.minimum(block_x * m + m, width) - 1
+    last_y = np.minimum(block_y * m + m, height) - 1
+    sides = (((x == block_x * m) * 1) | ((x == last_x) * 2))[:, None] | (
+        ((y == block_y * m) * 4) | ((y == last_y) * 8))[None, :]
+    touched = np.zeros(none + 1, np.int64)
+    np.bitwise_or.at(touched, label[free], sides[free])
+    count = sum((touched >> bit) & 1 for bit in range(4))
+    crossing = free & (count[label] >= 2)
+    wide, high = (width + m - 1) // m, (height + m - 1) // m
+    passable = np.zeros((wide, high), dtype=np.bool_)
+    np.logical_or.at(passable, (np.repeat(block_x, height), np.tile(block_y, width)),
+                     crossing.ravel())
+    return passable

@@ -3,7 +3,7 @@ oracle's optimum: moves, ms per call, peak memory.
 
     PYTHONPATH=. python benchmarks/interceptor_pairs.py [--per-map 4] [--random 10] [--seed 1]
         [--planners astar,chase,interceptor] [--episode-seconds 120] [--oracle-states 30000000]
-        [--oracle-seconds 60] [--limit N] [--out out/pairs.csv]
+        [--oracle-seconds 60] [--limit N] [--cold] [--out out/pairs.csv]
 
 The suite: the course scenes but map7, ``--per-map`` seeded start pairs (more than two cells
 apart, far and near as they fall) on each course map but map7 and each Moving AI map in
@@ -12,7 +12,9 @@ episode follows the course protocol with the real-time clock (one target move pe
 plus one per started 2 s of planning) against the minimax target, played by this script's own
 loop, and gives up after ``--episode-seconds``. Each scene runs in a fresh process (peak
 memory is that process's whole resident set after the interceptor's episode, map included;
-the planners' kernels load from numba's cache before the first timed call). The oracle's
+the planners' kernels load from numba's cache before the first timed call; with --cold they
+load as in a student's fresh process: not at all on maps under 10,000 cells, which then run the
+kernels' Python loops, planners.kernel_choice). The oracle's
 answers are cached in benchmarks/oracle_pairs.json, keyed by map and starts; a search that
 gives up at its limits is cached as unknown.
 """
@@ -140,14 +142,15 @@ def _played(caught: bool, moves: int, calls: list[float], reason: str = "") -> P
 
 
 def measure(args: tuple) -> Row:
-    scene, planners, seconds, oracle_states, oracle_seconds, cached = args
+    scene, planners, seconds, oracle_states, oracle_seconds, cached, cold = args
     from planners.oracle import solve
     from planners.registry import create_planner, warm_up
 
     world = scene.world()
     row = Row(scene.name, scene_key(scene).split()[0], world.robot, world.target)
     for name in planners:  # the interceptor first: the peak memory is read after it
-        warm_up(name)
+        if not cold:
+            warm_up(name)
         row.played[name] = play(world, create_planner(name), seconds)
         if name == "interceptor":
             row.peak_mb = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
@@ -214,6 +217,8 @@ def main() -> int:
     parser.add_argument("--oracle-seconds", type=float, default=60.0)
     parser.add_argument("--limit", type=int, help="only the first N scenes (a quick sample)")
     parser.add_argument("--only", help="comma-separated scene names")
+    parser.add_argument("--cold", action="store_true",
+                        help="no warm-up: kernels load as in a fresh process")
     parser.add_argument("--out", type=Path, help="CSV of every episode")
     args = parser.parse_args()
     planners = args.planners.split(",")
@@ -230,7 +235,7 @@ def main() -> int:
     for scene in scenes:
         key = scene_key(scene)
         task = (scene, planners, args.episode_seconds, args.oracle_states, args.oracle_seconds,
-                cache.get(key))
+                cache.get(key), args.cold)
         with context.Pool(1, maxtasksperchild=1) as pool:
             row = pool.apply(measure, (task,))
         rows.append(row)

@@ -11,17 +11,12 @@ from collections.abc import Iterable
 
 import numpy as np
 
+from planners import distance_kernel
 from planners.kernel_choice import WARM_UP_SIDE, needs_compiled
 from planners.maps.grid import ROBOT_STEPS, Cell, Grid
 
 UNREACHED = 0  # dist holds moves + 1 (see planners.distance_kernel)
 _EVERYTHING = np.iinfo(np.int64).max
-
-
-def _kernel():
-    from planners import distance_kernel
-
-    return distance_kernel
 
 
 _warmed_up = False
@@ -63,7 +58,7 @@ class Reach:
 
     def start(self, source: Cell) -> None:
         """Forget the last search and start one from ``source`` (which may be blocked)."""
-        _kernel().forget(self.dist, self.queue, self.tail)
+        distance_kernel.forget(self.dist, self.queue, self.tail)
         index = self.grid.index(source)
         self.dist[index] = 1
         self.queue[0] = index
@@ -79,7 +74,7 @@ class Reach:
             return True
         self._wanted[missing] = 1
         pops = _EVERYTHING if max_pops is None else max_pops
-        self.head, self.tail, remaining = _kernel().bfs(
+        self.head, self.tail, remaining = distance_kernel.bfs(
             self.free, self._offsets, self._side_a, self._side_b, self.grid.corner_cutting,
             self.dist, self.queue, self.head, self.tail, pops, self._wanted,
             len(missing) if missing else -1,

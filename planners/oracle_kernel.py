@@ -19,51 +19,31 @@ from types import ModuleType
 
 import numpy as np
 
+from planners import oracle_numpy
 from planners.kernel_choice import compiled, is_loaded, padded_runs_compiled
+from planners.oracle_layout import (
+    EMPTY,
+    LEVEL_CAUGHT,
+    LEVEL_DONE,
+    LEVEL_FULL,
+    MAX_SUCCESSORS,
+    MINIMAX,
+    STATIONARY,
+)
 
-EMPTY = -1
-#: expand_level's status codes.
-LEVEL_DONE, LEVEL_CAUGHT, LEVEL_FULL = 0, 1, 2
-#: One state has at most 9 successors (8 moves and staying).
-MAX_SUCCESSORS = 9
-#: The target models the kernels can predict: the course's minimax rule, a target that stays.
-MINIMAX, STATIONARY = 0, 1
-
-GOLDEN = np.uint64(0x9E3779B97F4A7C15)
-
-#: Gaps from robot to target are sorted into directions on a 7 x 7 square around the robot.
-REACH = 3
-
-
-def _child_order() -> np.ndarray:
-    """For each direction, the robot's 9 moves (bit numbers as in free_around) nearest first;
-    CHILD_ORDER adds a last row in bit order."""
-    table = np.empty(((2 * REACH + 1) ** 2, 9), np.int64)
-    for cx in range(-REACH, REACH + 1):
-        for cy in range(-REACH, REACH + 1):
-            row = (cx + REACH) * (2 * REACH + 1) + cy + REACH
-            table[row] = sorted(range(9), key=lambda k: (k // 3 - 1 - cx) ** 2
-                                + (k % 3 - 1 - cy) ** 2)
-    return table
-
-
-CHILD_ORDER = np.vstack([_child_order(), np.arange(9, dtype=np.int64)])
-KERNEL_ORDER = CHILD_ORDER.shape[0] - 1  # the last row: bit order
+__all__ = ["EMPTY", "LEVEL_CAUGHT", "LEVEL_DONE", "LEVEL_FULL", "MAX_SUCCESSORS", "MINIMAX",
+           "STATIONARY", "expand_level", "find_predecessor", "insert", "rehash", "reply_of"]
 
 
 def _loops(free: np.ndarray, stride: int) -> ModuleType:
     """The module whose loops search this map."""
     if padded_runs_compiled("oracle_loops", free.size, stride):
         return compiled("oracle_loops")
-    from planners import oracle_numpy
-
     return oracle_numpy
 
 
 def insert(table: np.ndarray, shift: np.uint64, key: int) -> bool:
     """Add ``key``; True when it was not in the table yet. (One key: Python on any map.)"""
-    from planners import oracle_numpy
-
     return oracle_numpy.insert(table, shift, key)
 
 
@@ -73,8 +53,6 @@ def rehash(old: np.ndarray, table: np.ndarray, shift: np.uint64) -> None:
     if is_loaded("oracle_loops"):
         compiled("oracle_loops").rehash(old, table, shift)
     else:
-        from planners import oracle_numpy
-
         oracle_numpy.rehash(old, table, shift)
 
 

@@ -10,7 +10,7 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
-from planners.oracle_kernel import (
+from planners.oracle_layout import (
     CHILD_ORDER,
     EMPTY,
     GOLDEN,

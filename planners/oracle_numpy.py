@@ -11,7 +11,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from planners.oracle_kernel import (
+from planners.oracle_layout import (
     CHILD_ORDER,
     EMPTY,
     GOLDEN,

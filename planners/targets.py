@@ -13,6 +13,7 @@ from collections.abc import Callable, Sequence
 from typing import Any, ClassVar
 
 import numpy as np
+import numpy.random  # noqa: F401  (numpy loads it on first use: here, not in a first move)
 
 from planners.distances import Reach
 from planners.errors import InterceptError, quoted

@@ -124,7 +124,9 @@ class Desized(Planner):
             walk, _ = yield from self._local_path(robot, _around(target, 1), emit)
             self._step, self._coarse_path = None, (here, there)
             return self._take(walk, robot)
-        if self._step is not None and self._step[0] == here:
+        # Follow the local path into the next block to its end, even where it crosses another
+        # block on the way: planning afresh there can send the robot back the way it came.
+        if self._step is not None and (self._step[0] == here or self._walk):
             following = self._walk and self.grid.is_legal_robot_move(robot, self._walk[0])
             if emit is not None:
                 emit(CoarsePath(self._coarse_path))

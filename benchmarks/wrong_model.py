@@ -23,8 +23,11 @@ def play(task: tuple) -> tuple[str, str, int, bool, int, bool, int]:
     """(scene, policy, seed, chase caught, chase moves, interceptor caught, its moves)."""
     scene, policy_name, seed = task
     from game.engine.episode import Episode
+    from planners.kernel_warm_up import warm_up
     from planners.registry import create_planner
     from planners.targets import create_policy
+
+    warm_up()  # compiled kernels on every map, whichever scene a worker plays first
 
     world = scene.world()
     out = []

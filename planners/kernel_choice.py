@@ -21,14 +21,14 @@ from typing import TYPE_CHECKING
 if TYPE_CHECKING:
     from planners.maps.grid import Grid
 
-#: Maps with fewer cells than this run the Python loops.
+#: Maps with fewer cells than this are small: they never load numba.
 SMALL_MAP_CELLS = 10_000
 #: The side of the smallest square map that runs the compiled loops: warm-ups search one.
 WARM_UP_SIDE = 100
 
 
 def is_small(width: int, height: int) -> bool:
-    """Does a ``width`` x ``height`` map run the Python loops?"""
+    """Is a ``width`` x ``height`` map small?"""
     return width * height < SMALL_MAP_CELLS
 
 
@@ -56,5 +56,5 @@ def compiled(module: str) -> ModuleType:
 
 
 def is_loaded(module: str) -> bool:
-    """Has a large map already loaded ``planners.<module>`` in this process?"""
+    """Has this process loaded ``planners.<module>`` (for a large map, or a warm-up)?"""
     return f"planners.{module}" in sys.modules

@@ -118,11 +118,21 @@ def _replies(free: np.ndarray, stride: int, model: int, robots: np.ndarray,
     cx = (targets // stride)[:, None] + _TARGET_DX[None, :]
     cy = (targets % stride)[:, None] + _TARGET_DY[None, :]
     candidates = cx * stride + cy
-    score = (cx - rx[:, None]) ** 2 + (cy - ry[:, None]) ** 2
-    gap_x = cx[:, :, None] - (rx[:, None] + _DX)[:, None, :]
-    gap_y = cy[:, :, None] - (ry[:, None] + _DY)[:, None, :]
-    reach = np.where(around[:, None, :], gap_x * gap_x + gap_y * gap_y, score[:, :, None])
-    score = np.minimum(score, reach.min(axis=2))
+    # A candidate's nearest cell of the robot's 3 x 3 square (x and y apart); where that one is
+    # blocked, the nearest of the square's free cells and the robot's own.
+    gap_x, gap_y = cx - rx[:, None], cy - ry[:, None]
+    near_x, near_y = np.clip(gap_x, -1, 1), np.clip(gap_y, -1, 1)
+    score = (gap_x - near_x) ** 2 + (gap_y - near_y) ** 2
+    usable = around[np.arange(robots.size)[:, None], 3 * near_x + near_y + 4]
+    usable |= (near_x == 0) & (near_y == 0)
+    if not usable.all():
+        state, candidate = np.nonzero(~usable)
+        left_x = gap_x[state, candidate][:, None] - _DX
+        left_y = gap_y[state, candidate][:, None] - _DY
+        reach = around[state]
+        reach[:, 4] = True
+        score[state, candidate] = np.where(reach, left_x * left_x + left_y * left_y,
+                                           np.iinfo(np.int64).max).min(axis=1)
     score = np.where(free[candidates] != 0, score, -1)
     best = np.argmax(score, axis=1)  # the first candidate on ties
     rows = np.arange(robots.size)

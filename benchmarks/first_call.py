@@ -2,12 +2,16 @@
 ``course_planner(NAME)`` costs (imports, loading compiled kernels from numba's cache, reset).
 
     PYTHONPATH=. python benchmarks/first_call.py [--maps map0,map5,map3] [--planners a,b]
+        [--installed VENV/bin/python]
 
 Each (planner, map) runs in a new Python process that has imported nothing of the project:
 "import" is importing the registry and creating the planner, "reset" the planner's reset on the
 map (a large map's kernels load here), "first" the first call, "second" the next one; the
 last column says whether the process loaded numba. The map is read before the clock starts. Run
-it twice: the first run after a change fills numba's cache.
+it twice: the first run after a change fills numba's cache. With --installed the processes run
+that interpreter, outside the clone, with no PYTHONPATH: a copy installed with ``pip install .``
+(numba keeps its cache beside the installed package, or in the user's cache folder where that
+is not writable).
 """
 
 from __future__ import annotations
@@ -17,6 +21,7 @@ import json
 import os
 import subprocess
 import sys
+import tempfile
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -42,12 +47,17 @@ print(json.dumps([1000 * (b - a) for a, b in zip(marks, marks[1:])] + ["numba" i
 """
 
 
-def measure(planner: str, scene: str) -> list[float]:
+def measure(planner: str, scene: str, installed: str | None) -> list:
     robot, target = SCENES[scene]
     path = ROOT.parent / "shared" / "maps" / "ece276b" / f"{scene}.txt.gz"
-    out = subprocess.run([sys.executable, "-c", _CHILD, str(path), planner, json.dumps(robot),
+    env = {k: v for k, v in os.environ.items() if k != "PYTHONPATH"}
+    python, where = (installed, Path(tempfile.gettempdir())) if installed else (
+        sys.executable, ROOT)
+    if not installed:
+        env["PYTHONPATH"] = str(ROOT)
+    out = subprocess.run([python, "-c", _CHILD, str(path), planner, json.dumps(robot),
                           json.dumps(target)], capture_output=True, text=True, check=True,
-                         cwd=ROOT, env={**os.environ, "PYTHONPATH": str(ROOT)})
+                         cwd=where, env=env)
     return json.loads(out.stdout.strip().splitlines()[-1])
 
 
@@ -57,6 +67,8 @@ def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--maps", default="map0,map5,map3")
     parser.add_argument("--planners", default=",".join(BUILTIN))
+    parser.add_argument("--installed", metavar="PYTHON",
+                        help="the interpreter of a venv where the project is installed")
     args = parser.parse_args()
     scenes = args.maps.split(",")
     print("| planner | " + " | ".join(f"{s}: import / reset / first / second ms, numba"
@@ -65,7 +77,7 @@ def main() -> int:
     for planner in args.planners.split(","):
         cells = []
         for scene in scenes:
-            *ms, numba = measure(planner, scene)
+            *ms, numba = measure(planner, scene, args.installed)
             cells.append(" / ".join(f"{value:.0f}" if value >= 1 else f"{value:.2f}"
                                     for value in ms) + (", yes" if numba else ", no"))
         print(f"| {planner} | " + " | ".join(cells) + " |", flush=True)

@@ -4,8 +4,8 @@ A deterministic target's next cell depends only on the (robot, target) pair befo
 move, so the chase is a graph over joint states: the first level at which the robot can move
 next to the target's reply gives the fewest moves to catch it. The search can be run a budget of
 states at a time (the interceptor spreads one over many moves) or level by level (the oracle);
-the loops are in planners.oracle_kernel (compiled on large maps). Cells may be blocked at the root: the course
-lets the robot start on a wall, and its moves are checked where they land.
+the loops are in planners.oracle_kernel (compiled on large maps). Cells may be blocked at the
+root: the course lets the robot start on a wall, and its moves are checked where they land.
 """
 
 from __future__ import annotations

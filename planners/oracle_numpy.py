@@ -55,7 +55,7 @@ def _contains(table: np.ndarray, shift: np.uint64, keys: np.ndarray) -> np.ndarr
         found[which[hit]] = True
         going = ~hit & (held != EMPTY)
         which, slots = which[going], (slots[going] + 1) & mask
-    for i, slot in zip(which.tolist(), slots.tolist()):
+    for i, slot in zip(which.tolist(), slots.tolist(), strict=True):
         key = keys[i]
         while table[slot] != EMPTY and table[slot] != key:
             slot = (slot + 1) & mask
@@ -74,7 +74,7 @@ def _add(table: np.ndarray, shift: np.uint64, keys: np.ndarray) -> None:
         table[slots[empty]] = keys[empty]
         waiting = table[slots] != keys
         keys, slots = keys[waiting], (slots[waiting] + 1) & mask
-    for key, slot in zip(keys.tolist(), slots.tolist()):
+    for key, slot in zip(keys.tolist(), slots.tolist(), strict=True):
         while table[slot] != EMPTY:
             slot = (slot + 1) & mask
         table[slot] = key

@@ -33,8 +33,10 @@ def _require(path: Path) -> Path:
 def compiled_kernels() -> None:
     """Load numba's kernels once, as a benchmark's warm-up does, so that they run on small maps
     too: the interceptor's searches are cut by the clock, and the tests that play it assume
-    compiled speed. (test_kernel_paths.py checks that the Python loops small maps run in a
-    fresh process give the same results; test_architecture.py that they load no numba.)"""
+    compiled speed; and a first load or compile in a timed move (over 10 s on a loaded machine)
+    would end a lesson played under the front ends' time limit as "too slow", no planner's
+    fault. (test_kernel_paths.py checks that the Python loops small maps run in a fresh process
+    give the same results; test_architecture.py that they load no numba.)"""
     from planners.kernel_warm_up import warm_up
 
     warm_up()
@@ -77,13 +79,3 @@ def patient_keys(monkeypatch):
     monkeypatch.setattr(playback, "EVENT_WAIT_SECONDS", 600.0)
 
 
-@pytest.fixture(scope="session")
-def compiled_kernels() -> None:
-    """Compile the numba A* once before a test plays a lesson under the front ends' time limit:
-    a first compile in a fresh process can take over 10 s on a loaded machine, and counts as
-    the first move's planning time (a "too slow" ending that is no planner's fault)."""
-    import numpy as np
-
-    from planners.astar_kernel import compiled_astar
-
-    compiled_astar(Grid(np.zeros((3, 3), dtype=bool)), (0, 0), (2, 2), 1.0)

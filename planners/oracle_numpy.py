@@ -94,6 +94,16 @@ def rehash(old: np.ndarray, table: np.ndarray, shift: np.uint64) -> None:
     _add(table, shift, old[old != EMPTY])
 
 
+def _first_of_each(keys: np.ndarray) -> np.ndarray:
+    """The index of each key's first appearance, in order."""
+    if not keys.size:
+        return np.zeros(0, np.int64)
+    order = np.argsort(keys)
+    ordered = keys[order]
+    starts = np.flatnonzero(np.concatenate(([True], ordered[1:] != ordered[:-1])))
+    return np.sort(np.minimum.reduceat(order, starts))
+
+
 def _around(free: np.ndarray, stride: int, robots: np.ndarray) -> np.ndarray:
     """free_around as a (states, 9) boolean array."""
     return free[robots[:, None] + (_DX * stride + _DY)[None, :]] != 0
@@ -178,7 +188,7 @@ def expand_level(free: np.ndarray, stride: int, corner_cutting: bool, model: int
         children = (robot[:expanded, None] + (_DX * stride + _DY)[order])[legal]
         replies = answer[owner]
         keys = replies * cells + children
-        new = np.sort(np.unique(keys, return_index=True)[1])
+        new = _first_of_each(keys)
         new = new[~_contains(table, shift, keys[new])]
         # State i is expanded only if the count before it leaves room for all its successors.
         added = np.bincount(owner[new], minlength=expanded)

@@ -20,7 +20,7 @@ from collections import deque
 from collections.abc import Callable, Generator
 from dataclasses import replace
 
-from planners.astar_kernel import compiled_astar
+from planners.astar_kernel import compiled_astar, warm_up
 from planners.bounded_astar import Heuristic, bounded_astar, check_choice
 from planners.events import (
     CoarseMap,
@@ -80,6 +80,7 @@ class Desized(Planner):
 
     def reset(self, grid: Grid, robot: Cell, target: Cell) -> None:
         super().reset(grid, robot, target)
+        warm_up(grid)  # the whole-map detour's search, compiled on a large map
         small = coarse_blocked(grid.blocked, self.m, self.blocked, grid.corner_cutting)
         self._coarse = Grid(small, grid.corner_cutting)
         self._inner.reset(self._coarse, block_of(robot, self.m), block_of(target, self.m))
@@ -123,7 +124,9 @@ class Desized(Planner):
             walk, _ = yield from self._local_path(robot, _around(target, 1), emit)
             self._step, self._coarse_path = None, (here, there)
             return self._take(walk, robot)
-        if self._step is not None and self._step[0] == here:
+        # Follow the local path into the next block to its end, even where it crosses another
+        # block on the way: planning afresh there can send the robot back the way it came.
+        if self._step is not None and (self._step[0] == here or self._walk):
             following = self._walk and self.grid.is_legal_robot_move(robot, self._walk[0])
             if emit is not None:
                 emit(CoarsePath(self._coarse_path))

@@ -215,12 +215,16 @@ def create_planner(spec: str, **params: Any) -> Planner:
 
 
 def warm_up(spec: str, **params: Any) -> None:
-    """Plan once with a throwaway planner on a tiny grid, so that one-off costs (imports,
-    compiling a kernel) are not timed as the first move of a measured episode. A planner that
-    fails here is left for the episode itself to report."""
+    """Plan once with a throwaway planner on a tiny grid and load the compiled kernels, so that
+    one-off costs (imports, numba) are not timed as the first move of a measured episode nor
+    counted in its memory; once loaded, the kernels run compiled on small maps too
+    (planners.kernel_choice). A planner that fails here is left for the episode itself to
+    report."""
+    from planners.kernel_warm_up import warm_up as load_kernels
     from planners.maps.grid import Grid
 
     planner = create_planner(spec, **params)
+    load_kernels()
     try:
         planner.reset(Grid.empty(3, 3), (0, 0), (2, 2))
         planner.next_move((0, 0), (2, 2))

@@ -14,6 +14,7 @@ from pathlib import Path
 
 import numpy as np
 
+from planners.distances import UNREACHED, Reach
 from planners.errors import InterceptError
 from planners.maps.files import read_map
 from planners.maps.grid import Cell, Grid, chebyshev
@@ -198,30 +199,11 @@ def start_pair(grid: Grid, rng: np.random.Generator, tries: int = 20) -> tuple[C
 
 
 def reachable(grid: Grid, start: Cell) -> np.ndarray:
-    """Cells the robot can reach from ``start`` (its moves, corner rule included), [x, y]."""
-    free = ~grid.blocked
-    reach = np.zeros_like(free)
-    reach[start] = True
-    while True:
-        grown = reach.copy()
-        for dx in (-1, 0, 1):
-            for dy in (-1, 0, 1):
-                source = reach
-                if dx and dy and not grid.corner_cutting:
-                    source = reach & _shifted(free, -dx, 0) & _shifted(free, 0, -dy)
-                grown |= _shifted(source, dx, dy)
-        grown &= free
-        if (grown == reach).all():
-            return reach
-        reach = grown
-
-
-def _shifted(array: np.ndarray, dx: int, dy: int) -> np.ndarray:
-    """``array`` moved by (dx, dy): out[x + dx, y + dy] = array[x, y]; False where nothing
-    moves in."""
-    out = np.zeros_like(array)
-    width, height = array.shape
-    out[max(dx, 0):width + min(dx, 0), max(dy, 0):height + min(dy, 0)] = (
-        array[max(-dx, 0):width + min(-dx, 0), max(-dy, 0):height + min(-dy, 0)]
-    )
-    return out
+    """Cells the robot can reach from ``start`` (its moves, corner rule included), [x, y]:
+    one breadth-first pass over the region (planners.distances), so a large map costs its
+    region, not one sweep of the whole map per step of the region's depth."""
+    reach = Reach(grid)
+    reach.start(start)
+    reach.extend()
+    reached = reach.dist.reshape(grid.width + 2, grid.height + 2)[1:-1, 1:-1] != UNREACHED
+    return reached & ~grid.blocked

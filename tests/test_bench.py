@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import csv
+from collections import deque
 from pathlib import Path
 
 import numpy as np
@@ -129,6 +130,32 @@ def test_reachable_follows_the_corner_rule() -> None:
     blocked = np.array([[False, True], [True, False]])
     assert reachable(Grid(blocked), (0, 0))[1, 1]
     assert not reachable(Grid(blocked, corner_cutting=False), (0, 0))[1, 1]
+
+
+def _plain_bfs(grid: Grid, start: tuple[int, int]) -> np.ndarray:
+    """The robot's region by the textbook search over Grid.robot_neighbours."""
+    seen = np.zeros(grid.shape, dtype=bool)
+    seen[start] = True
+    queue = deque([start])
+    while queue:
+        for cell, _ in grid.robot_neighbours(queue.popleft()):
+            if not seen[cell]:
+                seen[cell] = True
+                queue.append(cell)
+    return seen
+
+
+@pytest.mark.parametrize("corner_cutting", [True, False])
+def test_reachable_is_the_robots_region(corner_cutting: bool) -> None:
+    rng = np.random.default_rng(11)
+    for _ in range(60):
+        width, height = (int(v) for v in rng.integers(1, 25, size=2))
+        grid = Grid(rng.random((width, height)) < rng.uniform(0.1, 0.6), corner_cutting)
+        free = np.argwhere(~grid.blocked)
+        if not len(free):
+            continue
+        start = tuple(int(v) for v in free[rng.integers(len(free))])
+        assert np.array_equal(reachable(grid, start), _plain_bfs(grid, start))
 
 
 def test_time_budget_ends_an_episode_as_given_up() -> None:

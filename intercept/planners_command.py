@@ -5,18 +5,21 @@ from __future__ import annotations
 import argparse
 
 from game.engine.guard import planner_info
+from intercept.options import add_limit_arguments, limits_from_args
 from planners.registry import PlannerError, planner_names, planner_parameters
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("name", nargs="?", help="show only this planner")
+    add_limit_arguments(parser)  # a plug-in's import in its worker gets --time-limit
 
 
 def run(args: argparse.Namespace) -> int:
     names = [args.name] if args.name else planner_names()
+    limits = limits_from_args(args)
     for name in names:
         try:
-            cls = planner_info(name)  # a plug-in is read by its worker: its code runs there
+            cls = planner_info(name, limits)  # a plug-in is read by its worker: its code runs there
         except PlannerError as error:  # a broken plug-in must not hide the others
             print(f"{name:<15} (cannot load: {error})")
             continue

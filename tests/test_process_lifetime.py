@@ -92,6 +92,20 @@ def test_a_slow_import_is_bounded_by_the_time_limit(tmp_path: Path, world_map: P
                            "the planner took more than 1 s (planner stopped)\n")
 
 
+def test_reading_a_slow_plugin_is_bounded_by_the_time_limit(tmp_path: Path) -> None:
+    slow = tmp_path / "slow.py"
+    slow.write_text("import time\ntime.sleep(3600)\n")
+    message = "too slow to load: importing the planner took more than 1 s (planner stopped)"
+    done, _ = _intercept(
+        tmp_path, "sweep", "--suite", "random", "--size", "6x5", "--count", "1",
+        "--planner", f"{slow}:Planner", "--param", "n", "--values", "1",
+        "--out", str(tmp_path / "out"), "--time-limit", "1")
+    assert done.returncode == 2 and done.stdout == ""
+    assert done.stderr == f"intercept sweep: error: {message}\n"
+    done, _ = _intercept(tmp_path, "planners", f"{slow}:Planner", "--time-limit", "1")
+    assert done.stdout == f"{slow}:Planner (cannot load: {message})\n"
+
+
 def test_garbage_on_every_descriptor_ends_the_episode_without_tracebacks(
         tmp_path: Path, world_map: Path) -> None:
     done, _ = _intercept(

@@ -82,7 +82,8 @@ _INFO: dict[tuple[str, int], PlannerInfo] = {}
 def planner_info(spec: str, limits: Limits = Limits()) -> PlannerInfo:
     """What a front end shows of ``spec`` (name, summary, parameters): read from the class for a
     built-in, by a short-lived worker for anything else (remembered until the file changes), so
-    looking at a student's planner never runs its code in the front end's process."""
+    looking at a student's planner never runs its code in the front end's process; its import
+    gets the time limit of one move."""
     if is_builtin(spec):
         return class_info(planner_class(spec))
     from game.engine.process_planner import info_in_worker
@@ -90,5 +91,5 @@ def planner_info(spec: str, limits: Limits = Limits()) -> PlannerInfo:
     code = code_file(spec)
     key = (spec, code.stat().st_mtime_ns if code is not None and code.is_file() else 0)
     if key not in _INFO:
-        _INFO[key] = info_in_worker(spec, limits.memory_mb)
+        _INFO[key] = info_in_worker(spec, limits.seconds, limits.memory_mb)
     return _INFO[key]

@@ -244,13 +244,19 @@ class Worker:
         return PlannerFault(f"planner's process ended ({how}): os._exit, a crash or no memory")
 
 
-def info_in_worker(spec: str, memory_mb: int | None = None) -> PlannerInfo:
+def info_in_worker(spec: str, seconds: float | None = None,
+                   memory_mb: int | None = None) -> PlannerInfo:
     """What a plug-in's class says about itself (name, summary, parameters), read in a worker,
-    so showing a student's planner runs none of its code in this process."""
+    so showing a student's planner runs none of its code in this process. Importing it gets
+    ``seconds`` (the user's time limit; None: no limit), as building it does."""
     worker = Worker(f"info {spec}", memory_mb)
     try:
-        _, name, summary, doc, parameters = worker.call(("info", _absolute(spec)),
-                                                       STARTUP_SECONDS)
+        worker.call(("hello",), STARTUP_SECONDS)
+        worker.send(("info", _absolute(spec)))
+        if not worker.ready(seconds):
+            raise PlannerFault(f"too slow to load: importing the planner took more than "
+                               f"{seconds:g} s (planner stopped)")
+        _, name, summary, doc, parameters = worker.receive(seconds)
     except PlannerFault as fault:
         raise PlannerError(str(fault)) from None
     finally:

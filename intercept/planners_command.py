@@ -19,9 +19,11 @@ def run(args: argparse.Namespace) -> int:
     limits = limits_from_args(args)
     for name in names:
         try:
-            cls = planner_info(name, limits)  # a plug-in is read by its worker: its code runs there
-        except PlannerError as error:  # a broken plug-in must not hide the others
-            print(f"{name:<15} (cannot load: {error})")
+            cls = planner_info(name, limits)  # a plug-in is read in its worker: its code runs there
+        except PlannerError as error:
+            if args.name:  # the one planner asked for: an error, in one line
+                raise
+            print(f"{name:<15} (cannot load: {error})")  # must not hide the others
             continue
         params = ", ".join(f"{p.name}={p.default!r}" for p in planner_parameters(cls)) or "-"
         print(f"{name:<15} {cls.summary}")

@@ -183,7 +183,7 @@ def test_describing_a_plug_in_runs_its_code_only_in_a_worker(tmp_path: Path, cap
     exits.write_text("import os\nos._exit(9)\n")  # at import: would end any process that imports it
     with pytest.raises(PlannerError, match=r"process ended \(exit code 9\)"):
         planner_info(f"{exits}:Planner")
-    assert main(["planners", f"{exits}:Planner"]) == 0  # still here, and says why
-    assert "cannot load" in capsys.readouterr().out
+    assert main(["planners", f"{exits}:Planner"]) == 2  # still here, and says why
+    assert "process ended (exit code 9)" in capsys.readouterr().err
     info = planner_info(spec("Good"))
     assert info.name == "good" and info.parameters == ()

@@ -103,7 +103,8 @@ def test_reading_a_slow_plugin_is_bounded_by_the_time_limit(tmp_path: Path) -> N
     assert done.returncode == 2 and done.stdout == ""
     assert done.stderr == f"intercept sweep: error: {message}\n"
     done, _ = _intercept(tmp_path, "planners", f"{slow}:Planner", "--time-limit", "1")
-    assert done.stdout == f"{slow}:Planner (cannot load: {message})\n"
+    assert done.returncode == 2 and done.stdout == ""
+    assert done.stderr == f"intercept planners: error: {message}\n"
 
 
 def test_garbage_on_every_descriptor_ends_the_episode_without_tracebacks(

@@ -14,6 +14,7 @@ from pathlib import Path
 from intercept.lesson_files import PLACES
 from intercept.planner_check import check_planner, default_scenes
 from planners.errors import InterceptError
+from planners.registry import check_spec
 
 #: Lesson 11's skeleton: installed with the lessons, or lessons/skeleton of a clone.
 SKELETON = next((folder / "skeleton" / "my_planner.py" for folder in PLACES
@@ -45,6 +46,7 @@ def specs(given: list[str], class_name: str) -> list[str]:
                 raise InterceptError(f"no .py files in {path}")
             found += [f"{file}:{class_name}" for file in files]
         elif ".py:" in item:
+            check_spec(item)  # a file that is not there is the user's slip, not a difference
             found.append(item)
         else:
             raise InterceptError(f"{item!r} is neither FILE.py:Class nor a folder")

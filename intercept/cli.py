@@ -37,7 +37,7 @@ COMMANDS: dict[str, tuple[str, str]] = {
 USER_ERRORS = (InterceptError, OSError)
 
 
-NEGATIVE = re.compile(r"-\d[\d.,\s-]*")
+NEGATIVE = re.compile(r"-\d[\d.,x\s-]*")  # a number, a cell or a size such as -3x4
 
 
 class UsageError(InterceptError):

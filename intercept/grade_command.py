@@ -33,7 +33,7 @@ from intercept.grade.scoring import load_scoring
 from intercept.grade.settings import Settings
 from intercept.grade.store import ResultStore
 from intercept.grade.submissions import find_submissions
-from intercept.options import OptionError, positive_float, positive_int
+from intercept.options import OptionError, output_folder, positive_float, positive_int
 from intercept.suite_options import add_suite_arguments, scenes_from_args
 
 
@@ -43,7 +43,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--scene-file", type=Path, metavar="FILE",
                         help="TOML with [[scene]] tables (map, robot, target); default: --suite")
     add_suite_arguments(parser)
-    parser.add_argument("--out", type=Path, default=Path("grades"), metavar="DIR",
+    parser.add_argument("--out", type=output_folder, default=Path("grades"), metavar="DIR",
                         help="results, reports and feedback (default: ./grades)")
     runs = parser.add_argument_group("episodes")
     runs.add_argument("--clock", choices=("realtime", "logical"), default="realtime",

@@ -25,7 +25,8 @@ def find_lesson(spec: str) -> Path:
                           f"{', '.join(available())}, or give a lesson's file")
     path = Path(spec)
     if not path.is_file():
-        raise LessonError(f"lesson file {path} does not exist")
+        what = "is a folder, not a file" if path.is_dir() else "does not exist"
+        raise LessonError(f"lesson file {path} {what}")
     return path
 
 

@@ -102,9 +102,27 @@ def positive_int(text: str) -> int:
     return _whole_number(text, 1)
 
 
+def count_or_none(text: str) -> int:
+    """An argparse type: a whole number of at least 0, where 0 means none (a move budget)."""
+    return _whole_number(text, 0)
+
+
 def seed_number(text: str) -> int:
     """An argparse type: a seed, a whole number of at least 0 (what random generators take)."""
     return _whole_number(text, 0)
+
+
+def output_folder(text: str) -> Path:
+    """An argparse type: a folder to write results into, made when missing; refused at once if
+    it or a folder above it is a file, not after the run whose results it was to hold."""
+    path = Path(text)
+    for place in (path, *path.parents):
+        if place.is_dir():
+            break
+        if place.exists():
+            inside = "" if place == path else f", so {text} cannot be made"
+            raise argparse.ArgumentTypeError(f"{place} is a file, not a folder{inside}")
+    return path
 
 
 def time_limit(text: str) -> float:
@@ -147,7 +165,17 @@ def check_planner(scenario: Scenario, limits: Limits | None = None) -> None:
     """Build the scenario's planner once, so that a bad name or parameter fails in one line
     wherever they came from (options, a scenario's [planner] table), even in a command that
     does not play it; a plug-in's worker, started only for this, is stopped."""
-    planner = build_planner(scenario, planner_factory(limits or Limits()))
+    _close(build_planner(scenario, planner_factory(limits or Limits())))
+
+
+def check_planner_settings(spec: str, params: dict[str, Any], limits: Limits) -> None:
+    """Build ``spec`` with ``params`` once, so that a value the planner refuses (n = -5) fails
+    in one line before a sweep runs every scene with it."""
+    _close(planner_factory(limits)(spec, **params))
+
+
+def _close(planner: object) -> None:
+    """Stop a plug-in's worker, started only for a check."""
     close = getattr(planner, "close", None)
     if close is not None:
         close()

@@ -14,6 +14,7 @@ from game.engine.session import build_episode
 from intercept.options import (
     add_world_arguments,
     check_planner,
+    count_or_none,
     positive_float,
     positive_int,
     scenario_from_args,
@@ -34,7 +35,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                         "default: as many as fit in half the available memory)")
     parser.add_argument("--max-seconds", type=positive_float,
                         help="give up after this many seconds")
-    parser.add_argument("--upper-bound-moves", type=int, default=MOVE_LIMIT, metavar="N",
+    parser.add_argument("--upper-bound-moves", type=count_or_none, default=MOVE_LIMIT, metavar="N",
                         help=f"when giving up, play {UPPER_BOUND_PLANNER} for at most N moves "
                         "for an upper bound (0: do not)")
     parser.add_argument("--path-out", type=Path, metavar="FILE",

@@ -13,6 +13,7 @@ from __future__ import annotations
 import argparse
 import ipaddress
 import shlex
+import socket
 import sys
 from pathlib import Path
 
@@ -99,6 +100,11 @@ def check(args: argparse.Namespace) -> None:
     args.root = (args.root or Path.cwd()).resolve()
     if not args.root.is_dir():
         raise OptionError(f"--root {args.root}: not a folder")
+    try:
+        socket.getaddrinfo(args.host, args.port, type=socket.SOCK_STREAM)
+    except (socket.gaierror, UnicodeError) as error:
+        raise OptionError(f"--host {args.host}: not an address to listen on "
+                          f"({getattr(error, 'strerror', None) or error})") from None
     check_planner(scenario_from_args(args), limits_from_args(args))
 
 
@@ -120,5 +126,9 @@ def run(args: argparse.Namespace) -> int:
     print(f"Serving Intercept on {address(args, server)} (Ctrl+C stops)\n"
           "Open that address, with its secret token: other pages and programs cannot connect.",
           flush=True)
-    server.serve()
+    try:
+        server.serve()
+    except OSError as error:  # the port taken, an address this machine does not have
+        raise OptionError(f"cannot listen on {args.host} port {args.port}: "
+                          f"{error.strerror or error}") from None
     return 0

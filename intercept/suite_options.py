@@ -7,7 +7,13 @@ import argparse
 from pathlib import Path
 
 from game.engine.editor import SizeError, parse_size
-from intercept.options import add_limit_arguments, finite_float, positive_float, positive_int
+from intercept.options import (
+    add_limit_arguments,
+    finite_float,
+    output_folder,
+    positive_float,
+    positive_int,
+)
 from intercept.suites import (
     BenchScene,
     SuiteError,
@@ -55,7 +61,8 @@ def add_run_arguments(parser: argparse.ArgumentParser) -> None:
                       help="end an episode after this much time, reported as gave up "
                       "(default 600: A* on map7 takes about a minute per move)")
     runs.add_argument("--workers", type=positive_int, default=1, help="episodes run in parallel")
-    runs.add_argument("--out", type=Path, metavar="DIR", help="write the results here")
+    runs.add_argument("--out", type=output_folder, metavar="DIR",
+                      help="write the results here")
     add_limit_arguments(parser)
 
 

@@ -15,7 +15,7 @@ from pathlib import Path
 from game.engine.guard import planner_info
 from intercept.bench import progress
 from intercept.benchrun import EpisodeResult, EpisodeTask, episode_failed, run_episode, run_tasks
-from intercept.options import OptionError, limits_from_args
+from intercept.options import OptionError, check_planner_settings, limits_from_args
 from intercept.plots import pyplot, save_figure
 from intercept.suite_options import (
     add_run_arguments,
@@ -57,6 +57,8 @@ def run(args: argparse.Namespace) -> int:
         settings = {key: convert_parameter(cls, key, value) for key, value in fixed.items()}
         values = [convert_parameter(cls, args.param, text) for text in args.values.split(",")]
         runs += [(planner, {**settings, args.param: value}) for value in values]
+    for planner, params in runs:
+        check_planner_settings(planner, params, limits)
     scenes = scenes_from_args(args)
     tasks = [
         EpisodeTask(scene, planner, params, clock=args.clock, max_moves=args.max_moves,

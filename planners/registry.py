@@ -63,7 +63,7 @@ def check_spec(spec: str) -> None:
     if code is None:
         planner_class(spec)  # raises the "unknown planner" message
     elif not code.is_file():
-        raise PlannerError(f"planner file {code} does not exist")
+        raise _not_a_file(code)
 
 
 def planner_class(spec: str) -> type[Planner]:
@@ -94,12 +94,17 @@ def _load_from_file(spec: str) -> type[Planner]:
     path_text, _, class_name = spec.rpartition(":")
     path = Path(path_text)
     if not path.is_file():
-        raise PlannerError(f"planner file {path} does not exist")
+        raise _not_a_file(path)
     status = path.stat()
     key = (str(path.resolve()), class_name, status.st_mtime_ns, status.st_size)
     if key not in _FILE_CLASSES:
         _FILE_CLASSES[key] = _import_class(path, class_name, spec)
     return _FILE_CLASSES[key]
+
+
+def _not_a_file(path: Path) -> PlannerError:
+    what = "is a folder, not a file" if path.is_dir() else "does not exist"
+    return PlannerError(f"planner file {path} {what}")
 
 
 def _import_class(path: Path, name: str, spec: str) -> type[Planner]:

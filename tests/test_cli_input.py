@@ -140,3 +140,60 @@ def test_a_long_quoted_value_gives_a_readable_line(tmp_path: Path, capsys) -> No
     assert main(["run", "--scenario", str(path)]) == 2
     (line,) = capsys.readouterr().err.splitlines()
     assert len(line) < 1100 and line.endswith("characters)")
+
+
+RANDOM_SCENE = ["--suite", "random", "--size", "5x5", "--count", "1"]
+
+
+@pytest.mark.parametrize(
+    ("argv", "message"),
+    [
+        # found by auditing every command with bad input: each was exit 0 or 1, a raw errno, a
+        # misleading "does not exist", or a run that went ahead and failed only at its end
+        (["planners", "nosuch"], "unknown planner 'nosuch'"),
+        (["check", "{d}/missing.py:Planner"], "planner file {d}/missing.py does not exist"),
+        (["check", "{d}/folder.py:Planner"], "planner file {d}/folder.py is a folder, not a file"),
+        (["run", "--map", "{d}/file.txt", "--robot", "0,0", "--target", "5,3", "--planner",
+          "{d}/folder.py:Planner"], "planner file {d}/folder.py is a folder, not a file"),
+        (["handout", "{d}/folder.md"], "lesson file {d}/folder.md is a folder, not a file"),
+        (["bench", *RANDOM_SCENE, "--out", "{d}/file.txt"],
+         "argument --out: {d}/file.txt is a file, not a folder"),
+        (["sweep", *RANDOM_SCENE, "--out", "{d}/file.txt/out"],
+         "argument --out: {d}/file.txt is a file, not a folder, so {d}/file.txt/out cannot be "
+         "made"),
+        (["grade", "{d}/subs", "--out", "{d}/file.txt"],
+         "argument --out: {d}/file.txt is a file, not a folder"),
+        (["grade", "{d}/subs", "--scene-file", "{d}/missing.toml"],
+         "{d}/missing.toml: no such file"),
+        (["grade", "{d}/subs", "--scene-file", "{d}/folder.md"],
+         "{d}/folder.md: is a directory, not a file"),
+        (["sweep", *RANDOM_SCENE, "--planner", "limited-astar", "--param", "n",
+          "--values", "3,-5", "--out", "{d}/out"],
+         "planner 'limited-astar': n must be positive, got -5"),
+        (["oracle", "--upper-bound-moves", "-1"],
+         "argument --upper-bound-moves: expected a whole number of at least 0, got '-1'"),
+        (["bench", "--suite", "random", "--size", "-3x4"],
+         "--size: expected WIDTHxHEIGHT such as 64x48, or one number for a square, got '-3x4'"),
+    ],
+)
+def test_bad_files_and_values_are_one_line(tmp_path: Path, capsys, argv, message) -> None:
+    for folder in ("folder.py", "folder.md", "subs"):
+        (tmp_path / folder).mkdir()
+    (tmp_path / "subs" / "alice.py").write_text("")
+    (tmp_path / "file.txt").write_text(MAP)
+    assert main([part.format(d=tmp_path) for part in argv]) == 2
+    (line,) = capsys.readouterr().err.splitlines()
+    assert line.startswith(f"intercept {argv[0]}: error: ") and message.format(d=tmp_path) in line
+    assert not (tmp_path / "out").exists()  # nothing ran
+
+
+def test_serve_refuses_an_address_it_cannot_listen_on(capsys, monkeypatch) -> None:
+    import socket
+
+    def unknown(*_: object, **__: object) -> None:
+        raise socket.gaierror(socket.EAI_NONAME, "Name or service not known")
+
+    monkeypatch.setattr(socket, "getaddrinfo", unknown)
+    assert main(["serve", "--host", "no.such.host"]) == 2
+    assert capsys.readouterr().err == ("intercept serve: error: --host no.such.host: not an "
+                                       "address to listen on (Name or service not known)\n")

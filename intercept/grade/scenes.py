@@ -22,7 +22,7 @@ from pathlib import Path
 import numpy as np
 
 from intercept.suites import BenchScene, SuiteError
-from planners.maps.files import read_map
+from planners.maps.files import MAX_BYTES, read_limited, read_map
 from planners.maps.grid import Cell, Grid
 
 #: The one course scene the default leaves out: a 5000 x 5000 map no oracle solves.
@@ -59,7 +59,8 @@ def from_bench(scenes: list[BenchScene], named: bool) -> list[GradeScene]:
 def read_scene_file(path: Path) -> list[GradeScene]:
     """The scenes of a scenes file; a bad one is a SuiteError naming the file and scene."""
     try:
-        tables = tomllib.loads(path.read_text(encoding="utf-8")).get("scene")
+        text = read_limited(path, MAX_BYTES, SuiteError).decode("utf-8")
+        tables = tomllib.loads(text).get("scene")
     except (tomllib.TOMLDecodeError, UnicodeDecodeError) as error:
         raise SuiteError(f"{path}: not a scenes file: {error}") from None
     if not isinstance(tables, list) or not tables:

@@ -167,6 +167,9 @@ RANDOM_SCENE = ["--suite", "random", "--size", "5x5", "--count", "1"]
          "{d}/missing.toml: no such file"),
         (["grade", "{d}/subs", "--scene-file", "{d}/folder.md"],
          "{d}/folder.md: is a directory, not a file"),
+        (["handout", "{d}/binary.bin"], "{d}/binary.bin: cannot read: not UTF-8 text"),
+        (["grade", "{d}/subs", "--scene-file", "{d}/binary.bin"],
+         "{d}/binary.bin: not a scenes file: not UTF-8 text"),
         (["sweep", *RANDOM_SCENE, "--planner", "limited-astar", "--param", "n",
           "--values", "3,-5", "--out", "{d}/out"],
          "planner 'limited-astar': n must be positive, got -5"),
@@ -181,6 +184,7 @@ def test_bad_files_and_values_are_one_line(tmp_path: Path, capsys, argv, message
         (tmp_path / folder).mkdir()
     (tmp_path / "subs" / "alice.py").write_text("")
     (tmp_path / "file.txt").write_text(MAP)
+    (tmp_path / "binary.bin").write_bytes(bytes(range(256)) * 4)
     assert main([part.format(d=tmp_path) for part in argv]) == 2
     (line,) = capsys.readouterr().err.splitlines()
     assert line.startswith(f"intercept {argv[0]}: error: ") and message.format(d=tmp_path) in line

@@ -61,7 +61,9 @@ def read_scene_file(path: Path) -> list[GradeScene]:
     try:
         text = read_limited(path, MAX_BYTES, SuiteError).decode("utf-8")
         tables = tomllib.loads(text).get("scene")
-    except (tomllib.TOMLDecodeError, UnicodeDecodeError) as error:
+    except UnicodeDecodeError:
+        raise SuiteError(f"{path}: not a scenes file: not UTF-8 text") from None
+    except tomllib.TOMLDecodeError as error:
         raise SuiteError(f"{path}: not a scenes file: {error}") from None
     if not isinstance(tables, list) or not tables:
         raise SuiteError(f"{path}: no [[scene]] tables")

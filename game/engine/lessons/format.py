@@ -18,6 +18,7 @@ from typing import Any
 from game.engine.lessons.figures import MarkerError, Quantity, markers
 from planners import events
 from planners.errors import InterceptError
+from planners.maps.files import MAX_BYTES, read_limited
 from planners.maps.grid import Cell
 
 #: Short names a lesson may use for the kinds of search event in ``run = "next KIND"``; any
@@ -159,13 +160,13 @@ class Lesson:
 
 
 def load_lesson(path: str | Path) -> Lesson:
+    """A lesson file, read as the maps are (a regular file, at most MAX_BYTES), so a folder,
+    a device or a binary file is one line."""
     path = Path(path)
     try:
-        text = path.read_text(encoding="utf-8")
-    except FileNotFoundError:
-        raise LessonError(f"{path}: no such lesson") from None
-    except (OSError, UnicodeDecodeError) as error:
-        raise LessonError(f"{path}: cannot read: {error}") from None
+        text = read_limited(path, MAX_BYTES, LessonError).decode("utf-8")
+    except UnicodeDecodeError:
+        raise LessonError(f"{path}: cannot read: not UTF-8 text") from None
     return parse_lesson(text, path)
 
 

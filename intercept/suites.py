@@ -185,17 +185,28 @@ def _stem(path: Path) -> str:
 
 def start_pair(grid: Grid, rng: np.random.Generator, tries: int = 20) -> tuple[Cell, Cell] | None:
     """A random robot cell and a random other cell the robot can reach, or None."""
-    free = np.argwhere(~grid.blocked)
-    for _ in range(tries if len(free) >= 2 else 0):
-        robot = tuple(int(v) for v in free[rng.integers(len(free))])
-        region = np.argwhere(reachable(grid, robot))
-        if len(region) < 2:
+    free = ~grid.blocked
+    count = int(free.sum())
+    for _ in range(tries if count >= 2 else 0):
+        robot = _nth_cell(free, int(rng.integers(count)))
+        region = reachable(grid, robot)
+        size = int(region.sum())
+        if size < 2:
             continue
         while True:
-            target = tuple(int(v) for v in region[rng.integers(len(region))])
+            target = _nth_cell(region, int(rng.integers(size)))
             if target != robot:
-                return robot, target  # type: ignore[return-value]
+                return robot, target
     return None
+
+
+def _nth_cell(mask: np.ndarray, n: int) -> Cell:
+    """The ``n``-th marked cell in np.argwhere's order (x-major), found without listing them
+    all: on map7 that list would be 24 million pairs of numbers per draw."""
+    through_column = np.cumsum(mask.sum(axis=1))
+    x = int(np.searchsorted(through_column, n, side="right"))
+    before = int(through_column[x - 1]) if x else 0
+    return x, int(np.flatnonzero(mask[x])[n - before])
 
 
 def reachable(grid: Grid, start: Cell) -> np.ndarray:

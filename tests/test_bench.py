@@ -19,6 +19,7 @@ from intercept.suites import (
     pair_scenes,
     random_scenes,
     reachable,
+    start_pair,
 )
 from planners.maps.grid import Grid, chebyshev
 
@@ -156,6 +157,27 @@ def test_reachable_is_the_robots_region(corner_cutting: bool) -> None:
             continue
         start = tuple(int(v) for v in free[rng.integers(len(free))])
         assert np.array_equal(reachable(grid, start), _plain_bfs(grid, start))
+
+
+def test_start_pairs_are_drawn_as_from_the_listed_cells() -> None:
+    """Seeded pairs stay what they were when the cells were listed with np.argwhere (cached
+    benchmark results are keyed by them): the same draws pick the same cells."""
+    for seed in range(30):
+        grid = Grid(np.random.default_rng(seed).random((9, 7)) < 0.45, seed % 2 == 0)
+        rng = np.random.default_rng(seed)
+        free = np.argwhere(~grid.blocked)
+        expected = None
+        for _ in range(20):
+            robot = tuple(int(v) for v in free[rng.integers(len(free))])
+            region = np.argwhere(_plain_bfs(grid, robot))
+            if len(region) < 2:
+                continue
+            target = robot
+            while target == robot:
+                target = tuple(int(v) for v in region[rng.integers(len(region))])
+            expected = (robot, target)
+            break
+        assert start_pair(grid, np.random.default_rng(seed)) == expected
 
 
 def test_time_budget_ends_an_episode_as_given_up() -> None:

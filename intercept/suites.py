@@ -33,6 +33,9 @@ NO_CLONE = ("the course maps are not installed with Intercept, and this copy doe
 #: Course maps the pairs suite leaves out: the oracle cannot solve random pairs on the
 #: 5000 x 5000 map7, so they could not be compared with the optimum.
 TOO_LARGE_FOR_THE_ORACLE = ("map7",)
+#: Draws in a row that may fail to give a usable start pair before a suite is refused: a map
+#: too small or too full would otherwise be drawn from for ever.
+MAX_MISSES = 1000
 
 _SCENE_ROW = re.compile(
     r"^\|\s*(?P<scene>\w+)\s*\|\s*(?P<map>\w+)\s*\|\s*\((?P<rx>\d+),\s*(?P<ry>\d+)\)\s*\|"
@@ -120,11 +123,16 @@ def random_scenes(
         raise SuiteError(f"count must be at least 1, got {count}")
     rng = np.random.default_rng(seed)
     scenes = []
+    misses = 0
     while len(scenes) < count:
         blocked = rng.random((width, height)) < density
         starts = start_pair(Grid(blocked), rng)
         if starts is not None:
             scenes.append(BenchScene(f"random{len(scenes)}", *starts, blocked=blocked))
+            misses = 0
+        elif (misses := misses + 1) == MAX_MISSES:
+            raise SuiteError(f"no {width}x{height} map of density {density:g} in {MAX_MISSES} "
+                             "draws had two connected free cells; lower --density")
     return scenes
 
 
@@ -154,6 +162,7 @@ def pair_scenes(paths: list[Path], per_map: int, seed: int, random_maps: int,
     for number, path in enumerate(paths):
         grid = _grid(path)
         rng = np.random.default_rng([seed, number])
+        misses = 0
         while len(scenes) < (number + 1) * per_map:
             starts = start_pair(grid, rng)
             if starts is None:
@@ -161,6 +170,10 @@ def pair_scenes(paths: list[Path], per_map: int, seed: int, random_maps: int,
             if chebyshev(*starts) > 2:
                 name = f"{_stem(path)}-{len(scenes) - number * per_map}"
                 scenes.append(BenchScene(name, *starts, map_path=path))
+                misses = 0
+            elif (misses := misses + 1) == MAX_MISSES:
+                raise SuiteError(f"{path}: no start pair more than two cells apart in "
+                                 f"{MAX_MISSES} draws (is the map that small?)")
     if random_maps:
         width, height = size
         scenes += random_scenes(width, height, density, random_maps, seed)

@@ -173,6 +173,11 @@ RANDOM_SCENE = ["--suite", "random", "--size", "5x5", "--count", "1"]
         (["sweep", *RANDOM_SCENE, "--planner", "limited-astar", "--param", "n",
           "--values", "3,-5", "--out", "{d}/out"],
          "planner 'limited-astar': n must be positive, got -5"),
+        # these drew start pairs for ever
+        (["bench", "--suite", "pairs", "--maps", "{d}/tiny.txt", "--count", "1", "--no-oracle"],
+         "{d}/tiny.txt: no start pair more than two cells apart in 1000 draws"),
+        (["bench", "--suite", "random", "--size", "2x2", "--density", "0.99", "--no-oracle"],
+         "no 2x2 map of density 0.99 in 1000 draws had two connected free cells"),
         (["oracle", "--upper-bound-moves", "-1"],
          "argument --upper-bound-moves: expected a whole number of at least 0, got '-1'"),
         (["bench", "--suite", "random", "--size", "-3x4"],
@@ -184,6 +189,7 @@ def test_bad_files_and_values_are_one_line(tmp_path: Path, capsys, argv, message
         (tmp_path / folder).mkdir()
     (tmp_path / "subs" / "alice.py").write_text("")
     (tmp_path / "file.txt").write_text(MAP)
+    (tmp_path / "tiny.txt").write_text("0 0 0\n0 1 0\n0 0 0\n")
     (tmp_path / "binary.bin").write_bytes(bytes(range(256)) * 4)
     assert main([part.format(d=tmp_path) for part in argv]) == 2
     (line,) = capsys.readouterr().err.splitlines()

@@ -14,6 +14,7 @@ from pathlib import Path
 
 import numpy as np
 
+from planners.distances import UNREACHED, Reach
 from planners.errors import InterceptError
 from planners.maps.files import read_map
 from planners.maps.grid import Cell, Grid, chebyshev
@@ -32,6 +33,9 @@ NO_CLONE = ("the course maps are not installed with Intercept, and this copy doe
 #: Course maps the pairs suite leaves out: the oracle cannot solve random pairs on the
 #: 5000 x 5000 map7, so they could not be compared with the optimum.
 TOO_LARGE_FOR_THE_ORACLE = ("map7",)
+#: Draws in a row that may fail to give a usable start pair before a suite is refused: a map
+#: too small or too full would otherwise be drawn from for ever.
+MAX_MISSES = 1000
 
 _SCENE_ROW = re.compile(
     r"^\|\s*(?P<scene>\w+)\s*\|\s*(?P<map>\w+)\s*\|\s*\((?P<rx>\d+),\s*(?P<ry>\d+)\)\s*\|"
@@ -119,11 +123,16 @@ def random_scenes(
         raise SuiteError(f"count must be at least 1, got {count}")
     rng = np.random.default_rng(seed)
     scenes = []
+    misses = 0
     while len(scenes) < count:
         blocked = rng.random((width, height)) < density
         starts = start_pair(Grid(blocked), rng)
         if starts is not None:
             scenes.append(BenchScene(f"random{len(scenes)}", *starts, blocked=blocked))
+            misses = 0
+        elif (misses := misses + 1) == MAX_MISSES:
+            raise SuiteError(f"no {width}x{height} map of density {density:g} in {MAX_MISSES} "
+                             "draws had two connected free cells; lower --density")
     return scenes
 
 
@@ -153,6 +162,7 @@ def pair_scenes(paths: list[Path], per_map: int, seed: int, random_maps: int,
     for number, path in enumerate(paths):
         grid = _grid(path)
         rng = np.random.default_rng([seed, number])
+        misses = 0
         while len(scenes) < (number + 1) * per_map:
             starts = start_pair(grid, rng)
             if starts is None:
@@ -160,6 +170,10 @@ def pair_scenes(paths: list[Path], per_map: int, seed: int, random_maps: int,
             if chebyshev(*starts) > 2:
                 name = f"{_stem(path)}-{len(scenes) - number * per_map}"
                 scenes.append(BenchScene(name, *starts, map_path=path))
+                misses = 0
+            elif (misses := misses + 1) == MAX_MISSES:
+                raise SuiteError(f"{path}: no start pair more than two cells apart in "
+                                 f"{MAX_MISSES} draws (is the map that small?)")
     if random_maps:
         width, height = size
         scenes += random_scenes(width, height, density, random_maps, seed)
@@ -184,44 +198,36 @@ def _stem(path: Path) -> str:
 
 def start_pair(grid: Grid, rng: np.random.Generator, tries: int = 20) -> tuple[Cell, Cell] | None:
     """A random robot cell and a random other cell the robot can reach, or None."""
-    free = np.argwhere(~grid.blocked)
-    for _ in range(tries if len(free) >= 2 else 0):
-        robot = tuple(int(v) for v in free[rng.integers(len(free))])
-        region = np.argwhere(reachable(grid, robot))
-        if len(region) < 2:
+    free = ~grid.blocked
+    count = int(free.sum())
+    for _ in range(tries if count >= 2 else 0):
+        robot = _nth_cell(free, int(rng.integers(count)))
+        region = reachable(grid, robot)
+        size = int(region.sum())
+        if size < 2:
             continue
         while True:
-            target = tuple(int(v) for v in region[rng.integers(len(region))])
+            target = _nth_cell(region, int(rng.integers(size)))
             if target != robot:
-                return robot, target  # type: ignore[return-value]
+                return robot, target
     return None
 
 
+def _nth_cell(mask: np.ndarray, n: int) -> Cell:
+    """The ``n``-th marked cell in np.argwhere's order (x-major), found without listing them
+    all: on map7 that list would be 24 million pairs of numbers per draw."""
+    through_column = np.cumsum(mask.sum(axis=1))
+    x = int(np.searchsorted(through_column, n, side="right"))
+    before = int(through_column[x - 1]) if x else 0
+    return x, int(np.flatnonzero(mask[x])[n - before])
+
+
 def reachable(grid: Grid, start: Cell) -> np.ndarray:
-    """Cells the robot can reach from ``start`` (its moves, corner rule included), [x, y]."""
-    free = ~grid.blocked
-    reach = np.zeros_like(free)
-    reach[start] = True
-    while True:
-        grown = reach.copy()
-        for dx in (-1, 0, 1):
-            for dy in (-1, 0, 1):
-                source = reach
-                if dx and dy and not grid.corner_cutting:
-                    source = reach & _shifted(free, -dx, 0) & _shifted(free, 0, -dy)
-                grown |= _shifted(source, dx, dy)
-        grown &= free
-        if (grown == reach).all():
-            return reach
-        reach = grown
-
-
-def _shifted(array: np.ndarray, dx: int, dy: int) -> np.ndarray:
-    """``array`` moved by (dx, dy): out[x + dx, y + dy] = array[x, y]; False where nothing
-    moves in."""
-    out = np.zeros_like(array)
-    width, height = array.shape
-    out[max(dx, 0):width + min(dx, 0), max(dy, 0):height + min(dy, 0)] = (
-        array[max(-dx, 0):width + min(-dx, 0), max(-dy, 0):height + min(-dy, 0)]
-    )
-    return out
+    """Cells the robot can reach from ``start`` (its moves, corner rule included), [x, y]:
+    one breadth-first pass over the region (planners.distances), so a large map costs its
+    region, not one sweep of the whole map per step of the region's depth."""
+    reach = Reach(grid)
+    reach.start(start)
+    reach.extend()
+    reached = reach.dist.reshape(grid.width + 2, grid.height + 2)[1:-1, 1:-1] != UNREACHED
+    return reached & ~grid.blocked

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import csv
+from collections import deque
 from pathlib import Path
 
 import numpy as np
@@ -18,6 +19,7 @@ from intercept.suites import (
     pair_scenes,
     random_scenes,
     reachable,
+    start_pair,
 )
 from planners.maps.grid import Grid, chebyshev
 
@@ -129,6 +131,53 @@ def test_reachable_follows_the_corner_rule() -> None:
     blocked = np.array([[False, True], [True, False]])
     assert reachable(Grid(blocked), (0, 0))[1, 1]
     assert not reachable(Grid(blocked, corner_cutting=False), (0, 0))[1, 1]
+
+
+def _plain_bfs(grid: Grid, start: tuple[int, int]) -> np.ndarray:
+    """The robot's region by the textbook search over Grid.robot_neighbours."""
+    seen = np.zeros(grid.shape, dtype=bool)
+    seen[start] = True
+    queue = deque([start])
+    while queue:
+        for cell, _ in grid.robot_neighbours(queue.popleft()):
+            if not seen[cell]:
+                seen[cell] = True
+                queue.append(cell)
+    return seen
+
+
+@pytest.mark.parametrize("corner_cutting", [True, False])
+def test_reachable_is_the_robots_region(corner_cutting: bool) -> None:
+    rng = np.random.default_rng(11)
+    for _ in range(60):
+        width, height = (int(v) for v in rng.integers(1, 25, size=2))
+        grid = Grid(rng.random((width, height)) < rng.uniform(0.1, 0.6), corner_cutting)
+        free = np.argwhere(~grid.blocked)
+        if not len(free):
+            continue
+        start = tuple(int(v) for v in free[rng.integers(len(free))])
+        assert np.array_equal(reachable(grid, start), _plain_bfs(grid, start))
+
+
+def test_start_pairs_are_drawn_as_from_the_listed_cells() -> None:
+    """Seeded pairs stay what they were when the cells were listed with np.argwhere (cached
+    benchmark results are keyed by them): the same draws pick the same cells."""
+    for seed in range(30):
+        grid = Grid(np.random.default_rng(seed).random((9, 7)) < 0.45, seed % 2 == 0)
+        rng = np.random.default_rng(seed)
+        free = np.argwhere(~grid.blocked)
+        expected = None
+        for _ in range(20):
+            robot = tuple(int(v) for v in free[rng.integers(len(free))])
+            region = np.argwhere(_plain_bfs(grid, robot))
+            if len(region) < 2:
+                continue
+            target = robot
+            while target == robot:
+                target = tuple(int(v) for v in region[rng.integers(len(region))])
+            expected = (robot, target)
+            break
+        assert start_pair(grid, np.random.default_rng(seed)) == expected
 
 
 def test_time_budget_ends_an_episode_as_given_up() -> None:

@@ -30,6 +30,11 @@ ORDERED_LEVELS = 32
 CHUNK_STATES = 50_000
 _FIRST_CAPACITY = 1 << 12
 _FIRST_TABLE_BITS = 13
+#: Seconds a growth takes per slot of the new table (filling it, rehashing, copying the state
+#: arrays): measured on each large growth, so that a timed search grows only when the growth
+#: fits in the time left (doubling a table of 2^26 slots takes about a second).
+_grow_seconds_per_slot = 5e-9
+_MEASURED_GROWTH = 1 << 20  # slots of the smallest growth timed
 
 _warmed_up = False
 
@@ -90,6 +95,7 @@ class JointSearch:
         self.bounds = [0, 1]  # level k is states[bounds[k]:bounds[k + 1]]
         self.index = 0  # next state to expand
         self.status = SEARCHING
+        self.growth_deferred = False  # the last advance stopped before a growth it had no time for
         self.out_of_memory = False  # why it GAVE_UP, if not at max_states
         self._catch: tuple[int, int] | None = None  # (state index, robot cell) of the catch
         if preferred is not None:
@@ -146,8 +152,17 @@ class JointSearch:
                 room = min(room, bound)
         return room
 
+    def _growth_slots(self) -> int:
+        """Slots the next growth writes: the doubled table, and the state arrays if they grow."""
+        need = self.count + _kernels().MAX_SUCCESSORS
+        slots = 2 * self.table.size if need > self.table.size // 2 else 0
+        return slots + (self.robots.size if need > self.robots.size else 0)
+
     def _grow(self) -> None:
-        """Make room for one more expansion (MAX_SUCCESSORS new states)."""
+        """Make room for one more expansion (MAX_SUCCESSORS new states), timing large growths."""
+        global _grow_seconds_per_slot
+        slots = self._growth_slots()
+        started = time.perf_counter()
         need = self.count + _kernels().MAX_SUCCESSORS
         if need > self.robots.size:
             extra = self.robots.size
@@ -157,12 +172,18 @@ class JointSearch:
             old = self.table
             self._set_table(self.bits + 1)
             _kernels().rehash(old, self.table, self.shift)
+        if slots >= _MEASURED_GROWTH:
+            _grow_seconds_per_slot = (time.perf_counter() - started) / slots
 
-    def advance(self, budget: int | None = None, one_level: bool = False) -> None:
+    def advance(self, budget: int | None = None, one_level: bool = False,
+                deadline: float | None = None) -> None:
         """Visit up to ``budget`` more states (None: no limit), stopping early at the end of the
-        current level when ``one_level``, or when the search ends."""
+        current level when ``one_level``, or when the search ends. With a ``deadline``
+        (perf_counter) it also stops before a growth of its tables that would not end by then
+        (``growth_deferred``): that growth is the one step of a search that cannot be split."""
         limit = None if budget is None else self.count + budget
         k = _kernels()
+        self.growth_deferred = False
         while self.status == SEARCHING:
             status, self.index, self.count, catch = k.expand_level(
                 self.free, self.grid.stride, self.grid.corner_cutting, self.model, self.robots,
@@ -178,6 +199,10 @@ class JointSearch:
                     self.status = GAVE_UP
                     return
                 if limit is not None and self.count + k.MAX_SUCCESSORS > limit:
+                    return
+                if deadline is not None and (time.perf_counter() + _grow_seconds_per_slot
+                                             * self._growth_slots() > deadline):
+                    self.growth_deferred = True
                     return
                 try:
                     self._grow()
@@ -241,23 +266,32 @@ class JointSearch:
 
 class Allowance:
     """What one planning call may still search: states, and wall-clock time until
-    ``deadline`` (None: no time limit)."""
+    ``deadline`` (None: no time limit); a growth of a search's tables may run until
+    ``growth_seconds`` after the start instead, when given (a call allowed to be slow for it)."""
 
     def __init__(self, states: int, seconds: float | None = None,
-                 chunk: int = CHUNK_STATES) -> None:
+                 chunk: int = CHUNK_STATES, growth_seconds: float | None = None) -> None:
         self.states, self.chunk = states, chunk
         self.started = time.perf_counter()
         self.deadline = None if seconds is None else self.started + seconds
+        self.growth_deadline = None if growth_seconds is None else self.started + growth_seconds
+
+    def until(self, share: float) -> float | None:
+        """The deadline of the first ``share`` of this call's time."""
+        if self.deadline is None:
+            return None
+        return self.started + share * (self.deadline - self.started)
 
     def spend(self, search: JointSearch, share: float = 1.0) -> None:
         """Advance ``search`` until it ends or this call's allowance (``share`` of its time)
         is used up."""
-        deadline = self.deadline
-        if deadline is not None:
-            deadline = self.started + share * (deadline - self.started)
+        deadline = self.until(share)
+        growth = deadline if self.growth_deadline is None else self.growth_deadline
         while search.status == SEARCHING and self.states > 0:
             if deadline is not None and time.perf_counter() >= deadline:
                 return
             before = search.count
-            search.advance(min(self.states, self.chunk))
+            search.advance(min(self.states, self.chunk), deadline=growth)
+            if search.growth_deferred:
+                return
             self.states -= max(search.count - before, 1)

@@ -23,6 +23,17 @@ from planners.targets import TargetPolicy
 
 Step = Callable[[Cell, Cell], Cell]
 
+_warmed_up = False
+
+
+def warm_up() -> None:
+    """Load the compiled A* (numba's disk cache) by one tiny search, so that no timed call
+    pays for it when it first simulates the astar peer."""
+    global _warmed_up
+    if not _warmed_up:
+        _warmed_up = True
+        astar_rule(Grid.empty(3, 3))((0, 0), (2, 2))
+
 
 def chase_rule(grid: Grid) -> Step:
     """The chase planner's move (planners.chase): exact breadth-first distances each move."""

@@ -1,0 +1,89 @@
+"""How much the interceptor may search in one call, so that its calls stay real-time.
+
+The course's clock charges one target move for any call under 2 s, as for an instant one, so a
+few calls may think for most of a second. But the 95th percentile of an episode's calls should
+stay within a few milliseconds, so at most 5 % of them may be slow. The number of moves is not
+known in advance; the joint search proves a lower bound on it (its horizon), and this budget
+allows only as many slow calls as that many moves can hide above their 95th percentile. A call
+counts as slow when it took longer than SLOW_SECONDS, whatever made it slow (a large search, a
+growth of the search's tables, a loaded machine). The other calls search ``budget`` states
+within LIGHT_SECONDS.
+"""
+
+from __future__ import annotations
+
+import math
+
+from planners.joint_search import CHUNK_STATES, Allowance
+
+#: A call slower than this counts against the slow calls the 95th percentile can hide.
+SLOW_SECONDS = 0.002
+#: The search time of an ordinary call (besides its ``budget`` of states): under the 3 ms that
+#: its 95th percentile may take, with room for the rest of the call.
+LIGHT_SECONDS = 0.001
+#: Ordinary calls search in chunks of this many states, the clock read between them.
+LIGHT_CHUNK = 250
+#: On maps of fewer cells than this a call never searches longer than SMALL_MAP_SECONDS, so
+#: that small maps stay interactive (their searches are small: a few calls finish them).
+SMALL_MAP_CELLS = 10_000
+SMALL_MAP_SECONDS = 0.06
+_PERCENTILE = 0.95
+
+
+def hidden_calls(moves: int) -> int:
+    """How many calls of an episode of ``moves`` calls can be slow with its 95th percentile
+    (numpy's, interpolated) still that of the fast ones: the calls above position
+    0.95 * (moves - 1), rounded up, of the sorted times."""
+    if moves <= 1:
+        return 0
+    return moves - 1 - math.ceil(_PERCENTILE * (moves - 1) - 1e-9)
+
+
+class CallBudget:
+    """The slow calls used and allowed in one episode, and each call's :class:`Allowance`."""
+
+    def __init__(self, budget: int, call_states: int, call_seconds: float,
+                 heavy_calls: int) -> None:
+        self.budget, self.call_states = budget, call_states
+        self.call_seconds, self.heavy_calls = call_seconds, heavy_calls
+        self.reset(0)
+
+    def reset(self, cells: int) -> None:
+        """A new episode on a map of ``cells`` cells."""
+        self.small_map = cells < SMALL_MAP_CELLS
+        self.heavy_used = 0  # large calls made
+        self.slow_used = 0  # calls that took longer than SLOW_SECONDS
+        self.horizon = 0  # moves the episode is proven to last at least, under the model
+        self.calls = 0
+
+    def prove(self, moves: int) -> None:
+        """The episode lasts at least ``moves`` calls in all (a search's lower bound)."""
+        self.horizon = max(self.horizon, moves)
+
+    def heavy_allowed(self) -> bool:
+        """Whether this call may be large: the first call always; later ones while
+        ``heavy_calls`` are left and the 95th percentile can hide one more slow call."""
+        if self.calls == 0:
+            return True
+        return (self.heavy_used < self.heavy_calls
+                and self.slow_used < hidden_calls(self.horizon))
+
+    def allowance(self) -> Allowance:
+        """This call's search: large while heavy calls are left, else ``budget`` states within
+        LIGHT_SECONDS; a growth of a search's tables that does not fit in that waits for a
+        call that may be slow."""
+        if not self.heavy_allowed():
+            may_be_slow = self.slow_used < hidden_calls(self.horizon)
+            return Allowance(self.budget, LIGHT_SECONDS, LIGHT_CHUNK,
+                             self.call_seconds if may_be_slow else None)
+        seconds, chunk = self.call_seconds, CHUNK_STATES
+        if self.small_map:
+            seconds, chunk = min(seconds, SMALL_MAP_SECONDS), CHUNK_STATES // 25
+        return Allowance(max(self.call_states, self.budget), seconds, chunk)
+
+    def end_call(self, heavy: bool, seconds: float) -> None:
+        """Count a call: large if it searched with a large allowance (``heavy``), slow if it
+        took ``seconds`` over SLOW_SECONDS."""
+        self.calls += 1
+        self.heavy_used += heavy
+        self.slow_used += seconds > SLOW_SECONDS

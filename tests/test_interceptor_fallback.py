@@ -1,0 +1,78 @@
+"""The interceptor when its first search cannot finish (issue 18): never behind the peers whose
+episodes it simulates (astar replanned every move, chase), and still optimal when the search
+rooted along its walk gets the later large calls."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from game.engine.episode import Episode
+from intercept.suites import random_scenes
+from planners.call_budget import hidden_calls
+from planners.joint_search import OPTIMAL, JointSearch
+from planners.maps.world import World
+from planners.registry import create_planner
+from planners.targets import Minimax
+
+#: Budgets in states only (the seconds cap far away), small enough that the first call cannot
+#: finish the search on these maps.
+TIGHT = {"call_states": 400, "budget": 200, "lookahead": 4, "call_seconds": 60.0}
+
+
+def moves(world: World, planner: str, **params: object) -> int | None:
+    """Moves to catch the minimax target (logical clock), None if not caught."""
+    episode = Episode(world, create_planner(planner, **params), Minimax(), max_moves=2000,
+                      rewindable=False)
+    episode.run()
+    return episode.moves if episode.ending.caught else None
+
+
+def _within(found: int, best: int) -> bool:
+    """The issue's tolerance: 2 % or 2 moves, whichever is larger."""
+    return found <= max(best + 2, best * 1.02)
+
+
+def test_with_a_first_search_too_small_it_is_never_behind_astar_or_chase():
+    behind = []
+    for scene in random_scenes(32, 32, 0.3, 30, seed=9) + random_scenes(24, 24, 0.25, 20,
+                                                                         seed=7):
+        world = scene.world()
+        peers = [m for m in (moves(world, "astar"), moves(world, "chase")) if m is not None]
+        mine = moves(world, "interceptor", **TIGHT)
+        if peers:
+            assert mine is not None, scene.name
+            if mine > min(peers):
+                behind.append((scene.name, mine, min(peers)))
+    assert not behind
+
+
+def test_a_first_search_cut_short_still_finds_the_optimum():
+    """Scenes whose first call reaches only 30 % of the states the optimum needs (as
+    brc000d-3's first call did, 1.5 of 2.3 million): the robot walks along the unfinished
+    search while a search rooted on its way runs in the next large calls."""
+    results = []
+    for scene in random_scenes(100, 100, 0.3, 30, seed=4):
+        world = scene.world()
+        search = JointSearch(world.grid, world.robot, world.target)
+        search.advance()
+        if search.status != OPTIMAL or search.lower_bound < 30:
+            continue
+        mine = moves(world, "interceptor", call_states=int(0.3 * search.count),
+                     call_seconds=60.0)
+        peers = [m for m in (moves(world, "astar"), moves(world, "chase")) if m is not None]
+        results.append((scene.name, mine, search.lower_bound, min(peers)))
+    assert len(results) >= 20
+    assert all(mine is not None and _within(mine, optimum) and mine <= peer
+               for _, mine, optimum, peer in results), results
+    assert sum(mine == optimum for _, mine, optimum, _ in results) >= 0.9 * len(results)
+
+
+def test_slow_calls_stay_above_the_95th_percentile():
+    """An episode of n calls hides k slow ones above its (interpolated) 95th percentile
+    exactly when k <= hidden_calls(n)."""
+    for n in (1, 2, 7, 20, 21, 44, 50, 155, 1279):
+        k = hidden_calls(n)
+        fast, slow = [0.001] * (n - k), [1.0] * k
+        assert np.percentile(fast + slow, 95) == 0.001, n
+        if n - k > 0:
+            assert np.percentile(fast[1:] + slow + [1.0], 95) > 0.001, n

@@ -61,9 +61,10 @@ class CallBudget:
         self.horizon = max(self.horizon, moves)
 
     def heavy_allowed(self) -> bool:
-        """Whether this call may be large: the first call always; later ones while
-        ``heavy_calls`` are left and the 95th percentile can hide one more slow call."""
-        if self.calls == 0:
+        """Whether this call may be large: the first that searches always (on the largest
+        maps the first calls only build a distance field); later ones while ``heavy_calls``
+        are left and the 95th percentile can hide one more slow call."""
+        if self.heavy_used == 0:
             return True
         return (self.heavy_used < self.heavy_calls
                 and self.slow_used < hidden_calls(self.horizon))

@@ -12,9 +12,10 @@ fewest moves to catch it. Such a search can take millions of states, too many fo
   ``call_seconds`` of wall-clock time, whichever comes first; the other calls search
   ``budget`` states. Most scenes are solved in the first call and the robot follows the
   optimal joint trajectory.
-- Otherwise the robot plays the breadth-first chase (planners.target_field) for k moves, which
-  it can predict exactly under the model, while a joint search rooted at the state those k moves
-  lead to runs on over those moves. If the search is done when the robot arrives there, the
+- Otherwise the robot walks k moves towards the unfinished search's reached state nearest the
+  target (or plays the breadth-first chase, planners.target_field, which it can predict
+  exactly under the model), while a joint search rooted at the state those k moves lead to
+  runs on over those moves. If the search is done when the robot arrives there, the
   robot follows its optimal trajectory; if not, it looks 2k moves ahead and tries again. As the
   catch comes nearer the searches get smaller, so the end of the chase is played exactly.
 - When the first search does not finish, the peers' whole episodes (chase, A* every move) from
@@ -29,9 +30,10 @@ fewest moves to catch it. Such a search can take millions of states, too many fo
 
 Models the compiled search cannot predict (flee, random) are played with the chase alone; their
 predicted trajectory is still shown. The planner never reads the episode's target: it sees only
-(grid, robot, target) on each call. Budgets are counts of states and cells; the seconds cap only
-binds on a slow or loaded machine (so that a call stays within the course's 2 s), so an episode
-replays exactly when rewound unless that cap cut a call short.
+(grid, robot, target) on each call. Budgets are counts of states and cells; the seconds caps
+(of large calls, so that a call stays within the course's 2 s, and of 1 ms on ordinary calls)
+bind only on a slow or loaded machine, and calls count as slow only when they take over 2 ms,
+so an episode replays exactly when rewound unless the machine's load changed a call.
 """
 
 from __future__ import annotations
@@ -60,6 +62,7 @@ _MAX_AHEAD = 1 << 10  # the longest look-ahead of a pending search, in moves
 #: finish) the peers' episodes from here and from where the walk leads, then the pending search;
 #: the rest advances the pending root's rollouts.
 _ROOT_SHARE, _HERE_SHARE, _THERE_SHARE, _SEARCH_SHARE = 0.5, 0.7, 0.85, 0.95
+_PREDICT_SHARE = 0.5  # of ``call_seconds``: the longest a predicted chase is computed
 #: The longest rollout of a peer, in moves (the course's move limit); moves per large call; no
 #: rollouts on maps with more free cells than this (one chase step searches most of them).
 _ROLLOUT_MOVES, _ROLLOUT_STEPS, _ROLLOUT_CELLS = 20_000, 256, 2_000_000
@@ -227,8 +230,9 @@ class Interceptor(Planner):
         # Unsearchable models play the chase whatever is predicted: predict only what is shown.
         ahead = self._ahead if self._searchable or record else 1
         # With large calls left the pending search's size is not guessed: ``ahead`` moves on.
+        until = allowance.started + _PREDICT_SHARE * self.call_seconds
         plan = self._predicted_chase(robot, target, ahead,
-                                     to_root=self._searchable and not heavy)
+                                     to_root=self._searchable and not heavy, deadline=until)
         self._plan = plan
         if self._searchable:
             root = len(plan.robots) - (2 if plan.catches else 1)
@@ -317,9 +321,10 @@ class Interceptor(Planner):
         return JointPlan([robot, step],
                          [target, self._policy.next_cell(self.grid, target, robot, rng)])
 
-    def _predicted_chase(self, robot: Cell, target: Cell, moves: int,
-                         to_root: bool = False) -> JointPlan:
-        """The chase's next ``moves`` moves against the model, fewer if it catches or, with
+    def _predicted_chase(self, robot: Cell, target: Cell, moves: int, to_root: bool = False,
+                         deadline: float | None = None) -> JointPlan:
+        """The chase's next ``moves`` moves against the model, fewer if it catches, at the
+        ``deadline`` (perf_counter: a thousand moves on map7 take a tenth of a second) or, with
         ``to_root``, once it reaches a state a search could finish from in time.
 
         A search of d levels visits about (2d + 1)^2 states (the robot's cells within d moves
@@ -338,5 +343,7 @@ class Interceptor(Planner):
             if is_caught(robot, target):
                 break
             if to_root and (2 * chebyshev(robot, target) + 1) ** 2 <= k * self.budget:
+                break
+            if deadline is not None and time.perf_counter() >= deadline:
                 break
         return JointPlan(robots, targets)

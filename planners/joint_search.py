@@ -35,6 +35,7 @@ _FIRST_TABLE_BITS = 13
 #: fits in the time left (doubling a table of 2^26 slots takes about a second).
 _grow_seconds_per_slot = 5e-9
 _MEASURED_GROWTH = 1 << 20  # slots of the smallest growth timed
+_GROWTH_MARGIN = 2.0  # a larger growth costs more per slot (page faults), and the load varies
 
 _warmed_up = False
 
@@ -200,8 +201,9 @@ class JointSearch:
                     return
                 if limit is not None and self.count + k.MAX_SUCCESSORS > limit:
                     return
-                if deadline is not None and (time.perf_counter() + _grow_seconds_per_slot
-                                             * self._growth_slots() > deadline):
+                if deadline is not None and (time.perf_counter() + _GROWTH_MARGIN
+                                             * _grow_seconds_per_slot * self._growth_slots()
+                                             > deadline):
                     self.growth_deferred = True
                     return
                 try:

@@ -27,6 +27,10 @@ LIGHT_CHUNK = 250
 #: that small maps stay interactive (their searches are small: a few calls finish them).
 SMALL_MAP_CELLS = 10_000
 SMALL_MAP_SECONDS = 0.06
+#: A call that may be slow may grow a search's tables until this long after its start: the
+#: growth cannot be split, and on the largest tables it takes longer than a large call's search
+#: time (so a cap of ``call_seconds`` would defer it for ever); the call stays under 2 s.
+GROWTH_SECONDS = 1.6
 _PERCENTILE = 0.95
 
 
@@ -76,11 +80,13 @@ class CallBudget:
         if not self.heavy_allowed():
             may_be_slow = self.slow_used < hidden_calls(self.horizon)
             return Allowance(self.budget, LIGHT_SECONDS, LIGHT_CHUNK,
-                             self.call_seconds if may_be_slow else None)
+                             GROWTH_SECONDS if may_be_slow else None)
         seconds, chunk = self.call_seconds, CHUNK_STATES
-        if self.small_map:
+        growth = max(seconds, GROWTH_SECONDS)
+        if self.small_map:  # small maps have small tables
             seconds, chunk = min(seconds, SMALL_MAP_SECONDS), CHUNK_STATES // 25
-        return Allowance(max(self.call_states, self.budget), seconds, chunk)
+            growth = seconds
+        return Allowance(max(self.call_states, self.budget), seconds, chunk, growth)
 
     def end_call(self, heavy: bool, seconds: float) -> None:
         """Count a call: large if it searched with a large allowance (``heavy``), slow if it

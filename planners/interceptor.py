@@ -165,7 +165,9 @@ class Interceptor(Planner):
             allowance.spend(pending, _SEARCH_SHARE)
             self._budget.prove(self._pending_move + pending.lower_bound)
             deadline = allowance.deadline
-            if pending.status == SEARCHING and heavy and deadline is not None:
+            if pending.status == OPTIMAL and heavy:
+                pending.trajectory()  # rebuilt now, not in the ordinary call that arrives
+            elif pending.status == SEARCHING and heavy and deadline is not None:
                 advance_all(self._rollouts, deadline, _ROLLOUT_STEPS)  # the fallback
         if not plan.catches:  # an exact plan to the catch needs no chase steps
             self._chase.refresh(robot, target)
@@ -243,23 +245,38 @@ class Interceptor(Planner):
 
     def _walk_or_peer(self, state: tuple[Cell, Cell], search: JointSearch,
                       allowance: Allowance) -> JointPlan:
-        """With the search from ``state`` unfinished: walk towards its reached state nearest the
-        target, searching from ``ahead`` moves on, unless the peers' episodes from there catch
-        later than the best peer's from here; then follow that peer, searching along it."""
-        walk = JointPlan(*search.path_to(search.nearest_in_level(), search.depth))
-        walk.cut(self._ahead)
+        """With the search from ``state`` unfinished: walk towards one of its reached states
+        nearest the target (two readings of nearest), searching from ``ahead`` moves on, if the
+        peers' episodes from there catch no later than the best peer's from here (the walk
+        whose peers catch soonest); else follow that peer, searching along it."""
+        assert self._chase is not None
+        field = self._chase.field(*state).dist  # moves to the target: walls count
+        ends = dict.fromkeys((search.nearest_along(field), search.nearest_in_level(field)))
+        walks = [JointPlan(*search.path_to(end, search.depth)) for end in ends]
+        for walk in walks:
+            walk.cut(self._ahead)
         here = self._peers(*state)
         advance_all(here, allowance.until(_HERE_SHARE), _ROLLOUT_STEPS)
         peer = best(here)
-        self._plan = walk
-        moves = self._root_ahead(walk, self._ahead)
+        self._plan = walks[0]
+        moves = self._root_ahead(walks[0], self._ahead)
         if peer is None:  # no peer known to catch from here: no bound to keep
-            return walk
-        advance_all(self._rollouts, allowance.until(_THERE_SHARE), _ROLLOUT_STEPS)
-        there = best(self._rollouts)
-        if there is not None and moves + len(there.robots) <= len(peer.robots):
-            return walk
-        return self._follow_rollout(peer)
+            return walks[0]
+        chosen, bound = None, len(peer.robots)
+        share = (_THERE_SHARE - _HERE_SHARE) / len(walks)
+        for number, walk in enumerate(walks):
+            if number:
+                moves = self._root_ahead(walk, self._ahead)
+            advance_all(self._rollouts, allowance.until(_HERE_SHARE + (number + 1) * share),
+                        _ROLLOUT_STEPS)
+            there = best(self._rollouts)
+            if there is not None and moves + len(there.robots) <= bound:
+                chosen = (walk, self._pending, self._rollouts, self._pending_move)
+                bound = moves + len(there.robots) - 1  # a later walk must do better
+        if chosen is None:
+            return self._follow_rollout(peer)
+        self._plan, self._pending, self._rollouts, self._pending_move = chosen
+        return self._plan
 
     def _follow_rollout(self, rollout: Rollout) -> JointPlan:
         """Follow a peer's simulated episode, with a search rooted ahead along it."""

@@ -99,6 +99,7 @@ class JointSearch:
         self.growth_deferred = False  # the last advance stopped before a growth it had no time for
         self.out_of_memory = False  # why it GAVE_UP, if not at max_states
         self._catch: tuple[int, int] | None = None  # (state index, robot cell) of the catch
+        self._trajectory: tuple[list[Cell], list[Cell]] | None = None  # rebuilt once
         if preferred is not None:
             self._expand_root(preferred)
 
@@ -219,16 +220,38 @@ class JointSearch:
             if one_level:
                 return
 
-    def nearest_in_level(self) -> int:
+    def nearest_in_level(self, field: np.ndarray | None = None) -> int:
         """The state of the level being expanded (all of it is known) whose robot is nearest
-        its target (Chebyshev; the first in search order on ties): where a search that could
-        not finish in time roots the next one, the robot walking there meanwhile."""
+        its target: where a search that could not finish in time roots the next one, the robot
+        walking there meanwhile. Nearest by a lower bound on the robot's moves to the target:
+        their Chebyshev distance, or, with a ``field`` (robot moves from some cell plus one,
+        per padded cell, 0 where unknown), the difference of their distances in it when larger
+        (a wall between them counts); the first in search order on ties."""
         start, stop = self.bounds[-2], self.bounds[-1]
         stride = self.grid.stride
         robots, targets = self.robots[start:stop], self.targets[start:stop]
         gap = np.maximum(np.abs(robots // stride - targets // stride),
                          np.abs(robots % stride - targets % stride))
+        if field is not None:
+            there, here = field[robots].astype(np.int64), field[targets].astype(np.int64)
+            known = (there > 0) & (here > 0)
+            gap = np.where(known, np.maximum(gap, np.abs(there - here)), gap)
         return start + int(np.argmin(gap))
+
+    def nearest_along(self, field: np.ndarray) -> int:
+        """The state of the level being expanded whose robot has the fewest moves in ``field``
+        (robot moves from the target's cell plus one, per padded cell, 0 where unknown), then
+        the smallest Chebyshev distance to its target: on maps of walls and corridors, a robot
+        near its target but on the wrong side of a wall follows the target round, while one
+        heading for the target's cell by the shortest way cuts it off."""
+        start, stop = self.bounds[-2], self.bounds[-1]
+        stride = self.grid.stride
+        robots, targets = self.robots[start:stop], self.targets[start:stop]
+        gap = np.maximum(np.abs(robots // stride - targets // stride),
+                         np.abs(robots % stride - targets % stride))
+        moves = field[robots].astype(np.int64)
+        moves[moves == 0] = np.iinfo(np.int64).max
+        return start + int(np.lexsort((np.arange(robots.size), gap, moves))[0])
 
     def robot_cells(self, start: int, stop: int) -> list[Cell]:
         """Robot cells of the states numbered ``start`` to ``stop``, each once, in the order
@@ -237,13 +260,19 @@ class JointSearch:
         return [self.grid.cell(int(cells[i])) for i in np.argsort(first, kind="stable")]
 
     def trajectory(self) -> tuple[list[Cell], list[Cell]]:
-        """The optimal joint trajectory (root first, the catch last) once OPTIMAL."""
+        """The optimal joint trajectory (root first, the catch last) once OPTIMAL: rebuilt on
+        the first call (a scan of the levels: tens of milliseconds on millions of states),
+        copies of it afterwards."""
         assert self.status == OPTIMAL and self._catch is not None
-        last, catch = self._catch
-        reply = int(_kernels().reply_of(self.free, self.grid.stride, self.model,
-                                        np.int64(self.robots[last]), np.int64(self.targets[last])))
-        robots, targets = self.path_to(last, self.depth)
-        return robots + [self.grid.cell(catch)], targets + [self.grid.cell(reply)]
+        if self._trajectory is None:
+            last, catch = self._catch
+            reply = int(_kernels().reply_of(self.free, self.grid.stride, self.model,
+                                            np.int64(self.robots[last]),
+                                            np.int64(self.targets[last])))
+            robots, targets = self.path_to(last, self.depth)
+            self._trajectory = (robots + [self.grid.cell(catch)],
+                                targets + [self.grid.cell(reply)])
+        return list(self._trajectory[0]), list(self._trajectory[1])
 
     def path_to(self, index: int, level: int) -> tuple[list[Cell], list[Cell]]:
         """A shortest joint trajectory from the root to state ``index`` of ``level``.

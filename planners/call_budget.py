@@ -26,7 +26,7 @@ LIGHT_CHUNK = 250
 #: On maps of fewer cells than this a call never searches longer than SMALL_MAP_SECONDS, so
 #: that small maps stay interactive (their searches are small: a few calls finish them).
 SMALL_MAP_CELLS = 10_000
-SMALL_MAP_SECONDS = 0.06
+SMALL_MAP_SECONDS = 0.075
 #: A call that may be slow may grow a search's tables until this long after its start: the
 #: growth cannot be split, and on the largest tables it takes longer than a large call's search
 #: time (so a cap of ``call_seconds`` would defer it for ever); the call stays under 2 s.

@@ -51,7 +51,7 @@ from planners.joint_search import MODELS, OPTIMAL, SEARCHING, Allowance, JointSe
 from planners.maps.grid import Cell, Grid, chebyshev, is_caught
 from planners.protocol import Planner, SearchSteps
 from planners.rollouts import Rollout, Step, advance_all, astar_rule, best, chase_rule
-from planners.target_field import TargetField
+from planners.target_field import TargetField, beyond
 from planners.targets import POLICIES, TargetPolicy, create_policy
 
 #: Cells of the first distance field built per call: a whole 5000 x 5000 map takes over a
@@ -246,36 +246,37 @@ class Interceptor(Planner):
     def _walk_or_peer(self, state: tuple[Cell, Cell], search: JointSearch,
                       allowance: Allowance) -> JointPlan:
         """With the search from ``state`` unfinished: walk towards one of its reached states
-        nearest the target (two readings of nearest), searching from ``ahead`` moves on, if the
-        peers' episodes from there catch no later than the best peer's from here (the walk
-        whose peers catch soonest); else follow that peer, searching along it."""
+        nearest the target (two readings of nearest: the one whose peers' episodes from there
+        catch sooner, the first when neither is known), searching from ``ahead`` moves on, if
+        those episodes catch no later than the best peer's from here; else follow that peer,
+        searching along it."""
         assert self._chase is not None
-        field = self._chase.field(*state).dist  # moves to the target: walls count
-        ends = dict.fromkeys((search.nearest_along(field), search.nearest_in_level(field)))
-        walks = [JointPlan(*search.path_to(end, search.depth)) for end in ends]
-        for walk in walks:
-            walk.cut(self._ahead)
+        reach = self._chase.field(*state)  # moves to the target: walls count
+        ends = dict.fromkeys((search.nearest_in_level(reach.dist, beyond(reach)),
+                              search.nearest_along(reach.dist)))
         here = self._peers(*state)
         advance_all(here, allowance.until(_HERE_SHARE), _ROLLOUT_STEPS)
         peer = best(here)
-        self._plan = walks[0]
-        moves = self._root_ahead(walks[0], self._ahead)
-        if peer is None:  # no peer known to catch from here: no bound to keep
-            return walks[0]
-        chosen, bound = None, len(peer.robots)
-        share = (_THERE_SHARE - _HERE_SHARE) / len(walks)
-        for number, walk in enumerate(walks):
-            if number:
-                moves = self._root_ahead(walk, self._ahead)
+        options, chosen = [], None
+        share = (_THERE_SHARE - _HERE_SHARE) / len(ends)
+        for number, end in enumerate(ends):
+            walk = JointPlan(*search.path_to(end, search.depth))
+            walk.cut(self._ahead)
+            moves = self._root_ahead(walk, self._ahead)
             advance_all(self._rollouts, allowance.until(_HERE_SHARE + (number + 1) * share),
                         _ROLLOUT_STEPS)
             there = best(self._rollouts)
-            if there is not None and moves + len(there.robots) <= bound:
-                chosen = (walk, self._pending, self._rollouts, self._pending_move)
-                bound = moves + len(there.robots) - 1  # a later walk must do better
-        if chosen is None:
+            options.append((walk, self._pending, self._rollouts, self._pending_move))
+            if there is None:
+                continue
+            total = moves + len(there.robots) - 1
+            if (peer is None or total <= len(peer.robots) - 1) and (
+                    chosen is None or total < chosen[0]):
+                chosen = (total, options[-1])
+        if chosen is None and peer is not None:
             return self._follow_rollout(peer)
-        self._plan, self._pending, self._rollouts, self._pending_move = chosen
+        self._plan, self._pending, self._rollouts, self._pending_move = (
+            options[0] if chosen is None else chosen[1])
         return self._plan
 
     def _follow_rollout(self, rollout: Rollout) -> JointPlan:

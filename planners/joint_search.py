@@ -220,13 +220,15 @@ class JointSearch:
             if one_level:
                 return
 
-    def nearest_in_level(self, field: np.ndarray | None = None) -> int:
+    def nearest_in_level(self, field: np.ndarray | None = None, beyond: int | None = None) -> int:
         """The state of the level being expanded (all of it is known) whose robot is nearest
         its target: where a search that could not finish in time roots the next one, the robot
         walking there meanwhile. Nearest by a lower bound on the robot's moves to the target:
         their Chebyshev distance, or, with a ``field`` (robot moves from some cell plus one,
-        per padded cell, 0 where unknown), the difference of their distances in it when larger
-        (a wall between them counts); the first in search order on ties."""
+        per padded cell, 0 where not reached), the difference of their distances in it when
+        larger (a wall between them counts). A robot cell the field has not reached is at least
+        ``beyond`` moves from its source (None: it cannot reach it). The first in search order
+        on ties."""
         start, stop = self.bounds[-2], self.bounds[-1]
         stride = self.grid.stride
         robots, targets = self.robots[start:stop], self.targets[start:stop]
@@ -234,8 +236,9 @@ class JointSearch:
                          np.abs(robots % stride - targets % stride))
         if field is not None:
             there, here = field[robots].astype(np.int64), field[targets].astype(np.int64)
-            known = (there > 0) & (here > 0)
-            gap = np.where(known, np.maximum(gap, np.abs(there - here)), gap)
+            unknown = np.iinfo(np.int32).max if beyond is None else beyond + 1
+            there[there == 0] = unknown
+            gap = np.where(here > 0, np.maximum(gap, np.abs(there - here)), gap)
         return start + int(np.argmin(gap))
 
     def nearest_along(self, field: np.ndarray) -> int:

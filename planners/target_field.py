@@ -95,3 +95,11 @@ class TargetField:
         if self._next.extend(self.rebuild_pops, around(robot)) or self._next.complete:
             self._field, self._next = self._next, field
             self._next_busy = False
+
+
+def beyond(reach: Reach) -> int | None:
+    """Moves from ``reach``'s source that every cell it has not reached yet is at least (its
+    breadth-first frontier); None when it is complete (such cells cannot be reached)."""
+    if reach.complete:
+        return None
+    return int(reach.dist[reach.queue[reach.head]]) - 1

@@ -83,7 +83,7 @@ class Interceptor(Planner):
                  rebuild_cells: int = 8192, trust: int = 16) -> None:
         """``model``: the target policy predicted. ``budget``: joint states searched per move
         (within a millisecond); ``call_states`` (and at most ``call_seconds`` of wall-clock
-        time, 0.06 s on maps under 10,000 cells) in the first call and in at most
+        time, 0.075 s on maps under 10,000 cells) in the first call and in at most
         ``heavy_calls`` later ones. ``lookahead``: moves ahead the first pending search is
         rooted (doubling while searches do not finish, up to ``max_states`` states each: 24
         million states take about 1 GB). ``near``: within this many cells of the target chase

@@ -67,6 +67,9 @@ _PREDICT_SHARE = 0.5  # of ``call_seconds``: the longest a predicted chase is co
 #: rollouts on maps with more free cells than this (one chase step searches most of them).
 _ROLLOUT_MOVES, _ROLLOUT_STEPS, _ROLLOUT_CELLS = 20_000, 256, 2_000_000
 _MODEL_SEED = 0  # the seed of a random model's predictions
+#: A walk weighed in a large call: the plan, the search rooted where it leads, the peers'
+#: episodes from there, the move at which the robot gets there.
+_Walk = tuple[JointPlan, JointSearch | None, list[Rollout], int]
 
 
 class Interceptor(Planner):
@@ -164,11 +167,10 @@ class Interceptor(Planner):
             searched.append(Progress(pending))
             allowance.spend(pending, _SEARCH_SHARE)
             self._budget.prove(self._pending_move + pending.lower_bound)
-            deadline = allowance.deadline
             if pending.status == OPTIMAL and heavy:
                 pending.trajectory()  # rebuilt now, not in the ordinary call that arrives
-            elif pending.status == SEARCHING and heavy and deadline is not None:
-                advance_all(self._rollouts, deadline, _ROLLOUT_STEPS)  # the fallback
+            elif pending.status == SEARCHING and heavy:
+                advance_all(self._rollouts, allowance.deadline, _ROLLOUT_STEPS)  # the fallback
         if not plan.catches:  # an exact plan to the catch needs no chase steps
             self._chase.refresh(robot, target)
         self._budget.end_call(heavy and bool(searched), time.perf_counter() - started)
@@ -257,7 +259,8 @@ class Interceptor(Planner):
         here = self._peers(*state)
         advance_all(here, allowance.until(_HERE_SHARE), _ROLLOUT_STEPS)
         peer = best(here)
-        options, chosen = [], None
+        options: list[_Walk] = []
+        chosen: tuple[int, _Walk] | None = None  # the moves its peers bound it by, the walk
         share = (_THERE_SHARE - _HERE_SHARE) / len(ends)
         for number, end in enumerate(ends):
             walk = JointPlan(*search.path_to(end, search.depth))

@@ -70,12 +70,13 @@ class Rollout:
     def caught(self) -> bool:
         return is_caught(self.robots[-1], self.targets[-1])
 
-    def advance(self, deadline: float, steps: int) -> None:
+    def advance(self, deadline: float | None, steps: int) -> None:
         """Simulate up to ``steps`` moves, until the catch, ``limit`` moves, or ``deadline``
-        (perf_counter; it binds only on a slow machine, so that rollouts replay exactly)."""
+        (perf_counter, None: none; it binds only on a slow machine, so that rollouts replay
+        exactly)."""
         rng = np.random.default_rng(0)
         for _ in range(steps):
-            if self.done or time.perf_counter() >= deadline:
+            if self.done or (deadline is not None and time.perf_counter() >= deadline):
                 return
             robot, target = self.robots[-1], self.targets[-1]
             move = self.step(robot, target)
@@ -84,12 +85,13 @@ class Rollout:
             self.done = self.caught or len(self.robots) > self.limit
 
 
-def advance_all(rollouts: list[Rollout], deadline: float, steps: int) -> None:
+def advance_all(rollouts: list[Rollout], deadline: float | None, steps: int) -> None:
     """Advance each rollout in turn by ``steps`` moves, each within its share of the time left
-    until ``deadline``."""
+    until ``deadline`` (None: no time limit)."""
     now = time.perf_counter()
     for number, rollout in enumerate(rollouts, 1):
-        rollout.advance(now + (deadline - now) * number / len(rollouts), steps)
+        share = None if deadline is None else now + (deadline - now) * number / len(rollouts)
+        rollout.advance(share, steps)
 
 
 def best(rollouts: list[Rollout]) -> Rollout | None:

@@ -4,12 +4,14 @@ rooted along its walk gets the later large calls."""
 
 from __future__ import annotations
 
+import time
+
 import numpy as np
 
 from game.engine.episode import Episode
 from intercept.suites import random_scenes
 from planners.call_budget import hidden_calls
-from planners.joint_search import OPTIMAL, JointSearch
+from planners.joint_search import OPTIMAL, SEARCHING, JointSearch
 from planners.maps.world import World
 from planners.registry import create_planner
 from planners.targets import Minimax
@@ -76,3 +78,22 @@ def test_slow_calls_stay_above_the_95th_percentile():
         assert np.percentile(fast + slow, 95) == 0.001, n
         if n - k > 0:
             assert np.percentile(fast[1:] + slow + [1.0], 95) > 0.001, n
+
+
+def test_a_growth_that_does_not_fit_waits_and_the_search_ends_the_same():
+    """A timed search stops before a growth of its tables that would pass its deadline (here
+    one already passed), and once allowed to grow finds the same optimum and trajectory."""
+    for scene in random_scenes(64, 64, 0.25, 10, seed=5):  # one that outgrows its tables
+        world = scene.world()
+        untimed = JointSearch(world.grid, world.robot, world.target)
+        untimed.advance()
+        if untimed.status == OPTIMAL and untimed.count > 20_000:
+            break
+    timed = JointSearch(world.grid, world.robot, world.target)
+    size = timed.table.size
+    timed.advance(deadline=time.perf_counter() - 1.0)
+    assert timed.growth_deferred and timed.status == SEARCHING and timed.table.size == size
+    timed.advance()
+    assert not timed.growth_deferred
+    assert timed.status == OPTIMAL and timed.lower_bound == untimed.lower_bound
+    assert timed.trajectory() == untimed.trajectory()

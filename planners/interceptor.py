@@ -48,7 +48,6 @@ from planners.chase import chase_step
 from planners.events import Emit, SearchStarted
 from planners.joint_plan import JointPlan, Progress, emit_plan
 from planners.joint_search import MODELS, OPTIMAL, SEARCHING, Allowance, JointSearch
-from planners.kernel_warm_up import warm_up_in_background
 from planners.maps.grid import Cell, Grid, chebyshev, is_caught
 from planners.protocol import Planner, SearchSteps
 from planners.rollouts import Rollout, Step, advance_all, astar_rule, best, chase_rule
@@ -174,8 +173,6 @@ class Interceptor(Planner):
                 advance_all(self._rollouts, allowance.deadline, _ROLLOUT_STEPS)  # the fallback
         if not plan.catches:  # an exact plan to the catch needs no chase steps
             self._chase.refresh(robot, target)
-        if self._budget.small_map and any(p.search.status == SEARCHING for p in searched):
-            warm_up_in_background()  # later calls search on: compiled, once loaded and warm
         self._budget.end_call(heavy and bool(searched), time.perf_counter() - started)
         if emit is not None:
             emit_plan(plan, emit, searched)

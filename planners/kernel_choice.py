@@ -6,11 +6,7 @@ the project's loaded test machine), more than any call on a small map costs in P
 of under ``SMALL_MAP_CELLS`` cells the kernels therefore never import numba, and a first call
 costs what its work costs. Once a process has loaded a compiled module anyway (a large map, or
 a benchmark's warm-up: planners.registry.warm_up), small maps use it too: it is 10 to 100 times
-faster there. The interceptor, when its first search on a small map does not finish (more
-calls will search), has them loaded by a background thread (:func:`load_in_background`): its
-first call does not wait, and the kernels switch to the compiled loops only once that thread
-has imported and warmed them all (a module is in ``sys.modules`` while it is still importing).
-Both versions of a kernel give the same results (the same algorithm and tie
+faster there. Both versions of a kernel give the same results (the same algorithm and tie
 order; tests/test_kernel_paths.py compares them on random maps), so which one ran changes a
 move only where a planner's search is cut by the clock.
 """
@@ -19,8 +15,6 @@ from __future__ import annotations
 
 import importlib
 import sys
-import threading
-from collections.abc import Callable
 from types import ModuleType
 from typing import TYPE_CHECKING
 
@@ -32,10 +26,6 @@ SMALL_MAP_CELLS = 10_000
 #: The side of the smallest square map that runs the compiled loops: warm-ups search one.
 WARM_UP_SIDE = 100
 
-_loader: threading.Thread | None = None  # the background load, once per process
-_loaded_in_background = threading.Event()  # set when it has imported and warmed every module
-_loaded_before: frozenset[str] = frozenset()  # the modules loaded when it started
-
 
 def is_small(width: int, height: int) -> bool:
     """Is a ``width`` x ``height`` map small?"""
@@ -44,12 +34,8 @@ def is_small(width: int, height: int) -> bool:
 
 def needs_compiled(grid: Grid | None) -> bool:
     """Will planning on ``grid`` (None: on some large map) run compiled loops? What a warm-up
-    asks before loading them. A background load still running is waited for first: its
-    warm-up may have started the one the caller would run."""
-    large = grid is None or not is_small(grid.width, grid.height)
-    if large and _loader is not None and _loader is not threading.current_thread():
-        _loader.join()
-    return large
+    asks before loading them."""
+    return grid is None or not is_small(grid.width, grid.height)
 
 
 def runs_compiled(module: str, width: int, height: int) -> bool:
@@ -70,31 +56,5 @@ def compiled(module: str) -> ModuleType:
 
 
 def is_loaded(module: str) -> bool:
-    """Has this process loaded ``planners.<module>`` (for a large map, or a warm-up)? Not while
-    a background load runs (unless it was loaded before): the module may be half imported, or
-    its kernels not yet warm."""
-    name = f"planners.{module}"
-    if _loader is not None and not _loaded_in_background.is_set() and name not in _loaded_before:
-        return False
-    return name in sys.modules
-
-
-def load_in_background(load: Callable[[], None]) -> None:
-    """Run ``load`` (import and warm the compiled modules) in a daemon thread, the first time
-    this is asked in a process; return at once. If it fails, small maps keep the Python loops
-    (a failed import leaves no module in ``sys.modules``)."""
-    global _loader, _loaded_before
-    if _loader is not None:
-        return
-    _loaded_before = frozenset(sys.modules.copy())  # copied atomically
-
-    def run() -> None:
-        try:
-            load()
-        except Exception:  # noqa: BLE001 - the Python loops serve on; a large map reports it
-            pass
-        finally:
-            _loaded_in_background.set()
-
-    _loader = threading.Thread(target=run, name="compiled-kernels", daemon=True)
-    _loader.start()
+    """Has this process loaded ``planners.<module>`` (for a large map, or a warm-up)?"""
+    return f"planners.{module}" in sys.modules

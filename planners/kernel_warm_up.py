@@ -4,7 +4,6 @@ nor their measured memory pays for numba (planners.kernel_choice)."""
 from __future__ import annotations
 
 from planners import astar_kernel, distances, joint_search
-from planners.kernel_choice import load_in_background
 
 
 def warm_up() -> None:
@@ -12,10 +11,3 @@ def warm_up() -> None:
     distances.warm_up()
     joint_search.warm_up()
     astar_kernel.warm_up()
-
-
-def warm_up_in_background() -> None:
-    """The same in a daemon thread, started once per process, for a small map whose searches
-    go on over several calls: the calls do not wait, and the compiled loops take over once
-    they are all warm (planners.kernel_choice.load_in_background)."""
-    load_in_background(warm_up)

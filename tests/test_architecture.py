@@ -91,61 +91,27 @@ def test_engine_modules_import_no_pygame():
     assert not {(f, m) for f, m in engine if top(m) == "pygame"}
 
 
-_RANDOM_96 = (
-    "import sys, threading\n"
-    "import numpy as np\n"
-    "from planners import kernel_choice\n"
-    "from planners.maps.grid import Grid\n"
-    "from planners.to_course import course_planner\n"
-    "envmap = (np.random.default_rng(4).random((96, 96)) < 0.25).astype(float)\n"
-    "envmap[0, 0] = envmap[95, 95] = envmap[90, 90] = 0\n"
-    "def numba_modules():\n"
-    "    return ','.join(sorted(m for m in sys.modules if m.split('.')[0] in "
-    "('numba', 'llvmlite')))\n"
-    "def loader():\n"
-    "    return [t for t in threading.enumerate() if t.name == 'compiled-kernels']\n"
-)
-
-
 def test_planning_on_a_small_map_never_loads_numba():
     """Loading numba costs over a second in a fresh process: on maps of under 10,000 cells every
-    planner that has compiled kernels, and the flee target, plan in Python instead; so does the
-    interceptor when its first search finishes (here the target is 5 moves away)."""
-    code = _RANDOM_96 + (
+    planner that has compiled kernels, and the flee target, plan in Python instead."""
+    code = (
+        "import sys\n"
+        "import numpy as np\n"
+        "from planners.maps.grid import Grid\n"
         "from planners.targets import Flee\n"
-        "for name, start in (('chase', 0), ('desized', 0), ('astar', 0), ('dijkstra', 0),\n"
-        "                    ('oracle', 0), ('interceptor', 90)):\n"
+        "from planners.to_course import course_planner\n"
+        "envmap = (np.random.default_rng(4).random((96, 96)) < 0.25).astype(float)\n"
+        "envmap[0, 0] = envmap[95, 95] = 0\n"
+        "for name in ('chase', 'desized', 'interceptor', 'astar', 'dijkstra', 'oracle'):\n"
         "    planner = course_planner(name)\n"
-        "    robot, target = np.array([start, start]), np.array([95, 95])\n"
+        "    robot, target = np.array([0, 0]), np.array([95, 95])\n"
         "    for _ in range(3):\n"
         "        robot = planner(envmap, robot, target)\n"
         "rng = np.random.default_rng(0)\n"
         "Flee().next_cell(Grid(envmap != 0), (95, 95), (0, 0), rng)\n"
-        "print(numba_modules(), len(loader()))\n"
+        "print(','.join(sorted(m for m in sys.modules if m.split('.')[0] in "
+        "('numba', 'llvmlite'))))\n"
     )
     result = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
                             cwd=ROOT, check=True)
-    assert result.stdout.split() == ["0"]
-
-
-def test_an_unfinished_search_on_a_small_map_loads_numba_behind_the_first_call():
-    """When the interceptor's first search on a small map does not finish (the target 95 moves
-    away), its later searches want the compiled speed: the first call starts loading it in a
-    background thread and returns without it, the Python loops serving until the thread has
-    imported and warmed every compiled module; then they switch, and the moves stay legal."""
-    code = _RANDOM_96 + (
-        "planner = course_planner('interceptor')\n"
-        "robot, target = np.array([0, 0]), np.array([95, 95])\n"
-        "robot = planner(envmap, robot, target)\n"
-        "print(kernel_choice.is_loaded('oracle_loops'), len(loader()))\n"
-        "loader()[0].join()\n"
-        "print(kernel_choice.is_loaded('oracle_loops'), kernel_choice.is_loaded('distance_loops'),"
-        " 'numba' in numba_modules().split(','))\n"
-        "for _ in range(3):\n"
-        "    step = planner(envmap, robot, target)\n"
-        "    assert max(abs(step - robot)) <= 1 and envmap[tuple(step)] == 0\n"
-        "    robot = step\n"
-    )
-    result = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
-                            cwd=ROOT, check=True)
-    assert result.stdout.split("\n")[:2] == ["False 1", "True True True"]
+    assert result.stdout.strip() == ""

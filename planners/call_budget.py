@@ -13,6 +13,7 @@ within LIGHT_SECONDS.
 from __future__ import annotations
 
 import math
+import time
 
 from planners.joint_search import CHUNK_STATES, Allowance
 from planners.kernel_choice import is_small
@@ -31,6 +32,12 @@ SMALL_MAP_SECONDS = 0.075
 #: growth cannot be split, and on the largest tables it takes longer than a large call's search
 #: time (so a cap of ``call_seconds`` would defer it for ever); the call stays under 2 s.
 GROWTH_SECONDS = 1.6
+#: A first call that starts within this of its reset's end is taken to be paid for together
+#: with the reset (the course adapter, ``planners.to_course``, resets inside the student's
+#: first call): the reset's time is taken off that call's, so that the two stay under 2 s.
+TOGETHER_SECONDS = 0.05
+#: The least time a first call searches however long its reset took.
+LEAST_SECONDS = 0.05
 _PERCENTILE = 0.95
 
 
@@ -50,11 +57,13 @@ class CallBudget:
                  heavy_calls: int) -> None:
         self.budget, self.call_states = budget, call_states
         self.call_seconds, self.heavy_calls = call_seconds, heavy_calls
-        self.reset(0, 0)
+        self.reset(0, 0, 0.0)
 
-    def reset(self, width: int, height: int) -> None:
-        """A new episode on a ``width`` x ``height`` map."""
+    def reset(self, width: int, height: int, reset_seconds: float) -> None:
+        """A new episode on a ``width`` x ``height`` map, whose planner's reset has just
+        taken ``reset_seconds``."""
         self.small_map = is_small(width, height)
+        self.reset_seconds, self.reset_ended = reset_seconds, time.perf_counter()
         self.heavy_used = 0  # large calls made
         self.slow_used = 0  # calls that took longer than SLOW_SECONDS
         self.horizon = 0  # moves the episode is proven to last at least, under the model
@@ -86,7 +95,15 @@ class CallBudget:
         if self.small_map:  # small maps have small tables
             seconds, chunk = min(seconds, SMALL_MAP_SECONDS), CHUNK_STATES // 25
             growth = seconds
+        paid = self._paid_with_reset()
+        seconds, growth = max(seconds - paid, LEAST_SECONDS), max(growth - paid, LEAST_SECONDS)
         return Allowance(max(self.call_states, self.budget), seconds, chunk, growth)
+
+    def _paid_with_reset(self) -> float:
+        """The reset's time, if this is the first call and it follows the reset at once."""
+        if self.calls or time.perf_counter() - self.reset_ended > TOGETHER_SECONDS:
+            return 0.0
+        return self.reset_seconds
 
     def end_call(self, heavy: bool, seconds: float) -> None:
         """Count a call: large if it searched with a large allowance (``heavy``), slow if it

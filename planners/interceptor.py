@@ -129,12 +129,12 @@ class Interceptor(Planner):
         self._streak = 0  # moves the model has predicted in a row
 
     def reset(self, grid: Grid, robot: Cell, target: Cell) -> None:
+        began = time.perf_counter()
         super().reset(grid, robot, target)
         distances.warm_up(grid)
         if self._searchable:
             joint_search.warm_up(grid)
             astar_kernel.warm_up(grid)  # the astar peer's rollouts load it in no timed call
-        self._budget.reset(grid.width, grid.height)
         self._chase = TargetField(grid, self.near, self.rebuild_cells)
         self._free_cells = int(grid.blocked.size - grid.blocked.sum())
         self._policy = create_policy(self.model)
@@ -142,6 +142,7 @@ class Interceptor(Planner):
         self._plan, self._pending, self._rollouts, self._rules = None, None, [], []
         self._ahead = self.lookahead
         self.surprises = self._streak = 0
+        self._budget.reset(grid.width, grid.height, time.perf_counter() - began)
 
     # -- one call ---------------------------------------------------------------------------
 

@@ -10,7 +10,7 @@ import numpy as np
 
 from game.engine.episode import Episode
 from intercept.suites import random_scenes
-from planners.call_budget import hidden_calls
+from planners.call_budget import GROWTH_SECONDS, CallBudget, hidden_calls
 from planners.joint_search import OPTIMAL, SEARCHING, JointSearch
 from planners.maps.world import World
 from planners.registry import create_planner
@@ -97,3 +97,24 @@ def test_a_growth_that_does_not_fit_waits_and_the_search_ends_the_same():
     assert not timed.growth_deferred
     assert timed.status == OPTIMAL and timed.lower_bound == untimed.lower_bound
     assert timed.trajectory() == untimed.trajectory()
+
+
+def test_a_first_call_that_follows_its_reset_at_once_counts_the_resets_time():
+    """Through the course adapter the reset (loading the compiled kernels on a large map) and
+    the first call are one student call: together they must stay under the course's 2 s."""
+    budget = CallBudget(budget=1000, call_states=3_000_000, call_seconds=1.0, heavy_calls=16)
+    budget.reset(500, 500, reset_seconds=0.7)
+    allowance = budget.allowance()
+    assert allowance.deadline - allowance.started <= 1.0 - 0.7 + 1e-9
+    assert allowance.growth_deadline - allowance.started <= GROWTH_SECONDS - 0.7 + 1e-9
+
+    budget.reset(500, 500, reset_seconds=0.7)
+    budget.reset_ended -= 1.0  # the game: the first call comes a second after its reset
+    allowance = budget.allowance()
+    assert allowance.deadline - allowance.started >= 1.0 - 1e-9
+
+    budget.reset(500, 500, reset_seconds=0.7)
+    budget.end_call(heavy=True, seconds=0.3)
+    budget.prove(1000)  # a long episode: a second large call is allowed
+    allowance = budget.allowance()  # at once after the first: still never pays for the reset
+    assert allowance.deadline - allowance.started >= 1.0 - 1e-9

@@ -13,14 +13,7 @@ from numba import njit
 def bfs(free: np.ndarray, offsets: np.ndarray, side_a: np.ndarray, side_b: np.ndarray,
         corner_cutting: bool, dist: np.ndarray, queue: np.ndarray, head: int, tail: int,
         max_pops: int, wanted: np.ndarray, remaining: int) -> tuple[int, int, int]:
-    """Continue the search: pop at most ``max_pops`` cells from queue[head:tail].
-
-    ``offsets`` are the robot's 8 moves as flat offsets, ``side_a``/``side_b`` the two
-    orthogonal cells a diagonal passes between (checked only without corner cutting).
-    ``wanted`` marks cells (nonzero) whose distance the caller needs: with ``remaining`` > 0
-    the search stops as soon as that many of them have been reached (remaining < 0: no such
-    stop). Returns (head, tail, remaining); the search is complete when head == tail.
-    """
+    """The compiled ``planners.distance_kernel.bfs`` (its docstring says what it does)."""
     pops = 0
     track = remaining > 0
     while head < tail and pops < max_pops and remaining != 0:

@@ -130,18 +130,7 @@ def expand_level(free: np.ndarray, stride: int, corner_cutting: bool, model: int
                  robots: np.ndarray, targets: np.ndarray, start: int, stop: int, count: int,
                  room: int, table: np.ndarray, shift: np.uint64,
                  ordered: bool) -> tuple[int, int, int, int]:
-    """Expand states[start:stop], appending unseen successors at states[count:]: when
-    ``ordered``, each state's children nearest the target's reply first (straight line, then the
-    kernel's order), so that the first optimal trajectory found leans towards the target like a
-    chase; otherwise in the kernel's order, which keeps neighbouring cells together in memory
-    (about twice as fast on large levels).
-
-    Returns (status, next index to expand, new count, catching robot cell):
-    LEVEL_CAUGHT when the state at the returned index can catch by moving to that cell,
-    LEVEL_FULL when expanding the state at the index could take the count past ``room`` (the
-    caller's bound: array capacity, half the table, or its state limit),
-    LEVEL_DONE when the slice is expanded.
-    """
+    """The compiled ``planners.oracle_kernel.expand_level`` (its docstring says what it does)."""
     cells = free.size
     for i in range(start, stop):
         if count + MAX_SUCCESSORS > room:

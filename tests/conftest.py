@@ -5,11 +5,14 @@ from __future__ import annotations
 import os
 from pathlib import Path
 
+import numpy as np
 import pytest
 
 from game.engine import playback
 from planners.maps.files import read_map
 from planners.maps.grid import Grid
+from planners.maps.scenario import Scenario
+from planners.maps.world import World
 
 os.environ.setdefault("SDL_VIDEODRIVER", "dummy")
 os.environ.setdefault("SDL_AUDIODRIVER", "dummy")
@@ -67,6 +70,14 @@ def course_grid(course_maps: Path):
 
 #: How long the front ends let a key wait for a quick search (tests of the background use it).
 FRONT_END_SETTLE = playback.SETTLE_SECONDS
+
+
+def long_search(monkeypatch: pytest.MonkeyPatch) -> Scenario:
+    """A first move whose search takes seconds (Dijkstra across an empty 1500 x 1500 map),
+    with the front ends' real wait for a quick search: for tests of a search in the background."""
+    monkeypatch.setattr(playback, "SETTLE_SECONDS", FRONT_END_SETTLE)
+    grid = Grid(np.zeros((1500, 1500), dtype=bool))
+    return Scenario(world=World(grid, (0, 0), (1499, 1499)), planner="dijkstra")
 
 
 @pytest.fixture(autouse=True)

@@ -2,17 +2,12 @@
 and every parameter are set live (restarting or going on from here), what the panel says of a
 move, and restarting an episode that ended on its first move."""
 
-import numpy as np
 import pygame
 
-from game.engine import playback
 from planners.events import Emit
-from planners.maps.grid import Grid
-from planners.maps.scenario import Scenario
-from planners.maps.world import World
 from planners.protocol import Planner, SearchSteps
 from planners.registry import planner_names
-from tests.conftest import FRONT_END_SETTLE
+from tests.conftest import long_search
 from tests.desktop.helpers import key, type_text
 
 
@@ -21,9 +16,7 @@ def panel_text(app) -> list[str]:
 
 
 def test_a_long_search_keeps_the_window_drawing_and_esc_stops_it(make_app, monkeypatch):
-    monkeypatch.setattr(playback, "SETTLE_SECONDS", FRONT_END_SETTLE)
-    grid = Grid(np.zeros((1500, 1500), dtype=bool))
-    app = make_app(Scenario(world=World(grid, (0, 0), (1499, 1499)), planner="dijkstra"))
+    app = make_app(long_search(monkeypatch))
     watch = app.mode
     app.handle(key(pygame.K_n))
     for _ in range(100):  # frames go on while the worker searches two million cells

@@ -2,22 +2,15 @@
 K going on after a key changed the planner, and a race afresh against a planner chosen in
 Watch."""
 
-import numpy as np
 import pygame
 
 from game.desktop.modes.race import RaceMode
-from game.engine import playback
-from planners.maps.grid import Grid
-from planners.maps.scenario import Scenario
-from planners.maps.world import World
-from tests.conftest import FRONT_END_SETTLE
+from tests.conftest import long_search
 from tests.desktop.helpers import key
 
 
 def test_space_pauses_a_search_being_planned_and_plays_on(make_app, monkeypatch):
-    monkeypatch.setattr(playback, "SETTLE_SECONDS", FRONT_END_SETTLE)
-    grid = Grid(np.zeros((1500, 1500), dtype=bool))
-    app = make_app(Scenario(world=World(grid, (0, 0), (1499, 1499)), planner="dijkstra"))
+    app = make_app(long_search(monkeypatch))
     watch = app.mode
     app.handle(key(pygame.K_n))
     for _ in range(100):

@@ -3,23 +3,16 @@ got, and Esc stops it."""
 
 from __future__ import annotations
 
-import numpy as np
 import pytest
 from textual.pilot import Pilot
 from tui_helpers import frozen_app, messages, play, until, widget_text
 
-from game.engine import playback
-from planners.maps.grid import Grid
-from planners.maps.scenario import Scenario
-from planners.maps.world import World
-from tests.conftest import FRONT_END_SETTLE
+from tests.conftest import long_search
 
 
 def test_a_long_search_keeps_the_app_answering_and_escape_stops_it(
         monkeypatch: pytest.MonkeyPatch) -> None:
-    monkeypatch.setattr(playback, "SETTLE_SECONDS", FRONT_END_SETTLE)
-    grid = Grid(np.zeros((1500, 1500), dtype=bool))
-    app = frozen_app(Scenario(world=World(grid, (0, 0), (1499, 1499)), planner="dijkstra"))
+    app = frozen_app(long_search(monkeypatch))
 
     async def script(pilot: Pilot) -> None:
         await pilot.press("m")

@@ -3,26 +3,19 @@ a built-in planner not stopped by the time limit, restart, and the panel's live 
 
 from __future__ import annotations
 
-import numpy as np
 import pytest
 from textual.pilot import Pilot
 from tui_helpers import frozen_app, play, until, widget_text
 
-from game.engine import playback
 from game.engine.guard import Limits
 from planners.maps.builtin import builtin_scenario
-from planners.maps.grid import Grid
-from planners.maps.scenario import Scenario
-from planners.maps.world import World
-from tests.conftest import FRONT_END_SETTLE
+from tests.conftest import long_search
 from tui.app import InterceptApp
 
 
 def test_space_pauses_a_search_being_planned_and_plays_on(
         monkeypatch: pytest.MonkeyPatch) -> None:
-    monkeypatch.setattr(playback, "SETTLE_SECONDS", FRONT_END_SETTLE)
-    grid = Grid(np.zeros((1500, 1500), dtype=bool))
-    app = frozen_app(Scenario(world=World(grid, (0, 0), (1499, 1499)), planner="dijkstra"))
+    app = frozen_app(long_search(monkeypatch))
 
     async def script(pilot: Pilot) -> None:
         await pilot.press("m")

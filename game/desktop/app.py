@@ -13,6 +13,7 @@ from typing import Protocol
 import pygame
 
 from game.desktop import export, palette
+from game.desktop.command_palette import CommandPalette, draw_palette, entries
 from game.desktop.dialogs import HelpSection, draw_confirm, draw_help, draw_prompt
 from game.desktop.export_actions import ExportActions
 from game.desktop.help import help_sections
@@ -87,6 +88,7 @@ class App(ExportActions, PlannerNotes):
         Binding((pygame.K_t,), "theme", "T"),
         Binding((pygame.K_i,), "narration", "I"),
         Binding((pygame.K_q,), "quit", "Ctrl+Q", ctrl=True),
+        Binding((pygame.K_p,), "command_palette", "Ctrl+P", ctrl=True),
     )
     mouse_help = (
         ("Mouse wheel", "zoom at the mouse"),
@@ -126,6 +128,7 @@ class App(ExportActions, PlannerNotes):
         self.showing_help = False
         self.confirming_quit = False
         self.prompting: Prompt | None = None
+        self.commands: CommandPalette | None = None  # the open command palette
         self.toast: tuple[str, bool, float] | None = None  # text, error, expiry time
         self.now = 0.0  # milliseconds of the injected clock
         self.mouse = (0, 0)
@@ -203,7 +206,7 @@ class App(ExportActions, PlannerNotes):
         self.now += elapsed_ms
         if self.gif is not None and self.gif.done:
             self._gif_written(self.gif)
-        if not (self.showing_help or self.confirming_quit or self.prompting):
+        if not (self.showing_help or self.confirming_quit or self.prompting or self.commands):
             with reporting_bugs(self.notify, self.bug_tracebacks, self._tick_bugs):
                 self.mode.update(elapsed_ms)
         self.draw()
@@ -231,6 +234,11 @@ class App(ExportActions, PlannerNotes):
             prompt.handle(event)
             if not prompt.open and self.prompting is prompt:  # unless submitting opened another
                 self.prompting = None
+        elif self.commands is not None:
+            commands = self.commands
+            commands.handle(event)  # Enter runs an action, which may open another dialog
+            if not commands.open and self.commands is commands:
+                self.commands = None
         elif self.showing_help:
             if event.type == pygame.KEYDOWN:
                 self.showing_help = False
@@ -280,6 +288,9 @@ class App(ExportActions, PlannerNotes):
 
     def action_help(self) -> None:
         self.showing_help = True
+
+    def action_command_palette(self) -> None:
+        self.commands = CommandPalette(entries(self, self.bindings, self.mode))
 
     def action_zoom_in(self) -> None:
         self.view.zoom_centre(ZOOM_STEP)
@@ -356,6 +367,8 @@ class App(ExportActions, PlannerNotes):
         if self.prompting is not None:
             draw_prompt(self.screen, self.text, self.prompting, self.status_rect.top,
                         self.map_rect.width)
+        if self.commands is not None:
+            draw_palette(self.screen, self.text, self.commands, self.map_rect.width)
         if self.showing_help:
             draw_help(self.screen, self.text, self.help_sections())
         if self.confirming_quit:

@@ -64,7 +64,7 @@ def draw_prompt(surface: pygame.Surface, painter: TextPainter, prompt: Prompt,
     rows: list[tuple[str, palette.Colour]] = []
     for index, choice in enumerate(prompt.choices):
         chosen = index == prompt.choice
-        rows.append((_cut(("> " if chosen else "  ") + choice, inner, painter.width),
+        rows.append((cut(("> " if chosen else "  ") + choice, inner, painter.width),
                      palette.ACCENT if chosen else palette.DIM_TEXT))
     rows += [(piece, palette.ACCENT) for piece in fit(prompt.label + ":", inner, painter.width)]
     rows += [(piece, palette.TEXT) for piece in fit(prompt.text + "_", inner, painter.width)]
@@ -93,7 +93,7 @@ def fit(text: str, width: int, measure: Callable[[str], int]) -> list[str]:
     return lines
 
 
-def _cut(text: str, width: int, measure: Callable[[str], int]) -> str:
+def cut(text: str, width: int, measure: Callable[[str], int]) -> str:
     """``text`` on one line: as much as fits, then an ellipsis."""
     if measure(text) <= width:
         return text

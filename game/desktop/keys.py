@@ -48,8 +48,14 @@ def dispatch(app: object, bindings: tuple[Binding, ...], event: pygame.event.Eve
     binding = find(bindings, event)
     if binding is None:
         return False
-    getattr(app, f"action_{binding.action}")(*binding.args)
+    perform(app, binding)
     return True
+
+
+def perform(owner: object, binding: Binding) -> None:
+    """Do a binding's action on its owner's ``action_<action>`` method (the app's, or a mode's
+    that has no controller)."""
+    getattr(owner, f"action_{binding.action}")(*binding.args)
 
 
 def direction_of(event: pygame.event.Event, table: dict[int, Cell]) -> Cell | None:

@@ -9,7 +9,7 @@ from typing import Any, ClassVar, Protocol
 
 import pygame
 
-from game.desktop.keys import Binding, dispatch, find
+from game.desktop.keys import Binding, dispatch, find, perform
 from game.desktop.render import WindowScene
 from game.desktop.viewport import Viewport
 from game.engine.controllers.base import Controller, Prompt, Row
@@ -62,6 +62,15 @@ class Mode(ABC):
             return dispatch(self, self.bindings, event)
         return self.handle_mouse(event)
 
+    @property
+    @abstractmethod
+    def mode_id(self) -> str:
+        """The mode's id in the action table (which of the window's actions apply in it)."""
+
+    def perform(self, binding: Binding) -> None:
+        """Do what a key of the mode's bindings does (its key, or the command palette)."""
+        perform(self, binding)
+
     def handle_mouse(self, event: pygame.event.Event) -> bool:
         return False
 
@@ -111,9 +120,16 @@ class ControlledMode(Mode):
             binding = find(self.bindings, event)
             if binding is None:
                 return False
-            self.controller.handle(binding.action, *binding.args)
+            self.perform(binding)
             return True
         return self.handle_mouse(event)
+
+    @property
+    def mode_id(self) -> str:
+        return self.controller.mode
+
+    def perform(self, binding: Binding) -> None:
+        self.controller.handle(binding.action, *binding.args)
 
     def activate(self) -> None:
         self.controller.activate()

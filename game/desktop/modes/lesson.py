@@ -14,6 +14,7 @@ from game.desktop.keys import ROBOT_KEYS, TARGET_KEYS, Binding, direction_of
 from game.desktop.modes.base import UI, Line, Mode
 from game.desktop.narration import CHOICE, markdown_lines
 from game.desktop.render import WindowScene
+from game.engine.controllers.actions import LESSON
 from game.engine.controllers.lesson import LessonController
 from game.engine.lessons.page import Keys
 from game.engine.lessons.run import LessonRun
@@ -34,6 +35,7 @@ NUMBER_KEYS = "0123456789.-"
 
 class LessonMode(Mode):
     name = "Lesson"
+    mode_id = LESSON
     hint = ("Right/PageDown next  Left/PageUp back  Space play/pause  S event  M move  B back  "
             "1-9 answer")
     bindings = (

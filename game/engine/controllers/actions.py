@@ -99,6 +99,8 @@ ACTIONS: dict[str, Action] = _table(
     Action("narration", "show / hide what the planner does", SWITCHED, app=True),
     Action("pan", "pan the map", EVERYWHERE, app=True),
     Action("next_mode", "next mode", SWITCHED, app=True),
+    Action("command_palette", "command palette: find an action of the mode by what it does",
+           EVERYWHERE, app=True),
 )
 
 

@@ -168,7 +168,7 @@ class InterceptApp(Pictures, SettingsSync, GridMouse, App[None]):
         scene = self.control.scene()
         return TerminalScene(scene.grid, scene.robot, scene.target, scene.overlay,
                              scene.robot_trail, scene.target_trail, cursor=scene.cursor,
-                             route=scene.route)
+                             brush=self._brush(), route=scene.route)
 
     def refresh_view(self) -> None:
         """Redraw what changed: the grid when the scene's version moved, the panel when its
@@ -179,7 +179,7 @@ class InterceptApp(Pictures, SettingsSync, GridMouse, App[None]):
         if self.mode != EDIT:
             control.activate()  # the episode follows the session's world and planner
         rows = control.panel()
-        version = (self.mode, control.version)
+        version = (self.mode, control.version, self._brush())
         shown = self._shown
         if shown is None or shown[0] != version:
             self.query_one(GridView).show(self.scene())

@@ -15,6 +15,13 @@ from tui.grid_view import GridView
 class GridMouse:
     """The mouse on the grid (``self`` is the app)."""
 
+    hovered: Cell | None = None  # the cell under the mouse
+
+    def _brush(self) -> tuple[Cell, Cell] | None:
+        """In edit mode, the box a press under the mouse would paint (drawn as an outline)."""
+        edit = self._edit()
+        return None if edit is None or self.hovered is None else edit.brush_at(self.hovered)
+
     def _edit(self) -> EditController | None:
         app: Any = self
         control = app.control
@@ -48,6 +55,9 @@ class GridMouse:
         """Show the cell under the mouse and, if the search has seen it, its g, h and f."""
         app: Any = self
         cell: Cell | None = event.cell
+        self.hovered = cell
+        if self._edit() is not None:
+            app.refresh_view()  # the brush's outline follows the mouse
         if cell is None:
             app.sub_title = app._title()
             return

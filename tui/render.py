@@ -90,10 +90,12 @@ def _segment(palette: str, upper: int, lower: int, glyph: int, length: int) -> S
 
 @dataclass
 class TerminalScene(Scene):
-    """What to draw, plus the edit cursor, the cells a lesson points at and, after a race,
-    the planner's route."""
+    """What to draw, plus the edit cursor, the outline of the brush under the mouse (its
+    lowest and highest cell), the cells a lesson points at and, after a race, the planner's
+    route."""
 
     cursor: Cell | None = None
+    brush: tuple[Cell, Cell] | None = None
     highlights: Sequence[Cell] = ()
     route: Sequence[Cell] = ()
 
@@ -129,9 +131,19 @@ def _cell_paints(scene: TerminalScene, window: tuple[int, int, int, int, int],
     paints = codes + 1
     _mark(paints, window, scene.route, ROUTE, spare=(Layer.ROBOT + 1, Layer.TARGET + 1))
     _mark(paints, window, scene.highlights, HIGHLIGHT)
+    if scene.brush is not None:
+        _mark(paints, window, outline(*scene.brush), CURSOR)
     if scene.cursor is not None:
         _mark(paints, window, [scene.cursor], CURSOR)
     return paints
+
+
+def outline(low: Cell, high: Cell) -> list[Cell]:
+    """The cells on the border of the box from ``low`` to ``high`` (both included)."""
+    (x0, y0), (x1, y1) = low, high
+    ring = {(x, y) for x in range(x0, x1 + 1) for y in (y0, y1)}
+    ring |= {(x, y) for y in range(y0, y1 + 1) for x in (x0, x1)}
+    return sorted(ring)
 
 
 def _mark(paints: np.ndarray, window: tuple[int, int, int, int, int], cells: Sequence[Cell],

@@ -9,6 +9,7 @@ from tui_helpers import error_messages, grid_position, play, widget_text
 from planners.maps.generators import generate
 from tui.app import InterceptApp
 from tui.grid_view import GridView
+from tui.render import CURSOR, outline, view_frame
 from tui.screens import PathScreen
 
 
@@ -175,5 +176,26 @@ def test_putting_the_robot_on_the_targets_cell_keeps_it_and_says_why(app: Interc
         assert app.editor.robot == robot
         assert error_messages(app)[-1] == (f"{target} is the target's cell: the robot stays at "
                                            f"{robot}")
+
+    play(app, script)
+
+
+def test_the_brush_under_the_mouse_is_outlined_in_edit_mode(app: InterceptApp) -> None:
+    async def script(pilot: Pilot) -> None:
+        await pilot.press("e", "right_square_bracket", "right_square_bracket")  # 3 x 3
+        view = app.query_one(GridView).viewport
+        centre = view.cell_at(*grid_position(app, (10, 8)))
+        await pilot.hover(GridView, offset=grid_position(app, centre))
+        low, high = app.scene().brush
+        assert (high[0] - low[0], high[1] - low[1]) == (2, 2)
+        assert set(outline(low, high)) == set(app.editor.brush_cells(centre, 3)) - {centre}
+        paints = view_frame(app.scene(), view).paints
+        def paint(cell):
+            col = (cell[0] - view.origin[0]) * view.magnify // view.zoom
+            return paints[col, (cell[1] - view.origin[1]) * view.magnify // view.zoom]
+        assert all(paint(cell) == CURSOR for cell in outline(low, high) if cell != app.editor.robot)
+        assert paint(centre) != CURSOR or centre == app.controllers["edit"].cursor
+        await pilot.press("e")  # back to watch mode: no brush
+        assert app.scene().brush is None
 
     play(app, script)

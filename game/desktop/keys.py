@@ -59,12 +59,14 @@ def direction_of(event: pygame.event.Event, table: dict[int, Cell]) -> Cell | No
     return table.get(event.key)
 
 
-#: The target's four moves for the player in Evade, screen up = +y.
+#: The four moves of the arrows, screen up = +y (Edit's cursor).
+ARROW_KEYS: dict[int, Cell] = {
+    pygame.K_LEFT: (-1, 0), pygame.K_RIGHT: (1, 0), pygame.K_UP: (0, 1), pygame.K_DOWN: (0, -1),
+}
+
+#: The target's four moves for the player in Evade: the arrows and WASD.
 TARGET_KEYS: dict[int, Cell] = {
-    pygame.K_LEFT: (-1, 0), pygame.K_a: (-1, 0),
-    pygame.K_RIGHT: (1, 0), pygame.K_d: (1, 0),
-    pygame.K_UP: (0, 1), pygame.K_w: (0, 1),
-    pygame.K_DOWN: (0, -1), pygame.K_s: (0, -1),
+    **ARROW_KEYS, pygame.K_a: (-1, 0), pygame.K_d: (1, 0), pygame.K_w: (0, 1), pygame.K_s: (0, -1),
 }
 
 #: The robot's eight moves and "stay" for the player in Race: the letter block and the numpad.

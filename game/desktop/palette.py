@@ -51,6 +51,7 @@ LAYER_COLOURS: dict[Layer, Colour]
 LOOKUP: np.ndarray  # code -> RGB for every code a frame can contain
 CROSS: Colour  # the x over EXPANDED cells
 HIGHLIGHT: Colour  # the frame round the cells a lesson points at
+CURSOR: Colour  # the frame round Edit's keyboard cursor
 BACKGROUND: Colour  # around the map and under the status bar: the palette's void
 GRID_LINE: Colour
 RACE_TRAIL: Colour  # the planner's route beside the player's in a race
@@ -70,7 +71,7 @@ def use_theme(name: str) -> None:
     theme, chrome = palette().themes[name], CHROME[name]
     globals().update(
         THEME=theme, LAYER_COLOURS=theme.layers, LOOKUP=colour_table(theme),
-        CROSS=theme.marks["cross"], HIGHLIGHT=theme.marks["highlight"],
+        CROSS=theme.marks["cross"], HIGHLIGHT=theme.marks["highlight"], CURSOR=theme.marks["cursor"],
         BACKGROUND=theme.marks["void"],
         RACE_TRAIL=theme.marks["route"], GRID_LINE=chrome.grid_line, PANEL=chrome.panel,
         TEXT=chrome.text, DIM_TEXT=chrome.dim_text, ACCENT=chrome.accent,

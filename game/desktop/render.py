@@ -26,6 +26,7 @@ CROSS_ZOOM = 8.0  # from this many pixels per cell EXPANDED cells get the paper'
 GRID_ZOOM = 14.0  # and from this many, thin grid lines
 MARKER_ZOOM = 6.0  # below this the robot and target get a marker bigger than their cell
 MARKER_RADIUS = 6  # pixels: a disc a class sees on map7's whole view (a cell is 0.15 px)
+CURSOR_WIDTH = 2  # pixels: Edit's cursor frame, grown outwards round a cell of a few pixels
 
 
 @dataclass
@@ -36,6 +37,7 @@ class WindowScene(Scene):
 
     other_trail: Sequence[Cell] = ()  # the planner's route in a race
     version: Hashable = 0
+    cursor: Cell | None = None  # Edit's keyboard cursor
 
 
 @dataclass
@@ -129,6 +131,8 @@ class MapRenderer:
                 pygame.draw.lines(target, palette.RACE_TRAIL, False, points,
                                   max(1, int(view.zoom / 4)))
         self._map_outline(target, view)
+        if scene.cursor is not None:
+            self._cursor(target, view, scene.cursor)
         for cell, layer in ((scene.target, Layer.TARGET), (scene.robot, Layer.ROBOT)):
             self._marker(target, view, cell, palette.LAYER_COLOURS[layer])
         target.set_clip(previous_clip)
@@ -145,6 +149,17 @@ class MapRenderer:
             pygame.draw.circle(target, colour, centre, MARKER_RADIUS)
         else:
             pygame.draw.circle(target, colour, view.cell_centre(cell), round(view.zoom * 0.9), 2)
+
+    @staticmethod
+    def _cursor(target: pygame.Surface, view: Viewport, cell: Cell) -> None:
+        """A frame on the cursor's cell, outside it when the cell is smaller than the frame
+        (so a cell of a pixel still shows where the next Space or R lands)."""
+        left, top = view.to_screen(cell[0], cell[1] + 1)
+        size = max(1, round(view.zoom))
+        grow = CURSOR_WIDTH if size <= 2 * CURSOR_WIDTH else 0
+        pygame.draw.rect(target, palette.CURSOR,
+                         (round(left) - grow, round(top) - grow, size + 2 * grow,
+                          size + 2 * grow), CURSOR_WIDTH)
 
     @staticmethod
     def _map_outline(target: pygame.Surface, view: Viewport) -> None:

@@ -12,7 +12,7 @@ from planners.maps.grid import Cell, Grid
 @dataclass
 class Scene:
     """The world, both agents, the search overlay and the trails of one frame. Each front end
-    adds what only it draws (the desktop's race route, the terminal's cursor)."""
+    adds what only it draws (the desktop's race route, the edit cursor)."""
 
     grid: Grid
     robot: Cell

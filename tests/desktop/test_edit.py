@@ -164,6 +164,56 @@ def test_the_brush_under_the_mouse_is_outlined(make_app):
     assert tuple(app.screen.get_at((round(left) + 5, round(top))))[:3] == palette.ACCENT
 
 
+def test_arrows_space_r_and_g_toggle_a_wall_and_place_the_starts_at_the_cursor(make_app):
+    app, editor = _edit(make_app)
+    editor.clear()
+    robot, target = editor.robot, editor.target
+    assert app.mode.cursor == robot  # the cursor opens on the robot, as in the terminal
+    for code in (pygame.K_RIGHT, pygame.K_RIGHT, pygame.K_UP, pygame.K_LEFT, pygame.K_UP,
+                 pygame.K_DOWN, pygame.K_DOWN, pygame.K_DOWN, pygame.K_RIGHT):
+        app.handle(key(code))
+    cell = (robot[0] + 2, robot[1] - 1)
+    assert app.mode.cursor == cell
+    app.handle(key(pygame.K_SPACE))
+    assert editor.blocked[cell] and int(editor.blocked.sum()) == 1
+    app.handle(key(pygame.K_SPACE))  # again: the wall goes
+    assert not editor.blocked.any()
+    app.handle(key(pygame.K_SPACE))
+    app.handle(key(pygame.K_z, CTRL))  # one key, one undo
+    assert not editor.blocked.any()
+    app.handle(key(pygame.K_r))
+    assert editor.robot == cell and editor.target == target
+    app.handle(key(pygame.K_LEFT))
+    app.handle(key(pygame.K_g))
+    assert editor.target == (cell[0] - 1, cell[1]) and editor.robot == cell
+    app.handle(key(pygame.K_r))  # onto the target's cell: the robot stays and says why
+    assert editor.robot == cell and app.toast is not None and app.toast[1]
+    assert app.toast[0] == f"{editor.target} is the target's cell: the robot stays at {cell}"
+
+
+def test_the_cursor_is_framed_on_its_cell_and_stays_on_screen(make_app):
+    app, editor = _edit(make_app)
+    editor.clear()
+    app.handle(key(pygame.K_RIGHT))
+    cell = app.mode.cursor
+    app.frame(16)
+    left, top = app.view.to_screen(cell[0], cell[1] + 1)
+    middle = round(app.view.zoom / 2)
+    assert tuple(app.screen.get_at((round(left) + middle, round(top))))[:3] == palette.CURSOR
+    assert tuple(app.screen.get_at((round(left), round(top) + middle)))[:3] == palette.CURSOR
+    inside = app.view.cell_centre(cell)
+    assert tuple(app.screen.get_at(inside))[:3] != palette.CURSOR  # a frame, not a fill
+    app.handle(key(pygame.K_t))  # the dark theme: the frame follows its palette
+    app.frame(16)
+    assert tuple(app.screen.get_at((round(left) + middle, round(top))))[:3] == palette.CURSOR
+    for _ in range(4):
+        app.handle(key(pygame.K_EQUALS))  # zoomed in until the map's right edge is off screen
+    for _ in range(editor.shape[0]):
+        app.handle(key(pygame.K_RIGHT))
+    assert app.mode.cursor == (editor.shape[0] - 1, cell[1])
+    assert app.view.screen.contains(*app.view.cell_centre(app.mode.cursor))
+
+
 def test_line_cells_has_no_gaps():
     cells = line_cells((0, 0), (5, 2))
     assert cells[0] == (0, 0) and cells[-1] == (5, 2)

@@ -131,7 +131,7 @@ class ControlledMode(Mode):
         scene = self.controller.scene()
         return WindowScene(scene.grid, scene.robot, scene.target, scene.overlay,
                            scene.robot_trail, scene.target_trail, other_trail=scene.route,
-                           version=scene.version)
+                           version=scene.version, cursor=scene.cursor)
 
     def panel(self) -> list[Line]:
         return self.controller.panel()

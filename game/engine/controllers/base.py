@@ -89,7 +89,7 @@ class ModeScene(Scene):
 
     route: Sequence[Cell] = ()
     version: Hashable = None
-    cursor: Cell | None = None  # the keyboard's cell in edit mode (the terminal draws it)
+    cursor: Cell | None = None  # the keyboard's cell in edit mode (both front ends frame it)
 
 
 class Controller(ABC):

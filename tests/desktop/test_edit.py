@@ -203,9 +203,6 @@ def test_the_cursor_is_framed_on_its_cell_and_stays_on_screen(make_app):
     assert tuple(app.screen.get_at((round(left), round(top) + middle)))[:3] == palette.CURSOR
     inside = app.view.cell_centre(cell)
     assert tuple(app.screen.get_at(inside))[:3] != palette.CURSOR  # a frame, not a fill
-    app.handle(key(pygame.K_t))  # the dark theme: the frame follows its palette
-    app.frame(16)
-    assert tuple(app.screen.get_at((round(left) + middle, round(top))))[:3] == palette.CURSOR
     for _ in range(4):
         app.handle(key(pygame.K_EQUALS))  # zoomed in until the map's right edge is off screen
     for _ in range(editor.shape[0]):

@@ -98,7 +98,7 @@ def main() -> None:
     for name, arrange in views.items():
         arrange()
         started = time.perf_counter()
-        app.draw()  # twice: the renderer builds the obstacle pyramid once a grid settles
+        app.draw()  # twice: the renderer counts the blocks once a grid settles
         app.draw()
         print(f"{name}: first frames {(time.perf_counter() - started) * 1000:.0f} ms")
         measured = measure(app, args.frames)

@@ -21,9 +21,9 @@ from textual.strip import Strip
 
 from game.engine.heat import heat_levels, tint_free
 from game.engine.layers import Layer, layer_codes_window
-from game.engine.palette import HEAT_LEVELS, Theme
+from game.engine.palette import HEAT_LEVELS, SHADE_LEVELS, Theme
 from game.engine.palette import palette as project_palette
-from game.engine.pyramid import BlockCounts
+from game.engine.pyramid import BlockCounts, shade_levels
 from game.engine.scene import Scene
 from planners.maps.grid import Cell
 from tui.viewport import Viewport
@@ -37,9 +37,10 @@ ROUTE = HIGHLIGHT + 1
 #: the void) and the cursor, highlight and route come before it, so it is not the raster's
 #: HEAT_CODE_BASE.
 HEAT_PAINT_BASE = ROUTE + 1
-#: Zoomed out, a block a share s of whose cells are blocked gets shade ceil(s * (SHADES - 1)):
-#: 0 is free ground, the last is a solid wall, and one wall in a block still shows faintly.
-SHADES = 8
+#: Zoomed out, a block a share s of whose cells are blocked gets shade ceil(s * (SHADES - 1))
+#: (the engine's shade_levels): 0 is free ground, the last is a solid wall, and one wall in a
+#: block still shows faintly.
+SHADES = SHADE_LEVELS
 SHADE_BASE = HEAT_PAINT_BASE + HEAT_LEVELS
 
 #: Glyphs drawn over EXPANDED cells; index 0 is the plain half block.
@@ -125,7 +126,7 @@ def _cell_paints(scene: TerminalScene, window: tuple[int, int, int, int, int],
     if counts is not None and step > 1:
         share = counts.fraction(x0, y0, x1, y1, step)
         walls = (codes <= Layer.OBSTACLE) & (share > 0)
-        codes[walls] = SHADE_BASE - 1 + np.ceil(share[walls] * (SHADES - 1)).astype(np.uint8)
+        codes[walls] = SHADE_BASE - 1 + shade_levels(share[walls], SHADES)
     paints = codes + 1
     _mark(paints, window, scene.route, ROUTE, spare=(Layer.ROBOT + 1, Layer.TARGET + 1))
     _mark(paints, window, scene.highlights, HIGHLIGHT)

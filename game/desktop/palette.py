@@ -71,8 +71,8 @@ def use_theme(name: str) -> None:
     theme, chrome = palette().themes[name], CHROME[name]
     globals().update(
         THEME=theme, LAYER_COLOURS=theme.layers, LOOKUP=colour_table(theme),
-        CROSS=theme.marks["cross"], HIGHLIGHT=theme.marks["highlight"], CURSOR=theme.marks["cursor"],
-        BACKGROUND=theme.marks["void"],
+        CROSS=theme.marks["cross"], HIGHLIGHT=theme.marks["highlight"],
+        CURSOR=theme.marks["cursor"], BACKGROUND=theme.marks["void"],
         RACE_TRAIL=theme.marks["route"], GRID_LINE=chrome.grid_line, PANEL=chrome.panel,
         TEXT=chrome.text, DIM_TEXT=chrome.dim_text, ACCENT=chrome.accent,
         WARNING=chrome.warning, GOOD=chrome.good, SHADE=chrome.shade,

@@ -1,7 +1,8 @@
 """The map view: layer codes of the visible window, written into an 8-bit surface whose
 palette is the colour lookup table (far cheaper than building RGB arrays), scaled onto the
 screen. Nothing here is drawn per cell except the crosses when zoomed in, so a
-5000 x 5000 map costs the same per frame as a small one.
+5000 x 5000 map costs the same per frame as a small one. Zoomed out, a block with walls is
+shaded by how much of it is blocked (the engine's block counts), a solid one in the wall's colour.
 """
 
 from __future__ import annotations
@@ -16,9 +17,9 @@ from game.desktop import palette
 from game.desktop.viewport import Rect, Viewport
 from game.engine.heat import heat_levels, tint_free
 from game.engine.layers import Layer, Window, layer_codes_window
-from game.engine.palette import HEAT_LEVELS
-from game.engine.pyramid import ObstaclePyramid
-from game.engine.raster import HEAT_CODE_BASE
+from game.engine.palette import HEAT_LEVELS, SHADE_LEVELS
+from game.engine.pyramid import BlockCounts, shade_levels
+from game.engine.raster import HEAT_CODE_BASE, SHADE_CODE_BASE
 from game.engine.scene import Scene
 from planners.maps.grid import Cell, Grid
 
@@ -26,6 +27,9 @@ CROSS_ZOOM = 8.0  # from this many pixels per cell EXPANDED cells get the paper'
 GRID_ZOOM = 14.0  # and from this many, thin grid lines
 MARKER_ZOOM = 6.0  # below this the robot and target get a marker bigger than their cell
 MARKER_RADIUS = 6  # pixels: a disc a class sees on map7's whole view (a cell is 0.15 px)
+#: The lightest shade of a block with any wall (of SHADE_LEVELS, the last the wall's colour):
+#: over 40 % of the way from free to wall, so a wall one cell thin stays plain.
+LEAST_SHADE = 3
 CURSOR_WIDTH = 2  # pixels: Edit's cursor frame, grown outwards round a cell of a few pixels
 
 
@@ -58,22 +62,32 @@ class MapRenderer:
         self._arrays = _Arrays()
         self._image: pygame.Surface | None = None
         self._image_lookup: np.ndarray | None = None  # the colour table the image has
-        self._pyramid: tuple[Grid, ObstaclePyramid] | None = None
+        self._counts: tuple[Grid, BlockCounts,
+                            dict[int, tuple[np.ndarray, np.ndarray]]] | None = None
         self._last_grid: Grid | None = None
 
-    def _pooled(self, grid: Grid, step: int) -> np.ndarray | None:
-        """Obstacles pooled for this step, from a pyramid kept for the current grid.
+    def _blocks(self, grid: Grid, step: int) -> tuple[np.ndarray, np.ndarray] | None:
+        """Whether each step x step block of the whole grid has a wall, and what turns its
+        wall code into its shade's, from block counts kept for the current grid (each step's
+        computed once).
 
-        A grid seen for the first time is pooled for the window only: while a brush stroke
-        changes the grid every frame, building a whole pyramid per frame would make a big map
-        crawl.
+        A grid seen for the first time is pooled for the window only, unshaded: while a brush
+        stroke changes the grid every frame, counting the whole map per frame would make a big
+        map crawl.
         """
         seen_before, self._last_grid = self._last_grid is grid, grid
         if step == 1 or not seen_before:
             return None
-        if self._pyramid is None or self._pyramid[0] is not grid:
-            self._pyramid = (grid, ObstaclePyramid(grid.blocked))
-        return self._pyramid[1].level(step)
+        if self._counts is None or self._counts[0] is not grid:
+            self._counts = (grid, BlockCounts(grid.blocked), {})
+        _, counts, levels = self._counts
+        if step not in levels:
+            width, height = grid.shape
+            share = counts.fraction(0, 0, width, height, step)
+            shade = shade_levels(share, SHADE_LEVELS, LEAST_SHADE)
+            lift = (SHADE_CODE_BASE - Layer.OBSTACLE + shade).astype(np.uint8)
+            levels[step] = (counts.level(step) > 0, lift)
+        return levels[step]
 
     def _image_of(self, codes: np.ndarray) -> pygame.Surface:
         """The codes as an 8-bit image, y flipped so the top row is the largest y."""
@@ -97,14 +111,21 @@ class MapRenderer:
         return self._arrays
 
     def codes(self, scene: WindowScene, window: Window) -> np.ndarray:
-        """Layer codes of the window with learned h tinting the free cells."""
+        """Layer codes of the window with learned h tinting the free cells and, zoomed out,
+        walls shaded by how much of their block is blocked."""
         arrays = self._prepared(scene)
+        x0, y0, x1, y1, step = window
+        x1, y1 = min(x1, scene.grid.width), min(y1, scene.grid.height)
+        blocks = self._blocks(scene.grid, step)
         codes = layer_codes_window(
             scene.grid, scene.robot, scene.target, window, scene.overlay,
-            arrays.robot_trail, arrays.target_trail, self._pooled(scene.grid, window[4]),
+            arrays.robot_trail, arrays.target_trail, blocks[0] if blocks else None,
         )
         tint_free(codes, arrays.learned_cells, arrays.learned_levels, window, Layer.FREE,
                   HEAT_CODE_BASE)
+        if blocks is not None:  # a multiply-add: ten times quicker than masked assignment
+            lift = blocks[1][x0 // step:-(-x1 // step), y0 // step:-(-y1 // step)]
+            codes += lift * (codes == Layer.OBSTACLE)
         return codes
 
     def draw(self, target: pygame.Surface, view: Viewport, scene: WindowScene) -> None:

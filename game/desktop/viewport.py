@@ -127,7 +127,7 @@ class Viewport:
     def window(self) -> Window:
         """The visible cells, sampled so there are at most about two samples per pixel.
 
-        The step is a power of two (a level of the obstacle pyramid), and ``x0`` and ``y0`` are
+        The step is a power of two (a level of the block counts), and ``x0`` and ``y0`` are
         multiples of it, so samples stay on the same blocks while panning (no shimmer).
         """
         step = 1 if self.zoom >= 1.0 else 2 ** math.floor(math.log2(1.0 / self.zoom))

@@ -23,7 +23,7 @@ from planners.maps.world import World, WorldError
 UNDO_LIMIT = 200
 #: The largest map an editor makes: the largest course map (map7, 5000 x 5000), half of what
 #: a map file may hold (planners.maps.files.MAX_CELLS): an edited map also has layers, a
-#: pyramid and undo copies, already hundreds of megabytes; 60000 x 60000 would need tens of
+#: block counts and undo copies, already hundreds of megabytes; 60000 x 60000 would need tens of
 #: gigabytes and failed inside the drawing code.
 MAX_EDITABLE_CELLS = 5000 * 5000
 

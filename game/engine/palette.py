@@ -20,6 +20,8 @@ RGB = tuple[int, int, int]
 THEMES = ("light", "dark")
 MARKS = ("void", "cursor", "cross", "heat_low", "heat_high", "highlight", "route")
 HEAT_LEVELS = 32
+#: Shades from free to a solid wall for a zoomed-out block partly blocked.
+SHADE_LEVELS = 8
 
 
 def _rgb(text: str) -> RGB:

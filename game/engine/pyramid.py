@@ -1,35 +1,28 @@
-"""Obstacles pooled by powers of two, so a zoomed-out view shows every wall.
+"""Blocked cells counted per block by powers of two, so a zoomed-out view shows every wall.
 
-Sampling every k-th cell of a big map drops walls thinner than k cells; a pooled cell is an
-obstacle when any cell of its k x k block is one. Level k is built from level k / 2 on first use,
-so a whole pyramid costs about a third of one pass over the map, once per grid.
+Sampling every k-th cell of a big map drops walls thinner than k cells; counting the blocked
+cells of each k x k block keeps them (a block with any is a wall) and says how blocked the block
+is, so a view can shade it from free to solid. Level k is built from level k / 2 on first use,
+so all levels cost about a third of one pass over the map, once per grid.
 """
 
 from __future__ import annotations
 
 import numpy as np
 
-from game.engine.layers import pool_window
 
-
-class ObstaclePyramid:
-    """``level(k)[i, j]`` says whether any cell of block [k*i, k*i+k) x [k*j, k*j+k) is blocked."""
-
-    def __init__(self, blocked: np.ndarray) -> None:
-        self.levels: dict[int, np.ndarray] = {1: blocked}
-
-    def level(self, step: int) -> np.ndarray:
-        if step < 1 or step & (step - 1):
-            raise ValueError(f"pyramid levels are powers of two, got {step}")
-        if step not in self.levels:
-            self.levels[step] = pool_window(self.level(step // 2), 2)
-        return self.levels[step]
+def shade_levels(share: np.ndarray, levels: int, least: int = 1) -> np.ndarray:
+    """The shade of blocks with these blocked shares, from 0 (free) to ``levels - 1`` (solid
+    wall): ceil(share * (levels - 1)), but at least ``least`` for a block with any wall, so a
+    view can keep a wall one cell thin in sight."""
+    shade = np.ceil(share * (levels - 1)).astype(np.uint8)
+    return np.where(share > 0, np.maximum(shade, least), 0).astype(np.uint8)
 
 
 class BlockCounts:
     """``level(k)[i, j]`` is how many cells of block [k*i, k*i+k) x [k*j, k*j+k) are blocked,
     so a zoomed-out view can shade a block by how blocked it is instead of calling a block with
-    one wall a wall. Built level by level like :class:`ObstaclePyramid`, once per grid."""
+    one wall a wall. Built level by level, once per grid."""
 
     def __init__(self, blocked: np.ndarray) -> None:
         self.shape = blocked.shape

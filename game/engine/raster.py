@@ -15,7 +15,7 @@ import numpy as np
 
 from game.engine.heat import heat_levels, tint_free
 from game.engine.layers import Layer, layer_codes_window
-from game.engine.palette import HEAT_LEVELS, Theme
+from game.engine.palette import HEAT_LEVELS, SHADE_LEVELS, Theme
 from game.engine.replay import Replay, replay_scenes
 from game.engine.scene import Scene
 from planners.maps.grid import Grid
@@ -28,6 +28,8 @@ GIF_FRAME_MS = 80
 #: The first layer code of a free cell tinted by learned h (the layers' codes come first);
 #: the terminal's paint table has its own layout (tui.render.HEAT_PAINT_BASE).
 HEAT_CODE_BASE = len(Layer)
+#: The first code of a zoomed-out block's shade, from free to a solid wall (the desktop view's).
+SHADE_CODE_BASE = HEAT_CODE_BASE + HEAT_LEVELS
 
 
 def colour_table(theme: Theme) -> np.ndarray:
@@ -36,6 +38,7 @@ def colour_table(theme: Theme) -> np.ndarray:
     for layer, rgb in theme.layers.items():
         table[layer] = rgb
     table[HEAT_CODE_BASE:HEAT_CODE_BASE + HEAT_LEVELS] = theme.heat(HEAT_LEVELS)
+    table[SHADE_CODE_BASE:SHADE_CODE_BASE + SHADE_LEVELS] = theme.shades(SHADE_LEVELS)
     return table
 
 

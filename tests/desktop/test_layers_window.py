@@ -44,8 +44,8 @@ def test_cells_given_as_arrays_are_painted():
     assert codes[2, 2] == codes[3, 2] == Layer.ROBOT_TRAIL
 
 
-def test_zoomed_out_blocks_keep_thin_walls_with_or_without_the_pyramid():
-    from game.engine.pyramid import ObstaclePyramid
+def test_zoomed_out_blocks_keep_thin_walls_with_or_without_the_block_counts():
+    from game.engine.pyramid import BlockCounts
 
     blocked = np.zeros((16, 16), bool)
     blocked[:, 5] = True  # a wall one cell thick, missed by sampling every 4th row
@@ -53,16 +53,16 @@ def test_zoomed_out_blocks_keep_thin_walls_with_or_without_the_pyramid():
     window = (0, 0, 16, 16, 4)
     on_the_fly = layer_codes_window(grid, (0, 0), (15, 15), window)
     pooled = layer_codes_window(grid, (0, 0), (15, 15), window,
-                                pooled=ObstaclePyramid(blocked).level(4))
+                                pooled=BlockCounts(blocked).level(4) > 0)
     assert (pooled[1:3, 1] == Layer.OBSTACLE).all()
     assert (on_the_fly == pooled).all()
 
 
-def test_pyramid_levels_pool_every_block():
-    from game.engine.pyramid import ObstaclePyramid
+def test_block_count_levels_find_a_wall_in_every_block():
+    from game.engine.pyramid import BlockCounts
 
     blocked = random_obstacles(37, 21, 0.05, seed=1)
-    level = ObstaclePyramid(blocked).level(8)
+    level = BlockCounts(blocked).level(8) > 0
     assert level.shape == (5, 3)
     for i in range(5):
         for j in range(3):

@@ -1,13 +1,14 @@
 """Known states drawn off-screen: the colour at each cell's centre is its layer's colour."""
 
+import numpy as np
 import pygame
 
 from game.desktop import palette
-from game.desktop.render import MapRenderer, WindowScene
+from game.desktop.render import LEAST_SHADE, MapRenderer, WindowScene
 from game.desktop.viewport import Rect, Viewport
 from game.engine.layers import Layer
 from game.engine.overlay import SearchOverlay
-from game.engine.palette import HEAT_LEVELS
+from game.engine.palette import HEAT_LEVELS, SHADE_LEVELS
 from planners.maps.grid import Grid
 
 COLOURS = palette.LAYER_COLOURS
@@ -107,8 +108,58 @@ def test_zoomed_out_thin_walls_stay_visible_once_the_grid_settles():
     renderer = MapRenderer()
     renderer.draw(surface, view, scene)
     renderer.draw(surface, view, scene)
+    assert view.window()[4] == 4
     px, py = view.to_screen(100.5, 202.0)  # the middle of the 4 x 4 block holding the wall
-    assert tuple(surface.get_at((int(px), int(py))))[:3] == COLOURS[Layer.OBSTACLE]
+    colour = np.array(surface.get_at((int(px), int(py)))[:3])
+    # a quarter of the block is wall: the lightest wall shade, still far from free ground
+    assert tuple(colour) == tuple(palette.THEME.shades(SHADE_LEVELS)[LEAST_SHADE])
+    free, wall = np.array(COLOURS[Layer.FREE]), np.array(COLOURS[Layer.OBSTACLE])
+    assert (np.abs(colour - free) >= 0.4 * np.abs(wall - free)).all()
+
+
+def _shaded_quadrants() -> Grid:
+    """400 x 400: one wall cell in every 4 x 4 block (x < 200, y < 200), solid (x >= 200,
+    y < 200), three quarters blocked (x < 200, y >= 200), free (x >= 200, y >= 200)."""
+    blocked = np.zeros((400, 400), dtype=bool)
+    blocked[0:200:4, 0:200:4] = True
+    blocked[200:, :200] = True
+    blocked[:200, 200:] = True
+    blocked[:200, 203::4] = False
+    return Grid(blocked)
+
+
+def test_zoomed_out_blocks_are_shaded_by_how_much_of_them_is_blocked():
+    scene = WindowScene(_shaded_quadrants(), robot=(390, 390), target=(380, 390))
+    surface = pygame.Surface((100, 100))
+    view = Viewport(scene.grid.shape, Rect(0, 0, 100, 100))
+    renderer = MapRenderer()
+    renderer.draw(surface, view, scene)
+    renderer.draw(surface, view, scene)  # the grid has settled: its blocks are counted
+    assert view.window()[4] == 4
+    shades = palette.THEME.shades(SHADE_LEVELS)
+    assert tuple(shades[-1]) == COLOURS[Layer.OBSTACLE]
+    expected = {(100, 100): shades[LEAST_SHADE],  # 1/16: at least the lightest wall shade
+                (300, 100): shades[-1],  # solid: the wall's colour
+                (100, 300): shades[6],  # 3/4: ceil(0.75 * 7)
+                (300, 250): COLOURS[Layer.FREE]}
+    for (x, y), colour in expected.items():
+        px, py = view.to_screen(x + 0.5, y + 0.5)
+        assert tuple(surface.get_at((int(px), int(py))))[:3] == tuple(colour), (x, y)
+
+
+def test_the_whole_view_of_a_big_map_shows_partly_blocked_blocks_lighter():
+    rng = np.random.default_rng(3)
+    grid = Grid(rng.random((1200, 800)) < 0.1)  # a wall in many blocks, hardly any solid one
+    free = np.argwhere(~grid.blocked)
+    scene = WindowScene(grid, robot=tuple(free[0]), target=tuple(free[-1]))
+    surface = pygame.Surface((640, 400))
+    view = Viewport(grid.shape, Rect(0, 0, 640, 400))
+    renderer = MapRenderer()
+    renderer.draw(surface, view, scene)
+    renderer.draw(surface, view, scene)
+    assert view.window()[4] > 1
+    lightest = tuple(int(v) for v in palette.THEME.shades(SHADE_LEVELS)[LEAST_SHADE])
+    assert _pixels_of(surface, lightest) > 100 * max(1, _pixels_of(surface, COLOURS[Layer.OBSTACLE]))
 
 
 def test_the_interceptors_prediction_and_interception_cell_are_drawn():

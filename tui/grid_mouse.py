@@ -5,6 +5,7 @@ on a mixin)."""
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from typing import Any
 
 from game.engine.controllers.edit import EditController
@@ -27,29 +28,23 @@ class GridMouse:
         control = app.control
         return control if isinstance(control, EditController) else None
 
-    def on_grid_view_cell_pressed(self, event: GridView.CellPressed) -> None:
+    def _gesture(self, step: Callable[[EditController], None]) -> None:
+        """Give a press, drag or release to the edit controller (in edit mode only)."""
         app: Any = self
         edit = self._edit()
         if edit is not None:
             with app.reporting_bugs():
-                edit.press(event.cell)
+                step(edit)
             app.refresh_view()
+
+    def on_grid_view_cell_pressed(self, event: GridView.CellPressed) -> None:
+        self._gesture(lambda edit: edit.press(event.cell))
 
     def on_grid_view_cell_dragged(self, event: GridView.CellDragged) -> None:
-        app: Any = self
-        edit = self._edit()
-        if edit is not None:
-            with app.reporting_bugs():
-                edit.drag(event.cell)
-            app.refresh_view()
+        self._gesture(lambda edit: edit.drag(event.cell))
 
     def on_grid_view_drag_ended(self, event: GridView.DragEnded) -> None:
-        app: Any = self
-        edit = self._edit()
-        if edit is not None:
-            with app.reporting_bugs():
-                edit.release()
-            app.refresh_view()
+        self._gesture(lambda edit: edit.release())
 
     def on_grid_view_cell_hovered(self, event: GridView.CellHovered) -> None:
         """Show the cell under the mouse and, if the search has seen it, its g, h and f."""

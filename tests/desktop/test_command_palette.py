@@ -4,19 +4,11 @@ selected as its key would, Esc closes without running anything."""
 
 from __future__ import annotations
 
-from pathlib import Path
-
 import pygame
 import pytest
 
 from game.desktop.app import App
-from game.engine.lessons.format import load_lesson
-from game.engine.lessons.run import LessonRun
-from game.engine.session import Session
-from planners.maps.builtin import builtin_scenario
-from tests.desktop.helpers import FakeClock, key, type_text
-
-LESSONS = sorted((Path(__file__).resolve().parents[2] / "lessons").glob("[0-9]*.md"))
+from tests.desktop.helpers import key, paused_lesson_window, type_text
 
 
 def _open(app: App) -> list[str]:
@@ -118,13 +110,7 @@ def test_only_the_current_modes_actions_are_listed_with_their_keys_as_typed(make
 
 @pytest.mark.usefixtures("compiled_kernels")
 def test_a_lesson_window_lists_the_lessons_keys_and_runs_them():
-    pygame.display.init()
-    screen = pygame.display.set_mode((1280, 800))
-    run = LessonRun(load_lesson(LESSONS[3]))  # lesson 4: runs move by move
-    app = App(Session(builtin_scenario()), screen, clock=FakeClock(), lesson=run)
-    if not run.started:
-        app.handle(key(pygame.K_SPACE))
-    app.handle(key(pygame.K_SPACE))  # pause
+    app, run = paused_lesson_window()
     moves = run.episode.moves
     titles = _open(app)
     assert "next step (or skip the run) (PageDown or Right)" in titles

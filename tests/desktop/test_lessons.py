@@ -4,8 +4,6 @@ project computes, each question is answered wrongly once (and hinted) and then r
 
 from __future__ import annotations
 
-from pathlib import Path
-
 import pygame
 import pytest
 
@@ -15,11 +13,10 @@ from game.engine.lessons.format import load_lesson
 from game.engine.lessons.run import LessonRun
 from game.engine.session import Session
 from planners.maps.builtin import builtin_scenario
-from tests.desktop.helpers import FakeClock, key, mouse, type_text
+from tests.desktop.helpers import LESSONS, FakeClock, key, mouse, paused_lesson_window, type_text
 from tests.lessons.held import held_lesson
 from tests.lessons.play import evade_moves, race_moves, settled, wait_for_opening, wrong_answer
 
-LESSONS = sorted((Path(__file__).resolve().parents[2] / "lessons").glob("[0-9]*.md"))
 pytestmark = pytest.mark.usefixtures("compiled_kernels")  # no compile in a timed move
 
 
@@ -171,13 +168,7 @@ def test_next_and_back_are_also_clicked():
 
 def test_a_steps_run_takes_watch_modes_keys():
     """Space pauses, M plays one move, B goes back one with its search, Up is faster."""
-    pygame.display.init()
-    screen = pygame.display.set_mode((1280, 800))
-    run = LessonRun(load_lesson(LESSONS[3]))  # lesson 4: runs move by move
-    app = App(Session(builtin_scenario()), screen, clock=FakeClock(), lesson=run)
-    if not run.started:
-        app.handle(key(pygame.K_SPACE))
-    app.handle(key(pygame.K_SPACE))  # pause
+    app, run = paused_lesson_window()
     mode = app.modes[0]
     assert mode.pace.paused
     moves = run.episode.moves

@@ -44,8 +44,10 @@ _warmed_up = False
 def warm_up(grid: Grid | None = None) -> None:
     """Before searching on ``grid`` (None: some large map), load the compiled kernels (from
     numba's disk cache, or compile them) by one search on a map just large enough for them
-    that grows the tables, so that no timed search pays for it. A small map needs none."""
+    that grows the tables, so that no timed search pays for it. A small map needs only the
+    kernels' module imported (its numpy loops), which is left to no timed call either."""
     global _warmed_up
+    _kernels()
     if not _warmed_up and needs_compiled(grid):
         _warmed_up = True
         side = WARM_UP_SIDE

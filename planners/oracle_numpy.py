@@ -33,6 +33,10 @@ _TARGET_DX = np.array([-1, 0, 0, 1])
 _TARGET_DY = np.array([0, -1, 1, 0])
 #: States per block: bounds the temporary arrays (36 int64 per state at most).
 _BLOCK = 1 << 15
+#: The fewest states in a block: a block is no larger than the room left allows (each state
+#: adds at least one child, mostly), so that a search advanced a few hundred states at a time
+#: does not expand a whole level to keep a few of its states.
+_LEAST_BLOCK = 64
 #: Keys still probing the table when array rounds give way to a loop.
 _FEW = 16
 
@@ -169,7 +173,7 @@ def expand_level(free: np.ndarray, stride: int, corner_cutting: bool, model: int
     while index < stop:
         if count + MAX_SUCCESSORS > room:
             return LEVEL_FULL, index, count, -1
-        size = min(stop - index, _BLOCK)
+        size = min(stop - index, _BLOCK, max(room - count, _LEAST_BLOCK))
         robot = robots[index:index + size].astype(np.int64)
         around = _around(free, stride, robot)
         steps = _legal(around, corner_cutting)

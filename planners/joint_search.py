@@ -323,14 +323,19 @@ class Allowance:
 
     def spend(self, search: JointSearch, share: float = 1.0) -> None:
         """Advance ``search`` until it ends or this call's allowance (``share`` of its time)
-        is used up."""
+        is used up. A chunk is not started when the last one took longer than the time left:
+        compiled, a chunk takes microseconds; in numpy (small maps) most of a millisecond, and
+        one begun just before the deadline would overrun it by as much."""
         deadline = self.until(share)
         growth = deadline if self.growth_deadline is None else self.growth_deadline
+        last = 0.0  # seconds the last chunk took
         while search.status == SEARCHING and self.states > 0:
-            if deadline is not None and time.perf_counter() >= deadline:
+            began = time.perf_counter()
+            if deadline is not None and began + last >= deadline:
                 return
             before = search.count
             search.advance(min(self.states, self.chunk), deadline=growth)
             if search.growth_deferred:
                 return
             self.states -= max(search.count - before, 1)
+            last = time.perf_counter() - began

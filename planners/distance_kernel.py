@@ -21,6 +21,8 @@ import numpy as np
 
 from planners.kernel_choice import compiled, padded_runs_compiled
 
+_UNSEEN = np.iinfo(np.int32).max  # a scratch slot of a cell not seen yet
+
 
 def bfs(free: np.ndarray, offsets: np.ndarray, side_a: np.ndarray, side_b: np.ndarray,
         corner_cutting: bool, dist: np.ndarray, queue: np.ndarray, head: int, tail: int,
@@ -45,6 +47,16 @@ def forget(dist: np.ndarray, queue: np.ndarray, tail: int) -> None:
     dist[queue[:tail]] = 0
 
 
+def _first_appearances(cells: np.ndarray, slot: np.ndarray) -> np.ndarray:
+    """The positions in ``cells`` of each cell's first appearance, in order: one pass, not a
+    sort (``slot``: a scratch array over the map's cells, all _UNSEEN, left so)."""
+    order = np.arange(cells.size, dtype=np.int32)
+    np.minimum.at(slot, cells, order)
+    first = np.flatnonzero(slot[cells] == order)
+    slot[cells] = _UNSEEN
+    return first
+
+
 def _numpy_bfs(free: np.ndarray, offsets: np.ndarray, side_a: np.ndarray, side_b: np.ndarray,
                corner_cutting: bool, dist: np.ndarray, queue: np.ndarray, head: int, tail: int,
                max_pops: int, wanted: np.ndarray, remaining: int) -> tuple[int, int, int]:
@@ -52,6 +64,7 @@ def _numpy_bfs(free: np.ndarray, offsets: np.ndarray, side_a: np.ndarray, side_b
     pops = 0
     track = remaining > 0
     diagonal = side_a != 0
+    slot = np.full(free.size, _UNSEEN, np.int32)
     while head < tail and pops < max_pops and remaining != 0:
         cells = queue[head:min(tail, head + max_pops - pops)].astype(np.int64)
         children = cells[:, None] + offsets[None, :]
@@ -62,7 +75,7 @@ def _numpy_bfs(free: np.ndarray, offsets: np.ndarray, side_a: np.ndarray, side_b
                                    & (free[sides + side_b[diagonal]] != 0))
         owner = np.nonzero(legal)[0]
         reached = children[legal]
-        first = np.sort(np.unique(reached, return_index=True)[1])
+        first = _first_appearances(reached, slot)
         reached, owner = reached[first], owner[first]
         popped = cells.size
         if track:

@@ -25,6 +25,10 @@ SLOW_SECONDS = 0.002
 LIGHT_SECONDS = 0.001
 #: Ordinary calls search in chunks of this many states, the clock read between them.
 LIGHT_CHUNK = 250
+#: An ordinary call rebuilds its chase's field (planners.target_field) until this long after
+#: its start: a rebuild in numpy on a small map takes over a millisecond, and a call past
+#: SLOW_SECONDS counts as slow.
+REFRESH_SECONDS = 0.0015
 #: On small maps (planners.kernel_choice) a call never searches longer than this, so that they
 #: stay interactive (their searches are small: a few calls finish them).
 SMALL_MAP_SECONDS = 0.075

@@ -43,7 +43,7 @@ import time
 import numpy as np
 
 from planners import astar_kernel, distances, joint_search
-from planners.call_budget import CallBudget
+from planners.call_budget import REFRESH_SECONDS, CallBudget
 from planners.chase import chase_step
 from planners.events import Emit, SearchStarted
 from planners.joint_plan import JointPlan, Progress, emit_plan
@@ -173,7 +173,7 @@ class Interceptor(Planner):
             elif pending.status == SEARCHING and heavy:
                 advance_all(self._rollouts, allowance.deadline, _ROLLOUT_STEPS)  # the fallback
         if not plan.catches:  # an exact plan to the catch needs no chase steps
-            self._chase.refresh(robot, target)
+            self._chase.refresh(robot, target, None if heavy else started + REFRESH_SECONDS)
         self._budget.end_call(heavy and bool(searched), time.perf_counter() - started)
         if emit is not None:
             emit_plan(plan, emit, searched)

@@ -12,6 +12,8 @@ step uses exact distances from a local search, exactly as :class:`planners.chase
 
 from __future__ import annotations
 
+import time
+
 from planners.chase import chase_step
 from planners.distances import Reach, around
 from planners.maps.grid import Cell, Grid, chebyshev
@@ -19,6 +21,8 @@ from planners.maps.grid import Cell, Grid, chebyshev
 #: Rebuild once the target is farther from the field's root than 1 / STALE of the robot's
 #: distance to that root.
 STALE = 16
+#: A rebuild with a deadline pops this many cells between looks at the clock.
+_SLICE_POPS = 1024
 
 
 class TargetField:
@@ -75,8 +79,11 @@ class TargetField:
         distances = [d for d in map(self._field.distance, around(robot)) if d is not None]
         return min(distances) if distances else None
 
-    def refresh(self, robot: Cell, target: Cell) -> None:
-        """Spend one move's share on rebuilding the field, if it has gone stale."""
+    def refresh(self, robot: Cell, target: Cell, deadline: float | None = None) -> None:
+        """Spend one move's share on rebuilding the field, if it has gone stale: at most
+        ``rebuild_pops`` cells, and none after the ``deadline`` (perf_counter; it binds only
+        where the breadth-first loops are slow, numpy's on small maps, and a rebuild cut short
+        goes on in the next call)."""
         field = self._field
         if field is None or field.source is None:
             return
@@ -92,9 +99,17 @@ class TargetField:
             self._next.start(target)
             self._next_busy = True
         assert self._next is not None
-        if self._next.extend(self.rebuild_pops, around(robot)) or self._next.complete:
-            self._field, self._next = self._next, field
-            self._next_busy = False
+        rebuild, wanted, left = self._next, around(robot), self.rebuild_pops
+        while left > 0:
+            head = rebuild.head
+            if rebuild.extend(left if deadline is None else min(left, _SLICE_POPS), wanted) \
+                    or rebuild.complete:
+                self._field, self._next = rebuild, field
+                self._next_busy = False
+                return
+            left -= rebuild.head - head
+            if deadline is not None and time.perf_counter() >= deadline:
+                return
 
 
 def beyond(reach: Reach) -> int | None:

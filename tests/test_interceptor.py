@@ -194,3 +194,27 @@ def test_far_from_the_target_the_reused_field_steps_as_the_chase_does():
         assert move == chase.next_move(robot, target)
         field.refresh(robot, target)
         robot = move
+
+
+def test_a_field_rebuild_cut_by_its_deadline_goes_on_and_ends_the_same():
+    """An ordinary call stops rebuilding its chase's field at a deadline (numpy's loops on a
+    small map take over a millisecond for it); the rebuild goes on in the next calls and gives
+    the field a rebuild in one go gives, so the chase steps are the same."""
+    [scene] = random_scenes(90, 90, 0.2, 1, seed=21)
+    grid, robot, target = scene.world().grid, scene.robot, scene.world().target
+    fields = [TargetField(grid, near=4, rebuild_pops=10**6) for _ in range(2)]
+    moved = (target[0] + 1, target[1]) if grid.is_free((target[0] + 1, target[1])) else (
+        target[0], target[1] + 1)
+    calls = []
+    for field, deadline in zip(fields, (None, 0.0), strict=True):  # 0.0: long passed
+        assert field.prepare(robot, target, 10**9)
+        old, made = field.field(robot, target), 0
+        while field.field(robot, moved) is old and made < 1000:
+            field.refresh(robot, moved, deadline)
+            made += 1
+        calls.append(made)
+        assert field.field(robot, moved).source == moved
+    assert calls[0] == 1 and calls[1] > 1
+    first, second = (f.field(robot, moved) for f in fields)
+    assert np.array_equal(first.dist, second.dist)
+    assert np.array_equal(first.queue[:first.tail], second.queue[:second.tail])

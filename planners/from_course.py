@@ -16,6 +16,7 @@ from typing import Any
 
 import numpy as np
 
+from planners.errors import InterceptError
 from planners.events import Emit
 from planners.maps.grid import Cell, Grid
 from planners.protocol import Planner, SearchSteps
@@ -25,7 +26,13 @@ CourseFunction = Callable[[np.ndarray, Any, Any], Any]
 
 def as_cell(position: Any) -> Cell:
     """A position the course gives (a numpy array or a pair) as a cell."""
-    x, y = np.asarray(position).ravel()[:2]
+    try:
+        x, y = np.asarray(position, dtype=float).ravel()[:2]
+    except (TypeError, ValueError):
+        raise InterceptError(f"a position needs two numbers (x, y), got {position!r:.60}") \
+            from None
+    if not (np.isfinite(x) and np.isfinite(y)):
+        raise InterceptError(f"a position needs two finite numbers (x, y), got {position!r:.60}")
     return (int(x), int(y))
 
 

@@ -7,9 +7,14 @@ from typing import Any
 
 import numpy as np
 
+from planners.errors import InterceptError
 from planners.from_course import CourseFunction, as_cell
-from planners.maps.grid import Grid
+from planners.maps.grid import Cell, Grid
 from planners.registry import create_planner
+
+
+class PositionError(InterceptError):
+    """A robot or target position the course's loop could not have given: off the map."""
 
 
 def course_planner(name: str, **params: Any) -> CourseFunction:
@@ -23,10 +28,24 @@ def course_planner(name: str, **params: Any) -> CourseFunction:
     def robotplanner(envmap: np.ndarray, robotpos: Any, targetpos: Any) -> np.ndarray:
         robot, target = as_cell(robotpos), as_cell(targetpos)
         if state["envmap"] is not envmap:  # held, so no later array can take its id
-            planner.reset(Grid(np.asarray(envmap) != 0), robot, target)
+            state["grid"] = Grid(np.asarray(envmap) != 0)
+            state["envmap"] = None  # until the reset below succeeds
+            _check_inside(state["grid"], robot, "robotpos")
+            _check_inside(state["grid"], target, "targetpos")
+            planner.reset(state["grid"], robot, target)
             state["envmap"] = envmap
+        else:
+            _check_inside(state["grid"], robot, "robotpos")
+            _check_inside(state["grid"], target, "targetpos")
         return np.array(planner.next_move(robot, target), dtype=int)
 
     robotplanner.__name__ = f"robotplanner_{name.replace('-', '_')}"
     robotplanner.__doc__ = f"The {name!r} planner with the course's robotplanner signature."
     return robotplanner
+
+
+def _check_inside(grid: Grid, cell: Cell, label: str) -> None:
+    """Refuse a position off the map in one line (the planners index the map by it)."""
+    if not grid.in_bounds(cell):
+        raise PositionError(f"{label} {cell} is outside the {grid.width} x {grid.height} map "
+                            f"(cells 0..{grid.width - 1}, 0..{grid.height - 1})")

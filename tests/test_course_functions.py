@@ -1,6 +1,8 @@
 import numpy as np
+import pytest
 
 from game.engine.episode import Episode
+from planners.errors import InterceptError
 from planners.maps.grid import Grid
 from planners.maps.world import World
 from planners.registry import create_planner, planner_class
@@ -67,3 +69,20 @@ def test_course_planner_starts_afresh_on_another_map_array_with_the_same_content
     first = course_loop(reused, envmap, (0, 0), (29, 29), limit=2000)
     again = course_loop(reused, envmap.copy(), (0, 0), (29, 29), limit=2000)
     assert fresh == first == again == 46
+
+
+@pytest.mark.parametrize("name", ["chase", "interceptor", "astar"])
+def test_a_position_off_the_map_is_refused_in_one_line_and_the_planner_goes_on(name):
+    """Positions the course's loop could not give (off the map, not two numbers) get one line
+    naming them, not a numpy IndexError from inside a planner; the next proper call plans."""
+    envmap = np.zeros((5, 5))
+    robotplanner = course_planner(name)
+    with pytest.raises(InterceptError, match=r"^targetpos \(7, 7\) is outside the 5 x 5 map"):
+        robotplanner(envmap, np.array([0, 0]), np.array([7, 7]))
+    with pytest.raises(InterceptError, match=r"^robotpos \(-1, 0\) is outside"):
+        robotplanner(envmap, np.array([-1, 0]), np.array([4, 4]))
+    for bad in ([1], [np.nan, 2], "ab"):
+        with pytest.raises(InterceptError, match="a position needs two"):
+            robotplanner(envmap, bad, np.array([4, 4]))
+    move = robotplanner(envmap, np.array([0, 0]), np.array([4, 4]))
+    assert np.abs(move - [0, 0]).max() == 1

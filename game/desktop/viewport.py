@@ -125,12 +125,15 @@ class Viewport:
     # -- what to draw -----------------------------------------------------------------------
 
     def window(self) -> Window:
-        """The visible cells, sampled so there are at most about two samples per pixel.
+        """The visible cells, sampled so that each sample covers at least a pixel: a sample of
+        a zoomed-out map is a block holding a wall if any of its cells does, and with more
+        samples than pixels scaling the image down would drop whole rows of blocks (thin
+        walls vanished from map7's whole view).
 
         The step is a power of two (a level of the block counts), and ``x0`` and ``y0`` are
         multiples of it, so samples stay on the same blocks while panning (no shimmer).
         """
-        step = 1 if self.zoom >= 1.0 else 2 ** math.floor(math.log2(1.0 / self.zoom))
+        step = 1 if self.zoom >= 1.0 else 2 ** math.ceil(math.log2(1.0 / self.zoom) - 1e-9)
         s = self.screen
         left, top = self.to_world(s.left, s.top)
         right, bottom = self.to_world(s.left + s.width, s.top + s.height)

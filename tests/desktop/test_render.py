@@ -103,8 +103,8 @@ def test_zoomed_out_thin_walls_stay_visible_once_the_grid_settles():
     blocked = Grid.empty(400, 400).blocked.copy()
     blocked[:, 201] = True  # one cell thick: sampling every 4th row would miss it
     scene = WindowScene(Grid(blocked), robot=(10, 10), target=(390, 390))
-    surface = pygame.Surface((100, 100))
-    view = Viewport(scene.grid.shape, Rect(0, 0, 100, 100))
+    surface = pygame.Surface((140, 140))
+    view = Viewport(scene.grid.shape, Rect(0, 0, 140, 140))
     renderer = MapRenderer()
     renderer.draw(surface, view, scene)
     renderer.draw(surface, view, scene)
@@ -130,8 +130,8 @@ def _shaded_quadrants() -> Grid:
 
 def test_zoomed_out_blocks_are_shaded_by_how_much_of_them_is_blocked():
     scene = WindowScene(_shaded_quadrants(), robot=(390, 390), target=(380, 390))
-    surface = pygame.Surface((100, 100))
-    view = Viewport(scene.grid.shape, Rect(0, 0, 100, 100))
+    surface = pygame.Surface((140, 140))
+    view = Viewport(scene.grid.shape, Rect(0, 0, 140, 140))
     renderer = MapRenderer()
     renderer.draw(surface, view, scene)
     renderer.draw(surface, view, scene)  # the grid has settled: its blocks are counted
@@ -170,3 +170,23 @@ def test_the_interceptors_prediction_and_interception_cell_are_drawn():
     assert _at(surface, view, (8, 9)) == COLOURS[Layer.PREDICTED]
     assert _at(surface, view, (6, 9)) == COLOURS[Layer.INTERCEPTION]
     assert _at(surface, view, (9, 9)) == COLOURS[Layer.TARGET]  # the target stays on top
+
+
+def test_the_whole_view_of_a_big_map_drops_no_row_of_thin_walls():
+    """Zoomed out, a sample (a block holding a wall if any of its cells does) covers at least a
+    pixel: with more samples than pixels, scaling the image down dropped rows of blocks, and
+    one-cell walls vanished from map7's whole view."""
+    blocked = np.zeros((1000, 1000), dtype=bool)
+    rows = range(3, 1000, 16)
+    blocked[:, list(rows)] = True  # one cell thick, across the map
+    scene = WindowScene(Grid(blocked), robot=(0, 0), target=(999, 0))
+    surface = pygame.Surface((170, 170))
+    view = Viewport(scene.grid.shape, Rect(0, 0, 170, 170))  # 6.7 cells a pixel
+    renderer = MapRenderer()
+    renderer.draw(surface, view, scene)
+    renderer.draw(surface, view, scene)
+    free = tuple(COLOURS[Layer.FREE])
+    px = int(view.to_screen(500.5, 0)[0])
+    missing = [y for y in rows
+               if tuple(surface.get_at((px, int(view.to_screen(0, y + 0.5)[1]))))[:3] == free]
+    assert not missing

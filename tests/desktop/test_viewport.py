@@ -30,11 +30,11 @@ def test_pan_moves_the_map_with_the_mouse():
     assert view.cell_at(70, 70) == cell
 
 
-def test_window_samples_a_big_map_at_one_or_two_samples_per_pixel():
+def test_window_samples_a_big_map_at_most_once_per_pixel():
     view = Viewport((5000, 5000), Rect(0, 0, 1000, 800))
     x0, y0, x1, y1, step = view.window()
     assert (x0, y0, x1, y1) == (0, 0, 5000, 5000)
-    assert step == 4  # 6.25 cells per pixel: the power of two just below
+    assert step == 8  # 6.25 cells per pixel: the power of two just above
     rect = view.window_rect(view.window())
     assert abs(rect.height - (800 - 2 * FIT_MARGIN)) <= 2
 

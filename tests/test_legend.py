@@ -11,6 +11,7 @@ from game.engine.legend import (
     HIGHLIGHT,
     ORDER,
     ROUTE,
+    SHADE,
     legend_entries,
     reports_no_search,
 )
@@ -88,3 +89,13 @@ def test_counts_are_named_for_what_they_count():
 
     assert searched(1) == "1 state searched" and searched(840438) == "840438 states searched"
     assert counted(1, "cell") == "1 cell" and counted(0, "cell") == "0 cells"
+
+
+def test_zoomed_out_the_wall_shades_are_explained_under_the_obstacles():
+    world = builtin_scenario().world
+    scene = Scene(world.grid, world.robot, world.target, None, [], [])
+    plain = [entry.key for entry in legend_entries(scene)]
+    shaded = [entry.key for entry in legend_entries(scene, shaded=True)]
+    assert SHADE not in plain
+    at = shaded.index(Layer.OBSTACLE)
+    assert shaded[:at + 1] + shaded[at + 2:] == plain and shaded[at + 1] == SHADE

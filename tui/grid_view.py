@@ -74,6 +74,7 @@ class GridView(Widget, can_focus=True):
         self.scene: TerminalScene | None = None
         #: Published with every scene shown, so the legend lists what is drawn now.
         self.scene_shown: Signal[TerminalScene] = Signal(self, "scene-shown")
+        self._shown_shaded = False  # whether the scene last published was drawn shaded
         self._strips: list[Strip] | None = None
         self._counts: tuple[Grid, BlockCounts] | None = None
         self._painting = False
@@ -92,8 +93,9 @@ class GridView(Widget, can_focus=True):
             self._place(recentre=True)
         elif self.following and not self._fits():
             self._place(recentre=False)
-        self._redraw()
-        self.scene_shown.publish(scene)
+        self._strips = None
+        self.refresh()
+        self._publish()
 
     def _fits(self) -> bool:
         assert self.scene is not None
@@ -121,9 +123,22 @@ class GridView(Widget, can_focus=True):
         else:
             self.viewport.follow(self.scene.robot)
 
+    @property
+    def shaded(self) -> bool:
+        """Zoomed out: a character's pixel is a block, its walls shaded by their share."""
+        return self.viewport.zoom > 1
+
     def _redraw(self) -> None:
         self._strips = None
         self.refresh()
+        if self.scene is not None and self.shaded != self._shown_shaded:
+            self._publish()  # zoomed out or back in: the legend explains the shades, or stops
+
+    def _publish(self) -> None:
+        assert self.scene is not None
+        self._shown_shaded = self.shaded
+        self.scene_shown.publish(self.scene)
+
 
     def on_mount(self) -> None:
         self.app.theme_changed_signal.subscribe(self, lambda _theme: self._redraw())

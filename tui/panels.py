@@ -22,6 +22,7 @@ from game.engine.layers import Layer
 from game.engine.legend import (
     CROSS,
     HEAT,
+    SHADE,
     Entry,
     legend_entries,
 )
@@ -36,6 +37,7 @@ from tui.render import (
     HEAT_PAINT_BASE,
     HIGHLIGHT,
     ROUTE,
+    SHADE_BASE,
     TerminalScene,
     paint_colour,
     palette_for,
@@ -185,6 +187,9 @@ def legend_text(palette: str, entries: Sequence[Entry]) -> Text:
         elif key == HEAT:
             text.append("█", style=paint_colour(palette, HEAT_PAINT_BASE))
             text.append("█", style=paint_colour(palette, HEAT_PAINT_BASE + HEAT_LEVELS - 1))
+        elif key == SHADE:  # the faintest wall shade, then a solid wall
+            text.append("█", style=paint_colour(palette, SHADE_BASE))
+            text.append("█", style=paint_colour(palette, Layer.OBSTACLE + 1))
         else:
             text.append("██", style=paint_colour(palette, ROUTE if key == ROUTE_KEY
                                                  else HIGHLIGHT))
@@ -200,16 +205,17 @@ class Legend(Static):
     def on_mount(self) -> None:
         self._entries: list[Entry] = []
         grids = self.screen.query(GridView)
-        if grids:
-            grid = grids.first()
-            grid.scene_shown.subscribe(self, self._scene_shown, immediate=True)
-            if grid.scene is not None:
-                self._entries = _entries(grid.scene)
+        self._grid = grids.first() if grids else None
+        if self._grid is not None:
+            self._grid.scene_shown.subscribe(self, self._scene_shown, immediate=True)
+            if self._grid.scene is not None:
+                self._entries = _entries(self._grid.scene, self._grid.shaded)
         self._draw()
         self.app.theme_changed_signal.subscribe(self, lambda _theme: self._draw())
 
     def _scene_shown(self, scene: TerminalScene) -> None:
-        entries = _entries(scene)
+        assert self._grid is not None  # only its signal calls this
+        entries = _entries(scene, self._grid.shaded)
         if entries != self._entries:
             self._entries = entries
             self._draw()
@@ -218,5 +224,6 @@ class Legend(Static):
         self.update(legend_text(palette_for(self.app.current_theme.dark), self._entries))
 
 
-def _entries(scene: TerminalScene) -> list[Entry]:
-    return legend_entries(scene, route=bool(scene.route), highlights=bool(scene.highlights))
+def _entries(scene: TerminalScene, shaded: bool) -> list[Entry]:
+    return legend_entries(scene, route=bool(scene.route), highlights=bool(scene.highlights),
+                          shaded=shaded)

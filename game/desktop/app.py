@@ -353,7 +353,8 @@ class App(ExportActions, PlannerNotes):
             self.outline(*brush)
         lines = self.mode.panel() + self.narration_lines() + [("", "text")] + hover_lines
         legend = [] if self.narrating else legend_entries(  # the narration says the colours
-            scene, route=bool(scene.other_trail), highlights=bool(self.mode.highlights()))
+            scene, route=bool(scene.other_trail), highlights=bool(self.mode.highlights()),
+            shaded=self.view.window()[4] > 1)
         self.panel.draw(self.screen, self.panel_rect, [m.name for m in self.modes], self.active,
                         lines, legend)
         toast = self.toast if self.toast and self.toast[2] > self.now else None

@@ -9,11 +9,12 @@ import pygame
 
 from game.desktop import palette
 from game.desktop.modes.base import Line
+from game.desktop.render import LEAST_SHADE
 from game.desktop.text import TextPainter
 from game.desktop.viewport import Rect
 from game.engine.layers import Layer
-from game.engine.legend import CROSS, HEAT, HIGHLIGHT, ROUTE, Entry
-from game.engine.palette import HEAT_LEVELS
+from game.engine.legend import CROSS, HEAT, HIGHLIGHT, ROUTE, SHADE, Entry
+from game.engine.palette import HEAT_LEVELS, SHADE_LEVELS
 
 PADDING = 10
 SWATCH = 12
@@ -104,6 +105,11 @@ class Panel:
                              (x + SWATCH, y + SWATCH // 2), 3)
         elif key == HIGHLIGHT:
             pygame.draw.rect(surface, palette.HIGHLIGHT, (x, y, SWATCH, SWATCH), 3)
+        elif key == SHADE:  # the wall shades, faintest to solid
+            shades = palette.THEME.shades(SHADE_LEVELS)[LEAST_SHADE:]
+            for i in range(SWATCH):
+                colour = tuple(int(c) for c in shades[i * (len(shades) - 1) // (SWATCH - 1)])
+                pygame.draw.line(surface, colour, (x + i, y), (x + i, y + SWATCH - 1))
 
     @staticmethod
     def _swatch(surface: pygame.Surface, x: int, y: int, colour: palette.Colour) -> None:

@@ -29,8 +29,9 @@ from planners.events import (
 )
 
 #: Legend keys that are not layers: the x over EXPANDED cells, the heat scale of learned h,
-#: the planner's route after a race, and the cells a lesson points at.
-CROSS, HEAT, ROUTE, HIGHLIGHT = "cross", "heat", "route", "highlight"
+#: the planner's route after a race, the cells a lesson points at, and the shades of walls
+#: zoomed out (a block drawn fainter the fewer of its cells are walls).
+CROSS, HEAT, ROUTE, HIGHLIGHT, SHADE = "cross", "heat", "route", "highlight", "shade"
 
 #: What the set sizes beside a planner's count of its work are: cells on the map, each drawn
 #: once however often it was searched.
@@ -73,10 +74,12 @@ def drawn_layers(scene: Scene) -> set[Layer]:
     return layers
 
 
-def legend_entries(scene: Scene, route: bool = False, highlights: bool = False) -> list[Entry]:
+def legend_entries(scene: Scene, route: bool = False, highlights: bool = False,
+                   shaded: bool = False) -> list[Entry]:
     """The legend of ``scene``: its drawn layers in :data:`ORDER` (the x under EXPANDED, the
-    heat scale after the search's layers), then the race's route and a lesson's highlights
-    when they are drawn."""
+    heat scale after the search's layers, the wall shades under the obstacles when the view is
+    ``shaded``, zoomed out), then the race's route and a lesson's highlights when they are
+    drawn."""
     look, words = palette().looks, palette().mark_words
     drawn = drawn_layers(scene)
     seen = scene.overlay.seen if scene.overlay is not None else set()
@@ -89,6 +92,8 @@ def legend_entries(scene: Scene, route: bool = False, highlights: bool = False) 
             entries.append(Entry(layer, f"{look[layer].legend} ({look[layer].word})"))
         if layer is Layer.EXPANDED and layer in drawn:
             entries.append(Entry(CROSS, f"x: expanded, when zoomed in ({words['cross']})"))
+        if layer is Layer.OBSTACLE and shaded:
+            entries.append(Entry(SHADE, "zoomed out: shade = share of walls"))
     if route:
         entries.append(Entry(ROUTE, f"the planner's route after the race ({words['route']})"))
     if highlights:

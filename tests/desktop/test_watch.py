@@ -1,9 +1,13 @@
 """Watch mode: stepping, playing, rewinding, switching planners, and planners that fail."""
 
+import numpy as np
 import pygame
 
 from game.desktop.modes.watch import WatchMode
 from planners.events import Emit
+from planners.maps.grid import Grid
+from planners.maps.scenario import Scenario
+from planners.maps.world import World
 from planners.protocol import Planner, SearchSteps, immediate
 from tests.desktop.helpers import key
 
@@ -232,3 +236,20 @@ def test_the_panel_says_what_each_count_counts(make_app):
     assert (f"Cells drawn: OPEN {sizes['open']}   EXPANDED {sizes['expanded']}   "
             f"OUTER {sizes['outer']}") in lines
     assert not any("reports no search" in line for line in lines)
+
+
+def test_zoomed_out_the_legend_explains_the_wall_shades(make_app, monkeypatch):
+    """Below a pixel a cell, walls are drawn by their block's share; the legend says so under
+    the obstacles, and not once the view is back above a pixel a cell."""
+    grid = Grid(np.random.default_rng(0).random((2000, 1500)) < 0.2)
+    free = np.argwhere(~grid.blocked)
+    app = make_app(Scenario(world=World(grid, tuple(free[0]), tuple(free[-1]))))
+    app.frame(16)
+    assert app.view.zoom < 1
+    lines = [line.split(" (")[0] for line in _legend_drawn(app, monkeypatch)]
+    assert lines[lines.index("obstacle") + 1] == "zoomed out: shade = share of walls"
+    while app.view.zoom < 1:
+        app.handle(key(pygame.K_EQUALS))
+        app.frame(16)
+    lines = [line.split(" (")[0] for line in _legend_drawn(app, monkeypatch)]
+    assert "zoomed out: shade = share of walls" not in lines

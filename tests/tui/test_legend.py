@@ -2,11 +2,16 @@
 
 from __future__ import annotations
 
+import numpy as np
 from textual.pilot import Pilot
 from tui_helpers import frozen_app, play, until, widget_text
 
 from planners.maps.builtin import builtin_scenario
+from planners.maps.grid import Grid
+from planners.maps.scenario import Scenario
+from planners.maps.world import World
 from tui.app import InterceptApp
+from tui.grid_view import GridView
 
 
 def _lines(app: InterceptApp) -> list[str]:
@@ -46,5 +51,28 @@ def test_the_stats_say_what_each_count_counts_and_when_nothing_is_reported(tmp_p
         text = " ".join(widget_text(stats).split())
         assert "0 states searched" in text and "Cells drawn: OPEN 0 EXPANDED 0 OUTER 0" in text
         assert "this planner reports no search" in text
+
+    play(app, script)
+
+
+def test_zoomed_out_the_legend_explains_the_wall_shades_and_drops_it_zoomed_in() -> None:
+    grid = Grid(np.random.default_rng(0).random((600, 400)) < 0.2)
+    free = np.argwhere(~grid.blocked)
+    app = frozen_app(Scenario(World(grid, tuple(free[0]), tuple(free[-1]))))
+
+    async def script(pilot: Pilot) -> None:
+        view = app.query_one(GridView)
+        while view.viewport.zoom > 1:
+            await pilot.press("plus")
+        await pilot.pause()
+        assert "zoomed out: shade = share of walls" not in _lines(app)
+        await pilot.press("minus")
+        await pilot.pause()
+        assert view.viewport.zoom == 2
+        lines = _lines(app)
+        assert lines[lines.index("obstacle") + 1] == "zoomed out: shade = share of walls"
+        await pilot.press("plus")
+        await pilot.pause()
+        assert "zoomed out: shade = share of walls" not in _lines(app)
 
     play(app, script)

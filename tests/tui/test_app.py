@@ -346,8 +346,8 @@ def test_loading_a_scenario_shows_its_planner_and_target(app: InterceptApp, tmp_
         app.controllers["edit"].load(str(path))
         await until(pilot, lambda: app.episode.world.grid.shape == (6, 3))
         assert app.episode.planner.name == "astar" and app.episode.policy.name == "stationary"
-        assert app.query_one("#planner").value == "astar"
-        assert app.query_one("#policy").value == "stationary"
+        await until(pilot, lambda: app.query_one("#planner").value == "astar"  # the pickers
+                    and app.query_one("#policy").value == "stationary")  # follow by message
         await until(pilot, lambda: bool(app.query("#param-epsilon")))
         assert app.query_one("#param-epsilon").value == "2.0"
 

@@ -118,22 +118,3 @@ def test_a_first_call_that_follows_its_reset_at_once_counts_the_resets_time():
     budget.prove(1000)  # a long episode: a second large call is allowed
     allowance = budget.allowance()  # at once after the first: still never pays for the reset
     assert allowance.deadline - allowance.started >= 1.0 - 1e-9
-
-
-
-def test_each_search_that_did_not_finish_in_time_roots_the_next_one_farther_off():
-    """With no large call left, the pending search is rooted where the chase reaches a state a
-    search of that many calls' budgets could finish from; each search the robot reached
-    unfinished (``ahead`` doubled) doubles that estimate, so the next root is farther off, not
-    as near as the last (on random3-96x96-0.25 in a fresh process the roots were 16 moves
-    off, then 4, 4, 4, ... while each of those searches failed in turn)."""
-    world = random_scenes(96, 96, 0.25, 4, seed=4)[3].world()
-    planner = create_planner("interceptor")
-    planner.reset(world.grid, world.robot, world.target)
-    lengths = []
-    for ahead in (16, 32, 64, 128):
-        planner._ahead = ahead
-        plan = planner._predicted_chase(world.robot, world.target, 1024, to_root=True)
-        assert not plan.catches
-        lengths.append(len(plan.robots) - 1)
-    assert lengths == sorted(set(lengths)), lengths

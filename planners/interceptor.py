@@ -351,9 +351,7 @@ class Interceptor(Planner):
 
         A search of d levels visits about (2d + 1)^2 states (the robot's cells within d moves
         of a cornered target), with d at least the Chebyshev distance between robot and target;
-        a search rooted k moves ahead gets k budgets. Each search that did not finish by the
-        time the robot got to its root (``ahead`` doubled from ``lookahead``) doubles that
-        estimate, so that the next root is farther off, not as near as the last."""
+        a search rooted k moves ahead gets k budgets."""
         assert self.grid is not None and self._chase is not None
         robots, targets = [robot], [target]
         rng = np.random.default_rng(_MODEL_SEED)
@@ -366,8 +364,7 @@ class Interceptor(Planner):
             targets.append(target)
             if is_caught(robot, target):
                 break
-            if to_root and ((2 * chebyshev(robot, target) + 1) ** 2 * self._ahead
-                            <= k * self.budget * self.lookahead):
+            if to_root and (2 * chebyshev(robot, target) + 1) ** 2 <= k * self.budget:
                 break
             if deadline is not None and time.perf_counter() >= deadline:
                 break

@@ -80,8 +80,8 @@ class Interceptor(Planner):
     summary = "exact joint-state search against a model of the target, spread over the moves"
 
     def __init__(self, model: str = "minimax", budget: int = 1000,
-                 call_states: int = 3_000_000, call_seconds: float = 1.0,
-                 heavy_calls: int = 16, lookahead: int = 16,
+                 call_states: int = 3_750_000, call_seconds: float = 1.25,
+                 heavy_calls: int = 13, lookahead: int = 16,
                  max_states: int = 24_000_000, near: int = 16,
                  rebuild_cells: int = 8192, trust: int = 16) -> None:
         """``model``: the target policy predicted. ``budget``: joint states searched per move

@@ -1,7 +1,10 @@
 """After ``pip install .`` the course works from any folder: the wheel carries the lessons, the
 project's maps and the palette, and nothing looks for the course's shared maps under
-site-packages. One wheel is built and installed into a fresh venv (reusing the system's
-dependencies, so nothing is downloaded) for the whole module."""
+site-packages. One wheel is built and installed into a fresh venv for the whole module; the
+venv reuses the dependencies of the environment running the tests (a ``.pth`` file naming its
+site-packages, after the venv's own), so nothing is downloaded. Reusing the system's instead
+(``system_site_packages``) found no numpy when the tests ran in a venv made from a system
+Python without it, as a new user's are."""
 
 from __future__ import annotations
 
@@ -10,6 +13,7 @@ import shutil
 import socket
 import subprocess
 import sys
+import sysconfig
 import venv
 from pathlib import Path
 
@@ -44,13 +48,24 @@ def installed(tmp_path_factory: pytest.TempPathFactory) -> Path:
     built = _run([sys.executable, "-m", "pip", "wheel", "--no-deps", "--no-build-isolation",
                   "-q", "-w", str(root / "dist"), str(source)], cwd=root)
     assert built.returncode == 0, built.stderr
-    venv.EnvBuilder(system_site_packages=True, with_pip=False).create(root / "venv")
+    venv.EnvBuilder(with_pip=False).create(root / "venv")
     python = root / "venv" / "bin" / "python"
     wheel = next((root / "dist").glob("intercept-*.whl"))
     done = _run([sys.executable, "-m", "pip", "--python", str(python), "install", "--no-deps",
                  "--no-index", "-q", str(wheel)], cwd=root)
     assert done.returncode == 0, done.stderr
+    _reuse_running_packages(python)  # after: pip would take this environment's copy for it
     return python.parent
+
+
+def _reuse_running_packages(python: Path) -> None:
+    """Let the venv of ``python`` import what this environment has installed (numpy, pygame, ...),
+    its own site-packages first, so the wheel installed there is the ``intercept`` it runs."""
+    ask = "import sysconfig; print(sysconfig.get_paths()['purelib'])"
+    own = subprocess.run([str(python), "-c", ask], capture_output=True, text=True,
+                         timeout=BOUND, check=True).stdout.strip()
+    running = dict.fromkeys(sysconfig.get_paths()[key] for key in ("purelib", "platlib"))
+    (Path(own) / "running_environment.pth").write_text("".join(f"{path}\n" for path in running))
 
 
 def test_a_lesson_opens_and_checks_from_any_folder(installed: Path, tmp_path: Path) -> None:

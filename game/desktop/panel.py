@@ -137,9 +137,27 @@ def wrap(text: str, width: int, measure: Callable[[str], int]) -> list[str]:
 
 def draw_status(surface: pygame.Surface, rect: Rect, painter: TextPainter, left: str,
                 error: bool, right: str) -> None:
+    """The hint or message on the left, cut with an ellipsis where it would run into the mode
+    and zoom on the right (a narrow window)."""
     surface.fill(palette.BACKGROUND, rect.as_tuple())
     y = rect.top + (rect.height - painter.line_height) // 2 + 2
     colour = palette.WARNING if error else palette.TEXT
-    painter.draw(surface, left, colour, rect.left + PADDING, y)
     width = painter.width(right)
+    room = rect.width - 3 * PADDING - width
+    painter.draw(surface, cut_to(left, room, painter.width), colour, rect.left + PADDING, y)
     painter.draw(surface, right, palette.DIM_TEXT, rect.left + rect.width - PADDING - width, y)
+
+
+def cut_to(text: str, width: int, measure: Callable[[str], int]) -> str:
+    """``text`` if it is no wider than ``width``, else its longest beginning that fits with
+    an ellipsis after it."""
+    if measure(text) <= width:
+        return text
+    low, high = 0, len(text)  # the longest fitting beginning has between low and high chars
+    while low < high:
+        middle = (low + high + 1) // 2
+        if measure(text[:middle].rstrip() + "…") <= width:
+            low = middle
+        else:
+            high = middle - 1
+    return text[:low].rstrip() + "…"

@@ -262,3 +262,23 @@ def test_a_robot_start_on_a_wall_is_a_notice_not_an_error(make_app):
     app = make_app(Scenario(world=World(Grid(blocked), (0, 0), (7, 7))))
     assert app.toast is not None and "is on an obstacle" in app.toast[0]
     assert app.run(frames=3) == 0
+
+
+def test_in_a_narrow_window_the_status_hint_stops_before_the_mode_and_zoom(make_app,
+                                                                             monkeypatch):
+    app = make_app(mode=0)  # Edit: the longest hint
+    pygame.display.set_mode((700, 500))
+    app.handle(pygame.event.Event(pygame.VIDEORESIZE, size=(700, 500), w=700, h=500))
+    drawn: list[tuple[int, str]] = []
+    real_draw = app.text.draw
+
+    def recording_draw(surface, text, colour, x, y):
+        if app.status_rect.top <= y < app.status_rect.top + app.status_rect.height:
+            drawn.append((x, text))
+        return real_draw(surface, text, colour, x, y)
+
+    monkeypatch.setattr(app.text, "draw", recording_draw)
+    app.frame(16)
+    (hint_x, hint), (right_x, right) = sorted(drawn)
+    assert hint.endswith("…") and "Edit" in right
+    assert hint_x + app.text.width(hint) < right_x

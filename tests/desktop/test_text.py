@@ -5,7 +5,7 @@ from pathlib import Path
 import pygame
 import pygame.freetype
 
-from game.desktop.panel import wrap
+from game.desktop.panel import cut_to, wrap
 from game.desktop.text import FONT_FILE, TextPainter
 
 ROOT = Path(__file__).parents[2]
@@ -32,3 +32,9 @@ def test_equal_letters_advance_equally():
 def test_wrapping_keeps_a_lines_indent():
     assert wrap("  n = 300", 1000, len) == ["  n = 300"]
     assert wrap("  alpha beta", 8, len) == ["  alpha", "beta"]
+
+
+def test_a_line_too_wide_is_cut_at_its_longest_fitting_beginning_with_an_ellipsis():
+    assert cut_to("short", 10, len) == "short"
+    assert cut_to("Space play/pause  S event", 12, len) == "Space play/…"
+    assert cut_to("abc", 0, len) == "…"

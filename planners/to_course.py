@@ -27,16 +27,14 @@ def course_planner(name: str, **params: Any) -> CourseFunction:
 
     def robotplanner(envmap: np.ndarray, robotpos: Any, targetpos: Any) -> np.ndarray:
         robot, target = as_cell(robotpos), as_cell(targetpos)
-        if state["envmap"] is not envmap:  # held, so no later array can take its id
-            state["grid"] = Grid(np.asarray(envmap) != 0)
-            state["envmap"] = None  # until the reset below succeeds
-            _check_inside(state["grid"], robot, "robotpos")
-            _check_inside(state["grid"], target, "targetpos")
+        fresh = state["envmap"] is not envmap  # held, so no later array can take its id
+        if fresh:
+            state.update(envmap=None, grid=Grid(np.asarray(envmap) != 0))  # None: not reset yet
+        _check_inside(state["grid"], robot, "robotpos")
+        _check_inside(state["grid"], target, "targetpos")
+        if fresh:
             planner.reset(state["grid"], robot, target)
             state["envmap"] = envmap
-        else:
-            _check_inside(state["grid"], robot, "robotpos")
-            _check_inside(state["grid"], target, "targetpos")
         return np.array(planner.next_move(robot, target), dtype=int)
 
     robotplanner.__name__ = f"robotplanner_{name.replace('-', '_')}"

@@ -93,7 +93,12 @@ class JointSearch:
         self.cells = self.free.size
         self.robots = np.empty(_FIRST_CAPACITY, np.int32)
         self.targets = np.empty(_FIRST_CAPACITY, np.int32)
-        self._set_table(_FIRST_TABLE_BITS)
+        dense = _kernels().dense_table(self.free, grid.stride)
+        self.hashed = dense is None  # a hash table, grown with the states; else a fixed bitset
+        if dense is None:
+            self._set_table(_FIRST_TABLE_BITS)
+        else:
+            self.table, self.shift, self.bits = dense, np.uint64(0), 0
         self.robots[0], self.targets[0] = grid.index(robot), grid.index(target)
         root_key = np.int64(grid.index(target)) * self.cells + grid.index(robot)
         _kernels().insert(self.table, self.shift, root_key)
@@ -134,6 +139,21 @@ class JointSearch:
         if self.count == 1:
             self.status = UNCATCHABLE
 
+    def __getstate__(self) -> dict:
+        """A copy (the game keeps one every 50 moves to rewind) leaves out a bitset of visited
+        states, megabytes mostly zero: it is rebuilt from the states, which are its keys."""
+        state = self.__dict__.copy()
+        if not self.hashed:
+            del state["table"]
+        return state
+
+    def __setstate__(self, state: dict) -> None:
+        self.__dict__.update(state)
+        if not self.hashed:
+            keys = (self.targets[:self.count].astype(np.int64) * self.cells
+                    + self.robots[:self.count])
+            self.table = _kernels().dense_table_of(self.cells, keys)
+
     @property
     def depth(self) -> int:
         """The level being expanded: no catch in fewer than ``depth + 1`` moves."""
@@ -153,7 +173,7 @@ class JointSearch:
         self.bits = bits
 
     def _room(self, limit: int | None) -> int:
-        room = min(self.robots.size, self.table.size // 2)
+        room = min(self.robots.size, self.table.size // 2) if self.hashed else self.robots.size
         for bound in (limit, self.max_states):
             if bound is not None:
                 room = min(room, bound)
@@ -162,7 +182,7 @@ class JointSearch:
     def _growth_slots(self) -> int:
         """Slots the next growth writes: the doubled table, and the state arrays if they grow."""
         need = self.count + _kernels().MAX_SUCCESSORS
-        slots = 2 * self.table.size if need > self.table.size // 2 else 0
+        slots = 2 * self.table.size if self.hashed and need > self.table.size // 2 else 0
         return slots + (self.robots.size if need > self.robots.size else 0)
 
     def _grow(self) -> None:
@@ -175,7 +195,7 @@ class JointSearch:
             extra = self.robots.size
             self.robots = np.concatenate([self.robots, np.empty(extra, np.int32)])
             self.targets = np.concatenate([self.targets, np.empty(extra, np.int32)])
-        if need > self.table.size // 2:
+        if self.hashed and need > self.table.size // 2:
             old = self.table
             self._set_table(self.bits + 1)
             _kernels().rehash(old, self.table, self.shift)

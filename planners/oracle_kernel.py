@@ -5,7 +5,8 @@ Cells are flat indices of the grid's padded layout (``Grid.padded_free``, a bloc
 no bounds checks). A joint state is a (robot, target) pair of such indices, stored in two int32
 arrays in breadth-first order, so each BFS level is a contiguous slice. The visited set is an
 open-addressing hash table of int64 keys ``target * cells + robot`` (-1 = empty slot) with
-linear probing, kept at most half full.
+linear probing, kept at most half full; a numpy search on a small map uses a bitset instead
+(``dense_table``), which only the numpy loops read, so such a search keeps them.
 
 Large maps run the compiled loops of planners.oracle_loops; small ones (planners.kernel_choice)
 the numpy loops of planners.oracle_numpy, which give the same states in the same order. The
@@ -32,7 +33,8 @@ from planners.oracle_layout import (
 )
 
 __all__ = ["EMPTY", "LEVEL_CAUGHT", "LEVEL_DONE", "LEVEL_FULL", "MAX_SUCCESSORS", "MINIMAX",
-           "STATIONARY", "expand_level", "find_predecessor", "insert", "rehash", "reply_of"]
+           "STATIONARY", "dense_table", "dense_table_of", "expand_level", "find_predecessor",
+           "insert", "rehash", "reply_of"]
 
 
 def _loops(free: np.ndarray, stride: int) -> ModuleType:
@@ -40,6 +42,21 @@ def _loops(free: np.ndarray, stride: int) -> ModuleType:
     if padded_runs_compiled("oracle_loops", free.size, stride):
         return compiled("oracle_loops")
     return oracle_numpy
+
+
+def dense_table(free: np.ndarray, stride: int) -> np.ndarray | None:
+    """A visited bitset for a new search on this map when the numpy loops serve it and the
+    bitset is small enough; None: the search uses the hash table, which either loops read."""
+    if _loops(free, stride) is not oracle_numpy:
+        return None
+    return oracle_numpy.dense_table(free.size)
+
+
+def dense_table_of(cells: int, keys: np.ndarray) -> np.ndarray:
+    """The bitset of a search's visited ``keys`` (a copy of the search rebuilds it)."""
+    table = oracle_numpy.dense_table(cells, keys)
+    assert table is not None, "only a map whose bitset fits had one"
+    return table
 
 
 def insert(table: np.ndarray, shift: np.uint64, key: int) -> bool:
@@ -72,9 +89,9 @@ def expand_level(free: np.ndarray, stride: int, corner_cutting: bool, model: int
     caller's bound: array capacity, half the table, or its state limit),
     LEVEL_DONE when the slice is expanded.
     """
-    return _loops(free, stride).expand_level(free, stride, corner_cutting, model, robots,
-                                             targets, start, stop, count, room, table, shift,
-                                             ordered)
+    loops = oracle_numpy if oracle_numpy.is_dense(table) else _loops(free, stride)
+    return loops.expand_level(free, stride, corner_cutting, model, robots, targets, start, stop,
+                              count, room, table, shift, ordered)
 
 
 def find_predecessor(free: np.ndarray, stride: int, corner_cutting: bool, model: int,

@@ -9,6 +9,8 @@ state whose successors might not fit the room left, or at the first state that c
 
 from __future__ import annotations
 
+import mmap
+
 import numpy as np
 
 from planners.oracle_layout import (
@@ -39,6 +41,29 @@ _BLOCK = 1 << 15
 _LEAST_BLOCK = 64
 #: Keys still probing the table when array rounds give way to a loop.
 _FEW = 16
+#: The largest visited bitset of a numpy search, in bytes: one bit per key (target * cells +
+#: robot) on maps of up to about 11,500 padded cells (every small map of a square-ish shape),
+#: so that a block's keys are tested and marked in one array operation each instead of
+#: probing a hash table in rounds and then one by one (a third of an ordinary call's search).
+DENSE_BYTES = 1 << 24
+
+
+def dense_table(cells: int, keys: np.ndarray | None = None) -> np.ndarray | None:
+    """A visited bitset for a map of ``cells`` padded cells holding ``keys`` (distinct; None:
+    empty), None if it would be too large (the hash table then serves). Its memory is fresh
+    zero pages, faulted in as they are touched: np.zeros may clear a reused heap block of this
+    size, a millisecond or more, and ordinary calls start searches."""
+    if cells * cells > 8 * DENSE_BYTES:
+        return None
+    table = np.frombuffer(mmap.mmap(-1, (cells * cells + 7) // 8), np.uint8)
+    if keys is not None:
+        _add(table, np.uint64(0), keys)
+    return table
+
+
+def is_dense(table: np.ndarray) -> bool:
+    """Is ``table`` a bitset (only these loops read it), not the shared hash table?"""
+    return table.dtype == np.uint8
 
 
 def _slots(keys: np.ndarray, shift: np.uint64) -> np.ndarray:
@@ -50,6 +75,8 @@ def _slots(keys: np.ndarray, shift: np.uint64) -> np.ndarray:
 def _contains(table: np.ndarray, shift: np.uint64, keys: np.ndarray) -> np.ndarray:
     """For each key, is it in the table? (The few keys still probing after some rounds,
     in long runs of taken slots, finish one by one.)"""
+    if is_dense(table):
+        return ((table[keys >> 3] >> (keys & 7)) & 1).astype(bool)
     found = np.zeros(keys.size, bool)
     mask = table.size - 1
     which, slots = np.arange(keys.size), _slots(keys, shift)
@@ -71,6 +98,9 @@ def _add(table: np.ndarray, shift: np.uint64, keys: np.ndarray) -> None:
     """Insert distinct keys none of which is in the table: each probes on from its slot until
     an empty one; of several keys writing one slot in a round one stays, the others probe on
     (the last few one by one)."""
+    if is_dense(table):
+        np.bitwise_or.at(table, keys >> 3, np.left_shift(1, keys & 7).astype(np.uint8))
+        return
     mask = table.size - 1
     slots = _slots(keys, shift)
     while keys.size > _FEW:
@@ -135,7 +165,9 @@ def _replies(free: np.ndarray, stride: int, model: int, robots: np.ndarray,
     # A candidate's nearest cell of the robot's 3 x 3 square (x and y apart); where that one is
     # blocked, the nearest of the square's free cells and the robot's own.
     gap_x, gap_y = cx - rx[:, None], cy - ry[:, None]
-    near_x, near_y = np.clip(gap_x, -1, 1), np.clip(gap_y, -1, 1)
+    # np.clip costs several times these two ufuncs on the small arrays of ordinary calls.
+    near_x = np.maximum(np.minimum(gap_x, 1), -1)
+    near_y = np.maximum(np.minimum(gap_y, 1), -1)
     score = (gap_x - near_x) ** 2 + (gap_y - near_y) ** 2
     usable = around[np.arange(robots.size)[:, None], 3 * near_x + near_y + 4]
     usable |= (near_x == 0) & (near_y == 0)

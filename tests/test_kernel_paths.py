@@ -1,6 +1,8 @@
 """Each kernel's Python loop (small maps) and compiled loop (large maps) give identical results:
 which one ran never changes a move (planners.kernel_choice)."""
 
+import copy
+
 import numpy as np
 import pytest
 
@@ -117,3 +119,45 @@ def test_passable_blocks_agree():
         assert is_small(grid.width, grid.height)
         assert (coarse._passable_blocks(grid.blocked, m, grid.corner_cutting)
                 == compiled_blocks).all()
+
+
+def test_a_numpy_search_keeps_its_loops_when_the_compiled_ones_load_midway(monkeypatch):
+    """A search begun in numpy on a small map marks its states in a bitset only the numpy loops
+    read; if the process loads the compiled loops before it ends (a planner on a large map), it
+    goes on with numpy's and finds what a compiled search finds; so does a copy of it, whose
+    bitset is rebuilt from its states."""
+    for _, grid, robot, target in random_grids(7, 12):
+        monkeypatch.setattr(oracle_kernel, "_loops", lambda free, stride: oracle_numpy)
+        begun = joint_search.JointSearch(grid, robot, target)
+        begun.advance(40)
+        copied = copy.deepcopy(begun, {id(grid): grid})  # as the game's rewind checkpoints do
+        monkeypatch.undo()  # the compiled loops are loaded (tests/conftest.py): they serve now
+        whole = joint_search.JointSearch(grid, robot, target)
+        whole.advance()
+        for search in (begun, copied):
+            search.advance()
+            assert (search.status, search.bounds) == (whole.status, whole.bounds)
+            assert np.array_equal(search.robots[:search.count], whole.robots[:whole.count])
+            assert np.array_equal(search.targets[:search.count], whole.targets[:whole.count])
+            if whole.status == joint_search.OPTIMAL:
+                assert search.trajectory() == whole.trajectory()
+
+
+def test_the_numpy_bitset_holds_what_the_hash_table_holds():
+    rng = np.random.default_rng(5)
+    cells = 9604  # a 96 x 96 map, padded
+    bits = oracle_numpy.dense_table(cells)
+    table = np.full(1 << 15, oracle_kernel.EMPTY, np.int64)
+    shift = np.uint64(64 - 15 + 3)
+    held: set[int] = set()
+    for _ in range(20):
+        keys = np.unique(rng.integers(0, cells * cells, 600))
+        for store, slots in ((bits, np.uint64(0)), (table, shift)):
+            fresh = keys[~oracle_numpy._contains(store, slots, keys)]
+            oracle_numpy._add(store, slots, fresh)
+        held.update(keys.tolist())
+        probes = np.concatenate([keys, rng.integers(0, cells * cells, 600)])
+        expected = np.array([key in held for key in probes.tolist()])
+        assert np.array_equal(oracle_numpy._contains(bits, np.uint64(0), probes), expected)
+        assert np.array_equal(oracle_numpy._contains(table, shift, probes), expected)
+    assert oracle_numpy.dense_table(30003) is None  # a 1 x 9999 strip: the hash table serves

@@ -23,6 +23,8 @@ from planners.maps.grid import Cell, Grid, chebyshev
 STALE = 16
 #: A rebuild with a deadline pops this many cells between looks at the clock.
 _SLICE_POPS = 1024
+#: The fewest cells a call's rebuild pops, however late: it always moves on.
+_LEAST_POPS = 64
 
 
 class TargetField:
@@ -40,6 +42,7 @@ class TargetField:
         self._field: Reach | None = None
         self._next: Reach | None = None  # a field being rebuilt, or a spare one
         self._next_busy = False
+        self._pop_seconds = 0.0  # per cell, in the last slice of a rebuild with a deadline
 
     def step(self, robot: Cell, target: Cell) -> Cell:
         """The chase's move for the robot at ``robot`` with the target at ``target``."""
@@ -83,7 +86,9 @@ class TargetField:
         """Spend one move's share on rebuilding the field, if it has gone stale: at most
         ``rebuild_pops`` cells, and none after the ``deadline`` (perf_counter; it binds only
         where the breadth-first loops are slow, numpy's on small maps, and a rebuild cut short
-        goes on in the next call)."""
+        goes on in the next call, at least ``_LEAST_POPS`` cells a call). A slice pops no more
+        cells than the last one's pace fits in the time left: in numpy a whole slice takes most
+        of a millisecond."""
         field = self._field
         if field is None or field.source is None:
             return
@@ -101,15 +106,20 @@ class TargetField:
         assert self._next is not None
         rebuild, wanted, left = self._next, around(robot), self.rebuild_pops
         while left > 0:
+            began, pops = time.perf_counter(), min(left, _SLICE_POPS)
+            if deadline is not None and self._pop_seconds:
+                pops = min(pops, max(_LEAST_POPS, int((deadline - began) / self._pop_seconds)))
             head = rebuild.head
-            if rebuild.extend(left if deadline is None else min(left, _SLICE_POPS), wanted) \
-                    or rebuild.complete:
+            if rebuild.extend(pops, wanted) or rebuild.complete:
                 self._field, self._next = rebuild, field
                 self._next_busy = False
                 return
             left -= rebuild.head - head
-            if deadline is not None and time.perf_counter() >= deadline:
-                return
+            if deadline is not None:
+                ended = time.perf_counter()
+                self._pop_seconds = (ended - began) / max(rebuild.head - head, 1)
+                if ended >= deadline:
+                    return
 
 
 def beyond(reach: Reach) -> int | None:

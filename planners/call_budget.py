@@ -72,6 +72,12 @@ class CallBudget:
         self.slow_used = 0  # calls that took longer than SLOW_SECONDS
         self.horizon = 0  # moves the episode is proven to last at least, under the model
         self.calls = 0
+        self.light_reach = self.budget  # states an ordinary call's search reaches
+
+    def reached(self, states: int) -> None:
+        """An ordinary call's search reached ``states`` before its time or its budget ran out:
+        about ``budget`` compiled, a few hundred in numpy (small maps in a fresh process)."""
+        self.light_reach = max(1, (self.light_reach + min(states, self.budget)) // 2)
 
     def prove(self, moves: int) -> None:
         """The episode lasts at least ``moves`` calls in all (a search's lower bound)."""

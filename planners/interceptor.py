@@ -172,6 +172,8 @@ class Interceptor(Planner):
                 pending.trajectory()  # rebuilt now, not in the ordinary call that arrives
             elif pending.status == SEARCHING and heavy:
                 advance_all(self._rollouts, allowance.deadline, _ROLLOUT_STEPS)  # the fallback
+        if not heavy and any(p.search.status == SEARCHING for p in searched):
+            self._budget.reached(self.budget - allowance.states)
         if not plan.catches:  # an exact plan to the catch needs no chase steps
             self._chase.refresh(robot, target, None if heavy else started + REFRESH_SECONDS)
         self._budget.end_call(heavy and bool(searched), time.perf_counter() - started)
@@ -237,7 +239,8 @@ class Interceptor(Planner):
         # With large calls left the pending search's size is not guessed: ``ahead`` moves on.
         until = allowance.started + _PREDICT_SHARE * self.call_seconds
         plan = self._predicted_chase(robot, target, ahead,
-                                     to_root=self._searchable and not heavy, deadline=until)
+                                     to_root=self._searchable and not heavy, deadline=until,
+                                     unfinished=search if self._searchable else None)
         self._plan = plan
         if self._searchable:
             root = len(plan.robots) - (2 if plan.catches else 1)
@@ -344,18 +347,26 @@ class Interceptor(Planner):
                          [target, self._policy.next_cell(self.grid, target, robot, rng)])
 
     def _predicted_chase(self, robot: Cell, target: Cell, moves: int, to_root: bool = False,
-                         deadline: float | None = None) -> JointPlan:
+                         deadline: float | None = None,
+                         unfinished: JointSearch | None = None) -> JointPlan:
         """The chase's next ``moves`` moves against the model, fewer if it catches, at the
         ``deadline`` (perf_counter: a thousand moves on map7 take a tenth of a second) or, with
         ``to_root``, once it reaches a state a search could finish from in time.
 
         A search of d levels visits about (2d + 1)^2 states (the robot's cells within d moves
-        of a cornered target), with d at least the Chebyshev distance between robot and target;
-        a search rooted k moves ahead gets k budgets."""
+        of a cornered target), with d at least the Chebyshev distance between robot and target
+        and at least what ``unfinished`` (the search from here, cut by this call) proved less
+        the k moves; a search rooted k moves ahead gets k ordinary calls' reach."""
         assert self.grid is not None and self._chase is not None
         robots, targets = [robot], [target]
         rng = np.random.default_rng(_MODEL_SEED)
         policy = self._policy
+        floor = 0 if unfinished is None else unfinished.lower_bound
+        # Ordinary calls that reach under half their budget (numpy's loops on a small map) give
+        # a search rooted next to the robot too few states to finish it: root it where those
+        # calls can reach at least the states the unfinished search had.
+        starved = unfinished is not None and 2 * self._budget.light_reach < self.budget
+        least = unfinished.count if starved else 0
         for k in range(1, moves + 1):
             step = self._chase.step(robot, target)
             target = policy.next_cell(self.grid, target, robot, rng)
@@ -364,7 +375,8 @@ class Interceptor(Planner):
             targets.append(target)
             if is_caught(robot, target):
                 break
-            if to_root and (2 * chebyshev(robot, target) + 1) ** 2 <= k * self.budget:
+            depth = max(chebyshev(robot, target), floor - k)
+            if to_root and max((2 * depth + 1) ** 2, least) <= k * self._budget.light_reach:
                 break
             if deadline is not None and time.perf_counter() >= deadline:
                 break

@@ -118,3 +118,19 @@ def test_a_first_call_that_follows_its_reset_at_once_counts_the_resets_time():
     budget.prove(1000)  # a long episode: a second large call is allowed
     allowance = budget.allowance()  # at once after the first: still never pays for the reset
     assert allowance.deadline - allowance.started >= 1.0 - 1e-9
+
+
+def test_an_ordinary_calls_reach_is_what_its_searches_reached():
+    """Where a search is rooted ahead depends on the states ordinary calls reach: their budget
+    compiled, a few hundred in numpy's loops (a small map in a fresh process)."""
+    budget = CallBudget(budget=1000, call_states=3_000_000, call_seconds=1.0, heavy_calls=16)
+    budget.reset(50, 50, reset_seconds=0.0)
+    assert budget.light_reach == 1000
+    for _ in range(12):
+        budget.reached(300)
+    assert 300 <= budget.light_reach <= 301
+    for _ in range(12):
+        budget.reached(5000)  # a call never reaches more than its budget
+    assert 999 <= budget.light_reach <= 1000
+    budget.reset(50, 50, reset_seconds=0.0)
+    assert budget.light_reach == 1000

@@ -53,6 +53,12 @@ class Rollout:
         self.grid, self.step, self.policy, self.limit = grid, step, policy, limit
         self.robots, self.targets = [robot], [target]
         self.done = False
+        self.seconds = 0.0  # spent simulating it
+
+    @property
+    def pace(self) -> float:
+        """Seconds a simulated move has taken (0 before the first)."""
+        return self.seconds / max(len(self.robots) - 1, 1)
 
     @property
     def caught(self) -> bool:
@@ -63,23 +69,28 @@ class Rollout:
         (perf_counter, None: none; it binds only on a slow machine, so that rollouts replay
         exactly)."""
         rng = np.random.default_rng(0)
+        began = time.perf_counter()
         for _ in range(steps):
             if self.done or (deadline is not None and time.perf_counter() >= deadline):
-                return
+                break
             robot, target = self.robots[-1], self.targets[-1]
             move = self.step(robot, target)
             self.targets.append(self.policy.next_cell(self.grid, target, robot, rng))
             self.robots.append(move)
             self.done = self.caught or len(self.robots) > self.limit
+        self.seconds += time.perf_counter() - began
 
 
 def advance_all(rollouts: list[Rollout], deadline: float | None, steps: int) -> None:
-    """Advance each rollout in turn by ``steps`` moves, each within its share of the time left
-    until ``deadline`` (None: no time limit)."""
-    now = time.perf_counter()
-    for number, rollout in enumerate(rollouts, 1):
-        share = None if deadline is None else now + (deadline - now) * number / len(rollouts)
-        rollout.advance(share, steps)
+    """Advance each rollout by up to ``steps`` moves, until ``deadline`` (None: no time
+    limit): a first move each, then one at a time, the quickest a move first. Only a finished
+    episode bounds what following it costs, and where the time cannot finish them all (numpy's
+    loops on a small map) it finishes the cheapest rather than leaving each half done."""
+    new = [rollout for rollout in rollouts if not rollout.seconds]
+    for rollout in new:
+        rollout.advance(deadline, 1)
+    for rollout in sorted(rollouts, key=lambda rollout: rollout.pace):
+        rollout.advance(deadline, steps - (rollout in new))
 
 
 def best(rollouts: list[Rollout]) -> Rollout | None:

@@ -99,6 +99,9 @@ class JointSearch:
             self._set_table(_FIRST_TABLE_BITS)
         else:
             self.table, self.shift, self.bits = dense, np.uint64(0), 0
+        #: Each state's parent index, kept by the numpy loops (with the bitset): a trajectory
+        #: is then read back in a step per level instead of a scan of each level above.
+        self.parents = None if self.hashed else np.empty(_FIRST_CAPACITY, np.int32)
         self.robots[0], self.targets[0] = grid.index(robot), grid.index(target)
         root_key = np.int64(grid.index(target)) * self.cells + grid.index(robot)
         _kernels().insert(self.table, self.shift, root_key)
@@ -133,6 +136,8 @@ class JointSearch:
             if k.insert(self.table, self.shift, key):
                 self.robots[self.count] = grid.index(move)
                 self.targets[self.count] = grid.index(reply)
+                if self.parents is not None:
+                    self.parents[self.count] = 0
                 self.count += 1
         self.bounds.append(self.count)
         self.index = 1
@@ -195,6 +200,8 @@ class JointSearch:
             extra = self.robots.size
             self.robots = np.concatenate([self.robots, np.empty(extra, np.int32)])
             self.targets = np.concatenate([self.targets, np.empty(extra, np.int32)])
+            if self.parents is not None:
+                self.parents = np.concatenate([self.parents, np.empty(extra, np.int32)])
         if self.hashed and need > self.table.size // 2:
             old = self.table
             self._set_table(self.bits + 1)
@@ -215,7 +222,7 @@ class JointSearch:
             status, self.index, self.count, catch = k.expand_level(
                 self.free, self.grid.stride, self.grid.corner_cutting, self.model, self.robots,
                 self.targets, self.index, self.bounds[-1], self.count, self._room(limit),
-                self.table, self.shift, self.depth < ORDERED_LEVELS,
+                self.table, self.shift, self.depth < ORDERED_LEVELS, self.parents,
             )
             if status == k.LEVEL_CAUGHT:
                 self._catch = (self.index, int(catch))
@@ -305,11 +312,14 @@ class JointSearch:
     def path_to(self, index: int, level: int) -> tuple[list[Cell], list[Cell]]:
         """A shortest joint trajectory from the root to state ``index`` of ``level``.
 
-        Rebuilt backwards level by level: each state's parent is found by scanning the level
-        above, so nothing per state is stored for it."""
+        Rebuilt backwards level by level: each state's parent is read from ``parents`` or,
+        where none are kept (the compiled loops), found by scanning the level above."""
         k, grid = _kernels(), self.grid
         chain = [index]
         for above in range(level - 1, -1, -1):
+            if self.parents is not None:
+                chain.append(int(self.parents[chain[-1]]))
+                continue
             current = chain[-1]
             found = k.find_predecessor(
                 self.free, grid.stride, grid.corner_cutting, self.model, self.robots,

@@ -75,9 +75,10 @@ def rehash(old: np.ndarray, table: np.ndarray, shift: np.uint64) -> None:
 
 def expand_level(free: np.ndarray, stride: int, corner_cutting: bool, model: int,
                  robots: np.ndarray, targets: np.ndarray, start: int, stop: int, count: int,
-                 room: int, table: np.ndarray, shift: np.uint64,
-                 ordered: bool) -> tuple[int, int, int, int]:
-    """Expand states[start:stop], appending unseen successors at states[count:]: when
+                 room: int, table: np.ndarray, shift: np.uint64, ordered: bool,
+                 parents: np.ndarray | None = None) -> tuple[int, int, int, int]:
+    """Expand states[start:stop], appending unseen successors at states[count:] (and, with a
+    bitset ``table``, each one's parent index at ``parents[count:]``): when
     ``ordered``, each state's children nearest the target's reply first (straight line, then the
     kernel's order), so that the first optimal trajectory found leans towards the target like a
     chase; otherwise in the kernel's order, which keeps neighbouring cells together in memory
@@ -89,9 +90,13 @@ def expand_level(free: np.ndarray, stride: int, corner_cutting: bool, model: int
     caller's bound: array capacity, half the table, or its state limit),
     LEVEL_DONE when the slice is expanded.
     """
-    loops = oracle_numpy if oracle_numpy.is_dense(table) else _loops(free, stride)
-    return loops.expand_level(free, stride, corner_cutting, model, robots, targets, start, stop,
-                              count, room, table, shift, ordered)
+    if oracle_numpy.is_dense(table):
+        return oracle_numpy.expand_level(free, stride, corner_cutting, model, robots, targets,
+                                         start, stop, count, room, table, shift, ordered,
+                                         parents)
+    return _loops(free, stride).expand_level(free, stride, corner_cutting, model, robots,
+                                             targets, start, stop, count, room, table, shift,
+                                             ordered)
 
 
 def find_predecessor(free: np.ndarray, stride: int, corner_cutting: bool, model: int,

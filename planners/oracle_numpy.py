@@ -197,9 +197,10 @@ def _directions(gap_x: np.ndarray, gap_y: np.ndarray) -> np.ndarray:
 
 def expand_level(free: np.ndarray, stride: int, corner_cutting: bool, model: int,
                  robots: np.ndarray, targets: np.ndarray, start: int, stop: int, count: int,
-                 room: int, table: np.ndarray, shift: np.uint64,
-                 ordered: bool) -> tuple[int, int, int, int]:
-    """planners.oracle_kernel.expand_level, a block of states at a time."""
+                 room: int, table: np.ndarray, shift: np.uint64, ordered: bool,
+                 parents: np.ndarray | None = None) -> tuple[int, int, int, int]:
+    """planners.oracle_kernel.expand_level, a block of states at a time (and each new
+    state's parent index into ``parents``, when given)."""
     cells = free.size
     index = start
     while index < stop:
@@ -236,6 +237,8 @@ def expand_level(free: np.ndarray, stride: int, corner_cutting: bool, model: int
         _add(table, shift, keys[new])
         robots[count:count + new.size] = children[new]
         targets[count:count + new.size] = replies[new]
+        if parents is not None:
+            parents[count:count + new.size] = index + owner[new]
         count += new.size
         if full.size or (caught.size and count + MAX_SUCCESSORS > room):
             return LEVEL_FULL, index + expanded, count, -1

@@ -94,14 +94,13 @@ class JointSearch:
         self.robots = np.empty(_FIRST_CAPACITY, np.int32)
         self.targets = np.empty(_FIRST_CAPACITY, np.int32)
         dense = _kernels().dense_table(self.free, grid.stride)
-        self.hashed = dense is None  # a hash table, grown with the states; else a fixed bitset
+        #: With a bitset (numpy's loops on a small map) each state's parent index is kept too:
+        #: a trajectory is then read back a step per level, not by scanning each level above.
+        self.parents = None if dense is None else np.empty(_FIRST_CAPACITY, np.int32)
         if dense is None:
             self._set_table(_FIRST_TABLE_BITS)
         else:
             self.table, self.shift, self.bits = dense, np.uint64(0), 0
-        #: Each state's parent index, kept by the numpy loops (with the bitset): a trajectory
-        #: is then read back in a step per level instead of a scan of each level above.
-        self.parents = None if self.hashed else np.empty(_FIRST_CAPACITY, np.int32)
         self.robots[0], self.targets[0] = grid.index(robot), grid.index(target)
         root_key = np.int64(grid.index(target)) * self.cells + grid.index(robot)
         _kernels().insert(self.table, self.shift, root_key)
@@ -136,7 +135,7 @@ class JointSearch:
             if k.insert(self.table, self.shift, key):
                 self.robots[self.count] = grid.index(move)
                 self.targets[self.count] = grid.index(reply)
-                if self.parents is not None:
+                if not self.hashed:
                     self.parents[self.count] = 0
                 self.count += 1
         self.bounds.append(self.count)
@@ -158,6 +157,12 @@ class JointSearch:
             keys = (self.targets[:self.count].astype(np.int64) * self.cells
                     + self.robots[:self.count])
             self.table = _kernels().dense_table_of(self.cells, keys)
+
+    @property
+    def hashed(self) -> bool:
+        """Is the visited set the hash table either loops read, grown with the states (else a
+        fixed bitset only the numpy loops read, beside ``parents``)?"""
+        return self.parents is None
 
     @property
     def depth(self) -> int:
@@ -200,7 +205,7 @@ class JointSearch:
             extra = self.robots.size
             self.robots = np.concatenate([self.robots, np.empty(extra, np.int32)])
             self.targets = np.concatenate([self.targets, np.empty(extra, np.int32)])
-            if self.parents is not None:
+            if not self.hashed:
                 self.parents = np.concatenate([self.parents, np.empty(extra, np.int32)])
         if self.hashed and need > self.table.size // 2:
             old = self.table
@@ -317,7 +322,7 @@ class JointSearch:
         k, grid = _kernels(), self.grid
         chain = [index]
         for above in range(level - 1, -1, -1):
-            if self.parents is not None:
+            if not self.hashed:
                 chain.append(int(self.parents[chain[-1]]))
                 continue
             current = chain[-1]

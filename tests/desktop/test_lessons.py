@@ -71,9 +71,10 @@ def test_a_lesson_plays_through_by_keys_in_the_window(path):
     screen = pygame.display.set_mode((1280, 800))
     run = LessonRun(load_lesson(path))
     app = App(Session(builtin_scenario()), screen, clock=FakeClock(), lesson=run)
-    questions = 0
+    questions = asked = 0  # answered; asked by the steps whose world is here
     while True:
         app.frame(16)
+        asked += run.available and run.step.question is not None
         if run.available and not run.started:
             app.handle(key(pygame.K_SPACE))  # a run that waits for the teacher
             assert run.started
@@ -104,7 +105,7 @@ def test_a_lesson_plays_through_by_keys_in_the_window(path):
         app.handle(key(pygame.K_PAGEDOWN))
         settle(app)
         assert run.index == before + 1
-    assert questions >= 2
+    assert questions == asked >= 1
 
 
 def test_a_choice_is_answered_by_clicking_it():

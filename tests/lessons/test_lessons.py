@@ -97,13 +97,14 @@ def test_every_colour_named_is_one_the_front_ends_draw(path):
 @pytest.mark.parametrize("path", LESSONS, ids=lambda p: p.stem)
 def test_every_lesson_plays_through(path):
     run = LessonRun(load_lesson(path))
-    questions = 0
+    questions = asked = 0  # answered; asked by the steps whose world is here
     while True:
         if not run.available:
             if run.at_last:
                 break
             run.next()
             continue
+        asked += run.step.question is not None
         play_step(run)
         assert run.reached, f"{path.name}, step {run.index + 1}: {run.failure}"
         bad = [str(c) for c in run.check_figures() if not c.ok]
@@ -122,5 +123,8 @@ def test_every_lesson_plays_through(path):
         if last:
             break
         assert run.next()
-    assert questions >= 2 or run.lesson.steps[0].optional
+    # Every question of a step that plays was answered; the lesson as written asks two or more
+    # (without ../shared its optional steps on the course maps are skipped, with their questions).
+    assert questions == asked
+    assert sum(step.question is not None for step in run.lesson.steps) >= 2
     assert len(run.progress.solved) == questions

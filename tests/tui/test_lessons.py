@@ -66,8 +66,9 @@ def walk(app: LessonApp, present: bool = False):
     run = app.lesson
 
     async def script(pilot: Pilot) -> None:
-        questions = 0
+        questions = asked = 0  # answered; asked by the steps whose world is here
         while True:
+            asked += run.available and run.step.question is not None
             if run.available and not run.started:
                 await pilot.press("space")  # a run that waits for the teacher
                 assert run.started
@@ -94,7 +95,7 @@ def walk(app: LessonApp, present: bool = False):
             await pilot.press("pagedown")
             await settle(pilot, app)
             assert run.index == before + 1
-        assert questions >= 2
+        assert questions == asked >= 1
 
     return script
 

@@ -22,6 +22,10 @@ import numpy as np
 from planners.kernel_choice import compiled, padded_runs_compiled
 
 _UNSEEN = np.iinfo(np.int32).max  # a scratch slot of a cell not seen yet
+#: A queue of at most this many cells is popped one cell at a time in plain Python: numpy's
+#: fixed cost per batch (tens of microseconds) is more than a few cells cost in a loop, and a
+#: corridor or a maze has thousands of such thin frontiers (a 99 x 99 maze: 20 ms a search).
+_THIN = 16
 
 
 def bfs(free: np.ndarray, offsets: np.ndarray, side_a: np.ndarray, side_b: np.ndarray,
@@ -65,7 +69,14 @@ def _numpy_bfs(free: np.ndarray, offsets: np.ndarray, side_a: np.ndarray, side_b
     track = remaining > 0
     diagonal = side_a != 0
     slot = np.full(free.size, _UNSEEN, np.int32)
+    moves = list(zip(offsets.tolist(), side_a.tolist(), side_b.tolist(), strict=True))
     while head < tail and pops < max_pops and remaining != 0:
+        if tail - head <= _THIN:
+            tail, remaining = _pop_one(free, moves, corner_cutting, dist, queue, head, tail,
+                                       wanted, remaining if track else -1)
+            head += 1
+            pops += 1
+            continue
         cells = queue[head:min(tail, head + max_pops - pops)].astype(np.int64)
         children = cells[:, None] + offsets[None, :]
         legal = (free[children] != 0) & (dist[children] == 0)
@@ -92,3 +103,24 @@ def _numpy_bfs(free: np.ndarray, offsets: np.ndarray, side_a: np.ndarray, side_b
         head += popped
         pops += popped
     return head, tail, remaining
+
+
+def _pop_one(free: np.ndarray, moves: list[tuple[int, int, int]], corner_cutting: bool,
+             dist: np.ndarray, queue: np.ndarray, head: int, tail: int, wanted: np.ndarray,
+             remaining: int) -> tuple[int, int]:
+    """Expand the cell at queue[head], its moves in order (the compiled loop's step); returns
+    (tail, remaining)."""
+    cell = int(queue[head])
+    reached = int(dist[cell]) + 1
+    for offset, side_a, side_b in moves:
+        child = cell + offset
+        if not free[child] or dist[child]:
+            continue
+        if side_a and not corner_cutting and not (free[cell + side_a] and free[cell + side_b]):
+            continue
+        dist[child] = reached
+        queue[tail] = child
+        tail += 1
+        if remaining > 0 and wanted[child]:
+            remaining -= 1
+    return tail, remaining

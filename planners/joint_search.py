@@ -93,10 +93,14 @@ class JointSearch:
         self.cells = self.free.size
         self.robots = np.empty(_FIRST_CAPACITY, np.int32)
         self.targets = np.empty(_FIRST_CAPACITY, np.int32)
-        dense = _kernels().dense_table(self.free, grid.stride)
-        #: With a bitset (numpy's loops on a small map) each state's parent index is kept too:
-        #: a trajectory is then read back a step per level, not by scanning each level above.
-        self.parents = None if dense is None else np.empty(_FIRST_CAPACITY, np.int32)
+        numpy = _kernels().runs_numpy(self.free, grid.stride)
+        #: A search begun with the numpy loops (a small map, numba not loaded) keeps them to its
+        #: end, and each state's parent index: a trajectory is then read back a step per level,
+        #: not by scanning each level above (in numpy a tenth of a millisecond a level: 0.4 s on
+        #: a corridor's 4000). Its visited set is a bitset where that is small enough.
+        self.parents = np.empty(_FIRST_CAPACITY, np.int32) if numpy else None
+        dense = _kernels().dense_table(self.cells) if numpy else None
+        self.hashed = dense is None  # a hash table, grown with the states; else a fixed bitset
         if dense is None:
             self._set_table(_FIRST_TABLE_BITS)
         else:
@@ -135,7 +139,7 @@ class JointSearch:
             if k.insert(self.table, self.shift, key):
                 self.robots[self.count] = grid.index(move)
                 self.targets[self.count] = grid.index(reply)
-                if not self.hashed:
+                if self.parents is not None:
                     self.parents[self.count] = 0
                 self.count += 1
         self.bounds.append(self.count)
@@ -156,13 +160,7 @@ class JointSearch:
         if not self.hashed:
             keys = (self.targets[:self.count].astype(np.int64) * self.cells
                     + self.robots[:self.count])
-            self.table = _kernels().dense_table_of(self.cells, keys)
-
-    @property
-    def hashed(self) -> bool:
-        """Is the visited set the hash table either loops read, grown with the states (else a
-        fixed bitset only the numpy loops read, beside ``parents``)?"""
-        return self.parents is None
+            self.table = _kernels().dense_table(self.cells, keys)
 
     @property
     def depth(self) -> int:
@@ -205,7 +203,7 @@ class JointSearch:
             extra = self.robots.size
             self.robots = np.concatenate([self.robots, np.empty(extra, np.int32)])
             self.targets = np.concatenate([self.targets, np.empty(extra, np.int32)])
-            if not self.hashed:
+            if self.parents is not None:
                 self.parents = np.concatenate([self.parents, np.empty(extra, np.int32)])
         if self.hashed and need > self.table.size // 2:
             old = self.table
@@ -215,11 +213,14 @@ class JointSearch:
             _grow_seconds_per_slot = (time.perf_counter() - started) / slots
 
     def advance(self, budget: int | None = None, one_level: bool = False,
-                deadline: float | None = None) -> None:
+                deadline: float | None = None, stop: float | None = None) -> None:
         """Visit up to ``budget`` more states (None: no limit), stopping early at the end of the
         current level when ``one_level``, or when the search ends. With a ``deadline``
         (perf_counter) it also stops before a growth of its tables that would not end by then
-        (``growth_deferred``): that growth is the one step of a search that cannot be split."""
+        (``growth_deferred``): that growth is the one step of a search that cannot be split.
+        With ``stop`` (perf_counter) it stops at the end of a level once that time has passed:
+        a budget of a few hundred states can span hundreds of levels in a corridor or a maze,
+        and in numpy each level costs a tenth of a millisecond."""
         limit = None if budget is None else self.count + budget
         k = _kernels()
         self.growth_deferred = False
@@ -254,7 +255,7 @@ class JointSearch:
             if self.count == self.bounds[-2]:
                 self.status = UNCATCHABLE
                 return
-            if one_level:
+            if one_level or (stop is not None and time.perf_counter() >= stop):
                 return
 
     def nearest_in_level(self, field: np.ndarray | None = None, beyond: int | None = None) -> int:
@@ -318,11 +319,12 @@ class JointSearch:
         """A shortest joint trajectory from the root to state ``index`` of ``level``.
 
         Rebuilt backwards level by level: each state's parent is read from ``parents`` or,
-        where none are kept (the compiled loops), found by scanning the level above."""
+        where none are kept (a search in the compiled loops), found by scanning the level
+        above."""
         k, grid = _kernels(), self.grid
         chain = [index]
         for above in range(level - 1, -1, -1):
-            if not self.hashed:
+            if self.parents is not None:
                 chain.append(int(self.parents[chain[-1]]))
                 continue
             current = chain[-1]
@@ -369,7 +371,7 @@ class Allowance:
             if deadline is not None and began + last >= deadline:
                 return
             before = search.count
-            search.advance(min(self.states, self.chunk), deadline=growth)
+            search.advance(min(self.states, self.chunk), deadline=growth, stop=deadline)
             if search.growth_deferred:
                 return
             self.states -= max(search.count - before, 1)

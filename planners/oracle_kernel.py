@@ -5,8 +5,9 @@ Cells are flat indices of the grid's padded layout (``Grid.padded_free``, a bloc
 no bounds checks). A joint state is a (robot, target) pair of such indices, stored in two int32
 arrays in breadth-first order, so each BFS level is a contiguous slice. The visited set is an
 open-addressing hash table of int64 keys ``target * cells + robot`` (-1 = empty slot) with
-linear probing, kept at most half full; a numpy search on a small map uses a bitset instead
-(``dense_table``), which only the numpy loops read, so such a search keeps them.
+linear probing, kept at most half full. A search begun with the numpy loops keeps them, and
+each state's parent; where it fits, its visited set is a bitset instead (``dense_table``),
+which only the numpy loops read.
 
 Large maps run the compiled loops of planners.oracle_loops; small ones (planners.kernel_choice)
 the numpy loops of planners.oracle_numpy, which give the same states in the same order. The
@@ -33,8 +34,8 @@ from planners.oracle_layout import (
 )
 
 __all__ = ["EMPTY", "LEVEL_CAUGHT", "LEVEL_DONE", "LEVEL_FULL", "MAX_SUCCESSORS", "MINIMAX",
-           "STATIONARY", "dense_table", "dense_table_of", "expand_level", "find_predecessor",
-           "insert", "rehash", "reply_of"]
+           "STATIONARY", "dense_table", "expand_level", "find_predecessor", "insert", "rehash",
+           "reply_of", "runs_numpy"]
 
 
 def _loops(free: np.ndarray, stride: int) -> ModuleType:
@@ -44,19 +45,15 @@ def _loops(free: np.ndarray, stride: int) -> ModuleType:
     return oracle_numpy
 
 
-def dense_table(free: np.ndarray, stride: int) -> np.ndarray | None:
-    """A visited bitset for a new search on this map when the numpy loops serve it and the
-    bitset is small enough; None: the search uses the hash table, which either loops read."""
-    if _loops(free, stride) is not oracle_numpy:
-        return None
-    return oracle_numpy.dense_table(free.size)
+def runs_numpy(free: np.ndarray, stride: int) -> bool:
+    """Would a search begun now on this map run the numpy loops?"""
+    return _loops(free, stride) is oracle_numpy
 
 
-def dense_table_of(cells: int, keys: np.ndarray) -> np.ndarray:
-    """The bitset of a search's visited ``keys`` (a copy of the search rebuilds it)."""
-    table = oracle_numpy.dense_table(cells, keys)
-    assert table is not None, "only a map whose bitset fits had one"
-    return table
+def dense_table(cells: int, keys: np.ndarray | None = None) -> np.ndarray | None:
+    """A visited bitset for a numpy search on a map of ``cells`` padded cells, holding ``keys``
+    (a copy of a search rebuilds it); None where it would be too large (the hash table)."""
+    return oracle_numpy.dense_table(cells, keys)
 
 
 def insert(table: np.ndarray, shift: np.uint64, key: int) -> bool:
@@ -77,8 +74,9 @@ def expand_level(free: np.ndarray, stride: int, corner_cutting: bool, model: int
                  robots: np.ndarray, targets: np.ndarray, start: int, stop: int, count: int,
                  room: int, table: np.ndarray, shift: np.uint64, ordered: bool,
                  parents: np.ndarray | None = None) -> tuple[int, int, int, int]:
-    """Expand states[start:stop], appending unseen successors at states[count:] (and, with a
-    bitset ``table``, each one's parent index at ``parents[count:]``): when
+    """Expand states[start:stop], appending unseen successors at states[count:] (and, given
+    ``parents``, each one's parent index at ``parents[count:]``: only the numpy loops keep
+    them, and a search that does runs them to its end): when
     ``ordered``, each state's children nearest the target's reply first (straight line, then the
     kernel's order), so that the first optimal trajectory found leans towards the target like a
     chase; otherwise in the kernel's order, which keeps neighbouring cells together in memory
@@ -90,7 +88,7 @@ def expand_level(free: np.ndarray, stride: int, corner_cutting: bool, model: int
     caller's bound: array capacity, half the table, or its state limit),
     LEVEL_DONE when the slice is expanded.
     """
-    if oracle_numpy.is_dense(table):
+    if parents is not None:
         return oracle_numpy.expand_level(free, stride, corner_cutting, model, robots, targets,
                                          start, stop, count, room, table, shift, ordered,
                                          parents)

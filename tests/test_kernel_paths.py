@@ -122,11 +122,13 @@ def test_passable_blocks_agree():
 
 
 def test_a_numpy_search_keeps_its_loops_when_the_compiled_ones_load_midway(monkeypatch):
-    """A search begun in numpy on a small map marks its states in a bitset only the numpy loops
-    read; if the process loads the compiled loops before it ends (a planner on a large map), it
-    goes on with numpy's and finds what a compiled search finds; so does a copy of it, whose
-    bitset is rebuilt from its states."""
-    for _, grid, robot, target in random_grids(7, 12):
+    """A search begun in numpy on a small map keeps each state's parent and, where it fits, marks
+    its states in a bitset only the numpy loops read; if the process loads the compiled loops
+    before it ends (a planner on a large map), it goes on with numpy's and finds what a compiled
+    search finds; so does a copy of it, whose bitset is rebuilt from its states."""
+    strip = Grid.empty(1, 4000)  # too many cells for a bitset: the hash table, numpy's loops
+    cases = [(strip, (0, 10), (0, 60))] + [case[1:] for case in random_grids(7, 12)]
+    for grid, robot, target in cases:
         monkeypatch.setattr(oracle_kernel, "_loops", lambda free, stride: oracle_numpy)
         begun = joint_search.JointSearch(grid, robot, target)
         begun.advance(40)

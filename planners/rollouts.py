@@ -67,11 +67,12 @@ class Rollout:
     def advance(self, deadline: float | None, steps: int) -> None:
         """Simulate up to ``steps`` moves, until the catch, ``limit`` moves, or ``deadline``
         (perf_counter, None: none; it binds only on a slow machine, so that rollouts replay
-        exactly)."""
+        exactly). A move is not begun when the time left cannot hold one at the pace so far:
+        in numpy one move of a peer on a long corridor takes tens of milliseconds."""
         rng = np.random.default_rng(0)
         began = time.perf_counter()
         for _ in range(steps):
-            if self.done or (deadline is not None and time.perf_counter() >= deadline):
+            if self.done or (deadline is not None and time.perf_counter() + self.pace >= deadline):
                 break
             robot, target = self.robots[-1], self.targets[-1]
             move = self.step(robot, target)

@@ -12,6 +12,7 @@ from game.engine.episode import Episode
 from intercept.suites import random_scenes
 from planners.call_budget import GROWTH_SECONDS, CallBudget, hidden_calls
 from planners.joint_search import OPTIMAL, SEARCHING, JointSearch
+from planners.maps.grid import Grid
 from planners.maps.world import World
 from planners.registry import create_planner
 from planners.targets import Minimax
@@ -134,3 +135,15 @@ def test_an_ordinary_calls_reach_is_what_its_searches_reached():
     assert 999 <= budget.light_reach <= 1000
     budget.reset(50, 50, reset_seconds=0.0)
     assert budget.light_reach == 1000
+
+
+def test_a_timed_chunk_ends_with_its_level_once_its_time_has_passed():
+    """On a corridor a few hundred states span as many levels (in numpy a tenth of a
+    millisecond each): a chunk whose time has passed stops at the end of the level it is in."""
+    grid = Grid.empty(1, 400)
+    late = JointSearch(grid, (0, 0), (0, 300))
+    late.advance(250, stop=time.perf_counter() - 1.0)
+    on_time = JointSearch(grid, (0, 0), (0, 300))
+    on_time.advance(250)
+    assert late.status == on_time.status == SEARCHING
+    assert late.depth == 1 < on_time.depth

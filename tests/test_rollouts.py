@@ -25,4 +25,5 @@ def test_with_time_for_one_episode_the_quickest_peer_finishes(monkeypatch):
     advance_all([slow, quick], deadline=15.0, steps=256)
     assert quick.done and quick.caught and len(quick.robots) - 1 == 24
     assert not slow.done
+    assert len(slow.robots) - 1 == 1  # its first move; at 14 s a 2 s move would pass the 15 s
     assert best([slow, quick]) is quick

@@ -49,6 +49,7 @@ def course_loop(robotplanner, envmap: np.ndarray, robot: tuple, target: tuple, l
     caught = bool(np.abs(robotpos - targetpos).max() <= 1)
     return {"caught": caught, "moves": moves, "seconds": round(sum(times), 1),
             "first_ms": round(1000 * times[0], 1), "max_ms": round(1000 * max(times), 1),
+            "p95_ms": round(1000 * float(np.percentile(times, 95)), 2),
             "mean_ms": round(1000 * sum(times) / len(times), 2)}
 
 

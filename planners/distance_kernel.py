@@ -68,7 +68,7 @@ def _numpy_bfs(free: np.ndarray, offsets: np.ndarray, side_a: np.ndarray, side_b
     pops = 0
     track = remaining > 0
     diagonal = side_a != 0
-    slot = np.full(free.size, _UNSEEN, np.int32)
+    slot: np.ndarray | None = None  # made at the first batch: a thin search pops none
     moves = list(zip(offsets.tolist(), side_a.tolist(), side_b.tolist(), strict=True))
     while head < tail and pops < max_pops and remaining != 0:
         if tail - head <= _THIN:
@@ -86,6 +86,8 @@ def _numpy_bfs(free: np.ndarray, offsets: np.ndarray, side_a: np.ndarray, side_b
                                    & (free[sides + side_b[diagonal]] != 0))
         owner = np.nonzero(legal)[0]
         reached = children[legal]
+        if slot is None:
+            slot = np.full(free.size, _UNSEEN, np.int32)
         first = _first_appearances(reached, slot)
         reached, owner = reached[first], owner[first]
         popped = cells.size

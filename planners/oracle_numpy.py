@@ -33,6 +33,9 @@ _DIAGONALS = (0, 2, 6, 8)
 #: The target's candidates in the protocol's tie order: x-1, y-1, y+1, x+1.
 _TARGET_DX = np.array([-1, 0, 0, 1])
 _TARGET_DY = np.array([0, -1, 1, 0])
+_TARGET_DX_COLUMN, _TARGET_DY_COLUMN = _TARGET_DX[:, None], _TARGET_DY[:, None]
+_DX_COLUMN, _DY_COLUMN = _DX[:, None], _DY[:, None]
+_FAR = np.iinfo(np.int64).max  # farther than any cell
 #: States per block: bounds the temporary arrays (36 int64 per state at most).
 _BLOCK = 1 << 15
 #: The fewest states in a block: a block is no larger than the room left allows (each state
@@ -129,13 +132,26 @@ def rehash(old: np.ndarray, table: np.ndarray, shift: np.uint64) -> None:
 
 
 def _first_of_each(keys: np.ndarray) -> np.ndarray:
-    """The index of each key's first appearance, in order."""
-    if not keys.size:
+    """The index of each key's first appearance, in order. Each key is packed with its index
+    into one integer and the packed values sorted (a vectorised sort: a third of argsort's
+    time), so a run of one key starts with its first index; keys too large to pack with their
+    indices take argsort."""
+    size = keys.size
+    if not size:
         return np.zeros(0, np.int64)
-    order = np.argsort(keys)
-    ordered = keys[order]
-    starts = np.flatnonzero(np.concatenate(([True], ordered[1:] != ordered[:-1])))
-    return np.sort(np.minimum.reduceat(order, starts))
+    shift = size.bit_length()
+    if int(keys.max()) >> (62 - shift):
+        order = np.argsort(keys, kind="stable")
+        ordered = keys[order]
+        return np.sort(order[np.concatenate(([True], ordered[1:] != ordered[:-1]))])
+    packed = np.sort((keys << shift) | np.arange(size))
+    runs = packed >> shift
+    starts = np.empty(size, bool)
+    starts[0] = True
+    np.not_equal(runs[1:], runs[:-1], out=starts[1:])
+    first = np.zeros(size, bool)
+    first[packed[starts] & ((1 << shift) - 1)] = True
+    return np.flatnonzero(first)
 
 
 def _around(free: np.ndarray, stride: int, robots: np.ndarray) -> np.ndarray:
@@ -155,34 +171,36 @@ def _legal(around: np.ndarray, corner_cutting: bool) -> np.ndarray:
 
 def _replies(free: np.ndarray, stride: int, model: int, robots: np.ndarray,
              targets: np.ndarray, around: np.ndarray) -> np.ndarray:
-    """The modelled target's next cells (minimax_reply, or staying)."""
+    """The modelled target's next cells (minimax_reply, or staying). The candidates' arrays
+    are (4, states) and the robot's square's (9, cases): numpy's loops run along the states,
+    several times faster than along rows of 4 or 9."""
     if model == STATIONARY:
         return targets
-    rx, ry = robots // stride, robots % stride
-    cx = (targets // stride)[:, None] + _TARGET_DX[None, :]
-    cy = (targets % stride)[:, None] + _TARGET_DY[None, :]
-    candidates = cx * stride + cy
+    size = robots.size
+    candidates = targets + (_TARGET_DX_COLUMN * stride + _TARGET_DY_COLUMN)  # (4, states)
+    gap_x = (targets // stride - robots // stride) + _TARGET_DX_COLUMN
+    gap_y = (targets % stride - robots % stride) + _TARGET_DY_COLUMN
     # A candidate's nearest cell of the robot's 3 x 3 square (x and y apart); where that one is
     # blocked, the nearest of the square's free cells and the robot's own.
-    gap_x, gap_y = cx - rx[:, None], cy - ry[:, None]
     # np.clip costs several times these two ufuncs on the small arrays of ordinary calls.
     near_x = np.maximum(np.minimum(gap_x, 1), -1)
     near_y = np.maximum(np.minimum(gap_y, 1), -1)
-    score = (gap_x - near_x) ** 2 + (gap_y - near_y) ** 2
-    usable = around[np.arange(robots.size)[:, None], 3 * near_x + near_y + 4]
-    usable |= (near_x == 0) & (near_y == 0)
-    if not usable.all():
-        state, candidate = np.nonzero(~usable)
-        left_x = gap_x[state, candidate][:, None] - _DX
-        left_y = gap_y[state, candidate][:, None] - _DY
-        reach = around[state]
-        reach[:, 4] = True
-        score[state, candidate] = np.where(reach, left_x * left_x + left_y * left_y,
-                                           np.iinfo(np.int64).max).min(axis=1)
-    score = np.where(free[candidates] != 0, score, -1)
-    best = np.argmax(score, axis=1)  # the first candidate on ties
-    rows = np.arange(robots.size)
-    return np.where(score[rows, best] >= 0, candidates[rows, best], targets)
+    off_x, off_y = gap_x - near_x, gap_y - near_y
+    score = off_x * off_x + off_y * off_y
+    square = 3 * near_x + near_y + 4
+    usable = around.ravel()[square + np.arange(0, 9 * size, 9)]
+    usable |= square == 4
+    unusable = np.flatnonzero(~usable)
+    if unusable.size:
+        left_x = gap_x.ravel()[unusable] - _DX_COLUMN  # (9, cases)
+        left_y = gap_y.ravel()[unusable] - _DY_COLUMN
+        squared = left_x * left_x + left_y * left_y
+        reached = around[unusable % size].T
+        reached[4] = True
+        score.ravel()[unusable] = np.where(reached, squared, _FAR).min(axis=0)
+    score[free[candidates] == 0] = -1
+    best = np.argmax(score, axis=0) * size + np.arange(size)  # the first candidate on ties
+    return np.where(score.ravel()[best] >= 0, candidates.ravel()[best], targets)
 
 
 def _directions(gap_x: np.ndarray, gap_y: np.ndarray) -> np.ndarray:

@@ -163,3 +163,23 @@ def test_the_numpy_bitset_holds_what_the_hash_table_holds():
         assert np.array_equal(oracle_numpy._contains(bits, np.uint64(0), probes), expected)
         assert np.array_equal(oracle_numpy._contains(table, shift, probes), expected)
     assert oracle_numpy.dense_table(30003) is None  # a 1 x 9999 strip: the hash table serves
+
+
+def test_numpy_replies_follow_the_course_rule_for_every_nearby_pair():
+    """The vectorised minimax reply is the course's rule (planners.targets.minimax_step) for
+    every robot cell within four cells of every target cell, walls next to both included."""
+    from planners.targets import minimax_step
+
+    rng = np.random.default_rng(7)
+    for density in np.linspace(0.1, 0.7, 25):
+        grid = Grid(rng.random((12, 11)) < density)
+        free, stride = np.frombuffer(grid.padded_free(), np.uint8), grid.stride
+        cells = [tuple(int(v) for v in c) for c in np.argwhere(~grid.blocked)]
+        pairs = [(robot, target) for target in cells for robot in cells
+                 if max(abs(robot[0] - target[0]), abs(robot[1] - target[1])) <= 4]
+        robots = np.array([grid.index(robot) for robot, _ in pairs], np.int64)
+        targets = np.array([grid.index(target) for _, target in pairs], np.int64)
+        answers = oracle_numpy._replies(free, stride, oracle_kernel.MINIMAX, robots, targets,
+                                        oracle_numpy._around(free, stride, robots))
+        assert [grid.cell(int(a)) for a in answers] == [
+            minimax_step(grid, target, robot) for robot, target in pairs]

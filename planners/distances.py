@@ -12,7 +12,7 @@ from collections.abc import Iterable
 import numpy as np
 
 from planners import distance_kernel
-from planners.kernel_choice import WARM_UP_SIDE, needs_compiled
+from planners.kernel_choice import WARM_UP_SIDE, keep_freed_blocks, needs_compiled
 from planners.maps.grid import ROBOT_STEPS, Cell, Grid
 
 UNREACHED = 0  # dist holds moves + 1 (see planners.distance_kernel)
@@ -25,8 +25,11 @@ _warmed_up = False
 def warm_up(grid: Grid | None = None) -> None:
     """Before planning on ``grid`` (None: some large map), load the compiled loops it will use
     (numba's disk cache, or compile them) by one search on a map just large enough for them,
-    so that no timed move pays for it. A small map uses none, and numba is not loaded."""
+    so that no timed move pays for it. A small map uses none, and numba is not loaded; the
+    allocator is readied for the numpy loops there (kernel_choice.keep_freed_blocks)."""
     global _warmed_up
+    if not needs_compiled(grid):
+        keep_freed_blocks()
     if not _warmed_up and needs_compiled(grid):
         _warmed_up = True
         reach = Reach(Grid.empty(WARM_UP_SIDE, WARM_UP_SIDE))

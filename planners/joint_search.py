@@ -16,7 +16,7 @@ from types import ModuleType
 import numpy as np
 
 from planners.errors import InterceptError
-from planners.kernel_choice import WARM_UP_SIDE, needs_compiled
+from planners.kernel_choice import WARM_UP_SIDE, keep_freed_blocks, needs_compiled
 from planners.maps.grid import Cell, Grid, is_caught
 
 SEARCHING, OPTIMAL, UNCATCHABLE, GAVE_UP = "searching", "optimal", "uncatchable", "gave up"
@@ -45,9 +45,12 @@ def warm_up(grid: Grid | None = None) -> None:
     """Before searching on ``grid`` (None: some large map), load the compiled kernels (from
     numba's disk cache, or compile them) by one search on a map just large enough for them
     that grows the tables, so that no timed search pays for it. A small map needs only the
-    kernels' module imported (its numpy loops), which is left to no timed call either."""
+    kernels' module imported (its numpy loops), which is left to no timed call either, and
+    the allocator readied for those loops (kernel_choice.keep_freed_blocks)."""
     global _warmed_up
     _kernels()
+    if not needs_compiled(grid):
+        keep_freed_blocks()
     if not _warmed_up and needs_compiled(grid):
         _warmed_up = True
         side = WARM_UP_SIDE

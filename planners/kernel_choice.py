@@ -18,6 +18,8 @@ import sys
 from types import ModuleType
 from typing import TYPE_CHECKING
 
+import numpy as np
+
 if TYPE_CHECKING:
     from planners.maps.grid import Grid
 
@@ -25,6 +27,10 @@ if TYPE_CHECKING:
 SMALL_MAP_CELLS = 10_000
 #: The side of the smallest square map that runs the compiled loops: warm-ups search one.
 WARM_UP_SIDE = 100
+#: Bytes of the block freed once so that the C allocator keeps freed blocks up to this size.
+_KEPT_BLOCK = 1 << 24
+
+_kept = False
 
 
 def is_small(width: int, height: int) -> bool:
@@ -36,6 +42,21 @@ def needs_compiled(grid: Grid | None) -> bool:
     """Will planning on ``grid`` (None: on some large map) run compiled loops? What a warm-up
     asks before loading them."""
     return grid is None or not is_small(grid.width, grid.height)
+
+
+def keep_freed_blocks() -> None:
+    """Before the numpy loops first run in a process: let the C allocator reuse freed blocks
+    of up to 16 MB. glibc's malloc serves a block over 128 KB by a fresh mmap and hands it back
+    on free, so in a fresh process each of the loops' temporary arrays (hundreds of kilobytes
+    a block of states) faults its pages in anew, a third of a first call's search time; once it
+    frees a block it had mapped, it serves blocks up to that size from its heap instead
+    (mallopt(3), the dynamic mmap threshold). So one 16 MB block is mapped and freed, untouched
+    (microseconds); other allocators are not affected."""
+    global _kept
+    if not _kept:
+        _kept = True
+        block = np.empty(_KEPT_BLOCK, np.uint8)
+        del block
 
 
 def runs_compiled(module: str, width: int, height: int) -> bool:

@@ -115,6 +115,9 @@ class JointSearch:
         self.bounds = [0, 1]  # level k is states[bounds[k]:bounds[k + 1]]
         self.index = 0  # next state to expand
         self.status = SEARCHING
+        #: Moves the root's catch is known to take at most (a simulated peer's episode), if
+        #: known: no state kept that cannot catch within them (see :meth:`tighten`).
+        self.bound: int | None = None
         self.growth_deferred = False  # the last advance stopped before a growth it had no time for
         self.out_of_memory = False  # why it GAVE_UP, if not at max_states
         self._catch: tuple[int, int] | None = None  # (state index, robot cell) of the catch
@@ -175,6 +178,22 @@ class JointSearch:
         """Proven fewest moves (the optimum once ``status`` is OPTIMAL)."""
         return self.depth + 1
 
+    def tighten(self, moves: int) -> None:
+        """The root's catch takes at most ``moves`` moves (a peer's simulated episode under the
+        same model catches in as many): from here on a successor at level j is kept only if it
+        could still catch by move ``moves``, its robot within 2 (moves - j) + 1 cells of its
+        target (Chebyshev: each move closes that gap by at most 2). Every state of an optimal
+        trajectory, and the first parent of every state kept, passes that test, so the optimum
+        and the trajectory found are those of the search without it, from fewer states."""
+        if self.bound is None or moves < self.bound:
+            self.bound = moves
+
+    def _reach(self) -> int:
+        """The farthest a successor of the level being expanded may be from its target."""
+        if self.bound is None:
+            return _kernels().UNBOUNDED
+        return 2 * (self.bound - self.depth - 1) + 1
+
     def level_start(self) -> int:
         return self.bounds[-2]
 
@@ -231,7 +250,8 @@ class JointSearch:
             status, self.index, self.count, catch = k.expand_level(
                 self.free, self.grid.stride, self.grid.corner_cutting, self.model, self.robots,
                 self.targets, self.index, self.bounds[-1], self.count, self._room(limit),
-                self.table, self.shift, self.depth < ORDERED_LEVELS, self.parents,
+                self.table, self.shift, self.depth < ORDERED_LEVELS, self._reach(),
+                self.parents,
             )
             if status == k.LEVEL_CAUGHT:
                 self._catch = (self.index, int(catch))
@@ -256,7 +276,9 @@ class JointSearch:
                 continue
             self.bounds.append(self.count)
             if self.count == self.bounds[-2]:
-                self.status = UNCATCHABLE
+                # With a bound, no state left means none catches within it: the model that
+                # bound came from was not this one.
+                self.status = UNCATCHABLE if self.bound is None else GAVE_UP
                 return
             if one_level or (stop is not None and time.perf_counter() >= stop):
                 return

@@ -31,11 +31,12 @@ from planners.oracle_layout import (
     MAX_SUCCESSORS,
     MINIMAX,
     STATIONARY,
+    UNBOUNDED,
 )
 
 __all__ = ["EMPTY", "LEVEL_CAUGHT", "LEVEL_DONE", "LEVEL_FULL", "MAX_SUCCESSORS", "MINIMAX",
-           "STATIONARY", "dense_table", "expand_level", "find_predecessor", "insert", "rehash",
-           "reply_of", "runs_numpy"]
+           "STATIONARY", "UNBOUNDED", "dense_table", "expand_level", "find_predecessor", "insert",
+           "rehash", "reply_of", "runs_numpy"]
 
 
 def _loops(free: np.ndarray, stride: int) -> ModuleType:
@@ -72,9 +73,10 @@ def rehash(old: np.ndarray, table: np.ndarray, shift: np.uint64) -> None:
 
 def expand_level(free: np.ndarray, stride: int, corner_cutting: bool, model: int,
                  robots: np.ndarray, targets: np.ndarray, start: int, stop: int, count: int,
-                 room: int, table: np.ndarray, shift: np.uint64, ordered: bool,
+                 room: int, table: np.ndarray, shift: np.uint64, ordered: bool, reach: int,
                  parents: np.ndarray | None = None) -> tuple[int, int, int, int]:
-    """Expand states[start:stop], appending unseen successors at states[count:] (and, given
+    """Expand states[start:stop], appending unseen successors whose robot is at most ``reach``
+    cells from its target (Chebyshev; UNBOUNDED: any) at states[count:] (and, given
     ``parents``, each one's parent index at ``parents[count:]``: only the numpy loops keep
     them, and a search that does runs them to its end): when
     ``ordered``, each state's children nearest the target's reply first (straight line, then the
@@ -91,10 +93,10 @@ def expand_level(free: np.ndarray, stride: int, corner_cutting: bool, model: int
     if parents is not None:
         return oracle_numpy.expand_level(free, stride, corner_cutting, model, robots, targets,
                                          start, stop, count, room, table, shift, ordered,
-                                         parents)
+                                         reach, parents)
     return _loops(free, stride).expand_level(free, stride, corner_cutting, model, robots,
                                              targets, start, stop, count, room, table, shift,
-                                             ordered)
+                                             ordered, reach)
 
 
 def find_predecessor(free: np.ndarray, stride: int, corner_cutting: bool, model: int,

@@ -13,6 +13,8 @@ LEVEL_DONE, LEVEL_CAUGHT, LEVEL_FULL = 0, 1, 2
 MAX_SUCCESSORS = 9
 #: The target models the kernels can predict: the course's minimax rule, a target that stays.
 MINIMAX, STATIONARY = 0, 1
+#: expand_level's ``reach`` when no successor is too far from its target to be kept.
+UNBOUNDED = 1 << 62
 
 GOLDEN = np.uint64(0x9E3779B97F4A7C15)
 

@@ -128,8 +128,8 @@ def reply(free: np.ndarray, stride: int, model: int, robot: int, target: int,
 @njit(cache=True)
 def expand_level(free: np.ndarray, stride: int, corner_cutting: bool, model: int,
                  robots: np.ndarray, targets: np.ndarray, start: int, stop: int, count: int,
-                 room: int, table: np.ndarray, shift: np.uint64,
-                 ordered: bool) -> tuple[int, int, int, int]:
+                 room: int, table: np.ndarray, shift: np.uint64, ordered: bool,
+                 reach: int) -> tuple[int, int, int, int]:
     """The compiled ``planners.oracle_kernel.expand_level`` (its docstring says what it does)."""
     cells = free.size
     for i in range(start, stop):
@@ -151,6 +151,8 @@ def expand_level(free: np.ndarray, stride: int, corner_cutting: bool, model: int
         for j in range(9):
             k = order[j]
             if not (steps >> k) & 1:
+                continue
+            if max(abs(gap_x - k // 3 + 1), abs(gap_y - k % 3 + 1)) > reach:
                 continue
             offset = (k // 3 - 1) * stride + k % 3 - 1
             if insert(table, shift, base + offset):

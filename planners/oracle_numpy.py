@@ -24,6 +24,7 @@ from planners.oracle_layout import (
     MAX_SUCCESSORS,
     REACH,
     STATIONARY,
+    UNBOUNDED,
 )
 
 #: The robot's 9 moves in bit order (bit 3 * (dx + 1) + (dy + 1), as in free_around).
@@ -215,7 +216,7 @@ def _directions(gap_x: np.ndarray, gap_y: np.ndarray) -> np.ndarray:
 
 def expand_level(free: np.ndarray, stride: int, corner_cutting: bool, model: int,
                  robots: np.ndarray, targets: np.ndarray, start: int, stop: int, count: int,
-                 room: int, table: np.ndarray, shift: np.uint64, ordered: bool,
+                 room: int, table: np.ndarray, shift: np.uint64, ordered: bool, reach: int,
                  parents: np.ndarray | None = None) -> tuple[int, int, int, int]:
     """planners.oracle_kernel.expand_level, a block of states at a time (and each new
     state's parent index into ``parents``, when given)."""
@@ -239,6 +240,9 @@ def expand_level(free: np.ndarray, stride: int, corner_cutting: bool, model: int
         order = CHILD_ORDER[_directions(gap_x[:expanded], gap_y[:expanded]) if ordered
                             else np.full(expanded, KERNEL_ORDER)]
         legal = steps[np.arange(expanded)[:, None], order]
+        if reach < UNBOUNDED:
+            legal &= np.maximum(np.abs(gap_x[:expanded, None] - _DX[order]),
+                                np.abs(gap_y[:expanded, None] - _DY[order])) <= reach
         owner = np.nonzero(legal)[0]
         children = (robot[:expanded, None] + (_DX * stride + _DY)[order])[legal]
         replies = answer[owner]

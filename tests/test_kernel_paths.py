@@ -68,13 +68,17 @@ def test_astar_loops_agree(weight):
         assert python == (path.tolist(), expansions)
 
 
-def joint_run(monkeypatch, loops, grid, robot, target, model, limit, preferred, budgets):
+def joint_run(monkeypatch, loops, grid, robot, target, model, limit, preferred, budgets,
+              bound=None):
     """Everything a joint search shows, run by ``loops``: states after each budget, then the
-    whole search, its trajectory when it ends optimal."""
+    whole search, its trajectory when it ends optimal (tightened to ``bound`` after the first
+    budget, when given)."""
     monkeypatch.setattr(oracle_kernel, "_loops", lambda free, stride: loops)
     search = joint_search.JointSearch(grid, robot, target, model, limit, preferred)
     seen = []
-    for budget in budgets:
+    for number, budget in enumerate(budgets):
+        if number == 1 and bound is not None:
+            search.tighten(bound)
         search.advance(budget)
         seen.append((search.status, search.count, search.index, list(search.bounds)))
     search.advance()
@@ -94,9 +98,39 @@ def test_joint_search_loops_agree_on_states_order_and_trajectory(monkeypatch, se
         if rng.random() < 0.3:
             preferred = (robot[0] + int(rng.integers(-1, 2)), robot[1] + int(rng.integers(-1, 2)))
         budgets = [int(rng.integers(1, 300)) for _ in range(3)]
+        bound = int(rng.integers(2, 40)) if rng.random() < 0.4 else None
         runs = [joint_run(monkeypatch, loops, grid, robot, target, model, limit, preferred,
-                          budgets) for loops in (oracle_numpy, compiled("oracle_loops"))]
+                          budgets, bound) for loops in (oracle_numpy, compiled("oracle_loops"))]
         assert runs[0] == runs[1]
+
+
+@pytest.mark.parametrize("loops", ["numpy", "compiled"])
+def test_a_search_tightened_by_a_true_bound_finds_the_same_trajectory_from_fewer_states(
+        monkeypatch, loops):
+    """A search told that the catch takes at most U moves (U at least the optimum, as a peer's
+    simulated episode is), at its start, midway or twice, ends with the optimum and the
+    trajectory of the search without a bound, having kept no more states."""
+    chosen = oracle_numpy if loops == "numpy" else compiled("oracle_loops")
+    monkeypatch.setattr(oracle_kernel, "_loops", lambda free, stride: chosen)
+    fewer = 0
+    for rng, grid, robot, target in random_grids(31, 60):
+        plain = joint_search.JointSearch(grid, robot, target)
+        plain.advance()
+        if plain.status != joint_search.OPTIMAL:
+            continue
+        optimum = plain.lower_bound
+        for slack, midway in ((0, False), (0, True), (int(rng.integers(1, 6)), False)):
+            tight = joint_search.JointSearch(grid, robot, target)
+            if midway:
+                tight.advance(int(rng.integers(1, 200)))
+                tight.tighten(optimum + slack + 3)
+            tight.tighten(optimum + slack)
+            tight.advance()
+            assert (tight.status, tight.lower_bound) == (joint_search.OPTIMAL, optimum)
+            assert tight.trajectory() == plain.trajectory()
+            assert tight.count <= plain.count
+            fewer += tight.count < plain.count
+    assert fewer >= 20
 
 
 def test_numpy_rehash_keeps_every_key_findable():

@@ -23,7 +23,9 @@ fewest moves to catch it. Such a search can take millions of states, too many fo
   the search leads to: the robot walks only if the peers from there still catch as soon as
   from here, else it follows the best peer's episode, rooting searches along it; arriving at a
   root whose search is not done, it follows the best peer from there. So under the model it
-  never needs more moves than a peer whose episode was simulated to its end.
+  never needs more moves than a peer whose episode was simulated to its end. A finished peer's
+  episode also bounds the search from its root (JointSearch.tighten): states that cannot catch
+  within its moves are not kept, about half of them on 96 x 96 random maps.
 - Each call checks that the target is where the model said; if not, it re-roots: the plan and
   the pending search are dropped, and the robot chases until the model has predicted
   ``trust`` moves in a row, so a wrong model costs no more than chasing.
@@ -166,6 +168,7 @@ class Interceptor(Planner):
         pending = self._pending
         if pending is not None and pending.status == SEARCHING and pending.root != state:
             searched.append(Progress(pending))
+            _bound_by_peers(pending, self._rollouts)
             allowance.spend(pending, _SEARCH_SHARE)
             self._budget.prove(self._pending_move + pending.lower_bound)
             if pending.status == OPTIMAL and heavy:
@@ -225,6 +228,7 @@ class Interceptor(Planner):
                 self._ahead = min(2 * self._ahead, _MAX_AHEAD)
             search = pending or self._search_from(robot, target)
             searched.append(Progress(search))
+            _bound_by_peers(search, self._rollouts)
             allowance.spend(search, _ROOT_SHARE if heavy else 1.0)
             self._budget.prove(self._budget.calls + search.lower_bound)
             if search.status == OPTIMAL:
@@ -257,12 +261,18 @@ class Interceptor(Planner):
         those episodes catch no later than the best peer's from here; else follow that peer,
         searching along it."""
         assert self._chase is not None
+        here = self._peers(*state)
+        advance_all(here, allowance.until(_HERE_SHARE), _ROLLOUT_STEPS)
+        if _bound_by_peers(search, here):  # fewer states to the optimum: search on a while
+            allowance.spend(search, _HERE_SHARE)
+            if search.status == OPTIMAL:
+                return self._adopt(search)
+        peer = best(here)
+        if search.status != SEARCHING and peer is not None:  # it gave up: at its state limit
+            return self._follow_rollout(peer)
         reach = self._chase.field(*state)  # moves to the target: walls count
         ends = dict.fromkeys((search.nearest_in_level(reach.dist, beyond(reach)),
                               search.nearest_along(reach.dist)))
-        here = self._peers(*state)
-        advance_all(here, allowance.until(_HERE_SHARE), _ROLLOUT_STEPS)
-        peer = best(here)
         options: list[_Walk] = []
         chosen: tuple[int, _Walk] | None = None  # the moves its peers bound it by, the walk
         share = (_THERE_SHARE - _HERE_SHARE) / len(ends)
@@ -381,3 +391,13 @@ class Interceptor(Planner):
             if deadline is not None and time.perf_counter() >= deadline:
                 break
         return JointPlan(robots, targets)
+
+
+def _bound_by_peers(search: JointSearch, rollouts: list[Rollout]) -> bool:
+    """Tighten ``search`` by the best finished peer's episode from its root (a peer catches in
+    that many moves, so the optimum takes no more); whether there was one."""
+    peer = best(rollouts)
+    if peer is None or (peer.robots[0], peer.targets[0]) != search.root:
+        return False
+    search.tighten(len(peer.robots) - 1)
+    return True

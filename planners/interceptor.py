@@ -175,6 +175,7 @@ class Interceptor(Planner):
                 pending.trajectory()  # rebuilt now, not in the ordinary call that arrives
             elif pending.status == SEARCHING and heavy:
                 advance_all(self._rollouts, allowance.deadline, _ROLLOUT_STEPS)  # the fallback
+                _bound_by_peers(pending, self._rollouts)
         if not heavy and any(p.search.status == SEARCHING for p in searched):
             self._budget.reached(self.budget - allowance.states)
         if not plan.catches:  # an exact plan to the catch needs no chase steps

@@ -15,6 +15,7 @@ from planners.joint_search import OPTIMAL, SEARCHING, JointSearch
 from planners.maps.grid import Grid
 from planners.maps.world import World
 from planners.registry import create_planner
+from planners.rollouts import best
 from planners.targets import Minimax
 
 #: Budgets in states only (the seconds cap far away), small enough that the first call cannot
@@ -147,3 +148,24 @@ def test_a_timed_chunk_ends_with_its_level_once_its_time_has_passed():
     on_time.advance(250)
     assert late.status == on_time.status == SEARCHING
     assert late.depth == 1 < on_time.depth
+
+
+def test_a_finished_peer_bounds_the_search_rooted_where_it_starts():
+    """When a peer's simulated episode from a pending search's root is done, that search keeps
+    no state that could not catch within the peer's moves, and the episode still catches no
+    later than the peers."""
+    bounded = 0
+    for scene in random_scenes(32, 32, 0.3, 12, seed=9):
+        world = scene.world()
+        planner = create_planner("interceptor", **TIGHT)
+        episode = Episode(world, planner, Minimax(), max_moves=2000, rewindable=False)
+        while not episode.finished:
+            episode.play_round()
+            pending, rollouts = planner._pending, planner._rollouts
+            peer = best(rollouts)
+            if pending is not None and peer is not None and pending.status == SEARCHING:
+                assert pending.bound == len(peer.robots) - 1
+                bounded += 1
+        peers = [m for m in (moves(world, "astar"), moves(world, "chase")) if m is not None]
+        assert episode.ending.caught and episode.moves <= min(peers), scene.name
+    assert bounded >= 5

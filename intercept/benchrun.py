@@ -127,12 +127,15 @@ def run_episode(task: EpisodeTask) -> EpisodeResult:
         return EpisodeResult.failed(task, str(error))
     started = time.perf_counter()
     reason = None
-    while not episode.finished:
-        episode.play_round()
-        spent = time.perf_counter() - started
-        if task.time_budget is not None and spent > task.time_budget and not episode.finished:
-            reason = f"gave up after {spent:.0f} s at move {episode.moves}"
-            break
+    try:
+        while not episode.finished:
+            episode.play_round()
+            spent = time.perf_counter() - started
+            if task.time_budget is not None and spent > task.time_budget and not episode.finished:
+                reason = f"gave up after {spent:.0f} s at move {episode.moves}"
+                break
+    finally:
+        episode.close()  # before this process exits: it runs no atexit finalizers
     stats = EpisodeStats.of(episode)
     peak_mb = memory.peak_mb()  # before drawing: matplotlib is not the episode's memory
     if task.figure is not None:

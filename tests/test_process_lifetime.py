@@ -136,3 +136,66 @@ def test_prints_go_to_the_chosen_log(tmp_path: Path, monkeypatch: pytest.MonkeyP
 def test_a_constructor_past_the_limit_is_a_planner_error() -> None:
     with pytest.raises(PlannerError, match="too slow to start"):
         planner_factory(Limits(seconds=0.5))(f"{FAULTY}:SlowConstructor")
+
+
+def _python(tmp_path: Path, code: str) -> str:
+    """Run ``code`` in a fresh interpreter (its planner workers see FAULTY_PIDS: a fork server
+    started by an earlier test would not); its standard output."""
+    env = {**os.environ, "PYTHONPATH": str(ROOT), "FAULTY_PIDS": str(tmp_path / "pids")}
+    script = tmp_path / "driver.py"
+    script.write_text("if __name__ == '__main__':\n" + "".join(
+        f"    {line}\n" for line in code.strip().splitlines()))
+    done = subprocess.run([sys.executable, str(script)], cwd=tmp_path, env=env,
+                          capture_output=True, text=True, timeout=BOUND)
+    assert done.returncode == 0, done.stderr
+    return done.stdout
+
+
+def test_a_bench_episode_ends_its_plugins_processes_before_it_returns(tmp_path: Path) -> None:
+    """A bench episode's process exits without running finalizers, and its episode may still
+    be referenced (here it is kept): the plug-in's worker and every process its code started
+    end before ``run_episode`` returns, not half a second later by the worker's watchdog."""
+    out = _python(tmp_path, f"""
+import numpy as np
+from pathlib import Path
+from intercept import benchrun
+from intercept.suites import BenchScene
+from game.engine.guard import Limits
+from tests.test_process_lifetime import _alive
+kept = []
+build = benchrun.build_episode
+benchrun.build_episode = lambda *args, **kwargs: kept.append(build(*args, **kwargs)) or kept[-1]
+for name in ("StartsProcesses", "ForksSpinners"):
+    scene = BenchScene("strip", (0, 1), (5, 1), blocked=np.zeros((6, 3), bool))
+    task = benchrun.EpisodeTask(scene, "{FAULTY}:" + name, limits=Limits(seconds=5))
+    assert benchrun.run_episode(task).caught
+noted = [int(line) for line in Path("pids").read_text().split()]
+print(len(kept), len(noted), [pid for pid in noted if _alive(pid)])
+""")
+    kept, noted, alive = out.split(maxsplit=2)
+    assert (kept, alive.strip()) == ("2", "[]") and int(noted) >= 2
+
+
+def test_a_worker_ended_by_sigterm_ends_the_daemon_its_planner_forked(tmp_path: Path) -> None:
+    """multiprocessing ends a daemonic worker with SIGTERM when its parent exits (a bench's
+    episode process): a daemon the plug-in forked (fork, setsid, fork: no process group and no
+    tag in /proc finds it) ends with the worker instead of spinning a core for ever."""
+    out = _python(tmp_path, f"""
+import os, signal, time
+from pathlib import Path
+from game.engine.guard import Limits, planner_factory
+from planners.maps.grid import Grid
+from tests.test_process_lifetime import _alive
+planner = planner_factory(Limits(seconds=5))("{FAULTY}:ForksSpinners")
+planner.reset(Grid.empty(6, 3), (0, 1), (5, 1))
+planner.search((0, 1), (5, 1)).run()
+while not Path("pids").exists():
+    time.sleep(0.01)  # the daemon's parent notes it, then exits
+spinner = int(Path("pids").read_text().split()[0])
+before = _alive(spinner)
+worker = planner._worker.process
+os.kill(worker.pid, signal.SIGTERM)
+worker.join(timeout=60)
+print(before, worker.exitcode is not None, _alive(spinner))
+""")
+    assert out.split() == ["True", "True", "False"]

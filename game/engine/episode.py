@@ -224,6 +224,14 @@ class Episode:
     def finished(self) -> bool:
         return self.ending is not None
 
+    def close(self) -> None:
+        """Release the planner now (a plug-in's worker process and what its code started), not
+        whenever it is collected: a headless run's process may exit without collecting it,
+        and the worker's own watchdog would end it only half a second after."""
+        close = getattr(self.planner, "close", None)
+        if close is not None:
+            close()
+
     @property
     def pending(self) -> PendingMove | None:
         return self._pending

@@ -83,6 +83,10 @@ def _contain(connection: Connection, output: Connection, memory_mb: int | None, 
     _redirect(connection.fileno(), output)
     mark_worker(tag)
     signal.signal(signal.SIGINT, signal.SIG_IGN)
+    # multiprocessing ends a daemonic worker with SIGTERM when the process that started it
+    # exits: end what the plug-in started first, or a daemon it forked (in a session of its
+    # own, found only as this process's descendant) would spin on for ever.
+    signal.signal(signal.SIGTERM, lambda signum, frame: _end(tag))
     threading.Thread(target=_watch, args=(owner, tag), daemon=True,
                      name="owner watchdog").start()
     if memory_mb is not None:
@@ -126,8 +130,13 @@ def _watch(owner: int, tag: str) -> None:
         try:
             os.kill(owner, 0)
         except (ProcessLookupError, PermissionError):  # gone (or its number reused by another
-            end_tree(os.getpid(), tag, include_root=False)  # user's process)
-            os._exit(1)
+            _end(tag)  # user's process)
+
+
+def _end(tag: str) -> None:
+    """End every process the plug-in started, then this one."""
+    end_tree(os.getpid(), tag, include_root=False)
+    os._exit(1)
 
 
 def _handle(request: tuple[Any, ...],

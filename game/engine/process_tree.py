@@ -8,11 +8,16 @@ marks find them, so that one missed by one mark is found by another:
   grandchild whose parent exits is re-parented to the worker and stays in its tree;
 - the process group: the worker leads its own group, which its children join by default;
 - a tag: the worker puts a random token in its environment, which every descendant inherits
-  (found even after ``setsid`` and after the worker itself died).
+  (found even after ``setsid`` and after the worker itself died, in a process that runs a
+  program: ``/proc`` shows the environment a process was started with);
+- a note: every process forked from the worker by ``os.fork`` writes its number and start
+  time to a file named by the tag (``os.register_at_fork``), so a daemon the plug-in forked
+  (fork, setsid, fork, exit: no group, no tag in ``/proc``) is found even where it was
+  re-parented to init before the worker could see it as its descendant.
 
 :func:`end_tree` stops every marked process first (a stopped process cannot fork), looks again
-until no new one appears, then kills them all. Where there is no ``/proc`` (macOS), the
-process group is all it can end.
+until no new one appears, then kills them all and waits until they have ended. Where there is
+no ``/proc`` (macOS), the process group is all it can end.
 """
 
 from __future__ import annotations
@@ -22,12 +27,15 @@ import ctypes
 import ctypes.util
 import os
 import signal
+import tempfile
+import time
 from pathlib import Path
 
 TAG_VARIABLE = "INTERCEPT_PLANNER_WORKER"
 PR_SET_CHILD_SUBREAPER = 36
 PROC = Path("/proc")
 ROUNDS = 50  # looks for newly forked processes before killing what was stopped
+KILL_SECONDS = 2.0  # the longest end_tree waits for the killed processes to end
 
 
 def mark_worker(tag: str) -> None:
@@ -36,6 +44,7 @@ def mark_worker(tag: str) -> None:
         os.setpgid(0, 0)
     os.environ[TAG_VARIABLE] = tag
     become_subreaper()
+    os.register_at_fork(after_in_child=lambda: _note_fork(tag))
 
 
 def become_subreaper() -> None:
@@ -65,6 +74,10 @@ def end_tree(root: int, tag: str, include_root: bool = True) -> None:
         stopped |= found
     for pid in stopped:
         _signal(pid, signal.SIGKILL)
+    _wait_ended(stopped)
+    if include_root:  # the last to look: the worker itself looks first, then its parent
+        with contextlib.suppress(OSError):
+            _notes(tag).unlink()
 
 
 def _marked(root: int, tag: str) -> set[int]:
@@ -83,6 +96,7 @@ def _marked(root: int, tag: str) -> set[int]:
         children.setdefault(parent, []).append(pid)
         if pid == root or group == root or _carries(entry, needle):
             marked.add(pid)
+    marked |= _forked(tag)
     waiting = [root]
     while waiting:
         for child in children.get(waiting.pop(), []):
@@ -90,6 +104,54 @@ def _marked(root: int, tag: str) -> set[int]:
                 marked.add(child)
                 waiting.append(child)
     return marked
+
+
+def _wait_ended(pids: set[int]) -> None:
+    """Until the killed processes have ended (a zombie has) or KILL_SECONDS passed: a kill is
+    delivered when the process next runs, so a caller that checks at once could still see it."""
+    deadline = time.monotonic() + KILL_SECONDS
+    waiting = set(pids)
+    while waiting and time.monotonic() < deadline:
+        waiting = {pid for pid in waiting if (_stat(PROC / str(pid)) or ("Z",))[0] != "Z"}
+        if waiting:
+            time.sleep(0.001)
+
+
+def _notes(tag: str) -> Path:
+    """The file where processes forked in the tree tagged ``tag`` note themselves."""
+    return Path(tempfile.gettempdir()) / f"intercept-planner-{tag}.forks"
+
+
+def _note_fork(tag: str) -> None:
+    """In a process just forked in the worker's tree: note its number and start time."""
+    with contextlib.suppress(OSError), _notes(tag).open("a", encoding="ascii") as notes:
+        notes.write(f"{os.getpid()} {_start_time(PROC / str(os.getpid()))}\n")
+
+
+def _forked(tag: str) -> set[int]:
+    """The noted processes still running with the start time they noted (so not another
+    process that got the number of one that ended)."""
+    try:
+        lines = _notes(tag).read_text(encoding="ascii").split("\n")
+    except OSError:
+        return set()
+    alive = set()
+    for line in lines:
+        number, _, started = line.partition(" ")
+        if number.isdigit() and started and _start_time(PROC / number) == started:
+            stat = _stat(PROC / number)
+            if stat is not None and stat[0] != "Z":
+                alive.add(int(number))
+    return alive
+
+
+def _start_time(entry: Path) -> str | None:
+    """A process's start time (clock ticks after boot) from ``/proc/PID/stat``."""
+    try:
+        text = (entry / "stat").read_text()
+    except OSError:
+        return None
+    return text[text.rfind(")") + 2:].split()[19]
 
 
 def _stat(entry: Path) -> tuple[str, int, int] | None:

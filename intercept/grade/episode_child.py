@@ -55,9 +55,7 @@ def play(spec: str, blocked: np.ndarray, robot: tuple[int, int], target: tuple[i
         if spent > settings.episode_seconds and not episode.finished:
             reason = f"episode time limit: {settings.episode_seconds:g} s at move {episode.moves}"
             break
-    close = getattr(episode.planner, "close", None)
-    if close is not None:
-        close()
+    episode.close()
     ms = np.array([r.seconds * 1000.0 for r in episode.rounds] or [0.0])
     ending = episode.ending
     return {

@@ -15,7 +15,7 @@ from __future__ import annotations
 import math
 import time
 
-from planners.joint_search import CHUNK_STATES, Allowance
+from planners.joint_search import SEARCHING, JointSearch
 from planners.kernel_choice import is_small
 
 #: A call slower than this counts against the slow calls the 95th percentile can hide.
@@ -43,6 +43,8 @@ TOGETHER_SECONDS = 0.05
 #: The least time a first call searches however long its reset took.
 LEAST_SECONDS = 0.05
 _PERCENTILE = 0.95
+#: A timed search runs in chunks of this many states, the clock read between them.
+CHUNK_STATES = 50_000
 
 
 def hidden_calls(moves: int) -> int:
@@ -121,3 +123,41 @@ class CallBudget:
         self.calls += 1
         self.heavy_used += heavy
         self.slow_used += seconds > SLOW_SECONDS
+
+
+class Allowance:
+    """What one planning call may still search: states, and wall-clock time until
+    ``deadline`` (None: no time limit); a growth of a search's tables may run until
+    ``growth_seconds`` after the start instead, when given (a call allowed to be slow for it)."""
+
+    def __init__(self, states: int, seconds: float | None = None,
+                 chunk: int = CHUNK_STATES, growth_seconds: float | None = None) -> None:
+        self.states, self.chunk = states, chunk
+        self.started = time.perf_counter()
+        self.deadline = None if seconds is None else self.started + seconds
+        self.growth_deadline = None if growth_seconds is None else self.started + growth_seconds
+
+    def until(self, share: float) -> float | None:
+        """The deadline of the first ``share`` of this call's time."""
+        if self.deadline is None:
+            return None
+        return self.started + share * (self.deadline - self.started)
+
+    def spend(self, search: JointSearch, share: float = 1.0) -> None:
+        """Advance ``search`` until it ends or this call's allowance (``share`` of its time)
+        is used up. A chunk is not started when the last one took longer than the time left:
+        compiled, a chunk takes microseconds; in numpy (small maps) most of a millisecond, and
+        one begun just before the deadline would overrun it by as much."""
+        deadline = self.until(share)
+        growth = deadline if self.growth_deadline is None else self.growth_deadline
+        last = 0.0  # seconds the last chunk took
+        while search.status == SEARCHING and self.states > 0:
+            began = time.perf_counter()
+            if deadline is not None and began + last >= deadline:
+                return
+            before = search.count
+            search.advance(min(self.states, self.chunk), deadline=growth, stop=deadline)
+            if search.growth_deferred:
+                return
+            self.states -= max(search.count - before, 1)
+            last = time.perf_counter() - began

@@ -45,14 +45,14 @@ import time
 import numpy as np
 
 from planners import astar_kernel, distances, joint_search
-from planners.call_budget import REFRESH_SECONDS, CallBudget
+from planners.call_budget import REFRESH_SECONDS, Allowance, CallBudget
 from planners.chase import chase_step
 from planners.events import Emit, SearchStarted
 from planners.joint_plan import JointPlan, Progress, emit_plan
-from planners.joint_search import MODELS, OPTIMAL, SEARCHING, Allowance, JointSearch
+from planners.joint_search import MODELS, OPTIMAL, SEARCHING, JointSearch
 from planners.maps.grid import Cell, Grid, chebyshev, is_caught
 from planners.protocol import Planner, SearchSteps
-from planners.rollouts import Rollout, Step, advance_all, astar_rule, best, chase_rule
+from planners.rollouts import Rollout, Step, advance_all, astar_rule, best, bound_search, chase_rule
 from planners.target_field import TargetField, beyond
 from planners.targets import POLICIES, TargetPolicy, create_policy
 
@@ -168,14 +168,14 @@ class Interceptor(Planner):
         pending = self._pending
         if pending is not None and pending.status == SEARCHING and pending.root != state:
             searched.append(Progress(pending))
-            _bound_by_peers(pending, self._rollouts)
+            bound_search(pending, self._rollouts)
             allowance.spend(pending, _SEARCH_SHARE)
             self._budget.prove(self._pending_move + pending.lower_bound)
             if pending.status == OPTIMAL and heavy:
                 pending.trajectory()  # rebuilt now, not in the ordinary call that arrives
             elif pending.status == SEARCHING and heavy:
                 advance_all(self._rollouts, allowance.deadline, _ROLLOUT_STEPS)  # the fallback
-                _bound_by_peers(pending, self._rollouts)
+                bound_search(pending, self._rollouts)
         if not heavy and any(p.search.status == SEARCHING for p in searched):
             self._budget.reached(self.budget - allowance.states)
         if not plan.catches:  # an exact plan to the catch needs no chase steps
@@ -229,7 +229,7 @@ class Interceptor(Planner):
                 self._ahead = min(2 * self._ahead, _MAX_AHEAD)
             search = pending or self._search_from(robot, target)
             searched.append(Progress(search))
-            _bound_by_peers(search, self._rollouts)
+            bound_search(search, self._rollouts)
             allowance.spend(search, _ROOT_SHARE if heavy else 1.0)
             self._budget.prove(self._budget.calls + search.lower_bound)
             if search.status == OPTIMAL:
@@ -264,7 +264,7 @@ class Interceptor(Planner):
         assert self._chase is not None
         here = self._peers(*state)
         advance_all(here, allowance.until(_HERE_SHARE), _ROLLOUT_STEPS)
-        if _bound_by_peers(search, here):  # fewer states to the optimum: search on a while
+        if bound_search(search, here):  # fewer states to the optimum: search on a while
             allowance.spend(search, _HERE_SHARE)
             if search.status == OPTIMAL:
                 return self._adopt(search)
@@ -392,13 +392,3 @@ class Interceptor(Planner):
             if deadline is not None and time.perf_counter() >= deadline:
                 break
         return JointPlan(robots, targets)
-
-
-def _bound_by_peers(search: JointSearch, rollouts: list[Rollout]) -> bool:
-    """Tighten ``search`` by the best finished peer's episode from its root (a peer catches in
-    that many moves, so the optimum takes no more); whether there was one."""
-    peer = best(rollouts)
-    if peer is None or (peer.robots[0], peer.targets[0]) != search.root:
-        return False
-    search.tighten(len(peer.robots) - 1)
-    return True

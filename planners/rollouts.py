@@ -18,6 +18,7 @@ from planners.astar import first_step
 from planners.astar_kernel import compiled_astar
 from planners.chase import chase_step
 from planners.distances import Reach, around
+from planners.joint_search import JointSearch
 from planners.maps.grid import Cell, Grid, is_caught
 from planners.targets import TargetPolicy
 
@@ -98,3 +99,13 @@ def best(rollouts: list[Rollout]) -> Rollout | None:
     """The rollout that catches in the fewest moves (the first on ties), if one is done."""
     caught = [r for r in rollouts if r.done and r.caught]
     return min(caught, key=lambda r: len(r.robots)) if caught else None
+
+
+def bound_search(search: JointSearch, rollouts: list[Rollout]) -> bool:
+    """Tighten ``search`` by the best finished peer's episode from its root (a peer catches in
+    that many moves, so the optimum takes no more); whether there was one."""
+    peer = best(rollouts)
+    if peer is None or (peer.robots[0], peer.targets[0]) != search.root:
+        return False
+    search.tighten(len(peer.robots) - 1)
+    return True

@@ -225,11 +225,9 @@ class Episode:
         return self.ending is not None
 
     def close(self) -> None:
-        """Release the planner now (a plug-in's worker process and what its code started), not
-        whenever it is collected: a headless run's process may exit without collecting it,
-        and the worker's own watchdog would end it only half a second after."""
-        close = getattr(self.planner, "close", None)
-        if close is not None:
+        """Release the planner now (a plug-in's worker and what it started), not when it is
+        collected: a headless run's process may exit without collecting it."""
+        if (close := getattr(self.planner, "close", None)) is not None:
             close()
 
     @property

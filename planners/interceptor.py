@@ -25,7 +25,7 @@ fewest moves to catch it. Such a search can take millions of states, too many fo
   root whose search is not done, it follows the best peer from there. So under the model it
   never needs more moves than a peer whose episode was simulated to its end. A finished peer's
   episode also bounds the search from its root (JointSearch.tighten): states that cannot catch
-  within its moves are not kept, about half of them on 96 x 96 random maps.
+  within its moves are not kept (a quarter to a half of them on 96 x 96 random maps).
 - Each call checks that the target is where the model said; if not, it re-roots: the plan and
   the pending search are dropped, and the robot chases until the model has predicted
   ``trust`` moves in a row, so a wrong model costs no more than chasing.

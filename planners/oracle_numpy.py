@@ -135,16 +135,13 @@ def rehash(old: np.ndarray, table: np.ndarray, shift: np.uint64) -> None:
 def _first_of_each(keys: np.ndarray) -> np.ndarray:
     """The index of each key's first appearance, in order. Each key is packed with its index
     into one integer and the packed values sorted (a vectorised sort: a third of argsort's
-    time), so a run of one key starts with its first index; keys too large to pack with their
-    indices take argsort."""
+    time), so a run of one key starts with its first index. The packing fits: these loops run
+    on maps of under 10,000 cells (at most 30,003 padded: keys below 2^30) and a block has at
+    most 2^15 states of 9 children (indices below 2^19)."""
     size = keys.size
     if not size:
         return np.zeros(0, np.int64)
     shift = size.bit_length()
-    if int(keys.max()) >> (62 - shift):
-        order = np.argsort(keys, kind="stable")
-        ordered = keys[order]
-        return np.sort(order[np.concatenate(([True], ordered[1:] != ordered[:-1]))])
     packed = np.sort((keys << shift) | np.arange(size))
     runs = packed >> shift
     starts = np.empty(size, bool)

@@ -92,7 +92,7 @@ def _marked(root: int, tag: str) -> set[int]:
         stat = _stat(entry)
         if stat is None or stat[0] == "Z":
             continue
-        _, parent, group = stat
+        _, parent, group, _ = stat
         children.setdefault(parent, []).append(pid)
         if pid == root or group == root or _carries(entry, needle):
             marked.add(pid)
@@ -125,7 +125,8 @@ def _notes(tag: str) -> Path:
 def _note_fork(tag: str) -> None:
     """In a process just forked in the worker's tree: note its number and start time."""
     with contextlib.suppress(OSError), _notes(tag).open("a", encoding="ascii") as notes:
-        notes.write(f"{os.getpid()} {_start_time(PROC / str(os.getpid()))}\n")
+        stat = _stat(PROC / str(os.getpid()))
+        notes.write(f"{os.getpid()} {stat[3] if stat else ''}\n")
 
 
 def _forked(tag: str) -> set[int]:
@@ -138,30 +139,21 @@ def _forked(tag: str) -> set[int]:
     alive = set()
     for line in lines:
         number, _, started = line.partition(" ")
-        if number.isdigit() and started and _start_time(PROC / number) == started:
-            stat = _stat(PROC / number)
-            if stat is not None and stat[0] != "Z":
-                alive.add(int(number))
+        stat = _stat(PROC / number) if number.isdigit() and started else None
+        if stat is not None and stat[0] != "Z" and stat[3] == started:
+            alive.add(int(number))
     return alive
 
 
-def _start_time(entry: Path) -> str | None:
-    """A process's start time (clock ticks after boot) from ``/proc/PID/stat``."""
-    try:
-        text = (entry / "stat").read_text()
-    except OSError:
-        return None
-    return text[text.rfind(")") + 2:].split()[19]
-
-
-def _stat(entry: Path) -> tuple[str, int, int] | None:
-    """State, parent and process group from ``/proc/PID/stat`` (None if it is gone)."""
+def _stat(entry: Path) -> tuple[str, int, int, str] | None:
+    """State, parent, process group and start time (clock ticks after boot) from
+    ``/proc/PID/stat`` (None if it is gone)."""
     try:
         text = (entry / "stat").read_text()
     except OSError:
         return None
     fields = text[text.rfind(")") + 2:].split()
-    return fields[0], int(fields[1]), int(fields[2])
+    return fields[0], int(fields[1]), int(fields[2]), fields[19]
 
 
 def _carries(entry: Path, needle: bytes) -> bool:

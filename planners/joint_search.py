@@ -33,6 +33,9 @@ _FIRST_TABLE_BITS = 13
 #: arrays): measured on each large growth, so that a timed search grows only when the growth
 #: fits in the time left (doubling a table of 2^26 slots takes about a second).
 _grow_seconds_per_slot = 5e-9
+#: The largest level whose gaps bound the optimum (JointSearch.lower_bound): one pass over
+#: it, a fraction of a millisecond in an ordinary call.
+_GAP_STATES = 1 << 16
 _MEASURED_GROWTH = 1 << 20  # slots of the smallest growth timed
 _GROWTH_MARGIN = 2.0  # a larger growth costs more per slot (page faults), and the load varies
 
@@ -120,6 +123,7 @@ class JointSearch:
         self.out_of_memory = False  # why it GAVE_UP, if not at max_states
         self._catch: tuple[int, int] | None = None  # (state index, robot cell) of the catch
         self._trajectory: tuple[list[Cell], list[Cell]] | None = None  # rebuilt once
+        self._gap: tuple[int, int] | None = None  # (depth, least gap of that level)
         if preferred is not None:
             self._expand_root(preferred)
 
@@ -173,8 +177,25 @@ class JointSearch:
 
     @property
     def lower_bound(self) -> int:
-        """Proven fewest moves (the optimum once ``status`` is OPTIMAL)."""
-        return self.depth + 1
+        """Proven fewest moves (the optimum once ``status`` is OPTIMAL): more than ``depth``,
+        and at least ``depth`` plus half the least Chebyshev gap between a robot and its
+        target in level ``depth``. An optimal trajectory's state after ``depth`` moves is in
+        that level (had it been reached sooner, the trajectory could be cut shorter), and each
+        move closes the gap by at most 2 (a catch leaves at most 1). Where the robot is far
+        behind a fleeing target this is far more than ``depth + 1``: what lets the interceptor
+        prove an episode long enough to hide its slow calls (planners.call_budget)."""
+        if self.status == OPTIMAL:
+            return self.depth + 1
+        return self.depth + max(1, self._least_gap() // 2)
+
+    def _least_gap(self) -> int:
+        """The least gap of level ``depth`` (0 if it is empty or over _GAP_STATES states),
+        computed once per level."""
+        if self._gap is None or self._gap[0] != self.depth:
+            size = self.bounds[-1] - self.bounds[-2]
+            least = int(self._level_gaps()[1].min()) if 0 < size <= _GAP_STATES else 0
+            self._gap = (self.depth, least)
+        return self._gap[1]
 
     def tighten(self, moves: int) -> None:
         """The root's catch takes at most ``moves`` moves (a peer's simulated episode under the
@@ -290,11 +311,8 @@ class JointSearch:
         larger (a wall between them counts). A robot cell the field has not reached is at least
         ``beyond`` moves from its source (None: it cannot reach it). The first in search order
         on ties."""
-        start, stop = self.bounds[-2], self.bounds[-1]
-        stride = self.grid.stride
-        robots, targets = self.robots[start:stop], self.targets[start:stop]
-        gap = np.maximum(np.abs(robots // stride - targets // stride),
-                         np.abs(robots % stride - targets % stride))
+        start = self.bounds[-2]
+        robots, gap, targets = self._level_gaps()
         if field is not None:
             there, here = field[robots].astype(np.int64), field[targets].astype(np.int64)
             unknown = np.iinfo(np.int32).max if beyond is None else beyond + 1
@@ -308,14 +326,21 @@ class JointSearch:
         the smallest Chebyshev distance to its target: on maps of walls and corridors, a robot
         near its target but on the wrong side of a wall follows the target round, while one
         heading for the target's cell by the shortest way cuts it off."""
+        start = self.bounds[-2]
+        robots, gap, _ = self._level_gaps()
+        moves = field[robots].astype(np.int64)
+        moves[moves == 0] = np.iinfo(np.int64).max
+        return start + int(np.lexsort((np.arange(robots.size), gap, moves))[0])
+
+    def _level_gaps(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """The robots, their Chebyshev gaps to their targets and the targets of the level
+        being expanded."""
         start, stop = self.bounds[-2], self.bounds[-1]
         stride = self.grid.stride
         robots, targets = self.robots[start:stop], self.targets[start:stop]
         gap = np.maximum(np.abs(robots // stride - targets // stride),
                          np.abs(robots % stride - targets % stride))
-        moves = field[robots].astype(np.int64)
-        moves[moves == 0] = np.iinfo(np.int64).max
-        return start + int(np.lexsort((np.arange(robots.size), gap, moves))[0])
+        return robots, gap, targets
 
     def robot_cells(self, start: int, stop: int) -> list[Cell]:
         """Robot cells of the states numbered ``start`` to ``stop``, each once, in the order

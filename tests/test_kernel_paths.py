@@ -133,6 +133,28 @@ def test_a_search_tightened_by_a_true_bound_finds_the_same_trajectory_from_fewer
     assert fewer >= 20
 
 
+@pytest.mark.parametrize("loops", ["numpy", "compiled"])
+def test_a_searchs_lower_bound_holds_at_every_level_and_beats_its_depth_far_apart(
+        monkeypatch, loops):
+    """What an unfinished search proves (the interceptor hides its slow calls behind it) is
+    never more than the optimum, never falls as the search goes on, and, where the robot
+    starts far from the target, is more than the levels searched."""
+    chosen = oracle_numpy if loops == "numpy" else compiled("oracle_loops")
+    monkeypatch.setattr(oracle_kernel, "_loops", lambda free, stride: chosen)
+    stronger = 0
+    for _, grid, robot, target in random_grids(47, 60, max_side=48):
+        search = joint_search.JointSearch(grid, robot, target)
+        bounds = []
+        while search.status == joint_search.SEARCHING:
+            bounds.append(search.lower_bound)
+            search.advance(one_level=True)
+        if search.status != joint_search.OPTIMAL:
+            continue
+        assert bounds == sorted(bounds) and bounds[-1] <= search.lower_bound
+        stronger += any(bound > depth + 1 for depth, bound in enumerate(bounds))
+    assert stronger >= 10
+
+
 def test_numpy_rehash_keeps_every_key_findable():
     rng = np.random.default_rng(3)
     keys = np.unique(rng.integers(0, 10**9, 3000))

@@ -17,7 +17,7 @@ import numpy as np
 
 from planners.errors import InterceptError
 from planners.kernel_choice import WARM_UP_SIDE, keep_freed_blocks, needs_compiled
-from planners.maps.grid import Cell, Grid, is_caught
+from planners.maps.grid import Cell, Grid, chebyshev, is_caught
 
 SEARCHING, OPTIMAL, UNCATCHABLE, GAVE_UP = "searching", "optimal", "uncatchable", "gave up"
 #: Models the compiled search can predict, by target policy name.
@@ -33,9 +33,6 @@ _FIRST_TABLE_BITS = 13
 #: arrays): measured on each large growth, so that a timed search grows only when the growth
 #: fits in the time left (doubling a table of 2^26 slots takes about a second).
 _grow_seconds_per_slot = 5e-9
-#: The largest level whose gaps bound the optimum (JointSearch.lower_bound): one pass over
-#: it, a fraction of a millisecond in an ordinary call.
-_GAP_STATES = 1 << 16
 _MEASURED_GROWTH = 1 << 20  # slots of the smallest growth timed
 _GROWTH_MARGIN = 2.0  # a larger growth costs more per slot (page faults), and the load varies
 
@@ -123,7 +120,11 @@ class JointSearch:
         self.out_of_memory = False  # why it GAVE_UP, if not at max_states
         self._catch: tuple[int, int] | None = None  # (state index, robot cell) of the catch
         self._trajectory: tuple[list[Cell], list[Cell]] | None = None  # rebuilt once
-        self._gap: tuple[int, int] | None = None  # (depth, least gap of that level)
+        #: The least robot-target gap (Chebyshev) of level ``depth``, and of the level being
+        #: built (None: no state yet), folded in as states are added: a pass over a whole level
+        #: of 60,000 states in numpy takes most of a millisecond, an ordinary call's time.
+        self._least_gap = chebyshev(robot, target)
+        self._building_gap: int | None = None
         if preferred is not None:
             self._expand_root(preferred)
 
@@ -150,7 +151,8 @@ class JointSearch:
                 if self.parents is not None:
                     self.parents[self.count] = 0
                 self.count += 1
-        self.bounds.append(self.count)
+        self._added(1)
+        self._close_level()
         self.index = 1
         if self.count == 1:
             self.status = UNCATCHABLE
@@ -186,16 +188,19 @@ class JointSearch:
         prove an episode long enough to hide its slow calls (planners.call_budget)."""
         if self.status == OPTIMAL:
             return self.depth + 1
-        return self.depth + max(1, self._least_gap() // 2)
+        return self.depth + max(1, self._least_gap // 2)
 
-    def _least_gap(self) -> int:
-        """The least gap of level ``depth`` (0 if it is empty or over _GAP_STATES states),
-        computed once per level."""
-        if self._gap is None or self._gap[0] != self.depth:
-            size = self.bounds[-1] - self.bounds[-2]
-            least = int(self._level_gaps()[1].min()) if 0 < size <= _GAP_STATES else 0
-            self._gap = (self.depth, least)
-        return self._gap[1]
+    def _added(self, first: int) -> None:
+        """Fold the gaps of the states from ``first`` on (of the level being built) in."""
+        if self.count > first:
+            least = int(self._gaps(first, self.count)[1].min())
+            building = self._building_gap
+            self._building_gap = least if building is None else min(building, least)
+
+    def _close_level(self) -> None:
+        """The level being built is complete: it becomes level ``depth``."""
+        self.bounds.append(self.count)
+        self._least_gap, self._building_gap = self._building_gap or 0, None
 
     def tighten(self, moves: int) -> None:
         """The root's catch takes at most ``moves`` moves (a peer's simulated episode under the
@@ -266,12 +271,14 @@ class JointSearch:
         k = _kernels()
         self.growth_deferred = False
         while self.status == SEARCHING:
+            added = self.count
             status, self.index, self.count, catch = k.expand_level(
                 self.free, self.grid.stride, self.grid.corner_cutting, self.model, self.robots,
                 self.targets, self.index, self.bounds[-1], self.count, self._room(limit),
                 self.table, self.shift, self.depth < ORDERED_LEVELS, self._reach(),
                 self.parents,
             )
+            self._added(added)
             if status == k.LEVEL_CAUGHT:
                 self._catch = (self.index, int(catch))
                 self.status = OPTIMAL
@@ -293,7 +300,7 @@ class JointSearch:
                     self.status, self.out_of_memory = GAVE_UP, True
                     return
                 continue
-            self.bounds.append(self.count)
+            self._close_level()
             if self.count == self.bounds[-2]:
                 # With a bound, no state left means none catches within it: the model that
                 # bound came from was not this one.
@@ -333,9 +340,12 @@ class JointSearch:
         return start + int(np.lexsort((np.arange(robots.size), gap, moves))[0])
 
     def _level_gaps(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        """The robots, their Chebyshev gaps to their targets and the targets of the level
-        being expanded."""
-        start, stop = self.bounds[-2], self.bounds[-1]
+        """The robots, gaps and targets of the level being expanded."""
+        return self._gaps(self.bounds[-2], self.bounds[-1])
+
+    def _gaps(self, start: int, stop: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """The robots of states ``start`` to ``stop``, their Chebyshev gaps to their targets,
+        and the targets."""
         stride = self.grid.stride
         robots, targets = self.robots[start:stop], self.targets[start:stop]
         gap = np.maximum(np.abs(robots // stride - targets // stride),
